@@ -1,0 +1,19 @@
+# The one wiring file of the replication: configuration, validation, rules, targets.
+from snakemake.utils import min_version
+
+min_version("9.0")
+
+
+configfile: "config/config.yaml"
+
+
+include: "workflow/rules/common.smk"
+include: "workflow/rules/derive.smk"
+include: "workflow/rules/solve.smk"
+include: "workflow/rules/table.smk"
+
+
+rule all:
+    input:
+        TABLE1,
+        f"{RESULTS}/table1_vs_paper.csv" if COMPARE else [],

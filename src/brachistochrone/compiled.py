@@ -1,0 +1,54 @@
+"""Numeric model: the generated code of a derivation, loaded for scalar and vector use."""
+
+from __future__ import annotations
+
+import functools
+from dataclasses import dataclass
+from pathlib import Path
+from types import ModuleType
+
+import numpy as np
+
+from . import codegen
+from .derivation import derive
+
+
+@dataclass(frozen=True)
+class CompiledModel:
+    """The generated functions of one model variant (see :mod:`.codegen`).
+
+    ``scalar`` runs on Python floats (fast inside the integrator), ``vector`` on numpy arrays.
+    """
+
+    name: str
+    source: str
+    scalar: ModuleType
+    vector: ModuleType
+
+    def along(self, function: str, y, par) -> np.ndarray:
+        """Evaluate vector function ``function`` on states ``y`` of shape ``(9, n)``.
+
+        Constant outputs (such as ``q4' = 1``) are broadcast, so the result has shape
+        ``(n_outputs, n)``.
+        """
+        fn = getattr(self.vector, function)
+        args = (0.0, y, par) if function in ("rhs", "full_rhs") else (y, par)
+        y = np.asarray(y, dtype=float)
+        return np.array(np.broadcast_arrays(*fn(*args), y[0]))[:-1]
+
+
+def from_source(source: str) -> CompiledModel:
+    """Load generated ``source``; its model name is read from its ``MODEL`` constant."""
+    scalar, vector = codegen.load(source)
+    return CompiledModel(scalar.MODEL, source, scalar, vector)
+
+
+@functools.lru_cache(maxsize=None)
+def compile_model(name: str = "as_printed") -> CompiledModel:
+    """Derive model ``name`` symbolically and load its generated code (cached per process)."""
+    return from_source(codegen.generate_source(derive(name)))
+
+
+def load_model(path: str | Path) -> CompiledModel:
+    """Load generated code written by the ``derive`` rule."""
+    return from_source(Path(path).read_text())

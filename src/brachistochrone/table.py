@@ -1,0 +1,86 @@
+"""Table 1: regenerated rows and their cell-by-cell comparison with the printed table."""
+
+from __future__ import annotations
+
+import csv
+from dataclasses import dataclass
+from decimal import Decimal
+from pathlib import Path
+
+COLUMNS = ("E0", "tf", "p1f", "p2f", "p3f")
+HEADERS = {
+    "E0": "E_0 [J]", "tf": "t_f [s]", "p1f": "p_f^1 [m/s]", "p2f": "p_f^2 [m/s]",
+    "p3f": "p_f^3 [rad/s]",
+}
+
+#: A cell passes when it is within this many units of the paper's last printed digit. Not
+#: half a unit: the paper's solver was accurate to ~1e-6, so a correct value can sit up to
+#: ~0.7 of a last digit away from a printed one.
+MAX_LAST_DIGIT_UNITS = 1.0
+
+
+def row_from_record(record: dict) -> dict:
+    """Table row (``COLUMNS``) from a solution JSON record."""
+    p1, p2, p3 = record["p_final"]
+    return {"case": record["case"], "E0": record["E0"], "tf": record["tf"],
+            "p1f": p1, "p2f": p2, "p3f": p3}
+
+
+def format_markdown(rows, digits: int = 6) -> str:
+    head = "| " + " | ".join(f"${HEADERS[c]}$" for c in COLUMNS) + " |"
+    rule = "|" + "---:|" * len(COLUMNS)
+    body = ["| " + " | ".join(f"{r[c]:.{digits}f}" for c in COLUMNS) + " |" for r in rows]
+    return "\n".join([head, rule, *body]) + "\n"
+
+
+def format_latex(rows, digits: int = 6) -> str:
+    lines = [r"\begin{tabular}{" + "r" * len(COLUMNS) + "}", r"\hline",
+             " & ".join(f"${HEADERS[c]}$" for c in COLUMNS) + r" \\", r"\hline"]
+    lines += [" & ".join(f"{r[c]:.{digits}f}" for c in COLUMNS) + r" \\" for r in rows]
+    lines += [r"\hline", r"\end{tabular}"]
+    return "\n".join(lines) + "\n"
+
+
+def read_paper_table(path) -> list[dict]:
+    """The printed Table 1, values kept as the printed strings."""
+    with Path(path).open(newline="") as fh:
+        return list(csv.DictReader(fh))
+
+
+def last_digit_unit(printed: str) -> float:
+    """Unit of the last printed digit: ``"0.8721"`` -> 1e-4."""
+    return float(Decimal(1).scaleb(Decimal(printed).as_tuple().exponent))
+
+
+@dataclass(frozen=True)
+class CellComparison:
+    case: str
+    column: str
+    printed: str
+    regenerated: float
+    units: float  # (regenerated - printed) / unit of the last printed digit
+
+    @property
+    def passed(self) -> bool:
+        return abs(self.units) <= MAX_LAST_DIGIT_UNITS
+
+
+def compare(rows, paper_rows, columns=COLUMNS) -> list[CellComparison]:
+    """Compare regenerated rows with the printed ones, matching on ``case``.
+
+    Rows the paper does not list are skipped. ``columns`` defaults to every column; E0 of a
+    numeric case is an input, equal by construction, and is compared only for ``critical``.
+    """
+    printed = {r["case"]: r for r in paper_rows}
+    cells = []
+    for row in rows:
+        paper = printed.get(row["case"])
+        if paper is None:
+            continue
+        for column in columns:
+            if column == "E0" and row["case"] != "critical":
+                continue
+            value = float(row[column])
+            units = (value - float(paper[column])) / last_digit_unit(paper[column])
+            cells.append(CellComparison(row["case"], column, paper[column], value, units))
+    return cells

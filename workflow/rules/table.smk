@@ -1,0 +1,25 @@
+rule table1:
+    input:
+        package=PACKAGE,
+        solutions=[solution(c) for c in CASES],
+    output:
+        csv=f"{FIGURES}/table1.csv",
+        md=f"{FIGURES}/table1.md",
+        tex=f"{FIGURES}/table1.tex",
+    log:
+        f"{RESULTS}/logs/table1.log",
+    script:
+        "../scripts/table1.py"
+
+
+rule compare_table1:
+    input:
+        package=PACKAGE,
+        solutions=[solution(c) for c in CASES],
+        paper="config/paper/table1.csv",
+    output:
+        f"{RESULTS}/table1_vs_paper.csv",
+    log:
+        f"{RESULTS}/logs/compare_table1.log",
+    script:
+        "../scripts/compare_table1.py"

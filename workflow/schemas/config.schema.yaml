@@ -1,0 +1,64 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+description: Configuration of the brachistochrone replication (see config/README.md).
+type: object
+additionalProperties: false
+required: [model, params, boundary, energies, solver, critical]
+properties:
+  model:
+    type: string
+    enum: [as_printed, consistent]
+    default: as_printed
+    description: >-
+      Model variant. as_printed is eq. (18) as printed (default; Table 1 was computed with
+      it). consistent lets the control moment act through the inertia (M + 2m) R^2 of eq. (4).
+  params:
+    type: object
+    description: Physical parameters, eq. (40).
+    additionalProperties: false
+    required: [M, m0, k, v_r, R, g, a]
+    properties:
+      M: {type: number, exclusiveMinimum: 0, default: 20.0, description: "Disk mass [kg], eq. (40)."}
+      m0: {type: number, exclusiveMinimum: 0, default: 10.0, description: "Initial mass of each point A and B [kg], eq. (1)."}
+      k: {type: number, minimum: 0, default: 0.4, description: "Mass rate of each point [kg/s], m = m0 - k t, eq. (1)."}
+      v_r: {type: number, minimum: 0, default: 10.0, description: "Relative speed of the expelled particles [m/s], eq. (2)."}
+      R: {type: number, exclusiveMinimum: 0, default: 0.5, description: "Disk radius [m], eq. (4)."}
+      g: {type: number, exclusiveMinimum: 0, default: 9.80665, description: "Gravitational acceleration [m/s^2], eq. (18)."}
+      a: {type: number, exclusiveMinimum: 0, default: 1.0, description: "Length scale of the final position [m], eq. (13)."}
+  boundary:
+    type: object
+    description: Final position, eq. (13); the initial position is q = 0, eq. (12).
+    additionalProperties: false
+    required: [q1_final_over_a, q2_final, q3_final_over_pi]
+    properties:
+      q1_final_over_a: {type: number, default: 0.7, description: "Final q1 in units of a [-], eq. (13)."}
+      q2_final: {type: number, default: 0.0, description: "Final q2 [m], eq. (13)."}
+      q3_final_over_pi: {type: number, default: 0.5, description: "Final q3 in units of pi [-], eq. (13)."}
+  energies:
+    type: array
+    minItems: 1
+    uniqueItems: true
+    description: >-
+      Initial energies E0 [J] of eq. (12), in table order. Each is a positive number or the
+      word critical (the computed energy at which min_t F_N first reaches zero).
+    default: [10, 30, 60, 90, 150, 201, critical]
+    items:
+      oneOf:
+        - {type: number, exclusiveMinimum: 0}
+        - {type: string, const: critical}
+  solver:
+    type: object
+    description: Shooting integration and output sampling.
+    additionalProperties: false
+    required: [rtol, atol, trajectory_points]
+    properties:
+      rtol: {type: number, minimum: 1.0e-14, maximum: 1.0e-8, default: 1.0e-12, description: "Relative tolerance of the DOP853 integration [-]."}
+      atol: {type: number, minimum: 1.0e-14, maximum: 1.0e-8, default: 1.0e-12, description: "Absolute tolerance of the DOP853 integration."}
+      trajectory_points: {type: integer, minimum: 11, maximum: 200001, default: 2001, description: "Points of each stored trajectory, uniform in t [-]."}
+  critical:
+    type: object
+    description: Search for the critical energy.
+    additionalProperties: false
+    required: [search_start, growth]
+    properties:
+      search_start: {type: number, exclusiveMinimum: 0, default: 100.0, description: "Energy [J] where the upward bracketing starts; min_t F_N must be positive there."}
+      growth: {type: number, exclusiveMinimum: 1, maximum: 2, default: 1.05, description: "Bracketing factor [-]."}

@@ -1,0 +1,7 @@
+"""Locate the critical energy (rule critical_energy)."""
+
+from brachistochrone.tasks import critical_task
+
+snakemake = globals()["snakemake"]
+p = snakemake.params
+critical_task(snakemake.input.code, p.model, p.physical, p.boundary, p.search, snakemake.output[0])

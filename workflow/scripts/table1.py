@@ -1,0 +1,7 @@
+"""Regenerate Table 1 (rule table1)."""
+
+from brachistochrone.tasks import table1_task
+
+snakemake = globals()["snakemake"]
+out = snakemake.output
+table1_task(snakemake.input.solutions, out.csv, out.md, out.tex)
