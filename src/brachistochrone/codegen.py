@@ -57,7 +57,8 @@ def _assignments(names, exprs, tag: str) -> list[str]:
     replacements, reduced = sp.cse(list(exprs), symbols=symbols, optimizations="basic")
     lines = [f"{s} = {sp.pycode(e, fully_qualified_modules=False)}" for s, e in replacements]
     lines += [
-        f"{n} = {sp.pycode(e, fully_qualified_modules=False)}" for n, e in zip(names, reduced)
+        f"{n} = {sp.pycode(e, fully_qualified_modules=False)}"
+        for n, e in zip(names, reduced, strict=True)
     ]
     return lines
 
@@ -78,7 +79,9 @@ def generate_source(d: Derivation) -> str:
 
     costate_stage = _assignments(("v1", "v2"), d.v_alpha, "a")
     costate_stage += _assignments(("lambda1", "lambda2"), d.lambda_alpha, "b")
-    kelley_stage = _assignments(("K11", "K12", "K21", "K22", "b1", "b2"), kelley_flat + list(d.drift), "c")
+    kelley_stage = _assignments(
+        ("K11", "K12", "K21", "K22", "b1", "b2"), kelley_flat + list(d.drift), "c"
+    )
     control_stage = [
         "det = K11 * K22 - K12 * K21",
         "u1 = -(K22 * b1 - K12 * b2) / det",
@@ -128,7 +131,9 @@ def generate_source(d: Derivation) -> str:
             unpack_z,
             _assignments(
                 ("H1", "H2", "H1dot", "H2dot", "H0"),
-                list(d.switching) + list(d.switching_dot) + [m.hamiltonian.subs(dict.fromkeys(m.u, 0))],
+                list(d.switching)
+                + list(d.switching_dot)
+                + [m.hamiltonian.subs(dict.fromkeys(m.u, 0))],
                 "h",
             ),
             "H1, H2, H1dot, H2dot, H0",

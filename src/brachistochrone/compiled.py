@@ -43,7 +43,7 @@ def from_source(source: str) -> CompiledModel:
     return CompiledModel(scalar.MODEL, source, scalar, vector)
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def compile_model(name: str = "as_printed") -> CompiledModel:
     """Derive model ``name`` symbolically and load its generated code (cached per process)."""
     return from_source(codegen.generate_source(derive(name)))

@@ -39,8 +39,12 @@ def min_normal_reaction(result: ShootingResult, compiled: CompiledModel, params:
     lo, hi = t[max(i - 1, 0)], t[min(i + 1, t.size - 1)]
     if i in (0, t.size - 1):
         return float(t[i]), float(F_N[i])
-    opt = minimize_scalar(lambda s: normal_reaction_along(result, compiled, params, s)[1][0],
-                          bounds=(lo, hi), method="bounded", options={"xatol": tol.T_STAR_XTOL})
+    opt = minimize_scalar(
+        lambda s: normal_reaction_along(result, compiled, params, s)[1][0],
+        bounds=(lo, hi),
+        method="bounded",
+        options={"xatol": tol.T_STAR_XTOL},
+    )
     return float(opt.x), float(opt.fun)
 
 
@@ -56,9 +60,13 @@ class CriticalEnergy:
     solution: ShootingResult
 
 
-def critical_energy(params: Params | None = None, compiled: CompiledModel | None = None,
-                    E_start: float = 100.0, growth: float = 1.05,
-                    E_max: float = 1e4) -> CriticalEnergy:
+def critical_energy(
+    params: Params | None = None,
+    compiled: CompiledModel | None = None,
+    E_start: float = 100.0,
+    growth: float = 1.05,
+    E_max: float = 1e4,
+) -> CriticalEnergy:
     """Locate the critical energy by bracketing upward from ``E_start`` and Brent's method."""
     params = params or Params()
     compiled = compiled or compile_model(params.model)
@@ -80,8 +88,10 @@ def critical_energy(params: Params | None = None, compiled: CompiledModel | None
 
     lo, g_lo = E_start, g(E_start)
     if g_lo <= 0:
-        raise SolveError(f"critical energy: min F_N = {g_lo:.6g} N <= 0 already at the "
-                         f"search start E0 = {E_start:g} J; lower critical.search_start")
+        raise SolveError(
+            f"critical energy: min F_N = {g_lo:.6g} N <= 0 already at the "
+            f"search start E0 = {E_start:g} J; lower critical.search_start"
+        )
     hi = lo * growth
     while g(hi) > 0:
         lo, hi = hi, hi * growth

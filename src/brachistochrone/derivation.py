@@ -55,7 +55,7 @@ def poisson(A: sp.Expr, B: sp.Expr, x, costate) -> sp.Expr:
     """Poisson bracket ``{A, B}`` with ``dA/dt = {A, H}`` along the canonical flow."""
     return sum(
         sp.diff(A, xi) * sp.diff(B, pi) - sp.diff(A, pi) * sp.diff(B, xi)
-        for xi, pi in zip(x, costate)
+        for xi, pi in zip(x, costate, strict=True)
     )
 
 
@@ -83,7 +83,7 @@ def derive(name: str = "as_printed") -> Derivation:
     H = model.hamiltonian
     H0 = H.subs({ui: 0 for ui in u})
     Ha = tuple(sp.diff(H, ui) for ui in u)
-    if sp.expand(H0 + sum(h * ui for h, ui in zip(Ha, u)) - H) != 0:
+    if sp.expand(H0 + sum(h * ui for h, ui in zip(Ha, u, strict=True)) - H) != 0:
         raise ValueError("the Hamiltonian is not affine in the controls")
 
     bracket_12 = sp.simplify(poisson(Ha[0], Ha[1], x, psi))
@@ -95,14 +95,14 @@ def derive(name: str = "as_printed") -> Derivation:
     kelley = tuple(tuple(poisson(h, hb, x, psi) for hb in Ha) for h in Ha_dot)
 
     v_alpha = _solve_linear(Ha, (v1, v2))
-    on_v = dict(zip((v1, v2), v_alpha))
+    on_v = dict(zip((v1, v2), v_alpha, strict=True))
     lambda_alpha = _solve_linear([e.subs(on_v) for e in Ha_dot], (lam1, lam2))
 
     costate_rhs = tuple(-sp.diff(H, xi) for xi in x)
 
     # Terminal lambda3: v = 0, lambda4 = 0 (eq. 36), stage 2, then H = 0 (eq. 35).
     at_final = {v1: 0, v2: 0, v3: 0, lam4: 0}
-    lam_f = {lam: e.subs(at_final) for lam, e in zip((lam1, lam2), lambda_alpha)}
+    lam_f = {lam: e.subs(at_final) for lam, e in zip((lam1, lam2), lambda_alpha, strict=True)}
     h_final = H0.subs(at_final).subs(lam_f)
     (lambda3_final,) = _solve_linear([h_final], (lam3,))
 

@@ -102,5 +102,5 @@ def build(name: str = "as_printed") -> SymbolicModel:
         p3dot,
     )
     energy = W * (p1**2 + p2**2 + R**2 * p3**2) / 2 + W * g * q2  # eq. (12)
-    hamiltonian = -1 + sum(c * fi for c, fi in zip(costate, f))  # eq. (20)
+    hamiltonian = -1 + sum(c * fi for c, fi in zip(costate, f, strict=True))  # eq. (20)
     return SymbolicModel(name, x, costate, u, par, f, energy, hamiltonian)

@@ -58,8 +58,9 @@ def solution_record(result: ShootingResult, params: Params, case: str, **extra) 
     }
 
 
-def write_solution(result: ShootingResult, params: Params, case: str, json_path, csv_path,
-                   **extra) -> None:
+def write_solution(
+    result: ShootingResult, params: Params, case: str, json_path, csv_path, **extra
+) -> None:
     """Write the trajectory CSV and the JSON sidecar of a converged case."""
     rows = np.vstack([result.t, result.y]).T
     write_table(csv_path, TRAJECTORY_COLUMNS, rows)
@@ -69,7 +70,7 @@ def write_solution(result: ShootingResult, params: Params, case: str, json_path,
 def read_trajectory(path) -> dict:
     """Trajectory CSV as a dict of column name -> array."""
     data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
-    return dict(zip(TRAJECTORY_COLUMNS, data.T))
+    return dict(zip(TRAJECTORY_COLUMNS, data.T, strict=True))
 
 
 def reconstruct(record: dict, compiled=None) -> ShootingResult:
@@ -83,6 +84,7 @@ def reconstruct(record: dict, compiled=None) -> ShootingResult:
     z = np.array([*record["p_final"], record["tf"]])
     result = shooter.newton(z, record["E0"], maxiter=0)
     if not result.success:
-        raise ValueError(f"stored solution of case {record['case']} does not reproduce: "
-                         f"{result.message}")
+        raise ValueError(
+            f"stored solution of case {record['case']} does not reproduce: {result.message}"
+        )
     return shooter.trajectory(result, 2)

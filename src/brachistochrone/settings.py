@@ -39,5 +39,6 @@ def check(config: dict) -> None:
             raise ConfigError(f"energies: {key} appears twice; each energy may appear once")
     for energy in config["energies"]:
         if energy != CRITICAL and not math.isfinite(float(energy)):
-            raise ConfigError(f"energies: {energy!r} is not finite; allowed: positive numbers [J] "
-                              f"or 'critical'")
+            raise ConfigError(
+                f"energies: {energy!r} is not finite; allowed: positive numbers [J] or 'critical'"
+            )

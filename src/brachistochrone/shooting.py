@@ -80,13 +80,19 @@ class Shooter:
     position (eq. 12) and the initial energy.
     """
 
-    def __init__(self, params: Params | None = None, compiled: CompiledModel | None = None,
-                 rtol: float = tol.RTOL, atol: float = tol.ATOL):
+    def __init__(
+        self,
+        params: Params | None = None,
+        compiled: CompiledModel | None = None,
+        rtol: float = tol.RTOL,
+        atol: float = tol.ATOL,
+    ):
         self.params = params or Params()
         self.compiled = compiled or compile_model(self.params.model)
         if self.compiled.name != self.params.model:
             raise ValueError(
-                f"model: params ask for {self.params.model!r}, compiled code is {self.compiled.name!r}"
+                f"model: params ask for {self.params.model!r}, "
+                f"compiled code is {self.compiled.name!r}"
             )
         self.rtol, self.atol = rtol, atol
         self.nfev = 0
@@ -118,9 +124,16 @@ class Shooter:
         self.nfev += 1
         try:
             with np.errstate(all="raise"):
-                sol = solve_ivp(self._rhs, (tf, 0.0), self.final_state(z), method="DOP853",
-                                rtol=self.rtol, atol=self.atol, events=p3_guard,
-                                dense_output=dense)
+                sol = solve_ivp(
+                    self._rhs,
+                    (tf, 0.0),
+                    self.final_state(z),
+                    method="DOP853",
+                    rtol=self.rtol,
+                    atol=self.atol,
+                    events=p3_guard,
+                    dense_output=dense,
+                )
         except (ZeroDivisionError, OverflowError, FloatingPointError, ValueError) as exc:
             raise IntegrationFailure(f"arithmetic failure in the right-hand side ({exc})") from exc
         if sol.status != 0:
@@ -182,20 +195,42 @@ class Shooter:
                 step /= 2
             else:
                 return self._result(
-                    E0, z, r, 2, f"iteration {it}: no step along the Newton direction reduces "
-                    f"the residual (|r| = {norm:.3g})", it, start)
+                    E0,
+                    z,
+                    r,
+                    2,
+                    f"iteration {it}: no step along the Newton direction reduces "
+                    f"the residual (|r| = {norm:.3g})",
+                    it,
+                    start,
+                )
             z, r = trial, r_trial
         if np.max(np.abs(r)) <= tol.RESIDUAL_TOL:
             return self._result(E0, z, r, 0, "converged", maxiter, start)
-        return self._result(E0, z, r, 1, f"iteration limit {maxiter} reached "
-                            f"(max |r| = {np.max(np.abs(r)):.3g})", maxiter, start)
+        return self._result(
+            E0,
+            z,
+            r,
+            1,
+            f"iteration limit {maxiter} reached (max |r| = {np.max(np.abs(r)):.3g})",
+            maxiter,
+            start,
+        )
 
     def _result(self, E0, z, r, status, message, nit, start) -> ShootingResult:
         residuals = tuple(float(v) for v in r) if r is not None else (math.nan,) * 4
         return ShootingResult(
-            E0=float(E0), tf=float(z[3]), p_final=tuple(float(v) for v in z[:3]),
-            success=status == 0, status=status, message=message, residuals=residuals,
-            residual_norm=float(np.max(np.abs(residuals))), nit=nit, nfev=self.nfev - start)
+            E0=float(E0),
+            tf=float(z[3]),
+            p_final=tuple(float(v) for v in z[:3]),
+            success=status == 0,
+            status=status,
+            message=message,
+            residuals=residuals,
+            residual_norm=float(np.max(np.abs(residuals))),
+            nit=nit,
+            nfev=self.nfev - start,
+        )
 
     def trajectory(self, result: ShootingResult, n: int) -> ShootingResult:
         """Attach the dense trajectory on ``n`` points uniform in t to a converged result."""
@@ -231,11 +266,18 @@ class Shooter:
             if result.success:
                 return result
             energy *= 2
-        raise SolveError(f"cold start: the physical guess converged at none of "
-                         f"E0 * 2**j, j = 0..{max_doublings} (E0 = {E0:g} J); last: {result.message}")
+        raise SolveError(
+            f"cold start: the physical guess converged at none of "
+            f"E0 * 2**j, j = 0..{max_doublings} (E0 = {E0:g} J); last: {result.message}"
+        )
 
-    def continue_to(self, start: ShootingResult, E0: float, max_ratio: float = 1.5,
-                    min_ratio: float = 1.0 + 1e-6) -> ShootingResult:
+    def continue_to(
+        self,
+        start: ShootingResult,
+        E0: float,
+        max_ratio: float = 1.5,
+        min_ratio: float = 1.0 + 1e-6,
+    ) -> ShootingResult:
         """Follow the extremal from ``start`` to ``E0`` with a secant predictor in log E0."""
         path = [start]
         current = start
@@ -261,13 +303,21 @@ class Shooter:
                 if step < math.log(min_ratio):
                     raise SolveError(
                         f"continuation stalled at E0 = {current.E0:.9g} J towards {E0:g} J: "
-                        f"{result.message}")
+                        f"{result.message}"
+                    )
         return current
 
 
-def solve(E0: float, params: Params | None = None, *, guess=None, n_points: int = 2001,
-          compiled: CompiledModel | None = None, rtol: float = tol.RTOL,
-          atol: float = tol.ATOL) -> ShootingResult:
+def solve(
+    E0: float,
+    params: Params | None = None,
+    *,
+    guess=None,
+    n_points: int = 2001,
+    compiled: CompiledModel | None = None,
+    rtol: float = tol.RTOL,
+    atol: float = tol.ATOL,
+) -> ShootingResult:
     r"""Solve the brachistochrone TPBVP of the variable-mass disk for initial energy ``E0``.
 
     Find the singular extremal that takes the disk from rest position ``q(0) = 0`` with
@@ -317,16 +367,27 @@ def solve(E0: float, params: Params | None = None, *, guess=None, n_points: int 
         try:
             result = shooter.continue_to(shooter.anchor(E0), E0)
         except SolveError as exc:
-            return ShootingResult(E0, math.nan, (math.nan,) * 3, False, 3, str(exc),
-                                  (math.nan,) * 4, math.nan, 0, shooter.nfev)
+            return ShootingResult(
+                E0,
+                math.nan,
+                (math.nan,) * 3,
+                False,
+                3,
+                str(exc),
+                (math.nan,) * 4,
+                math.nan,
+                0,
+                shooter.nfev,
+            )
         result.nfev = shooter.nfev
     if result.success:
         shooter.trajectory(result, n_points)
     return result
 
 
-def tolerance_halving(result: ShootingResult, params: Params | None = None,
-                      compiled: CompiledModel | None = None) -> dict:
+def tolerance_halving(
+    result: ShootingResult, params: Params | None = None, compiled: CompiledModel | None = None
+) -> dict:
     """Re-solve from ``result`` with the integration tolerances halved; report the change.
 
     Returns ``{"tf_delta": |dt_f| [s], "p_final_delta": max |dp(t_f)|, "success": bool}``;

@@ -9,7 +9,10 @@ from pathlib import Path
 
 COLUMNS = ("E0", "tf", "p1f", "p2f", "p3f")
 HEADERS = {
-    "E0": "E_0 [J]", "tf": "t_f [s]", "p1f": "p_f^1 [m/s]", "p2f": "p_f^2 [m/s]",
+    "E0": "E_0 [J]",
+    "tf": "t_f [s]",
+    "p1f": "p_f^1 [m/s]",
+    "p2f": "p_f^2 [m/s]",
     "p3f": "p_f^3 [rad/s]",
 }
 
@@ -22,8 +25,14 @@ MAX_LAST_DIGIT_UNITS = 1.0
 def row_from_record(record: dict) -> dict:
     """Table row (``COLUMNS``) from a solution JSON record."""
     p1, p2, p3 = record["p_final"]
-    return {"case": record["case"], "E0": record["E0"], "tf": record["tf"],
-            "p1f": p1, "p2f": p2, "p3f": p3}
+    return {
+        "case": record["case"],
+        "E0": record["E0"],
+        "tf": record["tf"],
+        "p1f": p1,
+        "p2f": p2,
+        "p3f": p3,
+    }
 
 
 def format_markdown(rows, digits: int = 6) -> str:
@@ -34,8 +43,12 @@ def format_markdown(rows, digits: int = 6) -> str:
 
 
 def format_latex(rows, digits: int = 6) -> str:
-    lines = [r"\begin{tabular}{" + "r" * len(COLUMNS) + "}", r"\hline",
-             " & ".join(f"${HEADERS[c]}$" for c in COLUMNS) + r" \\", r"\hline"]
+    lines = [
+        r"\begin{tabular}{" + "r" * len(COLUMNS) + "}",
+        r"\hline",
+        " & ".join(f"${HEADERS[c]}$" for c in COLUMNS) + r" \\",
+        r"\hline",
+    ]
     lines += [" & ".join(f"{r[c]:.{digits}f}" for c in COLUMNS) + r" \\" for r in rows]
     lines += [r"\hline", r"\end{tabular}"]
     return "\n".join(lines) + "\n"

@@ -18,7 +18,7 @@ RESULTS = "results" if MODEL == "as_printed" else f"results/{MODEL}"
 FIGURES = "paper_figures" if MODEL == "as_printed" else f"paper_figures/{MODEL}"
 CASES = cases(config)
 # Package sources are inputs, so editing the physics re-runs what depends on it.
-PACKAGE = sorted(str(p) for p in Path("src/brachistochrone").glob("*.py"))
+PACKAGE = sorted(str(p) for p in Path("src/brachistochrone").rglob("*.py"))
 CODE = f"{RESULTS}/derivation/reduced.py"
 TABLE1 = [f"{FIGURES}/table1.{ext}" for ext in ("csv", "md", "tex")]
 # The diff against the printed Table 1 is meaningful for the paper's model only.

@@ -1,6 +1,6 @@
 """Locate the critical energy (rule critical_energy)."""
 
-from brachistochrone.tasks import critical_task
+from brachistochrone.tasks.critical import critical_task
 
 snakemake = globals()["snakemake"]
 p = snakemake.params

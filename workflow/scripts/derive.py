@@ -1,6 +1,6 @@
 """Derive the reduced TPBVP of the configured model (rule derive)."""
 
-from brachistochrone.tasks import derive_task
+from brachistochrone.tasks.derive import derive_task
 
 snakemake = globals()["snakemake"]
 derive_task(snakemake.params.model, snakemake.output.code, snakemake.output.doc)

@@ -1,6 +1,6 @@
 """Solve one energy case by shooting from a cold start (rule solve)."""
 
-from brachistochrone.tasks import solve_task
+from brachistochrone.tasks.solve import solve_task
 
 snakemake = globals()["snakemake"]
 p = snakemake.params

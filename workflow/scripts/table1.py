@@ -1,6 +1,6 @@
 """Regenerate Table 1 (rule table1)."""
 
-from brachistochrone.tasks import table1_task
+from brachistochrone.tasks.table1 import table1_task
 
 snakemake = globals()["snakemake"]
 out = snakemake.output
