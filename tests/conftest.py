@@ -1,0 +1,41 @@
+"""Shared test fixtures and the named tolerances of the test suite (each with its reason)."""
+
+from __future__ import annotations
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import pytest  # noqa: E402
+
+from brachistochrone.compiled import compile_model  # noqa: E402
+from brachistochrone.params import Params  # noqa: E402
+
+#: Invariants of the singular arc (H^a, {H^a, H0}, H) along an integrated extremal: the
+#: integration runs at rtol = 1e-12, so they may drift to ~1e-9 relative over a trajectory.
+INVARIANT_TOL = 1e-8
+
+#: Finite-difference check of derivatives: central differences with h ~ 1e-6 are accurate to
+#: ~1e-8 relative (h^2 truncation against 1e-16/h round-off).
+FD_REL_TOL = 1e-6
+
+
+@pytest.fixture(scope="session")
+def compiled():
+    """Generated code of the default (as printed) model, derived once per test session."""
+    return compile_model("as_printed")
+
+
+@pytest.fixture(scope="session")
+def params():
+    return Params()
+
+
+@pytest.fixture(autouse=True)
+def _reset_matplotlib():
+    """Every test starts from matplotlib's defaults (figures closed, rcParams reset)."""
+    yield
+    import matplotlib.pyplot as plt
+
+    plt.close("all")
+    matplotlib.rcdefaults()
