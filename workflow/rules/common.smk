@@ -23,7 +23,9 @@ CODE = f"{RESULTS}/derivation/reduced.py"
 TABLE1 = [f"{FIGURES}/table1.{ext}" for ext in ("csv", "md", "tex")]
 # The diff against the printed Table 1 is meaningful for the paper's model only.
 COMPARE = MODEL == "as_printed"
-MODEL_SETTINGS = dict(model=MODEL, physical=config["params"], boundary=config["boundary"])
+MODEL_SETTINGS = dict(
+    model=MODEL, physical=config["params"], boundary=config["boundary"]
+)
 
 
 def solution(case):

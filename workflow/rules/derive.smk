@@ -4,9 +4,9 @@ rule derive:
     output:
         code=f"{RESULTS}/derivation/reduced.py",
         doc=f"{RESULTS}/derivation/derivation.md",
-    params:
-        model=MODEL,
     log:
         f"{RESULTS}/logs/derive.log",
+    params:
+        model=MODEL,
     script:
         "../scripts/derive.py"

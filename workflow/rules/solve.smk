@@ -4,11 +4,11 @@ rule critical_energy:
         code=CODE,
     output:
         f"{RESULTS}/critical_energy.json",
+    log:
+        f"{RESULTS}/logs/critical_energy.log",
     params:
         **MODEL_SETTINGS,
         search=config["critical"],
-    log:
-        f"{RESULTS}/logs/critical_energy.log",
     script:
         "../scripts/critical_energy.py"
 
@@ -21,10 +21,10 @@ rule solve:
     output:
         solution=f"{RESULTS}/cases/E0={{case}}/solution.json",
         trajectory=f"{RESULTS}/cases/E0={{case}}/trajectory.csv",
+    log:
+        f"{RESULTS}/logs/solve_E0={{case}}.log",
     params:
         **MODEL_SETTINGS,
         solver=config["solver"],
-    log:
-        f"{RESULTS}/logs/solve_E0={{case}}.log",
     script:
         "../scripts/solve.py"
