@@ -39,3 +39,8 @@ def _reset_matplotlib():
 
     plt.close("all")
     matplotlib.rcdefaults()
+
+
+#: An independent re-integration (LSODA, another method) of a converged extremal must hit the
+#: initial conditions to this: both integrators are run at 1e-12, their difference is ~1e-10.
+REINTEGRATION_TOL = 1e-8

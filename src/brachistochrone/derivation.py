@@ -83,7 +83,7 @@ def derive(name: str = "as_printed") -> Derivation:
     H = model.hamiltonian
     H0 = H.subs({ui: 0 for ui in u})
     Ha = tuple(sp.diff(H, ui) for ui in u)
-    if sp.expand(H0 + sum(h * ui for h, ui in zip(Ha, u, strict=True)) - H) != 0:
+    if any(sp.simplify(sp.diff(h, ui)) != 0 for h in Ha for ui in u):
         raise ValueError("the Hamiltonian is not affine in the controls")
 
     bracket_12 = sp.simplify(poisson(Ha[0], Ha[1], x, psi))

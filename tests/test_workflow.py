@@ -1,0 +1,82 @@
+"""The pipeline, run for real in a temporary copy of the repository."""
+
+from __future__ import annotations
+
+import csv
+import json
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+SNAKEMAKE = Path(sys.executable).with_name("snakemake")
+
+
+def copy_repo(dest: Path) -> Path:
+    """Copy the tracked and untracked-but-not-ignored files (no results) into ``dest``."""
+    files = subprocess.run(
+        ["git", "ls-files", "-co", "--exclude-standard"],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        check=True,
+    ).stdout.split()
+    for name in files:
+        src = ROOT / name
+        if src.is_file():
+            (dest / name).parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy2(src, dest / name)
+    return dest
+
+
+def run(cwd: Path, *args: str) -> subprocess.CompletedProcess:
+    return subprocess.run([str(SNAKEMAKE), "-j2", *args], cwd=cwd, capture_output=True, text=True)
+
+
+@pytest.fixture(scope="module")
+def default_run(tmp_path_factory):
+    repo = copy_repo(tmp_path_factory.mktemp("default"))
+    proc = run(repo)
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    return repo, proc
+
+
+def test_table1_matches_paper_on_default_config(default_run):
+    """Regression of Table 1 against the paper (../shared/paper.md, Table 1), 1 last digit."""
+    repo, proc = default_run
+    with (repo / "results" / "table1_vs_paper.csv").open() as fh:
+        cells = list(csv.DictReader(fh))
+    assert len(cells) == 29  # 7 rows x (t_f, p1, p2, p3) + the critical E0
+    assert all(c["verdict"] == "PASSED" for c in cells)
+    assert "29 passed, 0 failed" in proc.stdout + proc.stderr
+    crit = json.loads((repo / "results" / "critical_energy.json").read_text())
+    assert f"{crit['E0c']:.3f}" == "203.322"
+
+
+def test_table1_columns_and_order(default_run):
+    repo, _ = default_run
+    lines = (repo / "paper_figures" / "table1.csv").read_text().splitlines()
+    assert lines[0] == "E0,tf,p1f,p2f,p3f"
+    energies = [float(line.split(",")[0]) for line in lines[1:]]
+    assert energies[:6] == [10.0, 30.0, 60.0, 90.0, 150.0, 201.0]
+    assert 203.3 < energies[6] < 203.4
+
+
+def test_second_run_does_nothing(default_run):
+    repo, _ = default_run
+    proc = run(repo, "-n")
+    assert proc.returncode == 0
+    assert "Nothing to be done" in proc.stdout + proc.stderr
+
+
+def test_other_energies_build_the_table_alone(tmp_path):
+    repo = copy_repo(tmp_path)
+    (repo / "my.yaml").write_text("energies: [150, 12.5]\n")
+    proc = run(repo, "paper_figures/table1.csv", "--configfile", "my.yaml")
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    lines = (repo / "paper_figures" / "table1.csv").read_text().splitlines()
+    assert [line.split(",")[0] for line in lines[1:]] == ["150.0", "12.5"]
+    assert not (repo / "results" / "critical_energy.json").exists()  # not needed, not built
