@@ -18,8 +18,8 @@ replicate: venv
 	$(BIN)/snakemake -j2
 
 lint: venv
-	$(BIN)/ruff check src workflow tests benchmarks
-	$(BIN)/ruff format --check src workflow tests benchmarks
+	$(BIN)/ruff check src workflow tests $(wildcard benchmarks)
+	$(BIN)/ruff format --check src workflow tests $(wildcard benchmarks)
 	$(BIN)/snakefmt --check Snakefile workflow/rules
 	$(BIN)/snakemake --lint
 
