@@ -165,8 +165,14 @@ class Shooter:
                 raise IntegrationFailure(f"Jacobian column {j}: both perturbed integrations failed")
         return J
 
-    def newton(self, z0, E0: float, maxiter: int = tol.MAX_NEWTON_ITER) -> ShootingResult:
-        """Damped Newton iteration on the shooting residuals from ``z0``."""
+    def newton(
+        self, z0, E0: float, maxiter: int = tol.MAX_NEWTON_ITER, min_iter: int = 0
+    ) -> ShootingResult:
+        """Damped Newton iteration on the shooting residuals from ``z0``.
+
+        At least ``min_iter`` Newton steps are taken even if ``z0`` already meets the
+        residual tolerance (to re-converge a solution under other integration settings).
+        """
         z = np.asarray(z0, dtype=float).copy()
         start = self.nfev
         try:
@@ -174,7 +180,7 @@ class Shooter:
         except IntegrationFailure as exc:
             return self._result(E0, z, None, 3, f"initial guess: {exc}", 0, start)
         for it in range(maxiter):
-            if np.max(np.abs(r)) <= tol.RESIDUAL_TOL:
+            if it >= min_iter and np.max(np.abs(r)) <= tol.RESIDUAL_TOL:
                 return self._result(E0, z, r, 0, "converged", it, start)
             try:
                 J = self.jacobian(z, r, E0)
@@ -390,11 +396,15 @@ def tolerance_halving(
 ) -> dict:
     """Re-solve from ``result`` with the integration tolerances halved; report the change.
 
+    At least one Newton step is taken at the halved tolerances, so ``tf_delta`` measures the
+    distance between the roots of the two shooting maps, not merely that ``result`` still
+    passes the residual test.
+
     Returns ``{"tf_delta": |dt_f| [s], "p_final_delta": max |dp(t_f)|, "success": bool}``;
     ``tf_delta`` must stay below ``tolerances.TF_HALVING_TOL`` for a trustworthy ``t_f``.
     """
     half = Shooter(params, compiled, rtol=tol.RTOL / 2, atol=tol.ATOL / 2)
-    again = half.newton(result.z, result.E0)
+    again = half.newton(result.z, result.E0, min_iter=1)
     return {
         "success": bool(again.success),
         "tf_delta": abs(again.tf - result.tf),
