@@ -11,13 +11,15 @@ import numpy as np
 
 from . import codegen
 from .derivation import derive
+from .native import NativeBuildError, NativeIntegrator
 
 
 @dataclass(frozen=True)
 class CompiledModel:
     """The generated functions of one model variant (see :mod:`.codegen`).
 
-    ``scalar`` runs on Python floats (fast inside the integrator), ``vector`` on numpy arrays.
+    ``scalar`` runs on Python floats, ``vector`` on numpy arrays, and :attr:`native` is the
+    compiled backward integrator of the shooting method (built on first use).
     """
 
     name: str
@@ -35,6 +37,16 @@ class CompiledModel:
         args = (0.0, y, par) if function in ("rhs", "full_rhs") else (y, par)
         y = np.asarray(y, dtype=float)
         return np.array(np.broadcast_arrays(*fn(*args), y[0]))[:-1]
+
+    @functools.cached_property
+    def native(self) -> NativeIntegrator:
+        """DOP853 with variational equations in C around ``C_SOURCE`` (see :mod:`.native`)."""
+        if not hasattr(self.scalar, "C_SOURCE"):
+            raise NativeBuildError(
+                f"generated code of model {self.name!r} has no C_SOURCE: it predates the "
+                "native backend; re-run the derive rule"
+            )
+        return NativeIntegrator(self.scalar.C_SOURCE)
 
 
 def from_source(source: str) -> CompiledModel:

@@ -1,4 +1,12 @@
-"""Backward shooting for the singular-arc TPBVP, with a cold start by continuation in E0."""
+"""Backward shooting for the singular-arc TPBVP, with a cold start by continuation in E0.
+
+Each shot integrates the nine reduced ODEs backward from ``t_f``. Two backends give the same
+shooting map: ``"native"`` (default) runs DOP853 in C with the variational equations, so one
+integration yields the residuals and their exact Jacobian (:mod:`.native`); ``"scipy"`` runs
+:func:`scipy.integrate.solve_ivp` on the Python right-hand side with a forward-difference
+Jacobian (the reference implementation, ~60x slower). Dense trajectories always come from
+``solve_ivp`` (its interpolant is part of the result).
+"""
 
 from __future__ import annotations
 
@@ -8,9 +16,13 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.integrate import solve_ivp
 
+from . import native
 from . import tolerances as tol
 from .compiled import CompiledModel, compile_model
 from .params import Params
+
+#: Backends of :class:`Shooter` (see the module docstring).
+BACKENDS = ("native", "scipy")
 
 
 class SolveError(RuntimeError):
@@ -72,6 +84,24 @@ class IntegrationFailure(Exception):
     """The backward integration could not reach t = 0."""
 
 
+@dataclass
+class Shot:
+    """End of one backward integration by the native backend (mimics ``solve_ivp``'s result).
+
+    ``t = (t_f, 0)`` and ``y`` of shape ``(9, 2)`` hold the final and the initial state;
+    ``sensitivity`` is ``dy(0)/dz`` of shape ``(9, 4)`` and ``sol`` the dense interpolant
+    ``sol(t) -> y`` (:class:`~.native.DenseSolution`) when they were asked for.
+    """
+
+    t: np.ndarray
+    y: np.ndarray
+    sensitivity: np.ndarray | None
+    nfev: int
+    sol: object = None
+    status: int = 0
+    message: str = "success"
+
+
 class Shooter:
     """Shooting map of one model and parameter set.
 
@@ -86,7 +116,10 @@ class Shooter:
         compiled: CompiledModel | None = None,
         rtol: float = tol.RTOL,
         atol: float = tol.ATOL,
+        backend: str = "native",
     ):
+        if backend not in BACKENDS:
+            raise ValueError(f"backend: {backend!r} is not one of {', '.join(BACKENDS)}")
         self.params = params or Params()
         self.compiled = compiled or compile_model(self.params.model)
         if self.compiled.name != self.params.model:
@@ -100,6 +133,9 @@ class Shooter:
         rhs = self.compiled.scalar.rhs
         par = self._par
         self._rhs = lambda t, y: rhs(t, y.tolist(), par)
+        self.backend = backend
+        self._native = self.compiled.native if backend == "native" else None
+        self._par_array = np.array(par, dtype=float)
 
     def final_state(self, z) -> list:
         p1, p2, p3, tf = (float(v) for v in z)
@@ -107,8 +143,27 @@ class Shooter:
         lam3 = self.compiled.scalar.lambda3_final(p1, p2, p3, tf, self._par)
         return [q1, q2, q3, tf, p1, p2, p3, lam3, 0.0]
 
-    def integrate(self, z, dense: bool = False):
-        """Integrate backward from ``tf`` to 0; raise :class:`IntegrationFailure` if it stops."""
+    def final_sensitivity(self, z, y_final) -> np.ndarray:
+        """``dy/dz`` at the start of the backward flow, shape ``(9, 4)``.
+
+        ``y(t_f)`` depends on ``p(t_f)`` directly and through ``lambda3`` (eq. 37); ``t_f`` is
+        also the start time of the autonomous flow, which adds ``-f(y(t_f))`` to its column
+        (``d/dt0 phi(0; t0, y) = -(d phi/dy) f(y)``).
+        """
+        p1, p2, p3, tf = (float(v) for v in z)
+        grad = self.compiled.scalar.lambda3_final_grad(p1, p2, p3, tf, self._par)
+        S = np.zeros((9, 4))
+        S[4, 0] = S[5, 1] = S[6, 2] = S[3, 3] = 1.0
+        S[7, :] = grad
+        S[:, 3] -= self.compiled.scalar.rhs(tf, y_final, self._par)
+        return S
+
+    def integrate(self, z, dense: bool = False, sensitivity: bool = False):
+        """Integrate backward from ``tf`` to 0; raise :class:`IntegrationFailure` if it stops.
+
+        With the native backend the result is a :class:`Shot` (end states, ``dy(0)/dz`` if
+        ``sensitivity``, the interpolant ``sol`` if ``dense``); with scipy, ``solve_ivp``'s.
+        """
         tf = float(z[3])
         if not (0.0 < tf < self.params.mass_depletion_time):
             raise IntegrationFailure(
@@ -122,6 +177,8 @@ class Shooter:
 
         p3_guard.terminal = True
         self.nfev += 1
+        if self._native is not None:
+            return self._shoot(z, sensitivity, dense)
         try:
             with np.errstate(all="raise"):
                 sol = solve_ivp(
@@ -142,14 +199,63 @@ class Shooter:
             raise IntegrationFailure(f"integration stopped at t = {where:.6g} s: {reason}")
         return sol
 
+    def _shoot(self, z, sensitivity: bool, dense: bool) -> Shot:
+        y_final = self.final_state(z)
+        S0 = self.final_sensitivity(z, y_final) if sensitivity else None
+        out = self._native.integrate(
+            self._par_array,
+            float(z[3]),
+            0.0,
+            y_final,
+            S0,
+            rtol=self.rtol,
+            atol=self.atol,
+            guard_index=6,
+            guard=tol.P3_GUARD,
+            max_steps=tol.MAX_STEPS,
+            dense=dense,
+        )
+        if out.status == native.NONFINITE:
+            raise IntegrationFailure(
+                f"arithmetic failure in the right-hand side at t = {out.t:.6g} s"
+            )
+        if out.status != native.OK:
+            reason = "|p3| reached the guard" if out.status == native.GUARD else out.message
+            raise IntegrationFailure(f"integration stopped at t = {out.t:.6g} s: {reason}")
+        return Shot(
+            t=np.array([float(z[3]), out.t]),
+            y=np.column_stack([y_final, out.y]),
+            sensitivity=out.S,
+            nfev=out.nfev,
+            sol=out.sol,
+        )
+
     def residual(self, z, E0: float, sol=None) -> np.ndarray:
+        """Boundary residuals ``(q1(0)/a, q2(0)/a, q3(0), (E(0) - E0)/E0)`` of the shot ``z``."""
         sol = sol if sol is not None else self.integrate(z)
         y0 = sol.y[:, -1]
         energy = self.compiled.scalar.energy(y0.tolist(), self._par)
         a = self.params.a
         return np.array([y0[0] / a, y0[1] / a, y0[2], (energy - E0) / E0])
 
+    def residual_jacobian(self, z, E0: float) -> tuple[np.ndarray, np.ndarray | None]:
+        """Residuals and, with the native backend, their exact Jacobian from one integration.
+
+        ``dr/dz`` is read off the variational solution ``S = dy(0)/dz``: the position rows
+        of ``S`` (scaled like the residuals) and ``grad E(y(0)) S / E0``. With the scipy
+        backend the Jacobian is ``None`` (use :meth:`jacobian`).
+        """
+        if self._native is None:
+            return self.residual(z, E0), None
+        sol = self.integrate(z, sensitivity=True)
+        r = self.residual(z, E0, sol)
+        S = sol.sensitivity
+        a = self.params.a
+        grad = np.array(self.compiled.scalar.energy_grad(sol.y[:, -1].tolist(), self._par))
+        return r, np.vstack([S[0] / a, S[1] / a, S[2], grad @ S / E0])
+
     def jacobian(self, z, r, E0: float) -> np.ndarray:
+        """Forward-difference Jacobian of the residuals at ``z`` (four more integrations)."""
         J = np.empty((4, 4))
         for j in range(4):
             h = tol.FD_STEP * max(abs(z[j]), 0.1)
@@ -176,14 +282,14 @@ class Shooter:
         z = np.asarray(z0, dtype=float).copy()
         start = self.nfev
         try:
-            r = self.residual(z, E0)
+            r, J = self._evaluate(z, E0, maxiter > 0)
         except IntegrationFailure as exc:
             return self._result(E0, z, None, 3, f"initial guess: {exc}", 0, start)
         for it in range(maxiter):
             if it >= min_iter and np.max(np.abs(r)) <= tol.RESIDUAL_TOL:
                 return self._result(E0, z, r, 0, "converged", it, start)
             try:
-                J = self.jacobian(z, r, E0)
+                J = J if J is not None else self.jacobian(z, r, E0)
             except IntegrationFailure as exc:
                 return self._result(E0, z, r, 3, f"iteration {it}: {exc}", it, start)
             dz = np.linalg.lstsq(J, -r, rcond=None)[0]
@@ -192,11 +298,15 @@ class Shooter:
             while step >= 1.0 / 1024:
                 trial = z + step * dz
                 try:
-                    r_trial = self.residual(trial, E0)
+                    # The native backend returns the Jacobian at the trial from the same shot.
+                    r_trial, J = self._evaluate(trial, E0, True)
                 except IntegrationFailure:
                     step /= 2
                     continue
                 if np.linalg.norm(r_trial) < (1 - 1e-4 * step) * norm:
+                    break
+                # A forced step from a converged point may not lower round-off-level residuals.
+                if it < min_iter and np.max(np.abs(r_trial)) <= tol.RESIDUAL_TOL:
                     break
                 step /= 2
             else:
@@ -222,6 +332,12 @@ class Shooter:
             maxiter,
             start,
         )
+
+    def _evaluate(self, z, E0, want_jacobian: bool):
+        """``(r, J)``; ``J`` is ``None`` unless the native backend computed it in the same shot."""
+        if want_jacobian:
+            return self.residual_jacobian(z, E0)
+        return self.residual(z, E0), None
 
     def _result(self, E0, z, r, status, message, nit, start) -> ShootingResult:
         residuals = tuple(float(v) for v in r) if r is not None else (math.nan,) * 4

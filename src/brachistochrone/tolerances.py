@@ -30,3 +30,7 @@ TF_HALVING_TOL = 1e-9
 #: printed 1e-3 J; and the minimum over t located to this [s].
 CRITICAL_ENERGY_XTOL = 1e-9
 T_STAR_XTOL = 1e-12
+
+#: Step limit of one compiled backward integration: a converged extremal takes ~35 DOP853 steps
+#: at RTOL; a diverging Newton trial that needs 1e5 steps is hopeless, so it fails fast instead.
+MAX_STEPS = 100_000
