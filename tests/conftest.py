@@ -44,3 +44,16 @@ def _reset_matplotlib():
 #: An independent re-integration (LSODA, another method) of a converged extremal must hit the
 #: initial conditions to this: both integrators are run at 1e-12, their difference is ~1e-10.
 REINTEGRATION_TOL = 1e-8
+
+
+#: Native (C) and scipy DOP853 take the same steps with the same tableau; their end states and
+#: dense outputs differ only by summation order: measured 2e-14, allowed 1e-12.
+NATIVE_SCIPY_TOL = 1e-12
+
+#: Variational Jacobian against central differences with h = 1e-5 |z|: truncation ~h^2 |r'''|
+#: and integration noise ~1e-14 / h leave ~1e-8 relative; 1e-6 of the largest entry.
+JACOBIAN_FD_TOL = 1e-6
+
+#: Both backends converge to residuals <= 1e-10 with differently computed Jacobians: their
+#: roots agree to ~1e-12 in t_f and p(t_f); 1e-9 is the stability promise of the replication.
+BACKEND_AGREEMENT_TOL = 1e-9

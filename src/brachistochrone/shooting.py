@@ -439,6 +439,7 @@ def solve(
     compiled: CompiledModel | None = None,
     rtol: float = tol.RTOL,
     atol: float = tol.ATOL,
+    backend: str = "native",
 ) -> ShootingResult:
     r"""Solve the brachistochrone TPBVP of the variable-mass disk for initial energy ``E0``.
 
@@ -466,6 +467,8 @@ def solve(
         Generated code to use (from the ``derive`` rule); derived in-process if omitted.
     rtol, atol : float
         Integration tolerances.
+    backend : {"native", "scipy"}
+        Integrator of the shots (see :mod:`.shooting`); both give the same ``t_f`` to ~1e-12 s.
 
     Returns
     -------
@@ -482,7 +485,7 @@ def solve(
     """
     if not (E0 > 0 and math.isfinite(E0)):
         raise ValueError(f"E0: {E0!r} is not a positive finite energy [J]")
-    shooter = Shooter(params, compiled, rtol=rtol, atol=atol)
+    shooter = Shooter(params, compiled, rtol=rtol, atol=atol, backend=backend)
     if guess is not None:
         result = shooter.newton(np.asarray(guess, dtype=float), E0)
     else:

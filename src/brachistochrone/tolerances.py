@@ -32,5 +32,6 @@ CRITICAL_ENERGY_XTOL = 1e-9
 T_STAR_XTOL = 1e-12
 
 #: Step limit of one compiled backward integration: a converged extremal takes ~35 DOP853 steps
-#: at RTOL; a diverging Newton trial that needs 1e5 steps is hopeless, so it fails fast instead.
-MAX_STEPS = 100_000
+#: at RTOL; a Newton trial that needs 30 times more is far off the extremal (and would cost up
+#: to seconds per shot), so it fails fast instead.
+MAX_STEPS = 1_000

@@ -1,0 +1,128 @@
+"""The compiled shooting backend against the scipy reference, its Jacobian, its failures."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from conftest import BACKEND_AGREEMENT_TOL, JACOBIAN_FD_TOL, NATIVE_SCIPY_TOL
+from scipy.integrate import solve_ivp
+
+from brachistochrone import Params, native, solve
+from brachistochrone.shooting import IntegrationFailure, Shooter
+
+#: Unknowns near the extremal at E0 = 10 J (not exact: the map is probed, not solved).
+Z_NEAR = np.array([0.1422514, 1.0206967, 0.3081470, 0.8720995])
+
+
+@pytest.fixture(scope="module")
+def shooters(compiled, params):
+    return Shooter(params, compiled), Shooter(params, compiled, backend="scipy")
+
+
+def test_end_state_matches_solve_ivp(shooters):
+    """Same DOP853 (tableau, step control): the end states agree to round-off."""
+    fast, ref = shooters
+    a = fast.integrate(Z_NEAR).y[:, -1]
+    b = ref.integrate(Z_NEAR).y[:, -1]
+    assert np.max(np.abs(a - b)) <= NATIVE_SCIPY_TOL
+
+
+def test_dense_output_matches_solve_ivp(shooters):
+    fast, ref = shooters
+    t = np.linspace(0.0, Z_NEAR[3], 777)
+    a = fast.integrate(Z_NEAR, dense=True).sol(t)
+    b = ref.integrate(Z_NEAR, dense=True).sol(t)
+    assert a.shape == b.shape == (9, t.size)
+    assert np.max(np.abs(a - b)) <= NATIVE_SCIPY_TOL
+    assert fast.integrate(Z_NEAR, dense=True).sol(0.5).shape == (9,)
+
+
+def test_end_state_matches_an_independent_integrator(compiled, params, shooters):
+    """LSODA (Adams/BDF, not Runge-Kutta) from the same final state reaches the same y(0)."""
+    fast, _ = shooters
+    par = params.physical
+    sol = solve_ivp(
+        lambda t, y: compiled.scalar.rhs(t, y.tolist(), par),
+        (Z_NEAR[3], 0.0),
+        fast.final_state(Z_NEAR),
+        method="LSODA",
+        rtol=1e-12,
+        atol=1e-12,
+    )
+    assert np.max(np.abs(fast.integrate(Z_NEAR).y[:, -1] - sol.y[:, -1])) <= 1e-9
+
+
+def test_variational_jacobian_matches_central_differences(shooters):
+    """dr/dz from the variational equations equals central differences of the residual map."""
+    fast, _ = shooters
+    E0 = 10.0
+    r, J = fast.residual_jacobian(Z_NEAR, E0)
+    assert np.array_equal(r, fast.residual(Z_NEAR, E0))  # sensitivities do not steer the steps
+    fd = np.empty((4, 4))
+    for j in range(4):
+        h = 1e-5 * max(abs(Z_NEAR[j]), 0.1)
+        e = np.zeros(4)
+        e[j] = h
+        fd[:, j] = (fast.residual(Z_NEAR + e, E0) - fast.residual(Z_NEAR - e, E0)) / (2 * h)
+    assert np.max(np.abs(J - fd)) <= JACOBIAN_FD_TOL * np.max(np.abs(fd))
+
+
+def test_backends_agree_on_the_solution(compiled, params):
+    E0 = 90.0
+    a = solve(E0, params, compiled=compiled)
+    b = solve(E0, params, compiled=compiled, backend="scipy")
+    assert a.success and b.success
+    assert abs(a.tf - b.tf) <= BACKEND_AGREEMENT_TOL
+    assert np.max(np.abs(np.subtract(a.p_final, b.p_final))) <= BACKEND_AGREEMENT_TOL
+    assert a.nfev < b.nfev  # one shot per Newton trial instead of five
+
+
+@pytest.mark.parametrize("E0", np.round(np.geomspace(1.0, 203.3, 16), 6).tolist())
+def test_cold_start_converges_across_the_energy_range(compiled, params, E0):
+    """No paper number is used: the cold start must work anywhere below the critical energy."""
+    res = solve(E0, params, compiled=compiled, n_points=3)
+    assert res.success, res.message
+    assert 0.3 < res.tf < 1.0
+
+
+def test_guard_stops_a_wild_shot(shooters):
+    """The straight-line guess at 1 J drives p3 through zero on the way back: a clear failure."""
+    fast, _ = shooters
+    with pytest.raises(IntegrationFailure, match=r"integration stopped at t = .*\|p3\|"):
+        fast.integrate(fast.physical_guess(1.0))
+
+
+def test_unknown_backend_is_rejected(compiled, params):
+    with pytest.raises(ValueError, match="backend: 'fortran' is not one of native, scipy"):
+        Shooter(params, compiled, backend="fortran")
+
+
+def test_missing_compiler_is_a_clear_error(compiled, monkeypatch, tmp_path):
+    monkeypatch.setenv("CC", str(tmp_path / "no-such-cc"))
+    monkeypatch.setenv("BRACHISTOCHRONE_CACHE", str(tmp_path / "cache"))
+    with pytest.raises(native.NativeBuildError, match="C compiler .*no-such-cc.* not found"):
+        native.NativeIntegrator(compiled.scalar.C_SOURCE)
+
+
+def test_compile_errors_are_reported(monkeypatch, tmp_path):
+    monkeypatch.setenv("BRACHISTOCHRONE_CACHE", str(tmp_path / "cache"))
+    with pytest.raises(native.NativeBuildError, match="error"):
+        native.NativeIntegrator("this is not C;")
+
+
+def test_library_is_cached_by_content(compiled, monkeypatch, tmp_path):
+    monkeypatch.setenv("BRACHISTOCHRONE_CACHE", str(tmp_path))
+    native.NativeIntegrator(compiled.scalar.C_SOURCE)
+    built = sorted(p.name for p in tmp_path.iterdir())
+    native.NativeIntegrator(compiled.scalar.C_SOURCE)
+    assert sorted(p.name for p in tmp_path.iterdir()) == built
+    assert len(built) == 1 and built[0].endswith(".so")
+
+
+def test_other_parameters_use_the_same_library(compiled):
+    """Parameters are arguments of the compiled code, not constants folded into it."""
+    heavy = Params(M=40.0, k=0.2)
+    res = solve(150.0, heavy, compiled=compiled, n_points=3)
+    ref = solve(150.0, heavy, compiled=compiled, n_points=3, backend="scipy")
+    assert res.success and ref.success
+    assert abs(res.tf - ref.tf) <= BACKEND_AGREEMENT_TOL
