@@ -11,9 +11,13 @@ include: "workflow/rules/common.smk"
 include: "workflow/rules/derive.smk"
 include: "workflow/rules/solve.smk"
 include: "workflow/rules/table.smk"
+include: "workflow/rules/analysis.smk"
+include: "workflow/rules/figures.smk"
 
 
 rule all:
     input:
         TABLE1,
+        PAPER_FIGURES,
+        CLAIMS,
         f"{RESULTS}/table1_vs_paper.csv" if COMPARE else [],

@@ -35,3 +35,18 @@ solver:
 critical:
   search_start: 100.0  # [J], an energy where min_t F_N > 0
   growth: 1.05         # bracketing factor, > 1
+
+# Post-processing of each solved case (rule analysis): the grid of the tables behind Figures
+# 2-6 and of the Kelley check (eq. 39). A uniform grid, bisected where the reactions (eq. 44)
+# change fast: near the critical energy they change within ~0.1 ms.
+analysis:
+  grid_points: 2001         # uniform base grid on [0, t_f]
+  max_turn_deg: 1.0         # largest turn of the fixed centrode's tangent between samples [deg]
+  max_reaction_step: 0.005  # largest change of F_T, F_N between samples, fraction of max |u|
+  max_log_mu_step: 0.02     # largest change of log10 |F_T|/F_N between samples [decades]
+  mu_floor: 0.01            # |F_T|/F_N below this is not resolved (bottom of Figure 4)
+  max_rounds: 40            # bisection rounds at most
+
+# Figures 2-6.
+figures:
+  centrode_energies: [90, 150]  # cases drawn in Figure 6 (the paper's); each one of energies

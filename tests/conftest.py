@@ -57,3 +57,17 @@ JACOBIAN_FD_TOL = 1e-6
 #: Both backends converge to residuals <= 1e-10 with differently computed Jacobians: their
 #: roots agree to ~1e-12 in t_f and p(t_f); 1e-9 is the stability promise of the replication.
 BACKEND_AGREEMENT_TOL = 1e-9
+
+
+#: K of eq. (39) is symmetric by the Jacobi identity; the generated entries K12 and K21 are two
+#: different cse'd expressions, equal to round-off amplified by cancellation: measured <= 4e-10
+#: relative along the solved cases.
+KELLEY_SYMMETRY_TOL = 1e-8
+
+#: d^2 H^a/dt^2 at the singular control vanishes up to the cancellation of its terms, each of
+#: size ~|K| |u|: relative 1e-9 of that scale leaves room over the ~1e-12 seen.
+KELLEY_SINGULAR_TOL = 1e-9
+
+#: Euler-Savary check of the centrodes: curvatures from second finite differences on a grid
+#: of 20001 points (h ~ 3e-5 s) agree with -p3/|v_b| to ~1e-7 relative (h^2 truncation).
+CURVATURE_REL_TOL = 1e-5

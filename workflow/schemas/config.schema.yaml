@@ -2,7 +2,7 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 description: Configuration of the brachistochrone replication (see config/README.md).
 type: object
 additionalProperties: false
-required: [model, params, boundary, energies, solver, critical]
+required: [model, params, boundary, energies, solver, critical, analysis, figures]
 properties:
   model:
     type: string
@@ -62,3 +62,35 @@ properties:
     properties:
       search_start: {type: number, exclusiveMinimum: 0, default: 100.0, description: "Energy [J] where the upward bracketing starts; min_t F_N must be positive there."}
       growth: {type: number, exclusiveMinimum: 1, maximum: 2, default: 1.05, description: "Bracketing factor [-]."}
+  analysis:
+    type: object
+    description: >-
+      Sampling of each solved case for the tables behind Figures 2-6 and the Kelley check
+      (eq. 39): a uniform grid bisected until the monitored quantities change slowly.
+    additionalProperties: false
+    required: [grid_points, max_turn_deg, max_reaction_step, max_log_mu_step, mu_floor, max_rounds]
+    properties:
+      grid_points: {type: integer, minimum: 11, maximum: 200001, default: 2001, description: "Points of the uniform base grid on [0, t_f] [-]."}
+      max_turn_deg: {type: number, exclusiveMinimum: 0, maximum: 30, default: 1.0, description: "Largest turn of the tangent of the fixed centrode between neighbouring samples [deg]."}
+      max_reaction_step: {type: number, exclusiveMinimum: 0, maximum: 0.5, default: 0.005, description: "Largest change of F_T or F_N between samples, as a fraction of max |u| [-]."}
+      max_log_mu_step: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.02, description: "Largest change of log10 of the friction coefficient |F_T|/F_N between samples [decades]."}
+      mu_floor: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.01, description: "Friction coefficients below this are not resolved (where F_T crosses zero log10 |F_T|/F_N dives to minus infinity); the bottom of Figure 4 [-]."}
+      max_rounds: {type: integer, minimum: 0, maximum: 60, default: 40, description: "Bisection rounds at most; the finest spacing is the uniform one over 2**max_rounds [-]."}
+  figures:
+    type: object
+    description: Choices of the paper's figures.
+    additionalProperties: false
+    required: [centrode_energies]
+    properties:
+      centrode_energies:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        default: [90, 150]
+        description: >-
+          Energies E0 [J] (or the word critical) whose centrodes and paths of A, B, C Figure 6
+          draws, one panel each; each must be one of energies. The paper's: 90 and 150 J.
+        items:
+          oneOf:
+            - {type: number, exclusiveMinimum: 0}
+            - {type: string, const: critical}

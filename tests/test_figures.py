@@ -1,0 +1,159 @@
+"""Figures 2-6 and their data: each figure rule on a small config, in a copy of the repository."""
+
+from __future__ import annotations
+
+import csv
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import matplotlib
+import pytest
+
+from brachistochrone import plotting
+from brachistochrone.analysis import CENTRODE_COLUMNS, KELLEY_COLUMNS, REACTION_COLUMNS
+from brachistochrone.tasks import figures
+
+ROOT = Path(__file__).resolve().parents[1]
+SNAKEMAKE = Path(sys.executable).with_name("snakemake")
+FIGURES = ("fig2_controls", "fig3_reactions", "fig4_friction", "fig5_kelley", "fig6_centrodes")
+
+SMALL = """\
+energies: [90, 150]
+solver: {rtol: 1.0e-12, atol: 1.0e-12, trajectory_points: 201}
+analysis:
+  grid_points: 201
+  max_turn_deg: 2.0
+  max_reaction_step: 0.01
+  max_log_mu_step: 0.05
+  mu_floor: 0.01
+  max_rounds: 30
+figures: {centrode_energies: [90, 150]}
+"""
+
+
+def copy_repo(dest: Path) -> Path:
+    """The tracked and untracked-but-not-ignored files of the repository (no results)."""
+    names = subprocess.run(
+        ["git", "ls-files", "-co", "--exclude-standard"],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        check=True,
+    ).stdout.split()
+    for name in names:
+        if (ROOT / name).is_file():
+            (dest / name).parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy2(ROOT / name, dest / name)
+    return dest
+
+
+def snakemake(repo: Path, *args: str) -> subprocess.CompletedProcess:
+    """Run snakemake in ``repo`` on the small config (``--configfile`` last: it takes a list).
+
+    The jobs import the copy's package (``PYTHONPATH``), not the repository's editable install.
+    """
+    return subprocess.run(
+        [str(SNAKEMAKE), "-j2", *args, "--configfile", "small.yaml"],
+        cwd=repo,
+        env={**os.environ, "PYTHONPATH": str(repo / "src")},
+        capture_output=True,
+        text=True,
+    )
+
+
+def outputs(name):
+    return [f"paper_figures/{name}.pdf", f"paper_figures/{name}.png"]
+
+
+@pytest.fixture(scope="module")
+def figure_run(tmp_path_factory):
+    repo = copy_repo(tmp_path_factory.mktemp("figures"))
+    (repo / "small.yaml").write_text(SMALL)
+    targets = [f for name in FIGURES for f in outputs(name)] + ["results/claims.csv"]
+    proc = snakemake(repo, *targets)
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    return repo
+
+
+@pytest.mark.parametrize("name", FIGURES)
+def test_figure_rule_writes_pdf_and_png(figure_run, name):
+    pdf, png = (figure_run / p for p in outputs(name))
+    assert pdf.read_bytes()[:5] == b"%PDF-" and pdf.stat().st_size > 5000
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 5000
+    assert b"CreationDate" not in pdf.read_bytes()
+
+
+def test_data_behind_the_figures(figure_run):
+    for case in ("90", "150"):
+        folder = figure_run / "results" / "cases" / f"E0={case}"
+        for table, columns in (
+            ("reactions.csv", REACTION_COLUMNS),
+            ("kelley.csv", KELLEY_COLUMNS),
+            ("centrodes.csv", CENTRODE_COLUMNS),
+        ):
+            lines = (folder / table).read_text().splitlines()
+            assert lines[0] == ",".join(columns)
+            assert len(lines) > 201  # the uniform grid plus its refinement
+    with (figure_run / "results" / "claims.csv").open() as fh:
+        rows = list(csv.DictReader(fh))
+    verdicts = {r["claim"]: r["holds"] for r in rows}
+    assert verdicts["t_f falls as E0 rises"] == "yes"
+    assert verdicts["Kelley's condition holds for every case (K positive definite)"] == "yes"
+    # two cases cannot show a rise and a fall; no critical case among them
+    assert verdicts["the vertical final speed p2(t_f) first rises, then falls with E0"] == (
+        "not evaluated"
+    )
+
+
+def test_a_figure_builds_alone(figure_run, name="fig3_reactions"):
+    """Asking for one figure runs its rule only (its inputs are up to date)."""
+    others = {n: (figure_run / outputs(n)[0]).stat().st_mtime_ns for n in FIGURES if n != name}
+    for path in outputs(name):
+        (figure_run / path).unlink()
+    proc = snakemake(figure_run, outputs(name)[0])
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    assert all((figure_run / p).exists() for p in outputs(name))
+    log = proc.stdout + proc.stderr
+    assert f"rule {name}:" in log
+    assert not any(f"rule {n}:" in log for n in others)
+    assert others == {n: (figure_run / outputs(n)[0]).stat().st_mtime_ns for n in others}
+
+
+def test_same_data_same_bytes(figure_run, tmp_path):
+    """Drawing a figure twice from the same tables gives identical PDF and PNG bytes."""
+    cases = figure_run / "results" / "cases"
+    summaries = [cases / f"E0={c}" / "summary.json" for c in ("90", "150")]
+    tables = [cases / f"E0={c}" / "reactions.csv" for c in ("90", "150")]
+    produced = []
+    for i in range(2):
+        pdf, png = tmp_path / f"{i}.pdf", tmp_path / f"{i}.png"
+        figures.fig4_friction(summaries, tables, pdf, png)
+        produced.append((pdf.read_bytes(), png.read_bytes()))
+    assert produced[0] == produced[1]
+    assert produced[0][0] == (figure_run / "paper_figures" / "fig4_friction.pdf").read_bytes()
+
+
+def test_style_stays_local(figure_run, tmp_path):
+    before = dict(matplotlib.rcParams)
+    cases = figure_run / "results" / "cases"
+    figures.fig5_kelley(
+        [cases / "E0=90" / "summary.json"],
+        [cases / "E0=90" / "kelley.csv"],
+        tmp_path / "k.pdf",
+        tmp_path / "k.png",
+    )
+    assert dict(matplotlib.rcParams) == before
+    assert plotting.RC["font.size"] != before["font.size"]  # the style did differ
+
+
+def test_centrode_case_must_be_solved(tmp_path):
+    repo = copy_repo(tmp_path)
+    (repo / "small.yaml").write_text(
+        SMALL.replace("centrode_energies: [90, 150]", "centrode_energies: [95]")
+    )
+    proc = snakemake(repo, "-n")
+    assert proc.returncode != 0
+    assert "figures.centrode_energies: 95 is not among energies" in proc.stderr

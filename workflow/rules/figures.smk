@@ -1,0 +1,134 @@
+# Figures 2-6 of the paper: each its own rule and script, drawn from the per-case tables only.
+import sys
+
+from snakemake.io import report as in_report
+
+from brachistochrone.settings import ConfigError, case_key, report
+
+# common.smk's `report` (brachistochrone.settings) shadows Snakemake's; `in_report` is the
+# latter: it puts the PNGs with their captions into `snakemake --report`.
+
+# Figure 6 draws cases that are solved: each of figures.centrode_energies is one of energies.
+CENTRODE_CASES = [case_key(e) for e in config["figures"]["centrode_energies"]]
+_unsolved = [
+    f"figures.centrode_energies: {key} is not among energies {CASES}; "
+    "allowed: energies that are solved"
+    for key in CENTRODE_CASES
+    if key not in CASES
+]
+if _unsolved:
+    sys.exit(report(ConfigError(_unsolved)))
+
+PAPER_FIGURES = [
+    f"{FIGURES}/{name}.{ext}"
+    for name in (
+        "fig2_controls",
+        "fig3_reactions",
+        "fig4_friction",
+        "fig5_kelley",
+        "fig6_centrodes",
+    )
+    for ext in ("pdf", "png")
+]
+
+
+rule fig2_controls:
+    input:
+        package=package_sources("fig2_controls.py"),
+        summaries=SUMMARIES,
+        tables=REACTION_TABLES,
+    output:
+        pdf=f"{FIGURES}/fig2_controls.pdf",
+        png=in_report(
+            f"{FIGURES}/fig2_controls.png",
+            caption="../report/fig2_controls.rst",
+            category="Figures 2-6",
+        ),
+    log:
+        f"{RESULTS}/logs/fig2_controls.log",
+    conda:
+        "../envs/replication.yaml"
+    script:
+        "../scripts/fig2_controls.py"
+
+
+rule fig3_reactions:
+    input:
+        package=package_sources("fig3_reactions.py"),
+        summaries=SUMMARIES,
+        tables=REACTION_TABLES,
+    output:
+        pdf=f"{FIGURES}/fig3_reactions.pdf",
+        png=in_report(
+            f"{FIGURES}/fig3_reactions.png",
+            caption="../report/fig3_reactions.rst",
+            category="Figures 2-6",
+        ),
+    log:
+        f"{RESULTS}/logs/fig3_reactions.log",
+    conda:
+        "../envs/replication.yaml"
+    script:
+        "../scripts/fig3_reactions.py"
+
+
+rule fig4_friction:
+    input:
+        package=package_sources("fig4_friction.py"),
+        summaries=SUMMARIES,
+        tables=REACTION_TABLES,
+    output:
+        pdf=f"{FIGURES}/fig4_friction.pdf",
+        png=in_report(
+            f"{FIGURES}/fig4_friction.png",
+            caption="../report/fig4_friction.rst",
+            category="Figures 2-6",
+        ),
+    log:
+        f"{RESULTS}/logs/fig4_friction.log",
+    conda:
+        "../envs/replication.yaml"
+    script:
+        "../scripts/fig4_friction.py"
+
+
+rule fig5_kelley:
+    input:
+        package=package_sources("fig5_kelley.py"),
+        summaries=SUMMARIES,
+        tables=KELLEY_TABLES,
+    output:
+        pdf=f"{FIGURES}/fig5_kelley.pdf",
+        png=in_report(
+            f"{FIGURES}/fig5_kelley.png",
+            caption="../report/fig5_kelley.rst",
+            category="Figures 2-6",
+        ),
+    log:
+        f"{RESULTS}/logs/fig5_kelley.log",
+    conda:
+        "../envs/replication.yaml"
+    script:
+        "../scripts/fig5_kelley.py"
+
+
+rule fig6_centrodes:
+    input:
+        package=package_sources("fig6_centrodes.py"),
+        summaries=[f"{RESULTS}/cases/E0={c}/summary.json" for c in CENTRODE_CASES],
+        tables=[f"{RESULTS}/cases/E0={c}/centrodes.csv" for c in CENTRODE_CASES],
+    output:
+        pdf=f"{FIGURES}/fig6_centrodes.pdf",
+        png=in_report(
+            f"{FIGURES}/fig6_centrodes.png",
+            caption="../report/fig6_centrodes.rst",
+            category="Figures 2-6",
+        ),
+    log:
+        f"{RESULTS}/logs/fig6_centrodes.log",
+    conda:
+        "../envs/replication.yaml"
+    params:
+        R=config["params"]["R"],
+    script:
+        "../scripts/fig6_centrodes.py"

@@ -1,0 +1,7 @@
+"""Figure 4: friction coefficient needed for rolling (rule fig4_friction)."""
+
+from brachistochrone.tasks.figures import fig4_friction
+
+snakemake = globals()["snakemake"]
+out = snakemake.output
+fig4_friction(snakemake.input.summaries, snakemake.input.tables, out.pdf, out.png)

@@ -1,0 +1,7 @@
+"""Figure 5: evidence of Kelley's condition (rule fig5_kelley)."""
+
+from brachistochrone.tasks.figures import fig5_kelley
+
+snakemake = globals()["snakemake"]
+out = snakemake.output
+fig5_kelley(snakemake.input.summaries, snakemake.input.tables, out.pdf, out.png)

@@ -1,0 +1,9 @@
+"""Figure 6: centrodes and the paths of A, B and C (rule fig6_centrodes)."""
+
+from brachistochrone.tasks.figures import fig6_centrodes
+
+snakemake = globals()["snakemake"]
+out = snakemake.output
+fig6_centrodes(
+    snakemake.input.summaries, snakemake.input.tables, snakemake.params.R, out.pdf, out.png
+)
