@@ -13,6 +13,7 @@ include: "workflow/rules/solve.smk"
 include: "workflow/rules/table.smk"
 include: "workflow/rules/analysis.smk"
 include: "workflow/rules/figures.smk"
+include: "workflow/rules/manifest.smk"
 
 
 rule all:
@@ -21,3 +22,4 @@ rule all:
         PAPER_FIGURES,
         CLAIMS,
         f"{RESULTS}/table1_vs_paper.csv" if COMPARE else [],
+        MANIFEST,

@@ -71,3 +71,31 @@ KELLEY_SINGULAR_TOL = 1e-9
 #: Euler-Savary check of the centrodes: curvatures from second finite differences on a grid
 #: of 20001 points (h ~ 3e-5 s) agree with -p3/|v_b| to ~1e-7 relative (h^2 truncation).
 CURVATURE_REL_TOL = 1e-5
+
+
+@pytest.fixture(scope="session")
+def snapshot(tmp_path_factory):
+    """The repository's files at the start of the session, as a git work tree of one commit.
+
+    The workflow runs that are compared are made in copies of this one snapshot, so they run
+    the same files and the same commit even while the repository is being edited.
+    """
+    from pipeline import copy_repo
+
+    return copy_repo(tmp_path_factory.mktemp("snapshot"), git=True)
+
+
+@pytest.fixture(scope="session")
+def small_run(snapshot, tmp_path_factory):
+    """The pipeline run once from clean on the small config, in a copy of the snapshot.
+
+    Shared by the determinism, staleness and interruption tests (each compares against it or
+    works on a copy of it); see ``tests/pipeline.py``.
+    """
+    from pipeline import SMALL_CONFIG, clone, snakemake, write_config
+
+    repo = clone(snapshot, tmp_path_factory.mktemp("small_run"))
+    config = write_config(repo, SMALL_CONFIG)
+    proc = snakemake(repo, "--configfile", config)
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    return repo

@@ -1,23 +1,29 @@
 # Load and validate the configuration; name the result folders and the package sources.
+#
+# A rejected configuration ends the run before any job, with one line per violation naming
+# key, value and what is allowed (brachistochrone.settings.report), printed to stderr by
+# sys.exit. An exception raised here would print as "<Error> in file common.smk, line N:"
+# plus traceback lines of the package, which is not a message for a user.
 import sys
 from pathlib import Path
 
-from snakemake.utils import validate
+import yaml
 
-from brachistochrone.settings import ConfigError, cases, check
+from brachistochrone.deps import package_sources as _closure
+from brachistochrone.settings import ConfigError, cases, check, report
 
-validate(config, "../schemas/config.schema.yaml")
+SCHEMA = Path(workflow.basedir) / "workflow" / "schemas" / "config.schema.yaml"
 try:
-    check(config)
+    check(config, yaml.safe_load(SCHEMA.read_text()))
 except ConfigError as error:
-    sys.exit(f"Configuration error: {error}")
+    sys.exit(report(error))
 
 MODEL = config["model"]
 # The default model writes where the paper's artifacts are expected; variants keep their own.
 RESULTS = "results" if MODEL == "as_printed" else f"results/{MODEL}"
 FIGURES = "paper_figures" if MODEL == "as_printed" else f"paper_figures/{MODEL}"
 CASES = cases(config)
-# Package sources are inputs, so editing the physics re-runs what depends on it.
+# Every package source (too many for an input; use package_sources(script) below).
 PACKAGE = sorted(str(p) for p in Path("src/brachistochrone").rglob("*.py"))
 CODE = f"{RESULTS}/derivation/reduced.py"
 TABLE1 = [f"{FIGURES}/table1.{ext}" for ext in ("csv", "md", "tex")]
@@ -26,6 +32,49 @@ COMPARE = MODEL == "as_printed"
 MODEL_SETTINGS = dict(
     model=MODEL, physical=config["params"], boundary=config["boundary"]
 )
+
+
+# Intermediate artifacts (outputs that are neither targets of rule all nor listed by
+# manifest_artifacts below) that results/MANIFEST.sha256 must cover: a rules file writing
+# such files adds them, e.g. INTERMEDIATE += [f"{RESULTS}/cases/E0={c}/x.csv" for c in CASES].
+# tests/test_determinism.py fails on any artifact the manifest misses.
+INTERMEDIATE = []
+MANIFEST = f"{RESULTS}/MANIFEST.sha256"
+PROVENANCE = f"{RESULTS}/provenance.json"
+
+
+def package_sources(script):
+    """The `package` input of the rule running workflow/scripts/<script>.
+
+    Exactly the package modules the script imports, transitively (read off the imports by
+    brachistochrone.deps), so editing a module re-runs the rules that use it and no other.
+    Each script rule declares it (and passes parameters only through `params`), e.g.
+
+        input:
+            package=package_sources("solve.py"),
+        ...
+        script:
+            "../scripts/solve.py"
+
+    and names its software with `conda: "../envs/replication.yaml"` (for snakemake --lint).
+    tests/test_staleness.py checks that each script rule uses its own script's name.
+    """
+    return _closure(Path("workflow/scripts") / script, "src/brachistochrone")
+
+
+def manifest_artifacts(wildcards):
+    """What MANIFEST.sha256 lists: the targets of rule all, the per-case results and the
+    derivation they are made of, INTERMEDIATE, and the provenance record; not the logs.
+    """
+    made_of = [
+        f"{RESULTS}/derivation/{name}" for name in ("reduced.py", "derivation.md")
+    ]
+    for case in CASES:
+        made_of += [solution(case), f"{RESULTS}/cases/E0={case}/trajectory.csv"]
+    if "critical" in CASES:
+        made_of.append(f"{RESULTS}/critical_energy.json")
+    targets = [str(f) for f in rules.all.input if str(f) != MANIFEST]
+    return sorted(set(targets + made_of + INTERMEDIATE + [PROVENANCE]))
 
 
 def solution(case):

@@ -1,11 +1,13 @@
 rule critical_energy:
     input:
-        package=PACKAGE,
+        package=package_sources("critical_energy.py"),
         code=CODE,
     output:
         f"{RESULTS}/critical_energy.json",
     log:
         f"{RESULTS}/logs/critical_energy.log",
+    conda:
+        "../envs/replication.yaml"
     params:
         **MODEL_SETTINGS,
         search=config["critical"],
@@ -16,13 +18,15 @@ rule critical_energy:
 rule solve:
     input:
         unpack(solve_extra_inputs),
-        package=PACKAGE,
+        package=package_sources("solve.py"),
         code=CODE,
     output:
         solution=f"{RESULTS}/cases/E0={{case}}/solution.json",
         trajectory=f"{RESULTS}/cases/E0={{case}}/trajectory.csv",
     log:
         f"{RESULTS}/logs/solve_E0={{case}}.log",
+    conda:
+        "../envs/replication.yaml"
     params:
         **MODEL_SETTINGS,
         solver=config["solver"],

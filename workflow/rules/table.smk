@@ -1,6 +1,6 @@
 rule table1:
     input:
-        package=PACKAGE,
+        package=package_sources("table1.py"),
         solutions=[solution(c) for c in CASES],
     output:
         csv=f"{FIGURES}/table1.csv",
@@ -8,18 +8,22 @@ rule table1:
         tex=f"{FIGURES}/table1.tex",
     log:
         f"{RESULTS}/logs/table1.log",
+    conda:
+        "../envs/replication.yaml"
     script:
         "../scripts/table1.py"
 
 
 rule compare_table1:
     input:
-        package=PACKAGE,
+        package=package_sources("compare_table1.py"),
         solutions=[solution(c) for c in CASES],
         paper="config/paper/table1.csv",
     output:
         f"{RESULTS}/table1_vs_paper.csv",
     log:
         f"{RESULTS}/logs/compare_table1.log",
+    conda:
+        "../envs/replication.yaml"
     script:
         "../scripts/compare_table1.py"

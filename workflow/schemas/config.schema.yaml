@@ -1,5 +1,11 @@
 $schema: "https://json-schema.org/draft/2020-12/schema"
-description: Configuration of the brachistochrone replication (see config/README.md).
+description: >-
+  Configuration of the brachistochrone replication (see config/README.md). Every key is
+  required and no other key is allowed; config/config.yaml gives them all, and a file of
+  overrides (--configfile) changes some. The defaults below document config/config.yaml; they
+  are not filled in. The workflow rejects a configuration with one line per violation, naming
+  the key, the value and what is allowed (src/brachistochrone/settings.py, which also checks
+  what a schema cannot: finite numbers, q3_final_over_pi != 0).
 type: object
 additionalProperties: false
 required: [model, params, boundary, energies, solver, critical, analysis, figures]
@@ -19,7 +25,7 @@ properties:
     properties:
       M: {type: number, exclusiveMinimum: 0, default: 20.0, description: "Disk mass [kg], eq. (40)."}
       m0: {type: number, exclusiveMinimum: 0, default: 10.0, description: "Initial mass of each point A and B [kg], eq. (1)."}
-      k: {type: number, minimum: 0, default: 0.4, description: "Mass rate of each point [kg/s], m = m0 - k t, eq. (1)."}
+      k: {type: number, minimum: 0, default: 0.4, description: "Mass rate of each point [kg/s], m = m0 - k t, eq. (1); 0 is the constant-mass limit. That m stays positive up to t_f (t_f < m0/k) is checked by the solver: t_f is known only after solving."}
       v_r: {type: number, minimum: 0, default: 10.0, description: "Relative speed of the expelled particles [m/s], eq. (2)."}
       R: {type: number, exclusiveMinimum: 0, default: 0.5, description: "Disk radius [m], eq. (4)."}
       g: {type: number, exclusiveMinimum: 0, default: 9.80665, description: "Gravitational acceleration [m/s^2], eq. (18)."}
@@ -38,12 +44,15 @@ properties:
     minItems: 1
     uniqueItems: true
     description: >-
-      Initial energies E0 [J] of eq. (12), in table order. Each is a positive number or the
-      word critical (the computed energy at which min_t F_N first reaches zero).
+      Initial energies E0 [J] of eq. (12), in table order, each at most once. Each is a
+      number in (0, 1e6] (at 1e6 J the disk crosses 0.7 m in a few ms) or the word critical
+      (the computed energy at which min_t F_N first reaches zero). An energy above the
+      critical one is solved, but its solution.json says above_critical: true with a warning:
+      the unilateral constraint of the fixed centrode would have to pull (F_N < 0).
     default: [10, 30, 60, 90, 150, 201, critical]
     items:
       oneOf:
-        - {type: number, exclusiveMinimum: 0}
+        - {type: number, exclusiveMinimum: 0, maximum: 1.0e+6}
         - {type: string, const: critical}
   solver:
     type: object
@@ -51,8 +60,8 @@ properties:
     additionalProperties: false
     required: [rtol, atol, trajectory_points]
     properties:
-      rtol: {type: number, minimum: 1.0e-14, maximum: 1.0e-8, default: 1.0e-12, description: "Relative tolerance of the DOP853 integration [-]."}
-      atol: {type: number, minimum: 1.0e-14, maximum: 1.0e-8, default: 1.0e-12, description: "Absolute tolerance of the DOP853 integration."}
+      rtol: {type: number, minimum: 1.0e-13, maximum: 1.0e-10, default: 1.0e-12, description: "Relative tolerance of the DOP853 integration [-]. Below 1e-13 DOP853 meets its floor 100 eps = 2.2e-14 (scipy clamps it); above 1e-10 t_f drifts towards the 1e-9 s that the tolerance-halving check allows (rtol 1e-9 moves t_f by 1.3e-10 s at E0 = 201 J, 1e-8 by 2.1e-9 s)."}
+      atol: {type: number, minimum: 1.0e-13, maximum: 1.0e-10, default: 1.0e-12, description: "Absolute tolerance of the DOP853 integration (states of order 1: m, m/s, rad/s); same range as rtol."}
       trajectory_points: {type: integer, minimum: 11, maximum: 200001, default: 2001, description: "Points of each stored trajectory, uniform in t [-]."}
   critical:
     type: object
@@ -60,7 +69,7 @@ properties:
     additionalProperties: false
     required: [search_start, growth]
     properties:
-      search_start: {type: number, exclusiveMinimum: 0, default: 100.0, description: "Energy [J] where the upward bracketing starts; min_t F_N must be positive there."}
+      search_start: {type: number, exclusiveMinimum: 0, maximum: 1.0e+4, default: 100.0, description: "Energy [J] where the upward bracketing starts; min_t F_N must be positive there (checked when the search runs). At most 1e4 J, where the search gives up."}
       growth: {type: number, exclusiveMinimum: 1, maximum: 2, default: 1.05, description: "Bracketing factor [-]."}
   analysis:
     type: object

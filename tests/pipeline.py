@@ -1,0 +1,126 @@
+"""Running the workflow in a temporary copy of the repository (helpers of the workflow tests).
+
+Every run happens in a copy, never in the repository, with ``PYTHONPATH`` pointing at the
+copy's ``src`` so that the jobs import the copy's package (the editable install points at the
+repository). The small configuration keeps each run to about a minute on two cores.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import shutil
+import signal
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+SNAKEMAKE = Path(sys.executable).with_name("snakemake")
+
+#: Two cases of Table 1 (those of Figure 6, the default figures.centrode_energies) with short
+#: trajectories: every rule runs, in about a minute.
+SMALL_CONFIG = "energies: [90, 150]\nsolver: {trajectory_points: 201}\n"
+
+#: Fixed identity and dates: two copies of the same files get the same commit.
+GIT_ENV = {
+    "GIT_AUTHOR_NAME": "test",
+    "GIT_AUTHOR_EMAIL": "test@example.invalid",
+    "GIT_COMMITTER_NAME": "test",
+    "GIT_COMMITTER_EMAIL": "test@example.invalid",
+    "GIT_AUTHOR_DATE": "2000-01-01T00:00:00+0000",
+    "GIT_COMMITTER_DATE": "2000-01-01T00:00:00+0000",
+}
+
+
+def copy_repo(dest: Path, git: bool = False) -> Path:
+    """Copy the tracked and the untracked-but-not-ignored files of the repository to ``dest``.
+
+    With ``git``, the copy becomes a git work tree of one commit of exactly those files, made
+    with a fixed identity and date, so two copies have the same commit (as two clones would).
+    """
+    names = subprocess.run(
+        ["git", "ls-files", "-co", "--exclude-standard", "-z"],
+        cwd=ROOT,
+        capture_output=True,
+        check=True,
+    ).stdout.split(b"\0")
+    for name in filter(None, (n.decode() for n in names)):
+        if (ROOT / name).is_file():
+            (dest / name).parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy2(ROOT / name, dest / name)
+    if git:
+        env = {**os.environ, **GIT_ENV}
+        for args in (
+            ["init", "-q"],
+            ["add", "-A"],
+            ["-c", "commit.gpgsign=false", "commit", "-q", "--no-verify", "-m", "copy"],
+        ):
+            subprocess.run(["git", *args], cwd=dest, env=env, check=True, capture_output=True)
+    return dest
+
+
+def clone(snapshot: Path, dest: Path) -> Path:
+    """A copy of a snapshot made by :func:`copy_repo` (same files, same commit)."""
+    shutil.copytree(snapshot, dest, symlinks=True, dirs_exist_ok=True)
+    return dest
+
+
+def env_for(repo: Path) -> dict:
+    return {**os.environ, "PYTHONPATH": str(repo / "src")}
+
+
+def _default_sigint() -> None:
+    """Undo an inherited ``SIGINT`` ignore (background shells), so Ctrl-C can be emulated."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
+def snakemake(repo: Path, *args: str, timeout: float = 900) -> subprocess.CompletedProcess:
+    """``snakemake -j2 <args>`` in ``repo``; stdout and stderr captured as text."""
+    return subprocess.run(
+        [str(SNAKEMAKE), "-j2", *args],
+        cwd=repo,
+        env=env_for(repo),
+        capture_output=True,
+        text=True,
+        timeout=timeout,
+    )
+
+
+def start(repo: Path, *args: str, log: Path) -> subprocess.Popen:
+    """Start ``snakemake -j2 <args>`` in its own process group, output to ``log``."""
+    with open(log, "w") as out:
+        return subprocess.Popen(
+            [str(SNAKEMAKE), "-j2", *args],
+            cwd=repo,
+            env=env_for(repo),
+            stdout=out,
+            stderr=subprocess.STDOUT,
+            start_new_session=True,
+            preexec_fn=_default_sigint,
+        )
+
+
+def write_config(repo: Path, text: str, name: str = "test.yaml") -> str:
+    (repo / name).write_text(text)
+    return name
+
+
+def planned_jobs(output: str) -> dict[str, list[str]]:
+    """Rule name -> the ``reason:`` lines of its jobs, from ``snakemake -n`` output."""
+    jobs: dict[str, list[str]] = {}
+    rule = None
+    for line in output.splitlines():
+        match = re.match(r"^(?:local)?rule (\w+):$", line)
+        if match:
+            rule = match.group(1)
+            jobs.setdefault(rule, [])
+        elif rule and line.strip().startswith("reason:"):
+            jobs[rule].append(line.strip()[len("reason:") :].strip())
+    jobs.pop("all", None)
+    return jobs
+
+
+def manifest_paths(repo: Path, results: str = "results") -> list[str]:
+    text = (repo / results / "MANIFEST.sha256").read_text()
+    return [line.split("  ", 1)[1] for line in text.splitlines()]

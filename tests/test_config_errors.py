@@ -1,0 +1,284 @@
+"""Bad configurations are rejected before any job, with a message naming key, value and rule.
+
+Each bad configuration is tried twice: through ``snakemake -n`` in a copy of the repository
+(the message the user sees on stderr, and no traceback), and through
+:func:`brachistochrone.settings.check` directly.
+"""
+
+from __future__ import annotations
+
+import copy
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+
+import pytest
+import yaml
+from pipeline import ROOT, copy_repo, snakemake, write_config
+
+from brachistochrone.settings import ConfigError, case_key, check, report
+
+SCHEMA = yaml.safe_load((ROOT / "workflow/schemas/config.schema.yaml").read_text())
+DEFAULT = yaml.safe_load((ROOT / "config/config.yaml").read_text())
+
+#: (override file given with --configfile, a line the message must contain).
+BAD_OVERRIDES = [
+    (
+        "energy: [10]\n",
+        "energy is not a known key; allowed top-level keys: model, params, boundary, energies",
+    ),
+    ("params: {mass: 20}\n", "params.mass is not a known key; allowed keys of params: M, m0, k"),
+    ("params: {M: -1}\n", "params.M = -1 is not allowed; allowed: a number > 0 (Disk mass [kg]"),
+    ("params: {m0: 0}\n", "params.m0 = 0 is not allowed; allowed: a number > 0"),
+    ("params: {R: 0.0}\n", "params.R = 0.0 is not allowed; allowed: a number > 0 (Disk radius"),
+    ("params: {k: -0.4}\n", "params.k = -0.4 is not allowed; allowed: a number >= 0 (Mass rate"),
+    ("params: {g: 0}\n", "params.g = 0 is not allowed; allowed: a number > 0 (Gravitational"),
+    ("params: {M: twenty}\n", 'params.M = "twenty" is not allowed; allowed: a number > 0'),
+    ("params: {m0: .inf}\n", "params.m0 = .inf is not allowed; allowed: a finite number"),
+    ("params: {v_r: .nan}\n", "params.v_r = .nan is not allowed; allowed: a finite number"),
+    (
+        "solver: {rtol: 1e-12}\n",
+        'solver.rtol = "1e-12" is not allowed; allowed: a number >= 1e-13 and <= 1e-10 '
+        "(Relative tolerance of the DOP853 integration [-]); YAML reads 1e-12 as text: "
+        "write 1.0e-12",
+    ),
+    ("solver: {atol: 1.0e-6}\n", "solver.atol = 1e-06 is not allowed; allowed: a number >= 1e-13"),
+    (
+        "solver: {trajectory_points: 2.5}\n",
+        "solver.trajectory_points = 2.5 is not allowed; allowed: an integer >= 11 and <= 200001",
+    ),
+    ("energies: []\n", "energies = [] is not allowed; allowed: a list of at least 1 distinct"),
+    (
+        "energies: [-10, 30]\n",
+        'energies[0] = -10 is not allowed; allowed: a number > 0 and <= 1e+06 or "critical"',
+    ),
+    (
+        "energies: [10, 10.0]\n",
+        "energies = [10, 10.0] is not allowed; allowed: each value at most once "
+        "(equal values: 10, 10.0)",
+    ),
+    ("energies: [10, Critical]\n", 'energies[1] = "Critical" is not allowed; allowed: a number'),
+    (
+        "energies: [10, '30']\n",
+        'energies[1] = "30" is not allowed; allowed: a number > 0 and <= 1e+06 or "critical"; '
+        "a number in quotes is text: write it without quotes",
+    ),
+    ("model: printed\n", 'model = "printed" is not allowed; allowed: one of "as_printed", "cons'),
+    ("critical: {growth: 1.0}\n", "critical.growth = 1.0 is not allowed; allowed: a number > 1"),
+    (
+        "boundary: {q3_final_over_pi: 0}\n",
+        "boundary.q3_final_over_pi = 0 is not allowed; allowed: a number other than 0",
+    ),
+    ("params: null\n", "params = null is not allowed; allowed: a mapping with the keys M, m0, k"),
+]
+
+#: (dotted key removed from config/config.yaml, the line the message must contain).
+MISSING = [
+    ("params.g", "params.g is missing; required: a number > 0 (Gravitational acceleration"),
+    ("solver", "solver is missing; required: a mapping with the keys rtol, atol"),
+]
+
+
+def merged(base: dict, override: dict) -> dict:
+    """What Snakemake does with --configfile: nested mappings are updated key by key."""
+    out = copy.deepcopy(base)
+    for key, value in override.items():
+        if isinstance(value, dict) and isinstance(out.get(key), dict):
+            out[key] = merged(out[key], value)
+        else:
+            out[key] = value
+    return out
+
+
+def without(config: dict, dotted: str) -> dict:
+    out = copy.deepcopy(config)
+    *parents, last = dotted.split(".")
+    node = out
+    for key in parents:
+        node = node[key]
+    del node[last]
+    return out
+
+
+def problems_of(config: dict) -> list[str]:
+    with pytest.raises(ConfigError) as info:
+        check(config, SCHEMA)
+    return info.value.problems
+
+
+def mentions(problems: list[str], expected: str) -> bool:
+    """Whether one of the problem lines starts with (or contains, for hints) ``expected``."""
+    return any(expected in line for line in problems)
+
+
+@pytest.fixture(scope="module")
+def repo(tmp_path_factory) -> Path:
+    return copy_repo(tmp_path_factory.mktemp("config_errors"))
+
+
+@pytest.fixture(scope="module")
+def rejections(repo, tmp_path_factory) -> dict:
+    """``snakemake -n`` on every bad configuration, two at a time (parsing is serial)."""
+    runs = {}
+    for i, (override, _) in enumerate(BAD_OVERRIDES):
+        runs[override] = (
+            repo,
+            ["-n", "--configfile", write_config(repo, override, f"bad{i}.yaml")],
+        )
+    for dotted, _ in MISSING:
+        other = copy_repo(tmp_path_factory.mktemp("missing"))
+        config = yaml.safe_dump(without(DEFAULT, dotted), sort_keys=False)
+        (other / "config" / "config.yaml").write_text(config)
+        runs[dotted] = (other, ["-n"])
+    with ThreadPoolExecutor(max_workers=2) as pool:
+        done = {key: pool.submit(snakemake, where, *args) for key, (where, args) in runs.items()}
+        return {key: (runs[key][0], future.result()) for key, future in done.items()}
+
+
+def assert_rejected(run, expected: str) -> None:
+    repo, proc = run
+    assert proc.returncode != 0
+    assert "Invalid configuration" in proc.stderr
+    assert f"  - {expected}" in proc.stderr, proc.stderr
+    assert "Traceback" not in proc.stdout + proc.stderr
+    assert "File " not in proc.stdout + proc.stderr
+    assert not (repo / "results").exists()
+
+
+# -- through the workflow --------------------------------------------------------------------
+
+
+@pytest.mark.parametrize(("override", "expected"), BAD_OVERRIDES)
+def test_workflow_rejects_bad_override(rejections, override, expected):
+    assert_rejected(rejections[override], expected)
+
+
+@pytest.mark.parametrize(("dotted", "expected"), MISSING)
+def test_workflow_names_missing_key(rejections, dotted, expected):
+    assert_rejected(rejections[dotted], expected)
+
+
+def test_workflow_reports_every_problem_at_once(repo):
+    config = write_config(repo, "params: {M: -1, R: 0}\nmodel: printed\n", "bad.yaml")
+    proc = snakemake(repo, "-n", "--configfile", config)
+    assert "Invalid configuration (3 problems):" in proc.stderr
+    for key in ("params.M = -1", "params.R = 0", 'model = "printed"'):
+        assert key in proc.stderr
+
+
+def test_workflow_accepts_good_override(repo):
+    config = write_config(repo, "energies: [90, 150, 250, 12.5, critical]\n", "ok.yaml")
+    proc = snakemake(repo, "-n", "--configfile", config)
+    assert proc.returncode == 0, proc.stderr
+    assert "Invalid configuration" not in proc.stderr
+
+
+# -- settings.check directly -----------------------------------------------------------------
+
+
+def test_default_config_passes():
+    check(DEFAULT, SCHEMA)
+
+
+@pytest.mark.parametrize(("override", "expected"), BAD_OVERRIDES)
+def test_check_rejects_bad_override(override, expected):
+    assert mentions(problems_of(merged(DEFAULT, yaml.safe_load(override))), expected)
+
+
+@pytest.mark.parametrize(("dotted", "expected"), MISSING)
+def test_check_names_missing_key(dotted, expected):
+    assert mentions(problems_of(without(DEFAULT, dotted)), expected)
+
+
+@pytest.mark.parametrize(
+    ("override", "expected"),
+    [
+        ("energies: 10", "energies = 10 is not allowed; allowed: a list of"),
+        (
+            "energies: [.inf]",
+            "energies[0] = .inf is not allowed; allowed: a number > 0 and <= 1e+06",
+        ),
+        ("energies: [2.0e+6]", "energies[0] = 2000000.0 is not allowed"),
+        ("energies: [10, critical, critical]", 'equal values: "critical", "critical"'),
+        ("energies: [true]", "energies[0] = true is not allowed"),
+        ("params: {M: true}", "params.M = true is not allowed; allowed: a number > 0"),
+        ("params: {m0: 1.0e+400}", "params.m0 = .inf is not allowed; allowed: a finite number"),
+        ("solver: {trajectory_points: 5}", "solver.trajectory_points = 5 is not allowed"),
+        ("solver: {rtol: 1.0e-15}", "solver.rtol = 1e-15 is not allowed"),
+        ("critical: {growth: 3}", "critical.growth = 3 is not allowed; allowed: a number > 1 and"),
+        ("critical: {search_start: 0}", "critical.search_start = 0 is not allowed"),
+        ("critical: {search_start: 2.0e+4}", "critical.search_start = 20000.0 is not allowed"),
+        ("boundary: {q2_final: x}", 'boundary.q2_final = "x" is not allowed; allowed: a number'),
+        ("solver: {rtol: 5E-12}", "YAML reads 5E-12 as text: write 5.0e-12"),
+        ("model: {name: consistent}", 'model = {name: "consistent"} is not allowed; allowed: one'),
+    ],
+)
+def test_check_rejects_more(override, expected):
+    assert mentions(problems_of(merged(DEFAULT, yaml.safe_load(override))), expected)
+
+
+def test_check_lists_each_problem_once():
+    problems = problems_of(merged(DEFAULT, {"params": {"M": -1, "mass": 1, "k": -1}}))
+    assert len(problems) == len(set(problems)) == 3
+
+
+def test_semantic_checks_wait_for_the_schema():
+    """A value of the wrong type is reported by the schema only, not again as non-finite."""
+    assert problems_of(merged(DEFAULT, {"params": {"M": "x", "R": float("inf")}})) == [
+        'params.M = "x" is not allowed; allowed: a number > 0 (Disk mass [kg], eq. (40))'
+    ]
+
+
+@pytest.mark.parametrize(
+    "override",
+    [
+        {"params": {"k": 0}},  # constant mass
+        {"params": {"v_r": 0}},  # no thrust
+        {"boundary": {"q3_final_over_pi": -0.5}},  # rotation the other way
+        {"energies": [203.5, 250, "critical"]},  # above the critical energy: accepted
+        {"energies": [1.0e-3, 1.0e6]},
+        {"model": "consistent"},
+    ],
+)
+def test_check_accepts_meaningful_configs(override):
+    check(merged(DEFAULT, override), SCHEMA)
+
+
+def test_report_has_no_traceback_and_names_the_docs():
+    text = report(ConfigError(["a is missing", "b = 1 is not allowed"]))
+    assert text.splitlines() == [
+        "Invalid configuration (2 problems):",
+        "  - a is missing",
+        "  - b = 1 is not allowed",
+        "Every key is documented in workflow/schemas/config.schema.yaml and config/README.md.",
+    ]
+
+
+def test_case_keys_are_stable():
+    assert [case_key(e) for e in (10, 10.0, 203.5, 1e-3, "critical")] == [
+        "10",
+        "10",
+        "203.5",
+        "0.001",
+        "critical",
+    ]
+
+
+def test_energy_above_critical_is_solved_and_flagged(compiled, params):
+    """Accepted by the config; the solution sidecar says above_critical with a warning.
+
+    E0c = 203.3218828 J (critical_energy.json of the default run): 201 J is below, 210 J above.
+    """
+    from brachistochrone.shooting import solve
+    from brachistochrone.tasks.solve import constraint_check
+
+    check(merged(DEFAULT, {"energies": [201, 210]}), SCHEMA)
+    solved = {E0: solve(E0, params, compiled=compiled, n_points=11) for E0 in (201.0, 210.0)}
+    below = constraint_check("201", solved[201.0], compiled, params)
+    above = constraint_check("210", solved[210.0], compiled, params)
+    assert below["above_critical"] is False and below["warnings"] == []
+    assert below["F_N_min"] > 0
+    assert above["above_critical"] is True and above["F_N_min"] < 0
+    assert "E0 = 210 J is above the critical energy" in above["warnings"][0]
+    assert 0 < above["t_F_N_min"] < solved[210.0].tf
+    # At the critical case itself the sign of min F_N is noise: never flagged.
+    assert constraint_check("critical", solved[210.0], compiled, params)["above_critical"] is False

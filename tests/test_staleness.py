@@ -1,0 +1,208 @@
+"""Nothing stale: an edited package module or a changed parameter re-runs exactly its dependants.
+
+Each rule's ``package`` input is the set of package modules its script imports, transitively
+(``package_sources`` in ``workflow/rules/common.smk``, computed by
+:mod:`brachistochrone.deps`). Checked here three ways: every rule declares it for its own
+script; the static closure equals the modules Python actually loads; and on a finished run,
+``snakemake -n`` after an edit plans exactly the rules whose closure holds the edited module
+(and what is downstream of them), and after a changed parameter exactly the rules receiving it.
+"""
+
+from __future__ import annotations
+
+import ast
+import re
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+from pipeline import ROOT, SMALL_CONFIG, planned_jobs, snakemake, write_config
+
+from brachistochrone.deps import DependencyError, package_sources
+
+SCRIPTS = sorted((ROOT / "workflow" / "scripts").glob("*.py"))
+
+
+def closure(script) -> list[str]:
+    """package_sources of a script, as paths relative to the repository."""
+    found = package_sources(ROOT / script, ROOT / "src" / "brachistochrone")
+    return sorted(str(Path(p).relative_to(ROOT)) for p in found)
+
+
+def rules() -> dict[str, dict]:
+    """Rule name -> its file, script name and the argument of its package_sources input."""
+    found = {}
+    for path in sorted((ROOT / "workflow" / "rules").glob("*.smk")):
+        for block in re.split(r"(?m)^(?=rule \w+:)", path.read_text())[1:]:
+            name = re.match(r"rule (\w+):", block).group(1)
+            script = re.search(r'\n    script:\n\s+"\.\./scripts/([\w.]+)"', block)
+            package = re.search(r'package=package_sources\("([\w.]+)"\)', block)
+            found[name] = {
+                "file": path.name,
+                "script": script and script.group(1),
+                "package": package and package.group(1),
+                "uses_PACKAGE": "PACKAGE" in block,
+            }
+    return found
+
+
+def rules_importing(module: str) -> set[str]:
+    """Rules whose script's closure contains ``src/brachistochrone/<module>``."""
+    target = f"src/brachistochrone/{module}"
+    with_scripts = {n: r for n, r in rules().items() if r["script"]}
+    return {
+        n for n, r in with_scripts.items() if target in closure(f"workflow/scripts/{r['script']}")
+    }
+
+
+def test_every_script_rule_declares_the_imports_of_its_own_script():
+    table = rules()
+    assert {"derive", "solve", "table1", "provenance", "manifest"} <= set(table)
+    for name, rule in table.items():
+        if rule["script"] is None:
+            continue
+        where = f"rule {name} ({rule['file']})"
+        assert not rule["uses_PACKAGE"], f"{where}: use package_sources(script), not PACKAGE"
+        assert rule["package"] == rule["script"], (
+            f'{where}: input package=package_sources("{rule["script"]}") expected, '
+            f"found {rule['package']!r}"
+        )
+
+
+@pytest.mark.parametrize("script", SCRIPTS, ids=lambda p: p.name)
+def test_static_closure_is_what_python_imports(script):
+    """Execute the script's imports in a fresh interpreter; compare the modules loaded."""
+    tree = ast.parse(script.read_text())
+    imports = [ast.unparse(n) for n in tree.body if isinstance(n, (ast.Import, ast.ImportFrom))]
+    code = "\n".join(
+        [
+            "import sys",
+            *imports,
+            "for m in sorted(sys.modules.values(), key=str):",
+            "    f = getattr(m, '__file__', None) or ''",
+            "    if m.__name__.split('.')[0] == 'brachistochrone': print(f)",
+        ]
+    )
+    loaded = subprocess.run(
+        [sys.executable, "-c", code],
+        cwd=ROOT,
+        env={"PYTHONPATH": str(ROOT / "src"), "PATH": ""},
+        capture_output=True,
+        text=True,
+        check=True,
+    ).stdout.split()
+    runtime = sorted(str(Path(f).resolve().relative_to(ROOT)) for f in loaded)
+    assert closure(script.relative_to(ROOT)) == runtime
+
+
+def test_closure_refuses_lazily_loaded_names(tmp_path):
+    script = tmp_path / "s.py"
+    script.write_text("from brachistochrone import solve\n")
+    with pytest.raises(DependencyError, match="import it from the module that defines it"):
+        package_sources(script, ROOT / "src" / "brachistochrone")
+
+
+def test_closure_of_a_script_without_package_imports_is_empty(tmp_path):
+    script = tmp_path / "s.py"
+    script.write_text("import json\nfrom pathlib import Path\n")
+    assert package_sources(script, ROOT / "src" / "brachistochrone") == []
+
+
+# -- on a finished run -----------------------------------------------------------------------
+
+
+@pytest.fixture
+def finished(small_run, tmp_path):
+    """A copy of the finished small run (sources, results and Snakemake's metadata)."""
+    repo = tmp_path / "repo"
+    shutil.copytree(small_run, repo, symlinks=True)
+    return repo
+
+
+def plan(repo, config_text: str = SMALL_CONFIG) -> tuple[dict, str]:
+    config = write_config(repo, config_text)
+    proc = snakemake(repo, "-n", "--configfile", config)
+    assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-2000:]
+    out = proc.stdout + proc.stderr
+    return planned_jobs(out), out
+
+
+def triggered_by(jobs: dict, reason: str) -> set[str]:
+    return {rule for rule, reasons in jobs.items() if any(reason in r for r in reasons)}
+
+
+def edit(repo, module: str) -> None:
+    path = repo / "src" / "brachistochrone" / module
+    path.write_text(path.read_text() + "\n# edited by test_staleness\n")
+
+
+def assert_rest_is_downstream(jobs: dict, direct: set) -> None:
+    """Every other planned job re-runs because an input is re-made, never on its own account,
+    except the provenance record: an edit of a tracked file makes the git tree dirty, which
+    the record states (its parameters change)."""
+    for rule in set(jobs) - direct - {"provenance"}:
+        assert all("updated by another job" in r for r in jobs[rule]), (rule, jobs[rule])
+    if "provenance" not in direct:
+        assert all("Params have changed" in r for r in jobs.get("provenance", [])), jobs
+
+
+def test_finished_run_is_up_to_date(finished):
+    jobs, out = plan(finished)
+    assert jobs == {}, out[-2000:]
+    assert "Nothing to be done" in out
+
+
+@pytest.fixture(scope="module")
+def dag_rules(small_run) -> set[str]:
+    """Rules with jobs in the small run's DAG (critical_energy, e.g., has none)."""
+    proc = snakemake(small_run, "-n", "--forceall", "--configfile", "test.yaml")
+    return set(planned_jobs(proc.stdout + proc.stderr))
+
+
+@pytest.mark.parametrize(
+    ("module", "must", "must_not"),
+    [
+        ("table.py", {"table1", "compare_table1"}, {"derive", "solve"}),
+        ("provenance.py", {"provenance", "manifest"}, {"derive", "solve", "table1"}),
+        ("derivation_doc.py", {"derive"}, set()),
+        ("reactions.py", {"solve"}, {"derive"}),
+    ],
+)
+def test_edited_module_reruns_exactly_its_dependants(finished, dag_rules, module, must, must_not):
+    """Planned: every rule importing the module, what is downstream of them; nothing else."""
+    edit(finished, module)
+    jobs, out = plan(finished)
+    importing = rules_importing(module)
+    assert must <= importing and not (must_not & importing)
+    assert importing & dag_rules <= set(jobs), out[-3000:]
+    direct = triggered_by(jobs, f"Updated input files: src/brachistochrone/{module}")
+    assert direct and direct <= importing, out[-3000:]
+    assert_rest_is_downstream(jobs, direct)
+    assert not (must_not & set(jobs))
+
+
+def test_module_only_the_workflow_imports_reruns_no_computation(finished):
+    """deps.py runs at parse time only (it computes the inputs); no job's output uses it."""
+    edit(finished, "deps.py")
+    jobs, out = plan(finished)
+    assert set(jobs) == {"provenance", "manifest"}, out[-2000:]  # the tree is now dirty
+    assert_rest_is_downstream(jobs, set())
+
+
+def test_changed_solver_parameter_reruns_the_solves(finished):
+    jobs, out = plan(
+        finished, SMALL_CONFIG.replace("trajectory_points: 201", "trajectory_points: 101")
+    )
+    direct = triggered_by(jobs, "Params have changed")
+    assert direct == {"solve", "provenance"}, out[-3000:]
+    assert "derive" not in jobs
+    assert_rest_is_downstream(jobs, direct)
+
+
+def test_changed_unused_parameter_reruns_only_the_provenance(finished):
+    """No case is "critical", so the search settings reach no job but the record's hash."""
+    jobs, out = plan(finished, SMALL_CONFIG + "critical: {growth: 1.06}\n")
+    assert triggered_by(jobs, "Params have changed") == {"provenance"}, out[-3000:]
+    assert set(jobs) == {"provenance", "manifest"}

@@ -1,0 +1,32 @@
+# Provenance record and SHA-256 manifest of every artifact.
+from brachistochrone.provenance import record as provenance_record
+
+
+rule provenance:
+    input:
+        package=package_sources("provenance.py"),
+    output:
+        PROVENANCE,
+    log:
+        f"{RESULTS}/logs/provenance.log",
+    conda:
+        "../envs/replication.yaml"
+    params:
+        # Made at parse time: a new commit, version or config re-runs this rule.
+        record=provenance_record(config, workflow.basedir),
+    script:
+        "../scripts/provenance.py"
+
+
+rule manifest:
+    input:
+        package=package_sources("manifest.py"),
+        artifacts=manifest_artifacts,
+    output:
+        MANIFEST,
+    log:
+        f"{RESULTS}/logs/manifest.log",
+    conda:
+        "../envs/replication.yaml"
+    script:
+        "../scripts/manifest.py"
