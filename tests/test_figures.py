@@ -149,11 +149,14 @@ def test_style_stays_local(figure_run, tmp_path):
     assert plotting.RC["font.size"] != before["font.size"]  # the style did differ
 
 
-def test_centrode_case_must_be_solved(tmp_path):
+def test_centrode_case_outside_energies_is_solved_for_figure_6(tmp_path):
     repo = copy_repo(tmp_path)
-    (repo / "small.yaml").write_text(
-        SMALL.replace("centrode_energies: [90, 150]", "centrode_energies: [95]")
-    )
-    proc = snakemake(repo, "-n")
-    assert proc.returncode != 0
-    assert "figures.centrode_energies: 95 is not among energies" in proc.stderr
+    small = SMALL.replace("centrode_energies: [90, 150]", "centrode_energies: [95]")
+    (repo / "small.yaml").write_text(small)
+    proc = snakemake(repo, "-n", "paper_figures/fig6_centrodes.pdf")
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    log = proc.stdout + proc.stderr
+    assert "case=95" in log and "case=150" not in log
+    # a Table 1 with other energies does not need it
+    proc = snakemake(repo, "-n", "paper_figures/table1.csv")
+    assert proc.returncode == 0 and "case=95" not in proc.stdout + proc.stderr

@@ -1,23 +1,15 @@
 # Figures 2-6 of the paper: each its own rule and script, drawn from the per-case tables only.
-import sys
-
 from snakemake.io import report as in_report
 
-from brachistochrone.settings import ConfigError, case_key, report
+from brachistochrone.settings import case_key
 
 # common.smk's `report` (brachistochrone.settings) shadows Snakemake's; `in_report` is the
 # latter: it puts the PNGs with their captions into `snakemake --report`.
 
-# Figure 6 draws cases that are solved: each of figures.centrode_energies is one of energies.
+# The cases of Figure 6. One that is not among `energies` is solved for the figure alone
+# (rules solve and analysis take any case key), so a configuration for Table 1 with other
+# energies stays valid.
 CENTRODE_CASES = [case_key(e) for e in config["figures"]["centrode_energies"]]
-_unsolved = [
-    f"figures.centrode_energies: {key} is not among energies {CASES}; "
-    "allowed: energies that are solved"
-    for key in CENTRODE_CASES
-    if key not in CASES
-]
-if _unsolved:
-    sys.exit(report(ConfigError(_unsolved)))
 
 PAPER_FIGURES = [
     f"{FIGURES}/{name}.{ext}"

@@ -98,7 +98,8 @@ properties:
         default: [90, 150]
         description: >-
           Energies E0 [J] (or the word critical) whose centrodes and paths of A, B, C Figure 6
-          draws, one panel each; each must be one of energies. The paper's: 90 and 150 J.
+          draws, one panel each; one that is not among energies is solved for the figure
+          alone. The paper's: 90 and 150 J.
         items:
           oneOf:
             - {type: number, exclusiveMinimum: 0}
