@@ -14,6 +14,7 @@ include: "workflow/rules/table.smk"
 include: "workflow/rules/analysis.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/manifest.smk"
+include: "workflow/rules/study.smk"
 
 
 rule all:

@@ -50,3 +50,9 @@ analysis:
 # Figures 2-6.
 figures:
   centrode_energies: [90, 150]  # cases drawn in Figure 6 (the paper's); solved if not in energies
+
+# Parameter study (target `study`, not part of the default run): energies x mass rates k, one
+# job each. A small grid here; config/study.yaml is the cluster-sized one.
+study:
+  energies: [60, 150]  # [J], eq. (12)
+  k: [0.2, 0.4]        # [kg/s], eq. (1); replaces params.k in each study job

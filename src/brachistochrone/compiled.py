@@ -3,14 +3,14 @@
 from __future__ import annotations
 
 import functools
+import math
+import types
 from dataclasses import dataclass
 from pathlib import Path
 from types import ModuleType
 
 import numpy as np
 
-from . import codegen
-from .derivation import derive
 from .native import NativeBuildError, NativeIntegrator
 
 
@@ -49,16 +49,39 @@ class CompiledModel:
         return NativeIntegrator(self.scalar.C_SOURCE)
 
 
+def load(source: str, name: str = "generated") -> tuple[ModuleType, ModuleType]:
+    """Execute generated ``source`` twice: with :mod:`math` (scalar) and :mod:`numpy` (vector).
+
+    The generated code uses only the bare names ``sin, cos, sqrt, pi`` (see :mod:`.codegen`).
+    Loading needs neither sympy nor scipy, so a job that only evaluates a model starts fast.
+
+    Returns
+    -------
+    scalar, vector : module
+        Two modules with the same functions; ``vector`` accepts arrays of shape ``(9, n)``.
+    """
+    modules = []
+    for lib in (math, np):
+        module = types.ModuleType(f"{name}_{lib.__name__}")
+        module.__dict__.update(sin=lib.sin, cos=lib.cos, sqrt=lib.sqrt, pi=math.pi)
+        exec(compile(source, f"<{module.__name__}>", "exec"), module.__dict__)
+        modules.append(module)
+    return modules[0], modules[1]
+
+
 def from_source(source: str) -> CompiledModel:
     """Load generated ``source``; its model name is read from its ``MODEL`` constant."""
-    scalar, vector = codegen.load(source)
+    scalar, vector = load(source)
     return CompiledModel(scalar.MODEL, source, scalar, vector)
 
 
 @functools.cache
 def compile_model(name: str = "as_printed") -> CompiledModel:
     """Derive model ``name`` symbolically and load its generated code (cached per process)."""
-    return from_source(codegen.generate_source(derive(name)))
+    from .codegen import generate_source  # sympy: only when deriving in-process
+    from .derivation import derive
+
+    return from_source(generate_source(derive(name)))
 
 
 def load_model(path: str | Path) -> CompiledModel:

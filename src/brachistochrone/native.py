@@ -36,7 +36,6 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-from scipy.integrate import DOP853
 
 NSTATE = 9
 NDIR = 4
@@ -268,7 +267,12 @@ done:
 
 
 def c_source(model_source: str) -> str:
-    """Full C translation unit: the generated model code, the DOP853 tableau, the integrator."""
+    """Full C translation unit: the generated model code, the DOP853 tableau, the integrator.
+
+    Composed when the model code is generated (:mod:`.codegen`), so loading it imports no scipy.
+    """
+    from scipy.integrate import DOP853
+
     tableau = "\n".join(
         [
             _array("A", DOP853.A),
@@ -390,10 +394,11 @@ class NativeShot:
 
 
 class NativeIntegrator:
-    """The compiled integrator of one generated model (``C_SOURCE`` of :mod:`.codegen`)."""
+    """The compiled integrator of one generated model (``C_SOURCE`` of :mod:`.codegen`, a full
+    translation unit made by :func:`c_source`)."""
 
-    def __init__(self, model_source: str):
-        self.source = c_source(model_source)
+    def __init__(self, source: str):
+        self.source = source
         self._lib = build(self.source)
         fn = self._lib.integrate
         d, p = ctypes.c_double, ctypes.c_void_p

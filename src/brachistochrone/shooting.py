@@ -14,7 +14,6 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.integrate import solve_ivp
 
 from . import native
 from . import tolerances as tol
@@ -179,6 +178,8 @@ class Shooter:
         self.nfev += 1
         if self._native is not None:
             return self._shoot(z, sensitivity, dense)
+        from scipy.integrate import solve_ivp  # the reference backend only
+
         try:
             with np.errstate(all="raise"):
                 sol = solve_ivp(

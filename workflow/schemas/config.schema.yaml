@@ -8,7 +8,7 @@ description: >-
   what a schema cannot: finite numbers, q3_final_over_pi != 0).
 type: object
 additionalProperties: false
-required: [model, params, boundary, energies, solver, critical, analysis, figures]
+required: [model, params, boundary, energies, solver, critical, analysis, figures, study]
 properties:
   model:
     type: string
@@ -104,3 +104,26 @@ properties:
           oneOf:
             - {type: number, exclusiveMinimum: 0}
             - {type: string, const: critical}
+  study:
+    type: object
+    description: >-
+      Parameter study (workflow/rules/study.smk, target `study`; not part of rule all): every
+      energy at every mass rate k, one independent job each, the other parameters as in
+      params. config/study.yaml is a larger grid for a cluster.
+    additionalProperties: false
+    required: [energies, k]
+    properties:
+      energies:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        default: [60, 150]
+        description: Initial energies E0 [J], eq. (12), of the study (numbers only).
+        items: {type: number, exclusiveMinimum: 0, maximum: 1.0e+6}
+      k:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        default: [0.2, 0.4]
+        description: Mass rates k [kg/s] of eq. (1) of the study, each replacing params.k.
+        items: {type: number, minimum: 0}

@@ -1,0 +1,114 @@
+"""The parameter study through the SLURM workflow profile: a dry run always, a real run on SLURM.
+
+The real run needs a SLURM cluster that accepts jobs from this machine; ``.ci/slurm.sh``
+starts a single-node one (controller and daemon on localhost). Without one it is skipped.
+"""
+
+from __future__ import annotations
+
+import csv
+import os
+import re
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+from pipeline import ROOT, SNAKEMAKE, copy_repo
+
+from brachistochrone import Params, solve
+
+PROFILE = "workflow/profiles/slurm"
+#: 2 energies x 2 mass rates: four independent SLURM jobs (and the summary job).
+SMALL_STUDY = {"study": {"energies": [60, 150], "k": [0.2, 0.4]}}
+#: Options for the test cluster of .ci/slurm.sh, which keeps no accounts and no job database
+#: (so squeue, not sacct, reports job states); a real cluster needs none of them.
+TEST_CLUSTER = (
+    "--slurm-no-account",
+    "--slurm-status-command",
+    "squeue",
+    "--slurm-init-seconds-before-status-checks",
+    "1",
+    "--slurm-keep-successful-logs",
+)
+
+
+def slurm_missing() -> str:
+    """Why no SLURM run is possible here, or ``""`` if a node is ready."""
+    if shutil.which("sbatch") is None or shutil.which("sinfo") is None:
+        return "no SLURM (sbatch, sinfo not on PATH); bash .ci/slurm.sh starts a one-node cluster"
+    try:
+        proc = subprocess.run(
+            ["sinfo", "-h", "-o", "%T"], capture_output=True, text=True, timeout=20
+        )
+    except subprocess.TimeoutExpired:
+        return "sinfo did not answer within 20 s: no SLURM controller reachable"
+    states = proc.stdout.split()
+    if proc.returncode != 0 or not any(s.startswith(("idle", "mixed")) for s in states):
+        return f"no idle SLURM node (sinfo: {proc.stdout.strip() or proc.stderr.strip()})"
+    return ""
+
+
+def run(repo: Path, *args: str, timeout: float = 900) -> subprocess.CompletedProcess:
+    env = {
+        **os.environ,
+        "PYTHONPATH": str(repo / "src"),
+        # Jobs inherit this environment (sbatch --export=ALL): the venv's snakemake and python.
+        "PATH": f"{Path(sys.executable).parent}{os.pathsep}{os.environ.get('PATH', '')}",
+    }
+    return subprocess.run(
+        [str(SNAKEMAKE), *args], cwd=repo, env=env, capture_output=True, text=True, timeout=timeout
+    )
+
+
+def test_profile_dry_run_fans_out_the_study(tmp_path):
+    """The cluster-sized study is one job per (k, E0) pair, through the SLURM executor."""
+    repo = copy_repo(tmp_path / "repo")
+    proc = run(
+        repo, "study", "-n", "--configfile", "config/study.yaml", "--workflow-profile", PROFILE
+    )
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    study = yaml.safe_load((ROOT / "config" / "study.yaml").read_text())["study"]
+    jobs = len(study["energies"]) * len(study["k"])
+    assert jobs >= 50  # "many independent jobs"
+    assert re.search(rf"^study_solve\s+{jobs}$", proc.stdout, flags=re.MULTILINE), proc.stdout
+    assert re.search(r"^study_summary\s+1$", proc.stdout, flags=re.MULTILINE)
+    assert "rule all" not in proc.stdout  # the default target is untouched
+
+
+def test_default_target_excludes_the_study(tmp_path):
+    repo = copy_repo(tmp_path / "repo")
+    proc = run(repo, "-n")
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    assert "study_solve" not in proc.stdout
+
+
+@pytest.mark.skipif(bool(slurm_missing()), reason=slurm_missing() or "SLURM available")
+def test_small_study_runs_on_slurm(tmp_path):
+    repo = copy_repo(tmp_path / "repo")
+    config = repo / "config" / "small_study.yaml"
+    config.write_text(yaml.safe_dump(SMALL_STUDY))
+    proc = run(
+        repo,
+        "study",
+        "--configfile",
+        str(config),
+        "--workflow-profile",
+        PROFILE,
+        *TEST_CLUSTER,
+    )
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    # Every solve went through sbatch: the plugin keeps one SLURM log per job.
+    logs = list((repo / ".snakemake" / "slurm_logs" / "rule_study_solve").rglob("*.log"))
+    assert len(logs) == 4, logs
+    with (repo / "results" / "study" / "summary.csv").open() as f:
+        rows = list(csv.DictReader(f))
+    got = {(float(r["k"]), float(r["E0"])): float(r["tf"]) for r in rows}
+    assert sorted(got) == [(0.2, 60.0), (0.2, 150.0), (0.4, 60.0), (0.4, 150.0)]
+    # Each job solved with its own k: the same t_f as an in-process solve at that k.
+    assert got[(0.2, 60.0)] == pytest.approx(solve(60.0, Params(k=0.2), n_points=3).tf, abs=1e-9)
+    # More thrust (a larger mass rate k) and more energy both shorten the motion.
+    assert got[(0.4, 60.0)] < got[(0.2, 60.0)] and got[(0.4, 150.0)] < got[(0.2, 150.0)]
+    assert got[(0.2, 150.0)] < got[(0.2, 60.0)]

@@ -1,0 +1,17 @@
+"""Solve one job of the parameter study: an energy at a mass rate k (rule study_solve)."""
+
+from brachistochrone.tasks.study import study_solve_task
+
+snakemake = globals()["snakemake"]
+p = snakemake.params
+study_solve_task(
+    snakemake.wildcards.case,
+    p.k,
+    snakemake.input.code,
+    p.model,
+    p.physical,
+    p.boundary,
+    p.solver,
+    snakemake.output.solution,
+    snakemake.output.trajectory,
+)
