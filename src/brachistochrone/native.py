@@ -363,16 +363,28 @@ class DenseSolution:
     def __call__(self, t) -> np.ndarray:
         """``y(t)``: shape ``(9,)`` for a scalar ``t``, ``(9, n)`` for ``n`` times."""
         t = np.asarray(t, dtype=float)
-        ts = np.atleast_1d(t)
-        k = np.searchsorted(self._edges, ts, side="right")
-        x = ((ts - self.t_old[k]) / self.h[k])[:, None]
-        y = np.zeros((ts.size, NSTATE))
-        F = self.F[k]
-        for i in range(NPOWER - 1, -1, -1):
-            y += F[:, i]
-            y *= x if (NPOWER - 1 - i) % 2 == 0 else 1 - x
-        y += self.y_old[k]
-        return y[0] if t.ndim == 0 else y.T
+        ts = np.atleast_1d(t).ravel()
+        order = None
+        if ts.size > 1 and np.any(ts[1:] < ts[:-1]):
+            order = np.argsort(ts, kind="stable")
+            ts = ts[order]
+        # Step j holds the times from edges[j - 1] (included) to edges[j] (excluded).
+        cuts = np.concatenate([[0], np.searchsorted(ts, self._edges, side="left"), [ts.size]])
+        y = np.empty((NSTATE, ts.size))
+        for j in np.flatnonzero(cuts[1:] > cuts[:-1]):
+            a, b = cuts[j], cuts[j + 1]
+            x = (ts[a:b] - self.t_old[j]) / self.h[j]
+            one_minus_x = 1.0 - x
+            out = y[:, a:b]
+            out[:] = 0.0
+            F = self.F[j]
+            for i in range(NPOWER - 1, -1, -1):
+                out += F[i][:, None]
+                out *= x if (NPOWER - 1 - i) % 2 == 0 else one_minus_x
+            out += self.y_old[j][:, None]
+        if order is not None:
+            y[:, order] = y.copy()
+        return y[:, 0] if t.ndim == 0 else y
 
 
 @dataclass

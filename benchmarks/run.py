@@ -1,0 +1,456 @@
+"""Benchmarks of the replication (issue 6): solver, direct baseline, pipeline, sweep, figures.
+
+Run from the repository root (a few minutes; the figure section solves 100 cases)::
+
+    .venv/bin/python benchmarks/run.py                    # every section
+    .venv/bin/python benchmarks/run.py --sections solve,direct
+
+Rows are written to ``results/benchmarks.csv`` (a section run alone replaces only its own rows).
+Every time is a wall-clock median over ``runs`` repetitions, measured on the machine as it is.
+
+Sections
+--------
+solve
+    (a) Cold-start solve (:func:`brachistochrone.solve`: cold start, Newton, 2001-point dense
+    trajectory, as the ``solve`` rule does it) of every default case with the native backend
+    and with the scipy reference backend; warm start (:meth:`Shooter.continue_to` from the
+    previous case's solution, plus the trajectory); the critical-energy search.
+direct
+    (b) The direct-collocation baseline (:func:`brachistochrone.direct.solve_direct`, Radau
+    collocation + IPOPT with mesh refinement until t_f moves by <= 1e-7 s) on the same cases in
+    the same run: its total time and that of its final mesh alone, their ratio to the cold-start
+    shooting solve, and its t_f difference from the shooting t_f.
+pipeline
+    (c) ``snakemake -j2`` from clean in a temporary copy of the repository (fresh compile cache),
+    then a no-op rerun.
+sweep
+    (d) 200 energies in [1, 203.3] J in one process: one cold start, then continuation from
+    each solution to the next, with the dense trajectory of each; and the same grid through
+    :func:`brachistochrone.sweep.sweep` (adds min F_N and the largest friction coefficient).
+figures
+    (e) Each figure rule's job time (snakemake's own start/end record) with 1, 10 and 100 cases.
+"""
+
+from __future__ import annotations
+
+import argparse
+import base64
+import csv
+import json
+import math
+import os
+import re
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from brachistochrone.compiled import compile_model
+from brachistochrone.critical import critical_energy
+from brachistochrone.params import Params
+from brachistochrone.settings import CRITICAL, case_key
+from brachistochrone.shooting import Shooter, solve
+
+ROOT = Path(__file__).resolve().parents[1]
+OUT = ROOT / "results" / "benchmarks.csv"
+COLUMNS = (
+    "section",
+    "item",
+    "case",
+    "runs",
+    "median_s",
+    "min_s",
+    "max_s",
+    "tf",
+    "tf_minus_shooting",
+    "ratio_to_shooting",
+    "detail",
+)
+SECTIONS = ("solve", "direct", "pipeline", "sweep", "figures")
+SNAKEMAKE = Path(sys.executable).with_name("snakemake")
+FIGURE_CASES = (1, 10, 100)
+
+
+def timed(fn, runs: int):
+    """``(median, min, max, last result)`` of ``runs`` calls of ``fn``."""
+    times, out = [], None
+    for _ in range(runs):
+        start = time.perf_counter()
+        out = fn()
+        times.append(time.perf_counter() - start)
+    return statistics.median(times), min(times), max(times), out
+
+
+def row(section, item, case="", runs=1, stats=(math.nan,) * 3, **extra) -> dict:
+    median, lo, hi = stats[:3]
+    out = {"section": section, "item": item, "case": case, "runs": runs}
+    out.update(median_s=f"{median:.6g}", min_s=f"{lo:.6g}", max_s=f"{hi:.6g}")
+    for key in ("tf", "tf_minus_shooting", "ratio_to_shooting"):
+        value = extra.get(key)
+        out[key] = "" if value is None else f"{value:.12g}"
+    out["detail"] = extra.get("detail", "")
+    return out
+
+
+def default_energies() -> list:
+    config = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
+    return config["energies"]
+
+
+# -- (a) shooting ----------------------------------------------------------------------------
+
+
+def bench_solve(state: dict, runs: int) -> list[dict]:
+    params, compiled = state["params"], state["compiled"]
+    assert compiled.native is not None  # build (or load) the library outside the timings
+    rows = []
+    stats = timed(lambda: critical_energy(params, compiled), max(1, runs // 3))
+    state["E0c"] = stats[3].E0c
+    rows.append(
+        row(
+            "solve",
+            "critical energy search (Brent on min F_N, warm-started solves)",
+            CRITICAL,
+            max(1, runs // 3),
+            stats,
+            detail=f"E0c={stats[3].E0c!r} J, {stats[3].evaluations} solves",
+        )
+    )
+    energies = [(case_key(e), state["E0c"] if e == CRITICAL else float(e)) for e in state["cases"]]
+    cold = {}
+    for key, E0 in energies:
+        stats = timed(lambda E0=E0: solve(E0, params, compiled=compiled), runs)
+        res = stats[3]
+        if not res.success:
+            raise RuntimeError(f"shooting failed at E0={key}: {res.message}")
+        cold[key] = (stats[0], res)
+        rows.append(
+            row(
+                "solve",
+                "shooting cold start (native)",
+                key,
+                runs,
+                stats,
+                tf=res.tf,
+                detail=f"{res.nfev} shots",
+            )
+        )
+    state["cold"] = cold
+    ref_runs = max(1, runs // 3)
+    for key, E0 in energies:
+        stats = timed(lambda E0=E0: solve(E0, params, compiled=compiled, backend="scipy"), ref_runs)
+        res = stats[3]
+        rows.append(
+            row(
+                "solve",
+                "shooting cold start (scipy reference backend)",
+                key,
+                ref_runs,
+                stats,
+                tf=res.tf,
+                tf_minus_shooting=res.tf - cold[key][1].tf,
+                ratio_to_shooting=stats[0] / cold[key][0],
+                detail=f"{res.nfev} shots",
+            )
+        )
+    shooter = Shooter(params, compiled)
+    for i, (key, E0) in enumerate(energies):
+        j = i - 1 if i > 0 else 1
+        start = cold[energies[j][0]][1]
+
+        def warm(start=start, E0=E0):
+            return shooter.trajectory(shooter.continue_to(start, E0), 2001)
+
+        stats = timed(warm, runs)
+        rows.append(
+            row(
+                "solve",
+                "shooting warm start (continuation from the neighbouring case)",
+                key,
+                runs,
+                stats,
+                tf=stats[3].tf,
+                tf_minus_shooting=stats[3].tf - cold[key][1].tf,
+                detail=f"from E0={energies[j][0]}",
+            )
+        )
+    return rows
+
+
+# -- (b) direct collocation ------------------------------------------------------------------
+
+
+def bench_direct(state: dict, runs: int) -> list[dict]:
+    try:
+        from brachistochrone.direct import solve_direct
+    except ImportError as exc:
+        return [row("direct", "direct collocation", detail=f"not available: {exc}")]
+    params, rows = state["params"], []
+    for key, (t_shoot, res) in state["cold"].items():
+        E0 = res.E0
+        try:
+            stats = timed(lambda E0=E0: solve_direct(E0, params), runs)
+        except Exception as exc:  # report the baseline's failure, do not hide the others
+            rows.append(row("direct", "direct collocation", key, detail=f"failed: {exc}"))
+            continue
+        run = stats[3]
+        final = run.levels[-1]
+        intervals = final.get("intervals", run.solution.n_intervals)
+        detail = (
+            f"{len(run.levels)} mesh levels, final {intervals} intervals, converged={run.converged}"
+        )
+        tf = run.solution.tf
+        rows.append(
+            row(
+                "direct",
+                "direct collocation with mesh refinement (CasADi + IPOPT)",
+                key,
+                runs,
+                stats,
+                tf=tf,
+                tf_minus_shooting=tf - res.tf,
+                ratio_to_shooting=stats[0] / t_shoot,
+                detail=detail,
+            )
+        )
+        seconds = final.get("seconds")
+        if seconds is not None:
+            rows.append(
+                row(
+                    "direct",
+                    "direct collocation, final mesh only (one NLP, warm-started)",
+                    key,
+                    1,
+                    (seconds, seconds, seconds),
+                    tf=tf,
+                    tf_minus_shooting=tf - res.tf,
+                    ratio_to_shooting=seconds / t_shoot,
+                    detail=f"{intervals} intervals",
+                )
+            )
+    return rows
+
+
+# -- (c) pipeline ----------------------------------------------------------------------------
+
+
+def copy_repo(target: Path) -> Path:
+    """The tracked and untracked-but-not-ignored files of the repository, as a fresh tree."""
+    files = subprocess.run(
+        ["git", "ls-files", "-co", "--exclude-standard", "-z"],
+        cwd=ROOT,
+        capture_output=True,
+        check=True,
+    ).stdout.split(b"\0")
+    for name in filter(None, (f.decode() for f in files)):
+        source = ROOT / name
+        if source.is_file():
+            (target / name).parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy2(source, target / name)
+    return target
+
+
+def run_snakemake(repo: Path, cache: Path, *args) -> float:
+    env = dict(os.environ, PYTHONPATH=str(repo / "src"), BRACHISTOCHRONE_CACHE=str(cache))
+    start = time.perf_counter()
+    proc = subprocess.run(
+        [str(SNAKEMAKE), *args], cwd=repo, env=env, capture_output=True, text=True
+    )
+    elapsed = time.perf_counter() - start
+    if proc.returncode != 0:
+        raise RuntimeError(f"snakemake {' '.join(args)} failed:\n{proc.stderr[-3000:]}")
+    return elapsed
+
+
+def clean(repo: Path) -> None:
+    for name in ("results", "paper_figures", ".snakemake"):
+        shutil.rmtree(repo / name, ignore_errors=True)
+
+
+def bench_pipeline(state: dict, runs: int) -> list[dict]:
+    full, noop = [], []
+    with tempfile.TemporaryDirectory() as tmp:
+        repo = copy_repo(Path(tmp) / "repo")
+        for i in range(runs):
+            clean(repo)
+            cache = Path(tmp) / f"cache{i}"  # a fresh machine compiles the C code once
+            full.append(run_snakemake(repo, cache, "-j2"))
+            noop.append(run_snakemake(repo, cache, "-j2"))
+    stat = lambda xs: (statistics.median(xs), min(xs), max(xs))  # noqa: E731
+    return [
+        row("pipeline", "snakemake -j2 from clean (full replication)", "", runs, stat(full)),
+        row("pipeline", "snakemake -j2 no-op rerun", "", runs, stat(noop)),
+    ]
+
+
+# -- (d) sweep -------------------------------------------------------------------------------
+
+
+def bench_sweep(state: dict, runs: int) -> list[dict]:
+    params, compiled = state["params"], state["compiled"]
+    energies = np.linspace(1.0, 203.3, 200)
+
+    def sweep():
+        shooter = Shooter(params, compiled)
+        current = shooter.trajectory(shooter.continue_to(shooter.anchor(energies[0]), 1.0), 2001)
+        tfs = [current.tf]
+        for E0 in energies[1:]:
+            current = shooter.trajectory(shooter.continue_to(current, float(E0)), 2001)
+            tfs.append(current.tf)
+        return np.array(tfs), shooter.nfev
+
+    stats = timed(sweep, runs)
+    tfs, shots = stats[3]
+    if not np.all(np.diff(tfs) < 0):
+        raise RuntimeError("sweep: t_f is not decreasing in E0")
+    rows = [
+        row(
+            "sweep",
+            "200 energies in [1, 203.3] J, continuation + 2001-point trajectories, one process",
+            "",
+            runs,
+            stats,
+            detail=f"{shots} shots; t_f from {tfs[0]:.6f} to {tfs[-1]:.6f} s",
+        )
+    ]
+    try:
+        from brachistochrone import sweep as sweep_module
+    except ImportError:
+        return rows
+    grid = sweep_module.energy_grid(1.0, 203.3, 200)
+    stats = timed(lambda: sweep_module.sweep(grid, params, compiled), runs)
+    rows.append(
+        row(
+            "sweep",
+            "200 energies, brachistochrone.sweep (t_f, p(t_f), min F_N, max friction), one process",
+            "",
+            runs,
+            stats,
+            detail=f"{len(stats[3])} rows",
+        )
+    )
+    return rows
+
+
+# -- (e) figures -----------------------------------------------------------------------------
+
+
+def figure_rules() -> list[str]:
+    text = (ROOT / "workflow" / "rules" / "figures.smk").read_text()
+    return re.findall(r"^rule (\w+):", text, flags=re.MULTILINE)
+
+
+def energies_for(n: int, centrodes) -> list:
+    """About ``n`` integer energies in [10, 201] J, always with the centrode cases of Fig. 6."""
+    if n == 1:
+        return list(centrodes[:1])
+    return sorted({int(round(e)) for e in np.linspace(10, 201, n)} | set(centrodes))
+
+
+def job_times(repo: Path, rules) -> dict:
+    """Latest job duration of each of ``rules`` from snakemake's metadata records [s]."""
+    out = {}
+    for record in (repo / ".snakemake" / "metadata").iterdir():
+        data = json.loads(record.read_text())
+        if data.get("rule") in rules:
+            name = base64.b64decode(record.name).decode()
+            if name.endswith(".pdf"):
+                out[data["rule"]] = data["endtime"] - data["starttime"]
+    return out
+
+
+def bench_figures(state: dict, runs: int) -> list[dict]:
+    rules = figure_rules()
+    base = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
+    centrodes = base.get("figures", {}).get("centrode_energies", [])
+    rows = []
+    with tempfile.TemporaryDirectory() as tmp:
+        repo = copy_repo(Path(tmp) / "repo")
+        cache = Path(tmp) / "cache"
+        for n in FIGURE_CASES:
+            clean(repo)
+            config = dict(base, energies=energies_for(n, centrodes))
+            if "figures" in config:
+                shown = centrodes[:1] if n == 1 else centrodes
+                config["figures"] = dict(config["figures"], centrode_energies=shown)
+            path = repo / "config" / f"bench_{n}.yaml"
+            path.write_text(yaml.safe_dump(config, sort_keys=False))
+            run_snakemake(repo, cache, "-j2", "--configfile", str(path), *rules)
+            samples = {rule: [] for rule in rules}
+            for _ in range(runs):
+                forced = ("--configfile", str(path), "--forcerun", *rules, "--", *rules)
+                run_snakemake(repo, cache, "-j1", *forced)
+                for rule, seconds in job_times(repo, rules).items():
+                    samples[rule].append(seconds)
+            for rule in rules:
+                xs = samples[rule]
+                rows.append(
+                    row(
+                        "figures",
+                        f"rule {rule} (job wall time)",
+                        f"{len(config['energies'])} cases",
+                        len(xs),
+                        (statistics.median(xs), min(xs), max(xs)),
+                    )
+                )
+    return rows
+
+
+# -- driver ----------------------------------------------------------------------------------
+
+
+def write(rows: list[dict], sections) -> None:
+    """Replace the rows of ``sections`` in :data:`OUT`, keep the others."""
+    kept = []
+    if OUT.exists():
+        with OUT.open() as f:
+            kept = [r for r in csv.DictReader(f) if r["section"] not in sections]
+    OUT.parent.mkdir(parents=True, exist_ok=True)
+    with OUT.open("w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=COLUMNS, lineterminator="\n")
+        writer.writeheader()
+        order = {s: i for i, s in enumerate(SECTIONS)}
+        for r in sorted(kept + rows, key=lambda r: order[r["section"]]):
+            writer.writerow(r)
+
+
+def main(argv=None) -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--sections", default=",".join(SECTIONS))
+    parser.add_argument("--runs", type=int, default=7, help="repetitions of fast timings")
+    parser.add_argument("--slow-runs", type=int, default=3, help="repetitions of slow timings")
+    args = parser.parse_args(argv)
+    sections = args.sections.split(",")
+    unknown = set(sections) - set(SECTIONS)
+    if unknown:
+        parser.error(f"--sections: {sorted(unknown)} not among {', '.join(SECTIONS)}")
+    if "direct" in sections and "solve" not in sections:
+        parser.error("--sections: direct is reported as a ratio to solve; run both")
+    state = {"params": Params(), "compiled": compile_model(), "cases": default_energies()}
+    runners = {
+        "solve": lambda: bench_solve(state, args.runs),
+        "direct": lambda: bench_direct(state, args.slow_runs),
+        "pipeline": lambda: bench_pipeline(state, args.slow_runs),
+        "sweep": lambda: bench_sweep(state, args.slow_runs),
+        "figures": lambda: bench_figures(state, args.slow_runs),
+    }
+    rows = []
+    for section in SECTIONS:
+        if section in sections:
+            print(f"[benchmarks] {section} ...", flush=True)
+            new = runners[section]()
+            for r in new:
+                print(f"  {r['item']} {r['case']}: {r['median_s']} s {r['detail']}", flush=True)
+            rows += new
+    write(rows, sections)
+    print(f"[benchmarks] wrote {OUT.relative_to(ROOT)}")
+
+
+if __name__ == "__main__":
+    main()
