@@ -126,3 +126,15 @@ def test_other_parameters_use_the_same_library(compiled):
     ref = solve(150.0, heavy, compiled=compiled, n_points=3, backend="scipy")
     assert res.success and ref.success
     assert abs(res.tf - ref.tf) <= BACKEND_AGREEMENT_TOL
+
+
+@pytest.mark.parametrize(("k", "E0", "most"), [(0.4, 1.0, 150), (0.0, 1.0, 330), (0.4, 10.0, 80)])
+def test_cold_start_cost_is_bounded(compiled, k, E0, most):
+    """Shots per cold start (deterministic, unlike seconds): measured 92, 215 and 51, plus half.
+
+    The constant-mass case k = 0 once took 895 shots: continuation steps oscillated across the
+    edge of the predictor's basin, each failure spending 15 Newton iterations.
+    """
+    res = solve(E0, Params(k=k), compiled=compiled, n_points=3)
+    assert res.success, res.message
+    assert res.nfev <= most

@@ -401,7 +401,11 @@ class Shooter:
         max_ratio: float = 1.5,
         min_ratio: float = 1.0 + 1e-6,
     ) -> ShootingResult:
-        """Follow the extremal from ``start`` to ``E0`` with a secant predictor in log E0."""
+        """Follow the extremal from ``start`` to ``E0`` with a secant predictor in log E0.
+
+        The step in log E0 (at most ``log(max_ratio)``) is halved when Newton fails and
+        lengthened by half after a step that converged in a few iterations.
+        """
         path = [start]
         current = start
         target = math.log(E0)
@@ -416,11 +420,12 @@ class Shooter:
                 prev = path[-2]
                 slope = (current.z - prev.z) / (log_e - math.log(prev.E0))
                 guess = current.z + slope * (math.log(e_next) - log_e)
-            result = self.newton(guess, e_next, maxiter=15)
+            result = self.newton(guess, e_next, maxiter=tol.CONTINUATION_NEWTON_ITER)
             if result.success:
                 path.append(result)
                 current = result
-                step = min(step * 1.5, math.log(max_ratio))
+                if result.nit <= tol.CONTINUATION_EASY_ITER:  # lengthen only easy steps
+                    step = min(step * 1.5, math.log(max_ratio))
             else:
                 step /= 2
                 if step < math.log(min_ratio):

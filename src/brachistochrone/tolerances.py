@@ -15,6 +15,15 @@ RESIDUAL_TOL = 1e-10
 #: cold start from the crude physical guess.
 MAX_NEWTON_ITER = 40
 
+#: Continuation in E0: a Newton solve from the secant predictor that has not converged after
+#: this many iterations is abandoned and the step halved (converging ones take 3-8 on the
+#: default and k = 0 ... 1 kg/s cases; a failing one used to spend 15 iterations with ~100
+#: line-search shots before the step was halved). The step grows only after solves that took
+#: at most CONTINUATION_EASY_ITER iterations, so it does not oscillate across the boundary
+#: of the predictor's basin.
+CONTINUATION_NEWTON_ITER = 10
+CONTINUATION_EASY_ITER = 4
+
 #: Relative forward-difference step of the shooting Jacobian: ~sqrt of the integration noise
 #: (1e-12 relative), so truncation and noise errors are balanced at ~1e-6.
 FD_STEP = 1e-6
