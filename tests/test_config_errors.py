@@ -1,8 +1,8 @@
 """Bad configurations are rejected before any job, with a message naming key, value and rule.
 
-Each bad configuration is tried twice: through ``snakemake -n`` in a copy of the repository
-(the message the user sees on stderr, and no traceback), and through
-:func:`brachistochrone.settings.check` directly.
+Each bad configuration is tried through :func:`brachistochrone.settings.check` directly, and
+18 of them also through ``snakemake -n`` in a copy of the repository (the message the user
+sees on stderr, no traceback, nothing written).
 """
 
 from __future__ import annotations
@@ -71,6 +71,18 @@ BAD_OVERRIDES = [
     ("params: null\n", "params = null is not allowed; allowed: a mapping with the keys M, m0, k"),
 ]
 
+#: Checked through settings.check only: each repeats a code path of another case above, and
+#: a run of snakemake costs ~2 s of the CI budget.
+SAME_PATH = {
+    "params: {m0: 0}\n",
+    "params: {R: 0.0}\n",
+    "params: {v_r: .nan}\n",
+    "solver: {atol: 1.0e-6}\n",
+    "energies: [10, '30']\n",
+    "params: null\n",
+}
+THROUGH_WORKFLOW = [case for case in BAD_OVERRIDES if case[0] not in SAME_PATH]
+
 #: (dotted key removed from config/config.yaml, the line the message must contain).
 MISSING = [
     ("params.g", "params.g is missing; required: a number > 0 (Gravitational acceleration"),
@@ -119,7 +131,7 @@ def repo(tmp_path_factory) -> Path:
 def rejections(repo, tmp_path_factory) -> dict:
     """``snakemake -n`` on every bad configuration, two at a time (parsing is serial)."""
     runs = {}
-    for i, (override, _) in enumerate(BAD_OVERRIDES):
+    for i, (override, _) in enumerate(THROUGH_WORKFLOW):
         runs[override] = (
             repo,
             ["-n", "--configfile", write_config(repo, override, f"bad{i}.yaml")],
@@ -147,7 +159,7 @@ def assert_rejected(run, expected: str) -> None:
 # -- through the workflow --------------------------------------------------------------------
 
 
-@pytest.mark.parametrize(("override", "expected"), BAD_OVERRIDES)
+@pytest.mark.parametrize(("override", "expected"), THROUGH_WORKFLOW)
 def test_workflow_rejects_bad_override(rejections, override, expected):
     assert_rejected(rejections[override], expected)
 
