@@ -425,6 +425,7 @@ def main(argv=None) -> None:
     parser.add_argument("--sections", default=",".join(SECTIONS))
     parser.add_argument("--runs", type=int, default=7, help="repetitions of fast timings")
     parser.add_argument("--slow-runs", type=int, default=3, help="repetitions of slow timings")
+    parser.add_argument("--direct-runs", type=int, default=3, help="repetitions of the baseline")
     args = parser.parse_args(argv)
     sections = args.sections.split(",")
     unknown = set(sections) - set(SECTIONS)
@@ -435,7 +436,7 @@ def main(argv=None) -> None:
     state = {"params": Params(), "compiled": compile_model(), "cases": default_energies()}
     runners = {
         "solve": lambda: bench_solve(state, args.runs),
-        "direct": lambda: bench_direct(state, args.slow_runs),
+        "direct": lambda: bench_direct(state, args.direct_runs),
         "pipeline": lambda: bench_pipeline(state, args.slow_runs),
         "sweep": lambda: bench_sweep(state, args.slow_runs),
         "figures": lambda: bench_figures(state, args.slow_runs),
