@@ -10,13 +10,14 @@ from pathlib import Path
 import yaml
 
 from brachistochrone.deps import package_sources as _closure
-from brachistochrone.settings import ConfigError, cases, check, report
+from brachistochrone import settings
+from brachistochrone.settings import ConfigError, cases, check
 
 SCHEMA = Path(workflow.basedir) / "workflow" / "schemas" / "config.schema.yaml"
 try:
     check(config, yaml.safe_load(SCHEMA.read_text()))
 except ConfigError as error:
-    sys.exit(report(error))
+    sys.exit(settings.report(error))
 
 MODEL = config["model"]
 # The default model writes where the paper's artifacts are expected; variants keep their own.

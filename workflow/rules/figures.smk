@@ -1,15 +1,25 @@
 # Figures 2-6 of the paper: each its own rule and script, drawn from the per-case tables only.
-from snakemake.io import report as in_report
-
 from brachistochrone.settings import case_key
-
-# common.smk's `report` (brachistochrone.settings) shadows Snakemake's; `in_report` is the
-# latter: it puts the PNGs with their captions into `snakemake --report`.
 
 # The cases of Figure 6. One that is not among `energies` is solved for the figure alone
 # (rules solve and analysis take any case key), so a configuration for Table 1 with other
 # energies stays valid.
 CENTRODE_CASES = [case_key(e) for e in config["figures"]["centrode_energies"]]
+
+# Every case the figures analyse; their per-case tables (and the extra Figure 6 solutions)
+# are intermediate artifacts that results/MANIFEST.sha256 must cover.
+ANALYSED_CASES = list(dict.fromkeys(CASES + CENTRODE_CASES))
+INTERMEDIATE += [
+    f"{RESULTS}/cases/E0={case}/{name}"
+    for case in ANALYSED_CASES
+    for name in ("reactions.csv", "kelley.csv", "centrodes.csv", "summary.json")
+]
+INTERMEDIATE += [
+    f"{RESULTS}/cases/E0={case}/{name}"
+    for case in CENTRODE_CASES
+    if case not in CASES
+    for name in ("solution.json", "trajectory.csv")
+]
 
 PAPER_FIGURES = [
     f"{FIGURES}/{name}.{ext}"
@@ -31,7 +41,7 @@ rule fig2_controls:
         tables=REACTION_TABLES,
     output:
         pdf=f"{FIGURES}/fig2_controls.pdf",
-        png=in_report(
+        png=report(
             f"{FIGURES}/fig2_controls.png",
             caption="../report/fig2_controls.rst",
             category="Figures 2-6",
@@ -51,7 +61,7 @@ rule fig3_reactions:
         tables=REACTION_TABLES,
     output:
         pdf=f"{FIGURES}/fig3_reactions.pdf",
-        png=in_report(
+        png=report(
             f"{FIGURES}/fig3_reactions.png",
             caption="../report/fig3_reactions.rst",
             category="Figures 2-6",
@@ -71,7 +81,7 @@ rule fig4_friction:
         tables=REACTION_TABLES,
     output:
         pdf=f"{FIGURES}/fig4_friction.pdf",
-        png=in_report(
+        png=report(
             f"{FIGURES}/fig4_friction.png",
             caption="../report/fig4_friction.rst",
             category="Figures 2-6",
@@ -91,7 +101,7 @@ rule fig5_kelley:
         tables=KELLEY_TABLES,
     output:
         pdf=f"{FIGURES}/fig5_kelley.pdf",
-        png=in_report(
+        png=report(
             f"{FIGURES}/fig5_kelley.png",
             caption="../report/fig5_kelley.rst",
             category="Figures 2-6",
@@ -111,7 +121,7 @@ rule fig6_centrodes:
         tables=[f"{RESULTS}/cases/E0={c}/centrodes.csv" for c in CENTRODE_CASES],
     output:
         pdf=f"{FIGURES}/fig6_centrodes.pdf",
-        png=in_report(
+        png=report(
             f"{FIGURES}/fig6_centrodes.png",
             caption="../report/fig6_centrodes.rst",
             category="Figures 2-6",
