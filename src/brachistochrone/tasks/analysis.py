@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-from pathlib import Path
-
 from ..analysis import GridSettings, analyse
 from ..compiled import load_model
 from ..params import Params
@@ -16,7 +14,7 @@ def _write_columns(path, columns: dict) -> None:
 
 
 def analysis_task(
-    solution_json, code, grid: dict, reactions_csv, kelley_csv, centrodes_csv, summary_json, log
+    solution_json, code, grid: dict, reactions_csv, kelley_csv, centrodes_csv, summary_json
 ) -> None:
     """Rebuild the case from its stored solution, sample it finely, write tables and summary.
 
@@ -33,10 +31,10 @@ def analysis_task(
     _write_columns(centrodes_csv, data.centrodes)
     write_json(data.summary, summary_json)
     s, k = data.summary, data.summary["kelley"]
-    Path(log).write_text(
+    print(
         f"case E0={case}: {s['samples']} samples on [0, {s['tf']!r}] s\n"
         f"min F_N = {s['F_N_min']!r} N at t = {s['t_F_N_min']!r} s\n"
         f"max |F_T|/F_N = {s['mu_max']!r} at t = {s['t_mu_max']!r} s\n"
         f"Kelley: positive definite = {k['positive_definite']}, min eigenvalue "
-        f"{k['eig_min']!r} at t = {k['t_eig_min']!r} s\n"
+        f"{k['eig_min']!r} at t = {k['t_eig_min']!r} s",
     )

@@ -16,7 +16,7 @@ def table1_task(solutions, csv_out, md_out, tex_out) -> None:
     Path(tex_out).write_text(table.format_latex(rows))
 
 
-def compare_task(solutions, paper_csv, csv_out, log) -> None:
+def compare_task(solutions, paper_csv, csv_out) -> None:
     """Diff regenerated Table 1 against the printed one; raise if any cell is off."""
     rows = [table.row_from_record(read_json(p)) for p in solutions]
     cells = table.compare(rows, table.read_paper_table(paper_csv))
@@ -45,7 +45,6 @@ def compare_task(solutions, paper_csv, csv_out, log) -> None:
     n_pass = sum(c.passed for c in cells)
     lines.append(f"{n_pass} passed, {len(cells) - n_pass} failed")
     text = "\n".join(lines) + "\n"
-    Path(log).write_text(text)
     print(text, end="")
     if n_pass != len(cells):
         raise SystemExit(
