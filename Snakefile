@@ -15,6 +15,8 @@ include: "workflow/rules/analysis.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/manifest.smk"
 include: "workflow/rules/study.smk"
+include: "workflow/rules/audit.smk"
+include: "workflow/rules/direct.smk"
 
 
 rule all:
@@ -22,5 +24,6 @@ rule all:
         TABLE1,
         PAPER_FIGURES,
         CLAIMS,
+        AUDIT,
         f"{RESULTS}/table1_vs_paper.csv" if COMPARE else [],
         MANIFEST,

@@ -56,3 +56,9 @@ figures:
 study:
   energies: [60, 150]  # [J], eq. (12)
   k: [0.2, 0.4]        # [kg/s], eq. (1); replaces params.k in each study job
+
+# Energy sweep (rule sweep, part of the default run): t_f, final velocities, min_t F_N and
+# max_t |F_T|/F_N on a uniform grid from low to the computed critical energy, by continuation.
+sweep:
+  low: 1.0      # [J], eq. (12)
+  points: 100   # grid points, both ends included

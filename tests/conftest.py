@@ -99,3 +99,16 @@ def small_run(snapshot, tmp_path_factory):
     proc = snakemake(repo, "--configfile", config)
     assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
     return repo
+
+#: Ratios of costate components at t0 that the singular surface fixes exactly (R^2 or 1):
+#: the costates come from an integration at rtol = 1e-12, so ~1e-10 relative; 1e-8 allowed.
+TRANSVERSALITY_TOL = 1e-8
+
+#: Direct method on the particle brachistochrone: its mesh refinement stops when t_f changes by
+#: at most direct.TF_TOL = 1e-7 s between levels; the remaining discretisation error is of that
+#: size, so 1e-6 s (ten times) is "matched to mesh accuracy".
+DIRECT_TF_TOL = 1e-6
+
+#: Final velocities of the direct method: the minimum time does not depend on them to first
+#: order (v(t_f) = 0, eq. 36), so the NLP fixes them only weakly; ~1e-3 measured at 1e-7 in t_f.
+DIRECT_VELOCITY_TOL = 5e-3

@@ -127,3 +127,13 @@ properties:
         default: [0.2, 0.4]
         description: Mass rates k [kg/s] of eq. (1) of the study, each replacing params.k.
         items: {type: number, minimum: 0}
+  sweep:
+    type: object
+    description: >-
+      Energy sweep (rule sweep): a uniform grid of E0 from low to the computed critical
+      energy, solved by continuation in one job.
+    additionalProperties: false
+    required: [low, points]
+    properties:
+      low: {type: number, exclusiveMinimum: 0, default: 1.0, description: "Lowest energy of the sweep [J], eq. (12); below the critical energy."}
+      points: {type: integer, minimum: 2, maximum: 100000, default: 100, description: "Grid points, both ends included [-]."}

@@ -1,0 +1,7 @@
+"""Figure of the energy sweep (rule sweep_figure)."""
+
+from brachistochrone.tasks.sweep import sweep_figure_task
+
+snakemake = globals()["snakemake"]
+out = snakemake.output
+sweep_figure_task(snakemake.input.table, snakemake.input.solutions, out.pdf, out.png)
