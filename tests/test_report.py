@@ -131,6 +131,7 @@ def test_report_rule_fails_on_missing_number(inputs, tmp_path):
         + "\n".join(lines)
         + f"\n        figures={figures!r},\n        captions={captions!r},\n"
         + "    output:\n        'REPLICATION.md',\n"
+        + "    log:\n        'report.log',\n"
         + f"    script:\n        {str(script)!r}\n"
     )
     proc = subprocess.run(
@@ -142,4 +143,5 @@ def test_report_rule_fails_on_missing_number(inputs, tmp_path):
     )
     assert proc.returncode != 0
     assert "MissingNumber" in proc.stderr and "tf_direct" in proc.stderr
+    assert "tf_direct" in (tmp_path / "report.log").read_text()
     assert not (tmp_path / "REPLICATION.md").exists()

@@ -31,14 +31,15 @@ MESH_COLUMNS = (
 AGREE_TOL = 1e-6
 
 
-def direct_task(case, model, physical, boundary, critical_json, json_out, mesh_out, log) -> None:
-    """Solve one case by the direct method with mesh refinement; write its record and table."""
+def direct_task(case, model, physical, boundary, critical_json, json_out, mesh_out) -> None:
+    """Solve one case by the direct method with mesh refinement; write its record and table.
+
+    Each refinement level is printed as it is solved (the rule's log)."""
     params = make_params(model, physical, boundary)
     E0 = read_json(critical_json)["E0c"] if case == CRITICAL else float(case)
     problem = disk_problem(E0, params)
-    with Path(log).open("w") as fh:
-        run = refine(problem, progress=lambda row: print(row, file=fh, flush=True))
-        print(run.message, file=fh)
+    run = refine(problem, progress=lambda row: print(row, flush=True))
+    print(run.message)
     write_table(mesh_out, MESH_COLUMNS, [[r[c] for c in MESH_COLUMNS] for r in run.levels])
     sol = run.solution
     p0 = sol.x[4:, 0]
