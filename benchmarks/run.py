@@ -40,6 +40,7 @@ import json
 import math
 import os
 import re
+import resource
 import shutil
 import statistics
 import subprocess
@@ -256,16 +257,24 @@ def copy_repo(target: Path) -> Path:
     return target
 
 
-def run_snakemake(repo: Path, cache: Path, *args) -> float:
+def run_snakemake(repo: Path, cache: Path, *args) -> tuple[float, float]:
+    """Wall-clock and CPU seconds (user + system, all processes) of one snakemake run.
+
+    The CPU time does not depend on what else the machine runs: on 2 idle cores the wall time
+    of a well-parallelised run approaches half of it.
+    """
     env = dict(os.environ, PYTHONPATH=str(repo / "src"), BRACHISTOCHRONE_CACHE=str(cache))
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
     start = time.perf_counter()
     proc = subprocess.run(
         [str(SNAKEMAKE), *args], cwd=repo, env=env, capture_output=True, text=True
     )
     elapsed = time.perf_counter() - start
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
     if proc.returncode != 0:
         raise RuntimeError(f"snakemake {' '.join(args)} failed:\n{proc.stderr[-3000:]}")
-    return elapsed
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    return elapsed, cpu
 
 
 def clean(repo: Path) -> None:
@@ -282,11 +291,18 @@ def bench_pipeline(state: dict, runs: int) -> list[dict]:
             cache = Path(tmp) / f"cache{i}"  # a fresh machine compiles the C code once
             full.append(run_snakemake(repo, cache, "-j2"))
             noop.append(run_snakemake(repo, cache, "-j2"))
-    stat = lambda xs: (statistics.median(xs), min(xs), max(xs))  # noqa: E731
-    return [
-        row("pipeline", "snakemake -j2 from clean (full replication)", "", runs, stat(full)),
-        row("pipeline", "snakemake -j2 no-op rerun", "", runs, stat(noop)),
-    ]
+    rows = []
+    for item, samples in (
+        ("snakemake -j2 from clean (full replication)", full),
+        ("snakemake -j2 no-op rerun", noop),
+    ):
+        wall = [w for w, _ in samples]
+        cpu = statistics.median(c for _, c in samples)
+        stats = (statistics.median(wall), min(wall), max(wall))
+        load = os.getloadavg()[0]
+        detail = f"CPU {cpu:.1f} s (user + system, median); load average {load:.1f} after"
+        rows.append(row("pipeline", item, "", runs, stats, detail=detail))
+    return rows
 
 
 # -- (d) sweep -------------------------------------------------------------------------------
@@ -365,7 +381,7 @@ def job_times(repo: Path, rules) -> dict:
     return out
 
 
-def bench_figures(state: dict, runs: int) -> list[dict]:
+def bench_figures(state: dict, runs: int, sizes=FIGURE_CASES) -> list[dict]:
     rules = figure_rules()
     base = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
     centrodes = base.get("figures", {}).get("centrode_energies", [])
@@ -373,7 +389,7 @@ def bench_figures(state: dict, runs: int) -> list[dict]:
     with tempfile.TemporaryDirectory() as tmp:
         repo = copy_repo(Path(tmp) / "repo")
         cache = Path(tmp) / "cache"
-        for n in FIGURE_CASES:
+        for n in sizes:
             clean(repo)
             config = dict(base, energies=energies_for(n, centrodes))
             if "figures" in config:
@@ -381,7 +397,7 @@ def bench_figures(state: dict, runs: int) -> list[dict]:
                 config["figures"] = dict(config["figures"], centrode_energies=shown)
             path = repo / "config" / f"bench_{n}.yaml"
             path.write_text(yaml.safe_dump(config, sort_keys=False))
-            run_snakemake(repo, cache, "-j2", "--configfile", str(path), *rules)
+            run_snakemake(repo, cache, *rules, "-j2", "--configfile", str(path))
             samples = {rule: [] for rule in rules}
             for _ in range(runs):
                 forced = ("--configfile", str(path), "--forcerun", *rules, "--", *rules)
@@ -426,6 +442,9 @@ def main(argv=None) -> None:
     parser.add_argument("--runs", type=int, default=7, help="repetitions of fast timings")
     parser.add_argument("--slow-runs", type=int, default=3, help="repetitions of slow timings")
     parser.add_argument("--direct-runs", type=int, default=3, help="repetitions of the baseline")
+    parser.add_argument(
+        "--figure-cases", default=",".join(map(str, FIGURE_CASES)), help="case counts"
+    )
     args = parser.parse_args(argv)
     sections = args.sections.split(",")
     unknown = set(sections) - set(SECTIONS)
@@ -439,9 +458,11 @@ def main(argv=None) -> None:
         "direct": lambda: bench_direct(state, args.direct_runs),
         "pipeline": lambda: bench_pipeline(state, args.slow_runs),
         "sweep": lambda: bench_sweep(state, args.slow_runs),
-        "figures": lambda: bench_figures(state, args.slow_runs),
+        "figures": lambda: bench_figures(
+            state, args.slow_runs, [int(n) for n in args.figure_cases.split(",")]
+        ),
     }
-    rows = []
+    rows, done = [], []
     for section in SECTIONS:
         if section in sections:
             print(f"[benchmarks] {section} ...", flush=True)
@@ -449,7 +470,8 @@ def main(argv=None) -> None:
             for r in new:
                 print(f"  {r['item']} {r['case']}: {r['median_s']} s {r['detail']}", flush=True)
             rows += new
-    write(rows, sections)
+            done.append(section)
+            write(rows, done)  # after each section: a later failure keeps the earlier rows
     print(f"[benchmarks] wrote {OUT.relative_to(ROOT)}")
 
 
