@@ -224,7 +224,7 @@ def _direct_section(inputs) -> list[str]:
         "## Independent direct method (Radau collocation + IPOPT, no costates)",
         "",
         "| model | case | t_f direct [s] | t_f indirect [s] | difference [s] | verdict | "
-        "mesh levels / intervals | converged | run time [s] |",
+        "mesh levels / intervals | t_f converged | run time [s] |",
         "|---|---|---:|---:|---:|---|---|---|---:|",
     ]
     for r in d.rows:
@@ -319,6 +319,11 @@ def _sweep_section(inputs) -> list[str]:
 
 def _units_section(inputs) -> list[str]:
     crit = _json(inputs["critical"])
+    s = Table(inputs["sweep"])
+    last, before = s.rows[-1], s.rows[-2]
+    slope = (s.number(last, "tf") - s.number(before, "tf")) / (
+        s.number(last, "E0") - s.number(before, "E0")
+    )
     t = Table(inputs["table1_vs_paper"])
     row7 = t.where(case="critical")
     e_row = t.one(case="critical", cell="E0")
@@ -331,7 +336,12 @@ def _units_section(inputs) -> list[str]:
         f"the replication uses k = {k:g} kg/s, with which Table 1 reproduces as above.",
         f"- Row 7 is printed at E0 = {t.text(e_row, 'paper')} J. The computed critical energy "
         f"is {_get(crit, 'E0c', inputs['critical']):.7f} J (`{inputs['critical']}`); solved "
-        f"there, every cell of row 7 is within {worst:.3f} units of the printed last digit, so "
-        "the row was computed at the critical energy rounded to the printed digits.",
+        f"there, every cell of row 7 is within {worst:.3f} units of the printed last digit. "
+        f"The printed digits cannot tell E0c from {t.text(e_row, 'paper')} J: near E0c "
+        f"dt_f/dE0 = {slope:.4g} s/J (`{s.path}`), so the difference of "
+        f"{float(t.text(e_row, 'paper')) - _get(crit, 'E0c', inputs['critical']):.3g} J moves "
+        f"t_f by {abs(slope * (float(t.text(e_row, 'paper')) - crit['E0c'])):.2g} s, a fraction "
+        "of the last printed digit: row 7 was computed at the critical energy, to the "
+        "precision printed.",
         "",
     ]

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import csv
 import math
+import time
 from pathlib import Path
 
 import numpy as np
@@ -38,7 +39,9 @@ def direct_task(case, model, physical, boundary, critical_json, json_out, mesh_o
     params = make_params(model, physical, boundary)
     E0 = read_json(critical_json)["E0c"] if case == CRITICAL else float(case)
     problem = disk_problem(E0, params)
+    start = time.perf_counter()
     run = refine(problem, progress=lambda row: print(row, flush=True))
+    seconds = time.perf_counter() - start
     print(run.message)
     write_table(mesh_out, MESH_COLUMNS, [[r[c] for c in MESH_COLUMNS] for r in run.levels])
     sol = run.solution
@@ -55,7 +58,7 @@ def direct_task(case, model, physical, boundary, critical_json, json_out, mesh_o
             "message": run.message,
             "levels": len(run.levels),
             "intervals": sol.n_intervals,
-            "seconds": float(sum(r["seconds"] for r in run.levels)),
+            "seconds": seconds,
             "p_initial": [float(v) for v in p0],
             "spin_share_initial": float(R2p3 / (p0[0] ** 2 + p0[1] ** 2 + R2p3)),
             "p_final": [float(v) for v in sol.x[4:, -1]],
