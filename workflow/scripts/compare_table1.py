@@ -6,6 +6,4 @@ from brachistochrone.tasks.table1 import compare_task
 snakemake = globals()["snakemake"]
 
 with logged(snakemake.log[0]):
-    compare_task(
-        snakemake.input.solutions, snakemake.input.paper, snakemake.output[0]
-    )
+    compare_task(snakemake.input.solutions, snakemake.input.paper, snakemake.output[0])
