@@ -3,21 +3,17 @@
 from __future__ import annotations
 
 import csv
-import os
-import shutil
 import subprocess
-import sys
 from pathlib import Path
 
 import matplotlib
+import pipeline
 import pytest
 
 from brachistochrone import plotting
 from brachistochrone.analysis import CENTRODE_COLUMNS, KELLEY_COLUMNS, REACTION_COLUMNS
 from brachistochrone.tasks import figures
 
-ROOT = Path(__file__).resolve().parents[1]
-SNAKEMAKE = Path(sys.executable).with_name("snakemake")
 FIGURES = ("fig2_controls", "fig3_reactions", "fig4_friction", "fig5_kelley", "fig6_centrodes")
 
 SMALL = """\
@@ -34,34 +30,12 @@ figures: {centrode_energies: [90, 150]}
 """
 
 
-def copy_repo(dest: Path) -> Path:
-    """The tracked and untracked-but-not-ignored files of the repository (no results)."""
-    names = subprocess.run(
-        ["git", "ls-files", "-co", "--exclude-standard"],
-        cwd=ROOT,
-        capture_output=True,
-        text=True,
-        check=True,
-    ).stdout.split()
-    for name in names:
-        if (ROOT / name).is_file():
-            (dest / name).parent.mkdir(parents=True, exist_ok=True)
-            shutil.copy2(ROOT / name, dest / name)
-    return dest
-
-
 def snakemake(repo: Path, *args: str) -> subprocess.CompletedProcess:
     """Run snakemake in ``repo`` on the small config (``--configfile`` last: it takes a list).
 
     The jobs import the copy's package (``PYTHONPATH``), not the repository's editable install.
     """
-    return subprocess.run(
-        [str(SNAKEMAKE), "-j2", *args, "--configfile", "small.yaml"],
-        cwd=repo,
-        env={**os.environ, "PYTHONPATH": str(repo / "src")},
-        capture_output=True,
-        text=True,
-    )
+    return pipeline.snakemake(repo, *args, "--configfile", "small.yaml")
 
 
 def outputs(name):
@@ -70,7 +44,7 @@ def outputs(name):
 
 @pytest.fixture(scope="module")
 def figure_run(tmp_path_factory):
-    repo = copy_repo(tmp_path_factory.mktemp("figures"))
+    repo = pipeline.copy_repo(tmp_path_factory.mktemp("figures"))
     (repo / "small.yaml").write_text(SMALL)
     targets = [f for name in FIGURES for f in outputs(name)] + ["results/claims.csv"]
     proc = snakemake(repo, *targets)
@@ -150,7 +124,7 @@ def test_style_stays_local(figure_run, tmp_path):
 
 
 def test_centrode_case_outside_energies_is_solved_for_figure_6(tmp_path):
-    repo = copy_repo(tmp_path)
+    repo = pipeline.copy_repo(tmp_path)
     small = SMALL.replace("centrode_energies: [90, 150]", "centrode_energies: [95]")
     (repo / "small.yaml").write_text(small)
     proc = snakemake(repo, "-n", "paper_figures/fig6_centrodes.pdf")

@@ -4,41 +4,20 @@ from __future__ import annotations
 
 import csv
 import json
-import shutil
 import subprocess
-import sys
 from pathlib import Path
 
+import pipeline
 import pytest
-
-ROOT = Path(__file__).resolve().parents[1]
-SNAKEMAKE = Path(sys.executable).with_name("snakemake")
-
-
-def copy_repo(dest: Path) -> Path:
-    """Copy the tracked and untracked-but-not-ignored files (no results) into ``dest``."""
-    files = subprocess.run(
-        ["git", "ls-files", "-co", "--exclude-standard"],
-        cwd=ROOT,
-        capture_output=True,
-        text=True,
-        check=True,
-    ).stdout.split()
-    for name in files:
-        src = ROOT / name
-        if src.is_file():
-            (dest / name).parent.mkdir(parents=True, exist_ok=True)
-            shutil.copy2(src, dest / name)
-    return dest
 
 
 def run(cwd: Path, *args: str) -> subprocess.CompletedProcess:
-    return subprocess.run([str(SNAKEMAKE), "-j2", *args], cwd=cwd, capture_output=True, text=True)
+    return pipeline.snakemake(cwd, *args)
 
 
 @pytest.fixture(scope="module")
 def default_run(tmp_path_factory):
-    repo = copy_repo(tmp_path_factory.mktemp("default"))
+    repo = pipeline.copy_repo(tmp_path_factory.mktemp("default"))
     proc = run(repo)
     assert proc.returncode == 0, proc.stderr[-3000:]
     return repo, proc
@@ -73,7 +52,7 @@ def test_second_run_does_nothing(default_run):
 
 
 def test_other_energies_build_the_table_alone(tmp_path):
-    repo = copy_repo(tmp_path)
+    repo = pipeline.copy_repo(tmp_path)
     (repo / "my.yaml").write_text("energies: [150, 12.5]\n")
     proc = run(repo, "paper_figures/table1.csv", "--configfile", "my.yaml")
     assert proc.returncode == 0, proc.stderr[-3000:]
