@@ -46,19 +46,6 @@ def _reset_matplotlib():
 REINTEGRATION_TOL = 1e-8
 
 
-#: Native (C) and scipy DOP853 take the same steps with the same tableau; their end states and
-#: dense outputs differ only by summation order: measured 2e-14, allowed 1e-12.
-NATIVE_SCIPY_TOL = 1e-12
-
-#: Variational Jacobian against central differences with h = 1e-5 |z|: truncation ~h^2 |r'''|
-#: and integration noise ~1e-14 / h leave ~1e-8 relative; 1e-6 of the largest entry.
-JACOBIAN_FD_TOL = 1e-6
-
-#: Both backends converge to residuals <= 1e-10 with differently computed Jacobians: their
-#: roots agree to ~1e-12 in t_f and p(t_f); 1e-9 is the stability promise of the replication.
-BACKEND_AGREEMENT_TOL = 1e-9
-
-
 #: K of eq. (39) is symmetric by the Jacobi identity; the generated entries K12 and K21 are two
 #: different cse'd expressions, equal to round-off amplified by cancellation: measured <= 4e-10
 #: relative along the solved cases.
@@ -99,6 +86,19 @@ def small_run(snapshot, tmp_path_factory):
     proc = snakemake(repo, "--configfile", config)
     assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
     return repo
+
+
+#: Native (C) and scipy DOP853 take the same steps with the same tableau; their end states and
+#: dense outputs differ only by summation order: measured 2e-14, allowed 1e-12.
+NATIVE_SCIPY_TOL = 1e-12
+
+#: Variational Jacobian against central differences with h = 1e-5 |z|: truncation ~h^2 |r'''|
+#: and integration noise ~1e-14 / h leave ~1e-8 relative; 1e-6 of the largest entry.
+JACOBIAN_FD_TOL = 1e-6
+
+#: Both backends converge to residuals <= 1e-10 with differently computed Jacobians: their
+#: roots agree to ~1e-12 in t_f and p(t_f); 1e-9 is the stability promise of the replication.
+BACKEND_AGREEMENT_TOL = 1e-9
 
 #: Ratios of costate components at t0 that the singular surface fixes exactly (R^2 or 1):
 #: the costates come from an integration at rtol = 1e-12, so ~1e-10 relative; 1e-8 allowed.
