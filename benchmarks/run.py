@@ -22,7 +22,8 @@ direct
     shooting solve, and its t_f difference from the shooting t_f.
 pipeline
     (c) ``snakemake -j2`` from clean in a temporary copy of the repository (fresh compile cache),
-    then a no-op rerun.
+    then a no-op rerun; and from clean for the paper's artifacts alone (Table 1, Figures 2-6),
+    without the audit that the default target adds. Wall and CPU time.
 sweep
     (d) 200 energies in [1, 203.3] J in one process: one cold start, then continuation from
     each solution to the next, with the dense trajectory of each; and the same grid through
@@ -283,7 +284,9 @@ def clean(repo: Path) -> None:
 
 
 def bench_pipeline(state: dict, runs: int) -> list[dict]:
-    full, noop = [], []
+    full, noop, paper = [], [], []
+    # The paper's artifacts alone: Table 1 with its diff, Figures 2-6 (no audit, no manifest).
+    paper_targets = ["table1", "compare_table1", *figure_rules()]
     with tempfile.TemporaryDirectory() as tmp:
         repo = copy_repo(Path(tmp) / "repo")
         for i in range(runs):
@@ -291,10 +294,13 @@ def bench_pipeline(state: dict, runs: int) -> list[dict]:
             cache = Path(tmp) / f"cache{i}"  # a fresh machine compiles the C code once
             full.append(run_snakemake(repo, cache, "-j2"))
             noop.append(run_snakemake(repo, cache, "-j2"))
+            clean(repo)
+            paper.append(run_snakemake(repo, Path(tmp) / f"paper{i}", *paper_targets, "-j2"))
     rows = []
     for item, samples in (
-        ("snakemake -j2 from clean (full replication)", full),
+        ("snakemake -j2 from clean (full replication, default target)", full),
         ("snakemake -j2 no-op rerun", noop),
+        ("snakemake -j2 from clean, paper artifacts only (Table 1, Figures 2-6)", paper),
     ):
         wall = [w for w, _ in samples]
         cpu = statistics.median(c for _, c in samples)
