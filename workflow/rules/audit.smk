@@ -1,7 +1,5 @@
 # Audit of the paper: the other model variant, transversality at t0, the energy sweep, and the
 # generated replication report. Cheap rules: part of the default run.
-from snakemake.io import report as in_report
-
 from brachistochrone.model import MODELS
 
 # The variant not configured, solved at the same energies for the comparison (variants.csv).
@@ -30,6 +28,8 @@ VARIANT_TRAJECTORIES = [f"{VARIANT}/cases/E0={c}/trajectory.csv" for c in CASES]
 
 INTERMEDIATE += [VARIANT_CODE, f"{VARIANT}/derivation/derivation.md"]
 INTERMEDIATE += [*VARIANT_SOLUTIONS, *VARIANT_TRAJECTORIES]
+# The sweep runs up to the critical energy, which is computed even if no case asks for it.
+INTERMEDIATE += [f"{RESULTS}/critical_energy.json"]
 
 
 rule derive_variant:
@@ -39,7 +39,7 @@ rule derive_variant:
         code=VARIANT_CODE,
         doc=f"{VARIANT}/derivation/derivation.md",
     log:
-        f"{VARIANT}/logs/derive.log",
+        f"{RESULTS}/logs/variants/{OTHER_MODEL}/derive.log",
     conda:
         "../envs/replication.yaml"
     params:
@@ -57,7 +57,7 @@ rule solve_variant:
         solution=f"{VARIANT}/cases/E0={{case}}/solution.json",
         trajectory=f"{VARIANT}/cases/E0={{case}}/trajectory.csv",
     log:
-        f"{VARIANT}/logs/solve_E0={{case}}.log",
+        f"{RESULTS}/logs/variants/{OTHER_MODEL}/solve_E0={{case}}.log",
     conda:
         "../envs/replication.yaml"
     params:
@@ -76,7 +76,7 @@ rule critical_energy_variant:
     output:
         f"{VARIANT}/critical_energy.json",
     log:
-        f"{VARIANT}/logs/critical_energy.log",
+        f"{RESULTS}/logs/variants/{OTHER_MODEL}/critical_energy.log",
     conda:
         "../envs/replication.yaml"
     params:
@@ -144,7 +144,7 @@ rule sweep_figure:
         solutions=SOLUTIONS,
     output:
         pdf=f"{FIGURES}/sweep_energy.pdf",
-        png=in_report(
+        png=report(
             f"{FIGURES}/sweep_energy.png",
             caption="../report/sweep_energy.rst",
             category="Audit",
