@@ -94,7 +94,10 @@ def test_static_closure_is_what_python_imports(script):
         check=True,
     ).stdout.split()
     runtime = sorted(str(Path(f).resolve().relative_to(ROOT)) for f in loaded)
-    assert closure(script.relative_to(ROOT)) == runtime
+    # The static closure also holds the imports made inside functions (loaded when the task
+    # runs, not at import), so it may be larger; it must never miss a module Python loads.
+    missing = set(runtime) - set(closure(script.relative_to(ROOT)))
+    assert not missing, f"{script.name} loads {sorted(missing)} that its package input lacks"
 
 
 def test_closure_refuses_lazily_loaded_names(tmp_path):
@@ -196,13 +199,13 @@ def test_changed_solver_parameter_reruns_the_solves(finished):
         finished, SMALL_CONFIG.replace("trajectory_points: 201", "trajectory_points: 101")
     )
     direct = triggered_by(jobs, "Params have changed")
-    assert direct == {"solve", "provenance"}, out[-3000:]
+    assert direct == {"solve", "solve_variant", "provenance"}, out[-3000:]
     assert "derive" not in jobs
     assert_rest_is_downstream(jobs, direct)
 
 
 def test_changed_unused_parameter_reruns_only_the_provenance(finished):
-    """No case is "critical", so the search settings reach no job but the record's hash."""
-    jobs, out = plan(finished, SMALL_CONFIG + "critical: {growth: 1.06}\n")
+    """The study grid reaches no job of the default run but the record's hash."""
+    jobs, out = plan(finished, SMALL_CONFIG + "study: {energies: [60, 150], k: [0.2, 0.3]}\n")
     assert triggered_by(jobs, "Params have changed") == {"provenance"}, out[-3000:]
     assert set(jobs) == {"provenance", "manifest"}
