@@ -24,8 +24,6 @@ MODEL = config["model"]
 RESULTS = "results" if MODEL == "as_printed" else f"results/{MODEL}"
 FIGURES = "paper_figures" if MODEL == "as_printed" else f"paper_figures/{MODEL}"
 CASES = cases(config)
-# Every package source (too many for an input; use package_sources(script) below).
-PACKAGE = sorted(str(p) for p in Path("src/brachistochrone").rglob("*.py"))
 CODE = f"{RESULTS}/derivation/reduced.py"
 TABLE1 = [f"{FIGURES}/table1.{ext}" for ext in ("csv", "md", "tex")]
 # The diff against the printed Table 1 is meaningful for the paper's model only.
