@@ -8,9 +8,11 @@ import sympy as sp
 from conftest import FD_REL_TOL, INVARIANT_TOL
 from scipy.integrate import solve_ivp
 
-from brachistochrone import solve
+from brachistochrone.compiled import compile_model
 from brachistochrone.derivation import derive, poisson
 from brachistochrone.model import MODELS, build
+from brachistochrone.params import Params
+from brachistochrone.shooting import solve
 
 #: A generic reduced state (not on any solution) for pointwise identities.
 Y_GENERIC = [0.1, -0.05, 0.4, 0.2, 0.6, 0.9, 1.3, 0.35, 0.02]
@@ -104,10 +106,13 @@ def test_singular_control_annuls_second_derivative(compiled, params):
     assert np.all(np.abs(second) <= FD_REL_TOL * scale)
 
 
-def test_invariants_along_full_canonical_system(compiled, params):
+@pytest.mark.parametrize("model", MODELS)
+def test_invariants_along_full_canonical_system(model):
     """Integrate the full 14-dim system from t_f: H^a, {H^a, H0}, H stay at round-off."""
+    params = Params(model=model)
+    compiled = compile_model(model)
     par = params.physical
-    res = solve(150.0, params)
+    res = solve(150.0, params, compiled=compiled)
     assert res.success
     yf = res.sol(res.tf)
     x, psi = full_state(compiled, yf, par)

@@ -5,11 +5,8 @@ from __future__ import annotations
 import json
 import re
 
-import numpy as np
 import pytest
 import sympy as sp
-from conftest import INVARIANT_TOL
-from scipy.integrate import solve_ivp
 
 from brachistochrone import Params, solve
 from brachistochrone.compiled import compile_model
@@ -37,30 +34,6 @@ def test_consistent_control_moment_acts_through_rotational_inertia():
     M, m0, k, _, R, _ = m.par
     W = M + 2 * (m0 - k * m.x[3])
     assert sp.simplify(sp.diff(m.f[6], u1) + m.x[4] / (m.x[6] * W * R**2)) == 0
-
-
-def test_consistent_invariants_along_extremal(consistent):
-    """H^a, {H^a, H0} and H stay zero along the consistent extremal (full canonical system)."""
-    params = Params(model="consistent")
-    par = params.physical
-    res = solve(45.0, params, compiled=consistent)
-    assert res.success, res.message
-    yf = res.sol(res.tf)
-    lam1, lam2, v1, v2 = consistent.scalar.costates(list(yf), par)
-    z_f = list(yf[:7]) + [lam1, lam2, yf[7], 0.0, v1, v2, yf[8]]
-    sol = solve_ivp(
-        lambda t, z: consistent.scalar.full_rhs(t, z.tolist(), par),
-        (res.tf, 0.0),
-        z_f,
-        method="DOP853",
-        rtol=1e-12,
-        atol=1e-12,
-        dense_output=True,
-    )
-    t = np.linspace(0.0, res.tf, 101)
-    inv = np.array([consistent.scalar.invariants(list(sol.sol(s)), par) for s in t])
-    assert np.max(np.abs(inv)) <= INVARIANT_TOL
-    assert np.max(np.abs(sol.sol(t)[:7] - res.sol(t)[:7])) <= INVARIANT_TOL
 
 
 def test_consistent_shooting_and_terminal_condition(consistent):
