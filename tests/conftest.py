@@ -8,8 +8,8 @@ matplotlib.use("Agg")
 
 import pytest  # noqa: E402
 
-from brachistochrone.compiled import compile_model  # noqa: E402
-from brachistochrone.params import Params  # noqa: E402
+from brachistochrone.core.params import Params  # noqa: E402
+from brachistochrone.symbolic.compile import compile_model  # noqa: E402
 
 #: Invariants of the singular arc (H^a, {H^a, H0}, H) along an integrated extremal: the
 #: integration runs at rtol = 1e-12, so they may drift to ~1e-9 relative over a trajectory.

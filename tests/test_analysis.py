@@ -5,16 +5,17 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from brachistochrone.analysis import (
+from brachistochrone.api import solve
+from brachistochrone.postprocess.analysis import (
     CENTRODE_COLUMNS,
     KELLEY_COLUMNS,
     REACTION_COLUMNS,
     GridSettings,
     analyse,
 )
-from brachistochrone.centrodes import fixed_centrode_velocity
-from brachistochrone.sampling import locate_maximum, refine
-from brachistochrone.shooting import solve
+from brachistochrone.postprocess.extrema import locate_maximum
+from brachistochrone.postprocess.kinematics import fixed_centrode_velocity
+from brachistochrone.postprocess.sampling import refine
 
 #: Refinement bounds hold exactly by construction; the float comparison allows one ulp.
 ULP = 1e-12

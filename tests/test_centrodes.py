@@ -7,16 +7,17 @@ import pytest
 import sympy as sp
 from conftest import CURVATURE_REL_TOL
 
-from brachistochrone.bodies import rim_points
-from brachistochrone.centrodes import (
+from brachistochrone.api import solve
+from brachistochrone.postprocess.kinematics import (
     body_to_fixed,
     fixed_centrode,
     fixed_centrode_velocity,
+    friction_coefficient,
     moving_centrode,
+    reactions,
+    rim_points,
 )
-from brachistochrone.model import build
-from brachistochrone.reactions import friction_coefficient, reactions
-from brachistochrone.shooting import solve
+from brachistochrone.symbolic.model import build
 
 #: Exact-arithmetic identities evaluated in floating point: a few ulps of O(1) values.
 EXACT = 1e-12

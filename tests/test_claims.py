@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from brachistochrone import claims
+from brachistochrone.audit import claims
 
 
 def summary(E0, tf=1.0, p=(1.0, 1.0, 1.0), F_N_min=10.0, F_N_mean=20.0, case=None, **kw):

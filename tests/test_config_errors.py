@@ -15,7 +15,8 @@ import pytest
 import yaml
 from pipeline import ROOT, copy_repo, snakemake, write_config
 
-from brachistochrone.settings import ConfigError, case_key, check, report
+from brachistochrone.core.cases import case_key
+from brachistochrone.settings.validate import ConfigError, check, report
 
 SCHEMA = yaml.safe_load((ROOT / "workflow/schemas/config.schema.yaml").read_text())
 DEFAULT = yaml.safe_load((ROOT / "config/config.yaml").read_text())
@@ -280,8 +281,11 @@ def test_energy_above_critical_is_solved_and_flagged(compiled, params):
 
     E0c = 203.3218828 J (critical_energy.json of the default run): 201 J is below, 210 J above.
     """
-    from brachistochrone.shooting import solve
-    from brachistochrone.tasks.solve import constraint_check
+    from brachistochrone.api import solve
+    from brachistochrone.postprocess.extrema import unilateral_constraint
+
+    def constraint_check(case, result, compiled, params):
+        return unilateral_constraint(result, compiled, params, at_critical=case == "critical")
 
     check(merged(DEFAULT, {"energies": [201, 210]}), SCHEMA)
     solved = {E0: solve(E0, params, compiled=compiled, n_points=11) for E0 in (201.0, 210.0)}

@@ -8,11 +8,11 @@ import sympy as sp
 from conftest import FD_REL_TOL, INVARIANT_TOL
 from scipy.integrate import solve_ivp
 
-from brachistochrone.compiled import compile_model
-from brachistochrone.derivation import derive, poisson
-from brachistochrone.model import MODELS, build
-from brachistochrone.params import Params
-from brachistochrone.shooting import solve
+from brachistochrone.api import solve
+from brachistochrone.core.params import MODELS, Params
+from brachistochrone.symbolic.compile import compile_model
+from brachistochrone.symbolic.derivation import derive, poisson
+from brachistochrone.symbolic.model import build
 
 #: A generic reduced state (not on any solution) for pointwise identities.
 Y_GENERIC = [0.1, -0.05, 0.4, 0.2, 0.6, 0.9, 1.3, 0.35, 0.02]

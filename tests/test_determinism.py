@@ -19,7 +19,7 @@ import yaml
 from pipeline import ROOT, SMALL_CONFIG, clone, manifest_paths, snakemake, write_config
 
 from brachistochrone import __version__
-from brachistochrone.provenance import DEPENDENCIES, config_sha256, versions
+from brachistochrone.reporting.provenance import DEPENDENCIES, config_sha256, versions
 
 
 @pytest.fixture(scope="module")

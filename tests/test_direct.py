@@ -11,14 +11,9 @@ import pytest
 from conftest import DIRECT_TF_TOL, DIRECT_VELOCITY_TOL
 
 from brachistochrone import Params, solve
-from brachistochrone.direct import (
-    DEGREE,
-    MinTimeProblem,
-    control_work,
-    disk_problem,
-    radau,
-    refine,
-)
+from brachistochrone.audit.collocation import MinTimeProblem, control_work, radau, refine
+from brachistochrone.audit.direct import disk_problem
+from brachistochrone.core.tolerances import DIRECT_DEGREE as DEGREE
 
 G = 9.80665
 #: Cycloid of the test: radius [m], start and end parameter [rad] (descending all the way).

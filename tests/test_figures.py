@@ -10,9 +10,9 @@ import matplotlib
 import pipeline
 import pytest
 
-from brachistochrone import plotting
-from brachistochrone.analysis import CENTRODE_COLUMNS, KELLEY_COLUMNS, REACTION_COLUMNS
-from brachistochrone.tasks import figures
+from brachistochrone.core.artifacts import read_columns, read_json
+from brachistochrone.postprocess.analysis import CENTRODE_COLUMNS, KELLEY_COLUMNS, REACTION_COLUMNS
+from brachistochrone.reporting import figures, plotting
 
 FIGURES = ("fig2_controls", "fig3_reactions", "fig4_friction", "fig5_kelley", "fig6_centrodes")
 
@@ -104,7 +104,9 @@ def test_same_data_same_bytes(figure_run, tmp_path):
     produced = []
     for i in range(2):
         pdf, png = tmp_path / f"{i}.pdf", tmp_path / f"{i}.png"
-        figures.fig4_friction(summaries, tables, pdf, png)
+        figures.fig4_friction(
+            [read_json(p) for p in summaries], [read_columns(p) for p in tables], pdf, png
+        )
         produced.append((pdf.read_bytes(), png.read_bytes()))
     assert produced[0] == produced[1]
     assert produced[0][0] == (figure_run / "paper_figures" / "fig4_friction.pdf").read_bytes()
@@ -114,8 +116,8 @@ def test_style_stays_local(figure_run, tmp_path):
     before = dict(matplotlib.rcParams)
     cases = figure_run / "results" / "cases"
     figures.fig5_kelley(
-        [cases / "E0=90" / "summary.json"],
-        [cases / "E0=90" / "kelley.csv"],
+        [read_json(cases / "E0=90" / "summary.json")],
+        [read_columns(cases / "E0=90" / "kelley.csv")],
         tmp_path / "k.pdf",
         tmp_path / "k.png",
     )

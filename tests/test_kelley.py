@@ -7,9 +7,9 @@ import pytest
 import sympy as sp
 from conftest import FD_REL_TOL, KELLEY_SINGULAR_TOL, KELLEY_SYMMETRY_TOL
 
-from brachistochrone import kelley
-from brachistochrone.model import build
-from brachistochrone.shooting import solve
+from brachistochrone.api import solve
+from brachistochrone.postprocess import kelley
+from brachistochrone.symbolic.model import build
 
 
 @pytest.fixture(scope="module")

@@ -7,8 +7,10 @@ import pytest
 from conftest import BACKEND_AGREEMENT_TOL, JACOBIAN_FD_TOL, NATIVE_SCIPY_TOL
 from scipy.integrate import solve_ivp
 
-from brachistochrone import Params, native, solve
-from brachistochrone.shooting import IntegrationFailure, Shooter
+from brachistochrone import Params, solve
+from brachistochrone.numeric import native
+from brachistochrone.solving.continuation import physical_guess
+from brachistochrone.solving.shooting import IntegrationFailure, ShootingMap
 
 #: Unknowns near the extremal at E0 = 10 J (not exact: the map is probed, not solved).
 Z_NEAR = np.array([0.1422514, 1.0206967, 0.3081470, 0.8720995])
@@ -16,7 +18,7 @@ Z_NEAR = np.array([0.1422514, 1.0206967, 0.3081470, 0.8720995])
 
 @pytest.fixture(scope="module")
 def shooters(compiled, params):
-    return Shooter(params, compiled), Shooter(params, compiled, backend="scipy")
+    return ShootingMap(params, compiled), ShootingMap(params, compiled, backend="scipy")
 
 
 def test_end_state_matches_solve_ivp(shooters):
@@ -89,12 +91,12 @@ def test_guard_stops_a_wild_shot(shooters):
     """The straight-line guess at 1 J drives p3 through zero on the way back: a clear failure."""
     fast, _ = shooters
     with pytest.raises(IntegrationFailure, match=r"integration stopped at t = .*\|p3\|"):
-        fast.integrate(fast.physical_guess(1.0))
+        fast.integrate(physical_guess(fast.params, 1.0))
 
 
 def test_unknown_backend_is_rejected(compiled, params):
     with pytest.raises(ValueError, match="backend: 'fortran' is not one of native, scipy"):
-        Shooter(params, compiled, backend="fortran")
+        ShootingMap(params, compiled, backend="fortran")
 
 
 def test_missing_compiler_is_a_clear_error(compiled, monkeypatch, tmp_path):

@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-from brachistochrone.replication_report import INPUTS, MissingNumber, write_report
+from brachistochrone.reporting.replication import INPUTS, MissingNumber, write_report
 
 ROOT = Path(__file__).resolve().parents[1]
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import doctest
 import math
 
@@ -10,9 +11,11 @@ import pytest
 from conftest import REINTEGRATION_TOL
 from scipy.integrate import solve_ivp
 
-from brachistochrone import Params, SolveError, shooting, solve
-from brachistochrone import tolerances as tol
-from brachistochrone.shooting import IntegrationFailure, Shooter, tolerance_halving
+from brachistochrone import Params, SolveError, api, solve
+from brachistochrone.core import tolerances as tol
+from brachistochrone.solving.continuation import anchor, continue_to
+from brachistochrone.solving.shooting import IntegrationFailure, ShootingMap
+from brachistochrone.solving.solve import tolerance_halving
 
 
 @pytest.fixture(scope="module")
@@ -36,7 +39,7 @@ def test_boundary_conditions_by_independent_integration(solved, compiled, params
     """Re-integrate the extremal with LSODA from the final state and check eq. (12) at t = 0."""
     res = solved[E0]
     par = params.physical
-    shooter = Shooter(params, compiled)
+    shooter = ShootingMap(params, compiled)
     sol = solve_ivp(
         lambda t, y: compiled.scalar.rhs(t, y.tolist(), par),
         (res.tf, 0.0),
@@ -61,8 +64,8 @@ def test_terminal_conditions(solved, compiled, params):
 
 
 @pytest.mark.parametrize("E0", [1.0, 203.3])
-def test_tf_stable_under_tolerance_halving(solved, E0):
-    check = tolerance_halving(solved[E0])
+def test_tf_stable_under_tolerance_halving(solved, compiled, params, E0):
+    check = tolerance_halving(solved[E0], params, compiled)
     assert check["success"]
     assert check["tf_delta"] <= tol.TF_HALVING_TOL
     assert check["p_final_delta"] <= 10 * tol.TF_HALVING_TOL
@@ -81,14 +84,14 @@ def test_bad_guess_fails_with_message():
     assert math.isfinite(res.nfev)
 
 
-def test_p3_guard_stops_integration():
-    shooter = Shooter(Params())
+def test_p3_guard_stops_integration(compiled):
+    shooter = ShootingMap(Params(), compiled)
     with pytest.raises(IntegrationFailure, match="p3"):
         shooter.integrate(np.array([1.0, 1.0, 0.0, 0.5]))
 
 
-def test_tf_outside_mass_depletion_is_rejected():
-    shooter = Shooter(Params())
+def test_tf_outside_mass_depletion_is_rejected(compiled):
+    shooter = ShootingMap(Params(), compiled)
     with pytest.raises(IntegrationFailure, match="outside"):
         shooter.integrate(np.array([1.0, 1.0, 1.0, 30.0]))  # m0/k = 25 s
 
@@ -99,16 +102,33 @@ def test_invalid_energy_is_rejected(E0):
         solve(E0)
 
 
-def test_continuation_stall_raises(monkeypatch):
+def test_continuation_stall_raises(monkeypatch, compiled):
     """When every Newton solve fails, step halving ends in a SolveError, not an endless loop."""
-    shooter = Shooter(Params())
-    start = shooter.anchor(150.0)
-    failed = shooter._result(150.0, start.z, None, 1, "forced failure", 0, 0)
+    shooter = ShootingMap(Params(), compiled)
+    start = anchor(shooter, 150.0)
+    failed = dataclasses.replace(start, success=False, status=1, message="forced failure")
     monkeypatch.setattr(shooter, "newton", lambda z, E0, maxiter=0: failed)
     with pytest.raises(SolveError, match="continuation stalled at E0 = 150 J.*forced failure"):
-        shooter.continue_to(start, 300.0)
+        continue_to(shooter, start, 300.0)
+
+
+def test_tolerance_halving_halves_the_tolerances_the_solve_used(compiled, params):
+    """Solved at rtol = atol = 1e-13, the check must run at 5e-14, never at the defaults."""
+    res = solve(90.0, params, compiled=compiled, rtol=1e-13, atol=1e-13)
+    seen = []
+    original = ShootingMap.__init__
+
+    def spy(self, *args, **kwargs):
+        original(self, *args, **kwargs)
+        seen.append((self.rtol, self.atol))
+
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(ShootingMap, "__init__", spy)
+        check = tolerance_halving(res, params, compiled, rtol=1e-13, atol=1e-13)
+    assert seen == [(5e-14, 5e-14)]
+    assert check["success"] and check["tf_delta"] <= tol.TF_HALVING_TOL
 
 
 def test_docstring_example_runs():
-    failures, _ = doctest.testmod(shooting, verbose=False)
+    failures, _ = doctest.testmod(api, verbose=False)
     assert failures == 0

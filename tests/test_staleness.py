@@ -20,7 +20,7 @@ from pathlib import Path
 import pytest
 from pipeline import ROOT, SMALL_CONFIG, planned_jobs, snakemake, write_config
 
-from brachistochrone.deps import DependencyError, package_sources
+from brachistochrone.pipeline.deps import DependencyError, package_sources
 
 SCRIPTS = sorted((ROOT / "workflow" / "scripts").glob("*.py"))
 

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-from brachistochrone import table
+from brachistochrone.audit import table1 as table
 
 PAPER = Path(__file__).resolve().parents[1] / "config" / "paper" / "table1.csv"
 

@@ -7,13 +7,11 @@ import pytest
 from conftest import TRANSVERSALITY_TOL
 
 from brachistochrone import Params, solve
-from brachistochrone.compiled import compile_model
-from brachistochrone.transversality import (
-    PARALLEL_TOL,
-    check_initial,
-    impulsive_infimum,
-    invariant_weight,
-)
+from brachistochrone.audit.transversality import check_initial
+from brachistochrone.core.tolerances import PARALLEL_TOL
+from brachistochrone.solving.impulsive import impulsive_infimum
+from brachistochrone.symbolic.compile import compile_model
+from brachistochrone.symbolic.export import invariant_weight, invariant_weight_value
 
 
 @pytest.mark.parametrize("E0", [20.0, 120.0])
@@ -61,8 +59,13 @@ def test_invariant_weights():
 def test_impulsive_infimum(compiled, params):
     """As printed: the infimum starts from pure spin (|p| largest on the energy ellipsoid)."""
     res = solve(60.0, params, compiled=compiled)
-    limit = impulsive_infimum(60.0, params, compiled, res.z)
+    weight = invariant_weight_value(params.model, params.physical)
+    limit = impulsive_infimum(60.0, params, compiled, res.z, weight)
     assert limit < res.tf
     consistent = Params(model="consistent")
     res_c = solve(60.0, consistent)
-    assert impulsive_infimum(60.0, consistent, compile_model("consistent"), res_c.z) == res_c.tf
+    weight_c = invariant_weight_value("consistent", consistent.physical)
+    assert (
+        impulsive_infimum(60.0, consistent, compile_model("consistent"), res_c.z, weight_c)
+        == res_c.tf
+    )

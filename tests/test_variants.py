@@ -9,9 +9,10 @@ import pytest
 import sympy as sp
 
 from brachistochrone import Params, solve
-from brachistochrone.compiled import compile_model
-from brachistochrone.derivation import derive
-from brachistochrone.tasks.variants import COLUMNS, variants_task
+from brachistochrone.audit.variants import COLUMNS
+from brachistochrone.pipeline.audit import variants as variants_task
+from brachistochrone.symbolic.compile import compile_model
+from brachistochrone.symbolic.derivation import derive
 
 
 @pytest.fixture(scope="module")
@@ -59,7 +60,7 @@ def test_variants_table(tmp_path):
     a = _record(tmp_path, "a.json", "as_printed", "10", 10.0, 0.8, [1.0, 2.0, 4.0])
     b = _record(tmp_path, "b.json", "consistent", "10", 10.0, 0.6, [1.5, 1.0, 5.0])
     out = tmp_path / "v.csv"
-    variants_task([a], [b], out)
+    variants_task(solutions=[a], variant_solutions=[b], variants=out)
     header, row = out.read_text().splitlines()
     values = dict(zip(header.split(","), row.split(","), strict=True))
     assert tuple(header.split(",")) == COLUMNS
@@ -71,10 +72,10 @@ def test_variants_table(tmp_path):
 def test_variants_table_rejects_mismatched_cases(tmp_path):
     a = _record(tmp_path, "a.json", "as_printed", "10", 10.0, 0.8, [1.0, 2.0, 4.0])
     b = _record(tmp_path, "b.json", "consistent", "30", 30.0, 0.6, [1.5, 1.0, 5.0])
-    with pytest.raises(ValueError, match="not the same energy"):
-        variants_task([a], [b], tmp_path / "v.csv")
+    with pytest.raises(ValueError, match="cases 10 and 30 differ"):
+        variants_task(solutions=[a], variant_solutions=[b], variants=tmp_path / "v.csv")
     with pytest.raises(ValueError, match="one case of each model"):
-        variants_task([a], [a], tmp_path / "v.csv")
+        variants_task(solutions=[a], variant_solutions=[a], variants=tmp_path / "v.csv")
 
 
 def test_consistent_run_writes_its_own_folders(tmp_path):

@@ -4,7 +4,7 @@ The public entry point is :func:`solve`; see the README for the pipeline.
 
 The public names are loaded on first access (PEP 562), not when the package is imported: a
 workflow script importing one task module then imports only what that task needs, and the
-package sources its rule depends on can be read off the imports (see :mod:`.deps`).
+package sources its rule depends on can be read off the imports (see :mod:`.pipeline.deps`).
 """
 
 import importlib
@@ -13,10 +13,10 @@ __version__ = "0.1.0"
 
 #: Public name -> submodule defining it.
 _PUBLIC = {
-    "Params": "params",
-    "ShootingResult": "shooting",
-    "SolveError": "shooting",
-    "solve": "shooting",
+    "Params": "core.params",
+    "ShootingResult": "solving.result",
+    "SolveError": "solving.result",
+    "solve": "api",
 }
 __all__ = sorted(_PUBLIC)
 

@@ -12,15 +12,15 @@ CLAIMS = f"{RESULTS}/claims.csv"
 rule analysis:
     input:
         package=package_sources("analysis.py"),
-        code=CODE,
-        solution=f"{RESULTS}/cases/E0={{case}}/solution.json",
+        code="{tree}/derivation/reduced.py",
+        solution="{tree}/cases/E0={case}/solution.json",
     output:
-        reactions=f"{RESULTS}/cases/E0={{case}}/reactions.csv",
-        kelley=f"{RESULTS}/cases/E0={{case}}/kelley.csv",
-        centrodes=f"{RESULTS}/cases/E0={{case}}/centrodes.csv",
-        summary=f"{RESULTS}/cases/E0={{case}}/summary.json",
+        reactions="{tree}/cases/E0={case}/reactions.csv",
+        kelley="{tree}/cases/E0={case}/kelley.csv",
+        centrodes="{tree}/cases/E0={case}/centrodes.csv",
+        summary="{tree}/cases/E0={case}/summary.json",
     log:
-        f"{RESULTS}/logs/analysis_E0={{case}}.log",
+        "{tree}/logs/analysis_E0={case}.log",
     conda:
         "../envs/replication.yaml"
     params:
@@ -35,7 +35,7 @@ rule claims:
         summaries=SUMMARIES,
         reactions=REACTION_TABLES,
     output:
-        CLAIMS,
+        claims=CLAIMS,
     log:
         f"{RESULTS}/logs/claims.log",
     conda:

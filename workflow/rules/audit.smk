@@ -1,11 +1,5 @@
 # Audit of the paper: the other model variant, transversality at t0, the energy sweep, and the
 # generated replication report. Cheap rules: part of the default run.
-from brachistochrone.model import MODELS
-
-# The variant not configured, solved at the same energies for the comparison (variants.csv).
-OTHER_MODEL = [m for m in MODELS if m != MODEL][0]
-VARIANT = f"{RESULTS}/variants/{OTHER_MODEL}"
-VARIANT_CODE = f"{VARIANT}/derivation/reduced.py"
 VARIANTS = f"{RESULTS}/variants.csv"
 TRANSVERSALITY = f"{RESULTS}/transversality.csv"
 SWEEP = f"{RESULTS}/sweep_energy.csv"
@@ -32,69 +26,13 @@ INTERMEDIATE += [*VARIANT_SOLUTIONS, *VARIANT_TRAJECTORIES]
 INTERMEDIATE += [f"{RESULTS}/critical_energy.json"]
 
 
-rule derive_variant:
-    input:
-        package=package_sources("derive.py"),
-    output:
-        code=VARIANT_CODE,
-        doc=f"{VARIANT}/derivation/derivation.md",
-    log:
-        f"{RESULTS}/logs/variants/{OTHER_MODEL}/derive.log",
-    conda:
-        "../envs/replication.yaml"
-    params:
-        model=OTHER_MODEL,
-    script:
-        "../scripts/derive.py"
-
-
-rule solve_variant:
-    input:
-        unpack(solve_extra_inputs),
-        package=package_sources("solve.py"),
-        code=VARIANT_CODE,
-    output:
-        solution=f"{VARIANT}/cases/E0={{case}}/solution.json",
-        trajectory=f"{VARIANT}/cases/E0={{case}}/trajectory.csv",
-    log:
-        f"{RESULTS}/logs/variants/{OTHER_MODEL}/solve_E0={{case}}.log",
-    conda:
-        "../envs/replication.yaml"
-    params:
-        model=OTHER_MODEL,
-        physical=config["params"],
-        boundary=config["boundary"],
-        solver=config["solver"],
-    script:
-        "../scripts/solve.py"
-
-
-rule critical_energy_variant:
-    input:
-        package=package_sources("critical_energy.py"),
-        code=VARIANT_CODE,
-    output:
-        f"{VARIANT}/critical_energy.json",
-    log:
-        f"{RESULTS}/logs/variants/{OTHER_MODEL}/critical_energy.log",
-    conda:
-        "../envs/replication.yaml"
-    params:
-        model=OTHER_MODEL,
-        physical=config["params"],
-        boundary=config["boundary"],
-        search=config["critical"],
-    script:
-        "../scripts/critical_energy.py"
-
-
 rule variants:
     input:
         package=package_sources("variants.py"),
         solutions=SOLUTIONS,
         variant_solutions=VARIANT_SOLUTIONS,
     output:
-        VARIANTS,
+        variants=VARIANTS,
     log:
         f"{RESULTS}/logs/variants.log",
     conda:
@@ -110,7 +48,7 @@ rule transversality:
         solutions=[*SOLUTIONS, *VARIANT_SOLUTIONS],
         trajectories=[*TRAJECTORIES, *VARIANT_TRAJECTORIES],
     output:
-        TRANSVERSALITY,
+        transversality=TRANSVERSALITY,
     log:
         f"{RESULTS}/logs/transversality.log",
     conda:
@@ -125,13 +63,14 @@ rule sweep:
         code=CODE,
         critical=f"{RESULTS}/critical_energy.json",
     output:
-        SWEEP,
+        sweep=SWEEP,
     log:
         f"{RESULTS}/logs/sweep.log",
     conda:
         "../envs/replication.yaml"
     params:
-        **MODEL_SETTINGS,
+        **PHYSICS,
+        model=MODEL,
         grid=config["sweep"],
     script:
         "../scripts/sweep.py"

@@ -1,22 +1,24 @@
 # Load and validate the configuration; name the result folders and the package sources.
 #
 # A rejected configuration ends the run before any job, with one line per violation naming
-# key, value and what is allowed (brachistochrone.settings.report), printed to stderr by
-# sys.exit. An exception raised here would print as "<Error> in file common.smk, line N:"
-# plus traceback lines of the package, which is not a message for a user.
+# key, value and what is allowed (brachistochrone.settings.validate.report), printed to
+# stderr by sys.exit. An exception raised here would print as "<Error> in file common.smk,
+# line N:" plus traceback lines of the package, which is not a message for a user.
+import re
 import sys
 from pathlib import Path
 
 import yaml
 
-from brachistochrone.deps import package_sources as _closure
-from brachistochrone import settings
-from brachistochrone.settings import ConfigError, cases, check
+from brachistochrone.core.cases import cases
+from brachistochrone.core.params import MODELS
+from brachistochrone.pipeline.deps import package_sources as _closure
+from brachistochrone.settings import validate as settings
 
 SCHEMA = Path(workflow.basedir) / "workflow" / "schemas" / "config.schema.yaml"
 try:
-    check(config, yaml.safe_load(SCHEMA.read_text()))
-except ConfigError as error:
+    settings.check(config, yaml.safe_load(SCHEMA.read_text()))
+except settings.ConfigError as error:
     sys.exit(settings.report(error))
 
 MODEL = config["model"]
@@ -24,13 +26,30 @@ MODEL = config["model"]
 RESULTS = "results" if MODEL == "as_printed" else f"results/{MODEL}"
 FIGURES = "paper_figures" if MODEL == "as_printed" else f"paper_figures/{MODEL}"
 CASES = cases(config)
-CODE = f"{RESULTS}/derivation/reduced.py"
 TABLE1 = [f"{FIGURES}/table1.{ext}" for ext in ("csv", "md", "tex")]
 # The diff against the printed Table 1 is meaningful for the paper's model only.
 COMPARE = MODEL == "as_printed"
-MODEL_SETTINGS = dict(
-    model=MODEL, physical=config["params"], boundary=config["boundary"]
-)
+PHYSICS = dict(physical=config["params"], boundary=config["boundary"])
+
+# The results of each model live in a tree of their own: the configured model's in RESULTS,
+# the other one's (solved at the same energies, for the audit) in RESULTS/variants/<model>.
+# Rules that make the same kind of output for either model take the tree as the wildcard
+# {tree} and read the model off it (model_of).
+OTHER_MODEL = [m for m in MODELS if m != MODEL][0]
+VARIANT = f"{RESULTS}/variants/{OTHER_MODEL}"
+TREES = {RESULTS: MODEL, VARIANT: OTHER_MODEL}
+CODE = f"{RESULTS}/derivation/reduced.py"
+VARIANT_CODE = f"{VARIANT}/derivation/reduced.py"
+
+
+wildcard_constraints:
+    tree="|".join(re.escape(tree) for tree in TREES),
+    case=r"[^/]+",
+
+
+def model_of(wildcards):
+    """The model whose results live in the tree of a job."""
+    return TREES[wildcards.tree]
 
 
 # Intermediate artifacts (outputs that are neither targets of rule all nor listed by
@@ -45,9 +64,9 @@ PROVENANCE = f"{RESULTS}/provenance.json"
 def package_sources(script):
     """The `package` input of the rule running workflow/scripts/<script>.
 
-    Exactly the package modules the script imports, transitively (read off the imports by
-    brachistochrone.deps), so editing a module re-runs the rules that use it and no other.
-    Each script rule declares it (and passes parameters only through `params`), e.g.
+    Exactly the package modules the script's task uses, transitively (read off the imports by
+    brachistochrone.pipeline.deps), so editing a module re-runs the rules that use it and no
+    other. Each script rule declares it (and passes parameters only through `params`), e.g.
 
         input:
             package=package_sources("solve.py"),
@@ -76,12 +95,13 @@ def manifest_artifacts(wildcards):
     return sorted(set(targets + made_of + INTERMEDIATE + [PROVENANCE]))
 
 
-def solution(case):
-    return f"{RESULTS}/cases/E0={case}/solution.json"
+def solution(case, tree=RESULTS):
+    return f"{tree}/cases/E0={case}/solution.json"
 
 
 def solve_extra_inputs(wildcards):
-    """The critical case needs the computed critical energy."""
+    """The critical case needs the computed critical energy: that of the configured model, also
+    for the other model, which the audit compares at the same energies."""
     if wildcards.case == "critical":
         return {"critical": f"{RESULTS}/critical_energy.json"}
     return {}

@@ -1,14 +1,17 @@
+# The automated derivation of each model's singular-arc TPBVP (generated code and document).
+
+
 rule derive:
     input:
         package=package_sources("derive.py"),
     output:
-        code=f"{RESULTS}/derivation/reduced.py",
-        doc=f"{RESULTS}/derivation/derivation.md",
+        code="{tree}/derivation/reduced.py",
+        doc="{tree}/derivation/derivation.md",
     log:
-        f"{RESULTS}/logs/derive.log",
+        "{tree}/logs/derive.log",
     conda:
         "../envs/replication.yaml"
     params:
-        model=MODEL,
+        model=model_of,
     script:
         "../scripts/derive.py"

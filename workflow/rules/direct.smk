@@ -44,7 +44,7 @@ rule direct_compare:
         transversality=TRANSVERSALITY,
         codes=[CODE, VARIANT_CODE],
     output:
-        DIRECT_COMPARISON,
+        comparison=DIRECT_COMPARISON,
     log:
         f"{RESULTS}/logs/direct_compare.log",
     conda:
@@ -80,7 +80,7 @@ rule replication_report:
         figures=REPORT_FIGURES,
         captions=REPORT_CAPTIONS,
     output:
-        REPLICATION,
+        report=REPLICATION,
     log:
         f"{RESULTS}/logs/replication_report.log",
     conda:

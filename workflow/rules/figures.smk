@@ -1,5 +1,5 @@
 # Figures 2-6 of the paper: each its own rule and script, drawn from the per-case tables only.
-from brachistochrone.settings import case_key
+from brachistochrone.core.cases import case_key
 
 # The cases of Figure 6. One that is not among `energies` is solved for the figure alone
 # (rules solve and analysis take any case key), so a configuration for Table 1 with other

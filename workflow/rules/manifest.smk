@@ -1,12 +1,12 @@
 # Provenance record and SHA-256 manifest of every artifact.
-from brachistochrone.provenance import record as provenance_record
+from brachistochrone.reporting.provenance import record as provenance_record
 
 
 rule provenance:
     input:
         package=package_sources("provenance.py"),
     output:
-        PROVENANCE,
+        provenance=PROVENANCE,
     log:
         f"{RESULTS}/logs/provenance.log",
     conda:
@@ -23,7 +23,7 @@ rule manifest:
         package=package_sources("manifest.py"),
         artifacts=manifest_artifacts,
     output:
-        MANIFEST,
+        manifest=MANIFEST,
     log:
         f"{RESULTS}/logs/manifest.log",
     conda:

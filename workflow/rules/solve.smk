@@ -1,15 +1,19 @@
+# The critical energy and one solved case per energy, for either model's tree.
+
+
 rule critical_energy:
     input:
         package=package_sources("critical_energy.py"),
-        code=CODE,
+        code="{tree}/derivation/reduced.py",
     output:
-        f"{RESULTS}/critical_energy.json",
+        critical="{tree}/critical_energy.json",
     log:
-        f"{RESULTS}/logs/critical_energy.log",
+        "{tree}/logs/critical_energy.log",
     conda:
         "../envs/replication.yaml"
     params:
-        **MODEL_SETTINGS,
+        **PHYSICS,
+        model=model_of,
         search=config["critical"],
     script:
         "../scripts/critical_energy.py"
@@ -19,16 +23,17 @@ rule solve:
     input:
         unpack(solve_extra_inputs),
         package=package_sources("solve.py"),
-        code=CODE,
+        code="{tree}/derivation/reduced.py",
     output:
-        solution=f"{RESULTS}/cases/E0={{case}}/solution.json",
-        trajectory=f"{RESULTS}/cases/E0={{case}}/trajectory.csv",
+        solution="{tree}/cases/E0={case}/solution.json",
+        trajectory="{tree}/cases/E0={case}/trajectory.csv",
     log:
-        f"{RESULTS}/logs/solve_E0={{case}}.log",
+        "{tree}/logs/solve_E0={case}.log",
     conda:
         "../envs/replication.yaml"
     params:
-        **MODEL_SETTINGS,
+        **PHYSICS,
+        model=model_of,
         solver=config["solver"],
     script:
         "../scripts/solve.py"

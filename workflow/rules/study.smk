@@ -2,7 +2,7 @@
 # Not part of rule all: run `snakemake study --configfile config/study.yaml` (locally or with
 # `--workflow-profile workflow/profiles/slurm` on a cluster). The jobs are independent, so
 # they fan out to as many cores or cluster nodes as are given.
-from brachistochrone.settings import case_key
+from brachistochrone.core.cases import case_key
 
 STUDY = f"{RESULTS}/study"
 STUDY_K = [case_key(k) for k in config["study"]["k"]]
@@ -29,9 +29,9 @@ rule study_solve:
     conda:
         "../envs/replication.yaml"
     params:
-        **MODEL_SETTINGS,
+        **PHYSICS,
+        model=MODEL,
         solver=config["solver"],
-        k="{k}",
     script:
         "../scripts/study_solve.py"
 
@@ -43,7 +43,7 @@ rule study_summary:
             f"{STUDY}/k={{k}}/E0={{case}}/solution.json", k=STUDY_K, case=STUDY_E
         ),
     output:
-        f"{STUDY}/summary.csv",
+        summary=f"{STUDY}/summary.csv",
     log:
         f"{STUDY}/logs/study_summary.log",
     conda:

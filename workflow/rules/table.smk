@@ -1,3 +1,6 @@
+# Table 1 and its cell-by-cell diff against the printed one.
+
+
 rule table1:
     input:
         package=package_sources("table1.py"),
@@ -20,7 +23,7 @@ rule compare_table1:
         solutions=[solution(c) for c in CASES],
         paper="config/paper/table1.csv",
     output:
-        f"{RESULTS}/table1_vs_paper.csv",
+        comparison=f"{RESULTS}/table1_vs_paper.csv",
     log:
         f"{RESULTS}/logs/compare_table1.log",
     conda:

@@ -1,18 +1,6 @@
 """Tables behind Figures 2-6 and the Kelley verdict of one case (rule analysis)."""
 
-from brachistochrone.logs import logged
-from brachistochrone.tasks.analysis import analysis_task
+from brachistochrone.pipeline.analysis import analysis
+from brachistochrone.pipeline.jobs import run
 
-snakemake = globals()["snakemake"]
-
-with logged(snakemake.log[0]):
-    out = snakemake.output
-    analysis_task(
-        snakemake.input.solution,
-        snakemake.input.code,
-        snakemake.params.grid,
-        out.reactions,
-        out.kelley,
-        out.centrodes,
-        out.summary,
-    )
+run(globals()["snakemake"], analysis)

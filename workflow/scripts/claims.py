@@ -1,9 +1,6 @@
 """Check the paper's statements against the computed cases (rule claims)."""
 
-from brachistochrone.logs import logged
-from brachistochrone.tasks.claims import claims_task
+from brachistochrone.pipeline.analysis import claims
+from brachistochrone.pipeline.jobs import run
 
-snakemake = globals()["snakemake"]
-
-with logged(snakemake.log[0]):
-    claims_task(snakemake.input.summaries, snakemake.input.reactions, snakemake.output[0])
+run(globals()["snakemake"], claims)

@@ -1,10 +1,6 @@
 """Direct against indirect, per case and model (rule direct_compare)."""
 
-from brachistochrone.logs import logged
-from brachistochrone.tasks.direct import compare_task
+from brachistochrone.pipeline.direct import direct_compare
+from brachistochrone.pipeline.jobs import run
 
-snakemake = globals()["snakemake"]
-
-with logged(snakemake.log[0]):
-    i = snakemake.input
-    compare_task(i.records, i.variants, i.transversality, i.codes, snakemake.output[0])
+run(globals()["snakemake"], direct_compare)

@@ -1,10 +1,6 @@
 """Figure 2: the optimal controls u1, u2 (rule fig2_controls)."""
 
-from brachistochrone.logs import logged
-from brachistochrone.tasks.figures import fig2_controls
+from brachistochrone.pipeline.figures import fig2_controls
+from brachistochrone.pipeline.jobs import run
 
-snakemake = globals()["snakemake"]
-
-with logged(snakemake.log[0]):
-    out = snakemake.output
-    fig2_controls(snakemake.input.summaries, snakemake.input.tables, out.pdf, out.png)
+run(globals()["snakemake"], fig2_controls)

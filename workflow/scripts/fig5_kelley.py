@@ -1,10 +1,6 @@
 """Figure 5: evidence of Kelley's condition (rule fig5_kelley)."""
 
-from brachistochrone.logs import logged
-from brachistochrone.tasks.figures import fig5_kelley
+from brachistochrone.pipeline.figures import fig5_kelley
+from brachistochrone.pipeline.jobs import run
 
-snakemake = globals()["snakemake"]
-
-with logged(snakemake.log[0]):
-    out = snakemake.output
-    fig5_kelley(snakemake.input.summaries, snakemake.input.tables, out.pdf, out.png)
+run(globals()["snakemake"], fig5_kelley)

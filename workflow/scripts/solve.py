@@ -1,20 +1,6 @@
 """Solve one energy case by shooting from a cold start (rule solve)."""
 
-from brachistochrone.logs import logged
-from brachistochrone.tasks.solve import solve_task
+from brachistochrone.pipeline.jobs import run
+from brachistochrone.pipeline.solve import solve
 
-snakemake = globals()["snakemake"]
-
-with logged(snakemake.log[0]):
-    p = snakemake.params
-    solve_task(
-        snakemake.wildcards.case,
-        snakemake.input.code,
-        p.model,
-        p.physical,
-        p.boundary,
-        p.solver,
-        snakemake.input.get("critical"),
-        snakemake.output.solution,
-        snakemake.output.trajectory,
-    )
+run(globals()["snakemake"], solve)

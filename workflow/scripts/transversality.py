@@ -1,10 +1,6 @@
 """Transversality at t0, eqs. (28)-(34), for every case of both models (rule transversality)."""
 
-from brachistochrone.logs import logged
-from brachistochrone.tasks.transversality import transversality_task
+from brachistochrone.pipeline.audit import transversality
+from brachistochrone.pipeline.jobs import run
 
-snakemake = globals()["snakemake"]
-
-with logged(snakemake.log[0]):
-    i = snakemake.input
-    transversality_task(i.codes, i.solutions, i.trajectories, snakemake.output[0])
+run(globals()["snakemake"], transversality)

@@ -1,9 +1,6 @@
 """Both model variants side by side per energy (rule variants)."""
 
-from brachistochrone.logs import logged
-from brachistochrone.tasks.variants import variants_task
+from brachistochrone.pipeline.audit import variants
+from brachistochrone.pipeline.jobs import run
 
-snakemake = globals()["snakemake"]
-
-with logged(snakemake.log[0]):
-    variants_task(snakemake.input.solutions, snakemake.input.variant_solutions, snakemake.output[0])
+run(globals()["snakemake"], variants)

@@ -1,0 +1,199 @@
+"""The direct method on the paper's disk: the minimum-time problem of eqs. (11)-(19) for either
+model, solved by Radau collocation with mesh refinement (:mod:`.collocation`), its record,
+and its comparison with the indirect (shooting) extremals.
+
+No costate, no switching function, no singular-control formula and no shooting is used: the
+optimal control problem itself is transcribed. The control moment ``u3`` of eq. (15) is kept
+as a third control bound to ``u1, u2`` by the zero-power constraint (11), so ``p3 = 0`` is not
+a singularity of the NLP.
+"""
+
+from __future__ import annotations
+
+import math
+
+import casadi as ca
+import numpy as np
+
+from ..core import tolerances as tol
+from ..core.params import Params
+from ..symbolic.export import state_equations_on
+from .collocation import MeshRefinement, MinTimeProblem, control_work, refine
+
+
+def disk_problem(E0: float, params: Params | None = None) -> MinTimeProblem:
+    """The paper's minimum-time problem (eqs. 11-19) for ``E0`` under ``params.model``."""
+    params = params or Params()
+    if not (E0 > 0 and math.isfinite(E0)):
+        raise ValueError(f"E0: {E0!r} is not a positive finite energy [J]")
+    X = ca.SX.sym("x", 7)
+    U = ca.SX.sym("u", 3)
+    xs = [X[i] for i in range(7)]
+    us = [U[i] for i in range(3)]
+    functions = {"sin": ca.sin, "cos": ca.cos, "sqrt": ca.sqrt}
+    rates, energy = state_equations_on(params.model, params.physical, xs, us, functions)
+    energy_fn = ca.Function("E", [X], [energy])
+    q_final = np.array(params.q_final)
+
+    def guess(tau):
+        """Straight-line uniform motion from q = 0 to q_f whose energy (12) is E0."""
+        displacement = np.array([*q_final, 0.0])
+        e_unit = float(energy_fn(np.concatenate([[0.0] * 4, q_final])))
+        tf = math.sqrt(e_unit / E0)
+        x = np.zeros((7, tau.size))
+        x[:3] = q_final[:, None] * tau[None, :]
+        x[3] = tf * tau
+        x[4:] = (displacement[:3] / tf)[:, None]
+        return x, tf
+
+    return MinTimeProblem(
+        name=f"disk[{params.model}, E0={E0:g} J]",
+        dynamics=ca.Function("f", [X, U], [ca.vertcat(*rates)]),
+        path=ca.Function("power", [X, U], [U[0] * X[4] + U[1] * X[5] + U[2] * X[6]]),
+        initial=ca.Function("b0", [X], [ca.vertcat(X[:4], (energy - E0) / E0)]),
+        final=ca.Function("bf", [X], [X[:3] - ca.DM(q_final)]),
+        n_free=2,
+        guess=guess,
+        tf_bounds=(
+            tol.DIRECT_TF_MIN,
+            tol.DIRECT_TF_DEPLETION_FRACTION * params.mass_depletion_time,
+        ),
+        control_scale=(params.M + 2 * params.m0) * params.g,
+        energy=energy_fn,
+    )
+
+
+def solve_direct(E0: float, params: Params | None = None, **options) -> MeshRefinement:
+    """Direct solution of the disk problem at ``E0`` with mesh refinement (see :func:`refine`).
+
+    Examples
+    --------
+    >>> from brachistochrone.audit.direct import solve_direct
+    >>> run = solve_direct(10.0, Params(model="consistent"))
+    >>> run.converged, round(run.solution.tf, 5)
+    (True, 0.67002)
+    """
+    return refine(disk_problem(E0, params), **options)
+
+
+#: Columns of the mesh-refinement table of one direct solve (one row per level).
+MESH_COLUMNS = (
+    "level",
+    "intervals",
+    "tf",
+    "tf_change",
+    "max_error",
+    "status",
+    "iterations",
+    "seconds",
+)
+
+
+def record(
+    case: str, E0: float, params: Params, problem: MinTimeProblem, run: MeshRefinement, seconds
+) -> dict:
+    """JSON-ready record of one direct solve: its t_f, start and end, and what the controls do."""
+    sol = run.solution
+    p0 = sol.x[4:, 0]
+    R2p3 = params.R**2 * p0[2] ** 2
+    controls = sol.controls()
+    return {
+        "case": case,
+        "model": params.model,
+        "E0": E0,
+        "tf": sol.tf,
+        "converged": run.converged,
+        "message": run.message,
+        "levels": len(run.levels),
+        "intervals": sol.n_intervals,
+        "seconds": seconds,
+        "p_initial": [float(v) for v in p0],
+        "spin_share_initial": float(R2p3 / (p0[0] ** 2 + p0[1] ** 2 + R2p3)),
+        "p_final": [float(v) for v in sol.x[4:, -1]],
+        "max_abs_control": float(np.max(np.abs(controls[:2]))),
+        "t_max_abs_control": float(sol.t[1:][np.argmax(np.max(np.abs(controls[:2]), 0))]),
+        "first_interval": float(sol.mesh[1] * sol.tf),
+        **control_work(problem, sol),
+        "params": params.as_dict(),
+    }
+
+
+#: Columns of ``direct_vs_indirect.csv``, one row per model and case.
+COMPARE_COLUMNS = (
+    "model",
+    "case",
+    "E0",
+    "tf_direct",
+    "tf_indirect",
+    "tf_diff",
+    "tf_rel_diff",
+    "p1f_diff",
+    "p2f_diff",
+    "p3f_diff",
+    "p1_0_direct",
+    "p2_0_direct",
+    "p3_0_direct",
+    "p1_0_indirect",
+    "p2_0_indirect",
+    "p3_0_indirect",
+    "spin_share_initial",
+    "control_work",
+    "energy_after_first_interval",
+    "max_abs_control",
+    "first_interval",
+    "tf_impulsive_limit",
+    "converged",
+    "levels",
+    "intervals",
+    "seconds",
+    "verdict",
+)
+
+
+def compare(direct: dict, indirect: dict, initial: dict, compiled) -> list:
+    """The :data:`COMPARE_COLUMNS` row of one direct record against the indirect extremal.
+
+    ``indirect`` is the case's row of ``variants.csv``, ``initial`` the model's and case's row
+    of ``transversality.csv``, ``compiled`` the generated code of the model. For a direct t_f
+    shorter than the extremal's, the limit of impulsive initial controls
+    (:func:`brachistochrone.solving.impulsive.impulsive_infimum`) is computed too.
+    """
+    from ..solving.impulsive import impulsive_infimum
+    from ..symbolic.export import invariant_weight_value
+
+    d, model = direct, direct["model"]
+    tf_ind = float(indirect[f"tf_{model}"])
+    pf_ind = [float(indirect[f"{q}_{model}"]) for q in ("p1f", "p2f", "p3f")]
+    diff = d["tf"] - tf_ind
+    if abs(diff) <= tol.DIRECT_AGREE_TOL:
+        verdict, limit = "agrees", math.nan
+    elif diff < 0:
+        verdict = "direct shorter"
+        params = Params(**d["params"])
+        weight = invariant_weight_value(model, params.physical)
+        limit = impulsive_infimum(d["E0"], params, compiled, (*pf_ind, tf_ind), weight)
+    else:
+        verdict, limit = "direct longer", math.nan
+    return [
+        model,
+        d["case"],
+        d["E0"],
+        d["tf"],
+        tf_ind,
+        diff,
+        diff / tf_ind,
+        *(a - b for a, b in zip(d["p_final"], pf_ind, strict=True)),
+        *d["p_initial"],
+        *(float(initial[f"p{i}_0"]) for i in (1, 2, 3)),
+        d["spin_share_initial"],
+        d["work"],
+        d["energy_after_first_interval"],
+        d["max_abs_control"],
+        d["first_interval"],
+        limit,
+        d["converged"],
+        d["levels"],
+        d["intervals"],
+        d["seconds"],
+        verdict,
+    ]

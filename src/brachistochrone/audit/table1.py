@@ -1,0 +1,125 @@
+"""Table 1: regenerated rows and their cell-by-cell comparison with the printed table."""
+
+from __future__ import annotations
+
+import csv
+from dataclasses import dataclass
+from decimal import Decimal
+from pathlib import Path
+
+from ..core import tolerances as tol
+
+COLUMNS = ("E0", "tf", "p1f", "p2f", "p3f")
+HEADERS = {
+    "E0": "E_0 [J]",
+    "tf": "t_f [s]",
+    "p1f": "p_f^1 [m/s]",
+    "p2f": "p_f^2 [m/s]",
+    "p3f": "p_f^3 [rad/s]",
+}
+
+
+def row_from_record(record: dict) -> dict:
+    """Table row (``COLUMNS``) from a solution JSON record."""
+    p1, p2, p3 = record["p_final"]
+    return {
+        "case": record["case"],
+        "E0": record["E0"],
+        "tf": record["tf"],
+        "p1f": p1,
+        "p2f": p2,
+        "p3f": p3,
+    }
+
+
+def format_markdown(rows, digits: int = 6) -> str:
+    head = "| " + " | ".join(f"${HEADERS[c]}$" for c in COLUMNS) + " |"
+    rule = "|" + "---:|" * len(COLUMNS)
+    body = ["| " + " | ".join(f"{r[c]:.{digits}f}" for c in COLUMNS) + " |" for r in rows]
+    return "\n".join([head, rule, *body]) + "\n"
+
+
+def format_latex(rows, digits: int = 6) -> str:
+    lines = [
+        r"\begin{tabular}{" + "r" * len(COLUMNS) + "}",
+        r"\hline",
+        " & ".join(f"${HEADERS[c]}$" for c in COLUMNS) + r" \\",
+        r"\hline",
+    ]
+    lines += [" & ".join(f"{r[c]:.{digits}f}" for c in COLUMNS) + r" \\" for r in rows]
+    lines += [r"\hline", r"\end{tabular}"]
+    return "\n".join(lines) + "\n"
+
+
+def read_paper_table(path) -> list[dict]:
+    """The printed Table 1, values kept as the printed strings."""
+    with Path(path).open(newline="") as fh:
+        return list(csv.DictReader(fh))
+
+
+def last_digit_unit(printed: str) -> float:
+    """Unit of the last printed digit: ``"0.8721"`` -> 1e-4."""
+    return float(Decimal(1).scaleb(Decimal(printed).as_tuple().exponent))
+
+
+#: Columns of the cell-by-cell comparison (``table1_vs_paper.csv``).
+COMPARISON_COLUMNS = ("case", "cell", "paper", "regenerated", "last_digit_units", "verdict")
+
+
+@dataclass(frozen=True)
+class CellComparison:
+    case: str
+    column: str
+    printed: str
+    regenerated: float
+    units: float  # (regenerated - printed) / unit of the last printed digit
+
+    @property
+    def passed(self) -> bool:
+        return abs(self.units) <= tol.MAX_LAST_DIGIT_UNITS
+
+    def row(self) -> list:
+        """The row of :data:`COMPARISON_COLUMNS`."""
+        return [
+            self.case,
+            self.column,
+            self.printed,
+            self.regenerated,
+            f"{self.units:+.3f}",
+            "PASSED" if self.passed else "FAILED",
+        ]
+
+
+def compare(rows, paper_rows, columns=COLUMNS) -> list[CellComparison]:
+    """Compare regenerated rows with the printed ones, matching on ``case``.
+
+    Rows the paper does not list are skipped. ``columns`` defaults to every column; E0 of a
+    numeric case is an input, equal by construction, and is compared only for ``critical``.
+    """
+    printed = {r["case"]: r for r in paper_rows}
+    cells = []
+    for row in rows:
+        paper = printed.get(row["case"])
+        if paper is None:
+            continue
+        for column in columns:
+            if column == "E0" and row["case"] != "critical":
+                continue
+            value = float(row[column])
+            units = (value - float(paper[column])) / last_digit_unit(paper[column])
+            cells.append(CellComparison(row["case"], column, paper[column], value, units))
+    return cells
+
+
+def verdict_lines(cells) -> str:
+    """One line per case with its verdict and cells, then the count of passed and failed."""
+    lines = []
+    for case in dict.fromkeys(c.case for c in cells):
+        mine = [c for c in cells if c.case == case]
+        verdict = "PASSED" if all(c.passed for c in mine) else "FAILED"
+        worst = max(mine, key=lambda c: abs(c.units))
+        detail = "  ".join(f"{c.column}={c.regenerated:.7g}({c.units:+.2f})" for c in mine)
+        lines.append(f"E0={case}: {verdict}  {detail}  worst {worst.column} {worst.units:+.2f}")
+    n_pass = sum(c.passed for c in cells)
+    lines.append(f"{n_pass} passed, {len(cells) - n_pass} failed")
+    return "\n".join(lines) + "\n"

@@ -1,0 +1,105 @@
+r"""Transversality at the initial time (eqs. 28-29, 32-34), evaluated on solved extremals.
+
+At ``t0`` the position and time are fixed (eq. 32), so (28)-(29) reduce to
+``v_j(t0) dp^j(t0) = 0`` for every velocity variation that keeps the initial energy (12), i.e.
+for every ``dp`` with ``a_ij p^i dp^j = 0`` (eq. 33). That holds if and only if ``v(t0)`` is
+parallel to the energy gradient ``grad_p E = a_ij p^i`` (eq. 34 claims it does). We evaluate
+
+* ``v(t0)``: ``v3`` from the reduced state, ``v1, v2`` from the singular surface (eq. 30, the
+  generated ``costates``);
+* ``g = dE/dp`` at ``t0`` from the model's energy (symbolic gradient);
+* the angle between ``v`` and ``g`` and the residual ``|v - (v.g) g / |g|^2| / |v|`` (its sine);
+* ``|v_tan|``, the tangential part of ``v``: with the cost multiplier ``lambda0 = -1`` (eq. 20)
+  ``v(t0) = -dt_f/dp(t0)``, so ``|v_tan|`` [s per m/s] is the first-order rate at which
+  ``t_f`` could be lowered by turning the initial velocity on the energy surface;
+* the paper's claim (34), ``v_j = (v_d a^{3d} / p^3) a_ij p^i`` with the metric of eq. (4),
+  as the ratio of each side's components.
+
+The claim holds when the residual is below :data:`~brachistochrone.core.tolerances.PARALLEL_TOL`.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ..core import tolerances as tol
+from ..core.params import Params
+from ..numeric.compiled import CompiledModel
+from ..symbolic.export import energy_gradient
+
+COLUMNS = (
+    "model",
+    "case",
+    "E0",
+    "p1_0",
+    "p2_0",
+    "p3_0",
+    "v1_0",
+    "v2_0",
+    "v3_0",
+    "grad1",
+    "grad2",
+    "grad3",
+    "angle_deg",
+    "residual",
+    "tf_rate_tangential",
+    "claim34_ratio_1",
+    "claim34_ratio_2",
+    "claim34_ratio_3",
+    "holds",
+)
+
+
+def metric_claim(y0, params: Params) -> np.ndarray:
+    """Right side of eq. (34) as a covector: ``(v_d a^{3d} / p^3) a_ij p^i`` with eq. (4).
+
+    With the diagonal metric ``a = W diag(1, 1, R^2)`` of eq. (4) this is
+    ``v3 / (R^2 p3) * (p1, p2, R^2 p3)``.
+    """
+    p1, p2, p3, v3 = y0[4], y0[5], y0[6], y0[8]
+    R = params.R
+    return v3 / (R**2 * p3) * np.array([p1, p2, R**2 * p3])
+
+
+def check_initial(y0, compiled: CompiledModel, params: Params) -> dict:
+    """Transversality at ``t0`` of the extremal whose reduced state at ``t = 0`` is ``y0``.
+
+    Parameters
+    ----------
+    y0 : sequence of 9 floats
+        ``(q1, q2, q3, q4, p1, p2, p3, lambda3, v3)`` at ``t = 0``.
+
+    Returns
+    -------
+    dict
+        The entries of :data:`COLUMNS` except ``model``, ``case`` and ``E0``.
+    """
+    y0 = [float(v) for v in y0]
+    par = params.physical
+    _, _, v1, v2 = compiled.scalar.costates(y0, par)
+    v = np.array([v1, v2, y0[8]])
+    g = np.array(energy_gradient(params.model)(y0[:7], par), dtype=float)
+    tangential = v - (v @ g) / (g @ g) * g
+    residual = float(np.linalg.norm(tangential) / np.linalg.norm(v))
+    cosine = float(np.clip(v @ g / (np.linalg.norm(v) * np.linalg.norm(g)), -1.0, 1.0))
+    claim = metric_claim(y0, params)
+    return {
+        "p1_0": y0[4],
+        "p2_0": y0[5],
+        "p3_0": y0[6],
+        "v1_0": float(v[0]),
+        "v2_0": float(v[1]),
+        "v3_0": float(v[2]),
+        "grad1": float(g[0]),
+        "grad2": float(g[1]),
+        "grad3": float(g[2]),
+        "angle_deg": math.degrees(math.acos(cosine)),
+        "residual": residual,
+        "tf_rate_tangential": float(np.linalg.norm(tangential)),
+        "claim34_ratio_1": float(v[0] / claim[0]),
+        "claim34_ratio_2": float(v[1] / claim[1]),
+        "claim34_ratio_3": float(v[2] / claim[2]),
+        "holds": residual <= tol.PARALLEL_TOL,
+    }

@@ -1,0 +1,80 @@
+"""Numeric model: the generated code of a derivation, loaded for scalar and vector use."""
+
+from __future__ import annotations
+
+import functools
+import math
+import types
+from dataclasses import dataclass
+from pathlib import Path
+from types import ModuleType
+
+import numpy as np
+
+from .native import NativeBuildError, NativeIntegrator
+
+
+@dataclass(frozen=True)
+class CompiledModel:
+    """The generated functions of one model variant (see :mod:`.codegen`).
+
+    ``scalar`` runs on Python floats, ``vector`` on numpy arrays, and :attr:`native` is the
+    compiled backward integrator of the shooting method (built on first use).
+    """
+
+    name: str
+    source: str
+    scalar: ModuleType
+    vector: ModuleType
+
+    def along(self, function: str, y, par) -> np.ndarray:
+        """Evaluate vector function ``function`` on states ``y`` of shape ``(9, n)``.
+
+        Constant outputs (such as ``q4' = 1``) are broadcast, so the result has shape
+        ``(n_outputs, n)``.
+        """
+        fn = getattr(self.vector, function)
+        args = (0.0, y, par) if function in ("rhs", "full_rhs") else (y, par)
+        y = np.asarray(y, dtype=float)
+        return np.array(np.broadcast_arrays(*fn(*args), y[0]))[:-1]
+
+    @functools.cached_property
+    def native(self) -> NativeIntegrator:
+        """DOP853 with variational equations in C around ``C_SOURCE`` (see :mod:`.native`)."""
+        if not hasattr(self.scalar, "C_SOURCE"):
+            raise NativeBuildError(
+                f"generated code of model {self.name!r} has no C_SOURCE: it predates the "
+                "native backend; re-run the derive rule"
+            )
+        return NativeIntegrator(self.scalar.C_SOURCE)
+
+
+def load(source: str, name: str = "generated") -> tuple[ModuleType, ModuleType]:
+    """Execute generated ``source`` twice: with :mod:`math` (scalar) and :mod:`numpy` (vector).
+
+    The generated code uses only the bare names ``sin, cos, sqrt, pi`` (see :mod:`.codegen`).
+    Loading needs neither sympy nor scipy, so a job that only evaluates a model starts fast.
+
+    Returns
+    -------
+    scalar, vector : module
+        Two modules with the same functions; ``vector`` accepts arrays of shape ``(9, n)``.
+    """
+    modules = []
+    for lib in (math, np):
+        module = types.ModuleType(f"{name}_{lib.__name__}")
+        module.__dict__.update(sin=lib.sin, cos=lib.cos, sqrt=lib.sqrt, pi=math.pi)
+        exec(compile(source, f"<{module.__name__}>", "exec"), module.__dict__)
+        modules.append(module)
+    return modules[0], modules[1]
+
+
+def from_source(source: str) -> CompiledModel:
+    """Load generated ``source``; its model name is read from its ``MODEL`` constant."""
+    scalar, vector = load(source)
+    return CompiledModel(scalar.MODEL, source, scalar, vector)
+
+
+def load_model(path: str | Path) -> CompiledModel:
+    """Load generated code written by the ``derive`` rule."""
+    return from_source(Path(path).read_text())

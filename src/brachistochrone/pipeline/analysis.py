@@ -1,0 +1,51 @@
+"""Rules of ``workflow/rules/analysis.smk``: per-case tables behind Figures 2-6, the claims."""
+
+from __future__ import annotations
+
+import csv
+
+from ..core.artifacts import read_columns, read_json, write_columns, write_json
+
+
+def analysis(*, case, solution, code, grid: dict, reactions, kelley, centrodes, summary) -> None:
+    """Rebuild the case from its stored solution, sample it finely, write tables and summary.
+
+    Fails (raises) if Kelley's condition does not hold at every sample of the case.
+    """
+    from ..core.params import Params
+    from ..numeric.compiled import load_model
+    from ..postprocess.analysis import GridSettings, analyse
+    from ..solving.solve import reconstruct
+
+    record = read_json(solution)
+    if record["case"] != case:
+        raise ValueError(f"{solution}: holds case {record['case']!r}, not {case!r}")
+    compiled = load_model(code)
+    params = Params(**record["params"])
+    result = reconstruct(record, compiled)
+    data = analyse(result, compiled, params, GridSettings(**grid), case)
+    write_columns(reactions, data.reactions)
+    write_columns(kelley, data.kelley)
+    write_columns(centrodes, data.centrodes)
+    write_json(data.summary, summary)
+    s, k = data.summary, data.summary["kelley"]
+    print(
+        f"case E0={case}: {s['samples']} samples on [0, {s['tf']!r}] s\n"
+        f"min F_N = {s['F_N_min']!r} N at t = {s['t_F_N_min']!r} s\n"
+        f"max |F_T|/F_N = {s['mu_max']!r} at t = {s['t_mu_max']!r} s\n"
+        f"Kelley: positive definite = {k['positive_definite']}, min eigenvalue "
+        f"{k['eig_min']!r} at t = {k['t_eig_min']!r} s",
+    )
+
+
+def claims(*, summaries, reactions, claims) -> None:
+    """Write ``claims.csv`` (claim, paper, evidence, holds, where), one row per statement."""
+    from ..audit.claims import CLAIM_COLUMNS, check_all
+
+    records = [read_json(p) for p in summaries]
+    curves = [read_columns(p) for p in reactions]
+    with open(claims, "w", newline="") as handle:
+        writer = csv.writer(handle, lineterminator="\n")
+        writer.writerow(CLAIM_COLUMNS)
+        for claim in check_all(records, curves):
+            writer.writerow(claim.row())

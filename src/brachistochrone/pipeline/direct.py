@@ -1,0 +1,62 @@
+"""Rules of ``workflow/rules/direct.smk``: the independent direct method for every case and
+both models, its comparison with the indirect extremals, and the replication report."""
+
+from __future__ import annotations
+
+import csv
+import time
+from pathlib import Path
+
+from ..core.artifacts import read_json, write_json, write_table
+from ..core.cases import CRITICAL
+from ..core.params import from_sections
+
+
+def direct_solve(*, case, variant, physical, boundary, record, mesh, critical=None) -> None:
+    """Solve one case by the direct method with mesh refinement; write its record and table.
+
+    Each refinement level is printed as it is solved (the rule's log)."""
+    from ..audit import direct
+
+    params = from_sections(variant, physical, boundary)
+    E0 = read_json(critical)["E0c"] if case == CRITICAL else float(case)
+    problem = direct.disk_problem(E0, params)
+    start = time.perf_counter()
+    run = direct.refine(problem, progress=lambda row: print(row, flush=True))
+    seconds = time.perf_counter() - start
+    print(run.message)
+    write_table(
+        mesh, direct.MESH_COLUMNS, [[r[c] for c in direct.MESH_COLUMNS] for r in run.levels]
+    )
+    write_json(direct.record(case, E0, params, problem, run, seconds), record)
+
+
+def _rows(path) -> list[dict]:
+    with Path(path).open(newline="") as fh:
+        return list(csv.DictReader(fh))
+
+
+def direct_compare(*, records, variants, transversality, codes, comparison) -> None:
+    """Direct against indirect per case and model (rows in the order of ``records``)."""
+    from ..audit import direct
+    from ..numeric.compiled import load_model
+
+    compiled = {}
+    for path in codes:
+        model = load_model(path)
+        compiled[model.name] = model
+    indirect = {row["case"]: row for row in _rows(variants)}
+    initial = {(row["model"], row["case"]): row for row in _rows(transversality)}
+    rows = []
+    for path in records:
+        d = read_json(path)
+        key = (d["model"], d["case"])
+        rows.append(direct.compare(d, indirect[d["case"]], initial[key], compiled[d["model"]]))
+    write_table(comparison, direct.COMPARE_COLUMNS, rows)
+
+
+def replication_report(*, figures, captions, report, **inputs) -> None:
+    """Write ``REPLICATION.md``; fails on a missing number (``MissingNumber``)."""
+    from ..reporting.replication import write_report
+
+    write_report(inputs, list(figures), list(captions), report)

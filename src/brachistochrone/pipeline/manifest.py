@@ -1,0 +1,19 @@
+"""Rules of ``workflow/rules/manifest.smk``: the provenance record and the SHA-256 manifest."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+
+def provenance(*, record: dict, provenance) -> None:
+    """Write the provenance record (made at parse time by ``reporting.provenance.record``)."""
+    from ..reporting.provenance import write_record
+
+    write_record(record, provenance)
+
+
+def manifest(*, artifacts, manifest) -> None:
+    """Write the SHA-256 manifest of ``artifacts``."""
+    from ..reporting.provenance import manifest as checksums
+
+    Path(manifest).write_text(checksums(artifacts))

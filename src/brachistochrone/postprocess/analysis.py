@@ -1,0 +1,230 @@
+"""Post-processing of one solved case: the data behind Figures 2-6, on one refined time grid.
+
+From a stored solution (rebuilt with its dense interpolant by
+:func:`brachistochrone.solving.solve.reconstruct`) this evaluates, on a uniform grid refined
+where the reactions change fast (:func:`~.sampling.refine`):
+
+* the controls ``u1, u2`` (eq. 38) and ``u3`` (eq. 15);
+* the reactions ``F_T, F_N`` of the fixed centrode (eq. 44) and the friction coefficient
+  ``|F_T| / F_N`` that rolling without slipping needs;
+* the Kelley matrix ``K`` (eq. 39), its eigenvalues and the verdict (:mod:`.kelley`);
+* the fixed and moving centrodes (eqs. 42-43), the moving one also placed at the initial and
+  final positions of the disk, and the paths of C, A and B (:mod:`.kinematics`).
+
+The minimum of ``F_N`` is located exactly (:func:`~.extrema.min_normal_reaction`) and is a
+grid point. ``F_N > 0`` means the base pushes on the disk: the normal of eq. (44) is the
+tangent turned by -90 degrees, and it points into the body exactly where ``p3 > 0`` (see
+:mod:`.kinematics`); every solved case has ``p3 > 0`` throughout, which is checked here.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..core import tolerances as tol
+from ..core.params import Params
+from . import kelley
+from .extrema import locate_maximum, min_normal_reaction
+from .kinematics import (
+    body_to_fixed,
+    fixed_centrode,
+    fixed_centrode_velocity,
+    friction_coefficient,
+    moving_centrode,
+    reactions,
+    rim_points,
+)
+from .sampling import refine
+
+#: Columns of the three per-case tables (all on the same grid).
+REACTION_COLUMNS = ("t", "u1", "u2", "u3", "F_T", "F_N", "mu", "base_speed")
+KELLEY_COLUMNS = ("t", "K11", "K12", "K21", "K22", "eig_min", "eig_max", "eq39_sum")
+CENTRODE_COLUMNS = (
+    "t",
+    "x_C",
+    "y_C",
+    "x_A",
+    "y_A",
+    "x_B",
+    "y_B",
+    "x_b",
+    "y_b",
+    "xi_r",
+    "eta_r",
+    "x_r0",
+    "y_r0",
+    "x_rf",
+    "y_rf",
+)
+
+
+@dataclass(frozen=True)
+class GridSettings:
+    """How finely a case is sampled (the ``analysis`` section of the configuration).
+
+    Attributes
+    ----------
+    grid_points : int
+        Points of the uniform base grid on ``[0, t_f]``.
+    max_turn_deg : float
+        Largest turn of the tangent of the fixed centrode between neighbouring samples [deg].
+    max_reaction_step : float
+        Largest change of ``F_T`` or ``F_N`` between samples, as a fraction of ``max |u|``.
+    max_log_mu_step : float
+        Largest change of ``log10 max(|F_T| / F_N, mu_floor)`` between samples [decades].
+    mu_floor : float
+        Friction coefficients below this are not resolved on the log scale: where ``F_T``
+        crosses zero ``log10 |F_T| / F_N`` dives to minus infinity, which no grid resolves.
+    max_rounds : int
+        Bisection rounds at most.
+    """
+
+    grid_points: int = 2001
+    max_turn_deg: float = 1.0
+    max_reaction_step: float = 0.005
+    max_log_mu_step: float = 0.02
+    mu_floor: float = 0.01
+    max_rounds: int = 40
+
+
+@dataclass
+class CaseAnalysis:
+    """Tables (column name -> array, one grid) and scalar summary of one case."""
+
+    reactions: dict
+    kelley: dict
+    centrodes: dict
+    summary: dict
+
+
+def _finite_or_none(value):
+    """JSON has no infinity: an unbounded friction coefficient (F_N <= 0) is stored as null."""
+    value = float(value)
+    return value if np.isfinite(value) else None
+
+
+def _state(result, t):
+    return np.atleast_2d(result.sol(np.atleast_1d(t)).T).T
+
+
+def _reactions(compiled, par, y):
+    ydot = compiled.along("rhs", y, par)
+    u = compiled.along("control", y, par)
+    F_T, F_N = reactions(y, ydot, u)
+    xb_dot, yb_dot = fixed_centrode_velocity(y, ydot)
+    return u, F_T, F_N, xb_dot, yb_dot
+
+
+def refined_grid(result, compiled, params: Params, settings: GridSettings, t_star: float):
+    """Uniform grid on ``[0, t_f]`` refined until reactions and tangent vary slowly."""
+    par = params.physical
+    t0 = np.linspace(0.0, result.tf, settings.grid_points)
+    y0 = _state(result, t0)
+    u_scale = float(np.max(np.hypot(*compiled.along("control", y0, par))))
+
+    def monitored(t):
+        _u, F_T, F_N, xb_dot, yb_dot = _reactions(compiled, par, _state(result, t))
+        speed = np.hypot(xb_dot, yb_dot)
+        log_mu = np.log10(np.maximum(friction_coefficient(F_T, F_N), settings.mu_floor))
+        return np.array([xb_dot / speed, yb_dot / speed, F_T / u_scale, F_N / u_scale, log_mu])
+
+    chord = 2 * np.sin(np.radians(settings.max_turn_deg) / 2)
+    steps = (chord, chord, settings.max_reaction_step, settings.max_reaction_step)
+    steps += (settings.max_log_mu_step,)
+    return refine(t0, monitored, steps, settings.max_rounds, extra=(t_star,))
+
+
+def analyse(result, compiled, params: Params, settings: GridSettings, case: str) -> CaseAnalysis:
+    """Tables and summary of converged ``result`` (with dense output ``result.sol``).
+
+    Raises
+    ------
+    ValueError
+        If ``p3`` is not positive throughout (then the normal of eq. 44 would point out of the
+        body and ``F_N > 0`` would not mean pushing).
+    kelley.KelleyError
+        If ``K`` is not positive definite at every sample.
+    """
+    par = params.physical
+    t_star, F_N_star = min_normal_reaction(result, compiled, params)
+    t = refined_grid(result, compiled, params, settings, t_star)
+    y = _state(result, t)
+    u, F_T, F_N, xb_dot, yb_dot = _reactions(compiled, par, y)
+    p1, p2, p3 = y[4], y[5], y[6]
+    if not np.all(p3 > 0):
+        i = int(np.argmin(p3))
+        raise ValueError(
+            f"case E0={case}: p3 = {p3[i]:.6g} rad/s <= 0 at t = {t[i]:.9g} s; the normal of "
+            "eq. (44) points into the disk only where p3 > 0"
+        )
+    u3 = -(u[0] * p1 + u[1] * p2) / p3
+    mu = friction_coefficient(F_T, F_N)
+    speed = np.hypot(xb_dot, yb_dot)
+
+    K = kelley.kelley_matrix(compiled, y, par)
+    eig_min, eig_max = kelley.eigenvalues(K)
+    verdict = kelley.check(t, K)
+    kelley.require(verdict, case)
+
+    xb, yb = fixed_centrode(y)
+    xi, eta = moving_centrode(y)
+    bodies = rim_points(y, params.R)
+    x_r0, y_r0 = body_to_fixed(y[:, 0], xi, eta)
+    x_rf, y_rf = body_to_fixed(y[:, -1], xi, eta)
+
+    def mu_at(s):
+        _u, F_T_s, F_N_s, _x, _y = _reactions(compiled, par, _state(result, s))
+        return float(friction_coefficient(F_T_s, F_N_s)[0])
+
+    F_T_star = float(_reactions(compiled, par, _state(result, t_star))[1][0])
+    t_mu_max, mu_max = locate_maximum(mu_at, t, mu, tol.T_STAR_XTOL)
+    i_max, i_speed = int(np.argmax(F_N)), int(np.argmin(speed))
+    summary = {
+        "case": case,
+        "E0": result.E0,
+        "tf": result.tf,
+        "p_final": list(result.p_final),
+        "samples": int(t.size),
+        "grid": settings.__dict__.copy(),
+        "F_N_min": F_N_star,
+        "t_F_N_min": t_star,
+        "F_T_at_F_N_min": F_T_star,
+        "mu_at_F_N_min": _finite_or_none(friction_coefficient(F_T_star, F_N_star)),
+        "F_N_max": float(F_N[i_max]),
+        "t_F_N_max": float(t[i_max]),
+        "F_N_mean": float(np.trapezoid(F_N, t) / result.tf),
+        "mu_max": _finite_or_none(mu_max),
+        "mu_unbounded": bool(not np.isfinite(mu_max)),
+        "t_mu_max": t_mu_max,
+        "base_speed_min": float(speed[i_speed]),
+        "t_base_speed_min": float(t[i_speed]),
+        "p3_min": float(np.min(p3)),
+        "kelley": verdict.as_dict(),
+    }
+    return CaseAnalysis(
+        reactions=dict(
+            zip(
+                REACTION_COLUMNS,
+                (t, u[0], u[1], u3, F_T, F_N, mu, speed),
+                strict=True,
+            )
+        ),
+        kelley=dict(
+            zip(
+                KELLEY_COLUMNS,
+                (t, K[0, 0], K[0, 1], K[1, 0], K[1, 1], eig_min, eig_max, K.sum(axis=(0, 1))),
+                strict=True,
+            )
+        ),
+        centrodes=dict(
+            zip(
+                CENTRODE_COLUMNS,
+                (t, *bodies["C"], *bodies["A"], *bodies["B"], xb, yb, xi, eta)
+                + (x_r0, y_r0, x_rf, y_rf),
+                strict=True,
+            )
+        ),
+        summary=summary,
+    )

@@ -1,0 +1,101 @@
+"""Where a solved extremal's normal reaction is least and its friction coefficient largest.
+
+Both are sharp features near the critical energy (~1e-4 s wide): located on a fine grid of
+the dense-output interpolant, then refined by bounded Brent minimisation (:mod:`.brent`).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ..core import tolerances as tol
+from .brent import minimize_bounded
+from .kinematics import friction_coefficient, reactions
+
+
+def normal_reaction_along(result, compiled, params, t):
+    """``(F_T, F_N)`` at times ``t`` of a converged solution (from its dense output)."""
+    y = np.atleast_2d(result.sol(np.atleast_1d(t)).T).T
+    par = params.physical
+    return reactions(y, compiled.along("rhs", y, par), compiled.along("control", y, par))
+
+
+def min_normal_reaction(result, compiled, params):
+    """``(t_star, F_N(t_star))``: where and how low the normal reaction gets."""
+    t = np.linspace(0.0, result.tf, tol.SEARCH_GRID)
+    F_N = normal_reaction_along(result, compiled, params, t)[1]
+    i = int(np.argmin(F_N))
+    lo, hi = t[max(i - 1, 0)], t[min(i + 1, t.size - 1)]
+    if i in (0, t.size - 1):
+        return float(t[i]), float(F_N[i])
+    opt = minimize_bounded(
+        lambda s: normal_reaction_along(result, compiled, params, s)[1][0],
+        (lo, hi),
+        xatol=tol.T_STAR_XTOL,
+    )
+    return float(opt.x), float(opt.fun)
+
+
+def max_friction(result, compiled, params):
+    """``(t, mu_max)``: where and how large ``|F_T| / F_N`` gets along a solution."""
+    t = np.linspace(0.0, result.tf, tol.SEARCH_GRID)
+    mu = friction_coefficient(*normal_reaction_along(result, compiled, params, t))
+    i = int(np.argmax(mu))
+    if not math.isfinite(mu[i]) or i in (0, t.size - 1):
+        return float(t[i]), float(mu[i])
+
+    def negative(s):
+        F_T, F_N = normal_reaction_along(result, compiled, params, s)
+        return -float(friction_coefficient(F_T, F_N)[0])
+
+    opt = minimize_bounded(negative, (t[i - 1], t[i + 1]), xatol=tol.T_STAR_XTOL)
+    return float(opt.x), float(-opt.fun)
+
+
+def locate_maximum(f, t, values, xatol: float) -> tuple[float, float]:
+    """Refine the largest of ``values = f(t)`` (samples on grid ``t``) by bounded Brent search.
+
+    Returns ``(t_max, f(t_max))``; an end-point maximum or a non-finite one is returned as
+    sampled.
+    """
+    i = int(np.argmax(values))
+    if i in (0, len(t) - 1) or not np.isfinite(values[i]):
+        return float(t[i]), float(values[i])
+    opt = minimize_bounded(lambda s: -f(s), (t[i - 1], t[i + 1]), xatol=xatol)
+    if -opt.fun < values[i]:
+        return float(t[i]), float(values[i])
+    return float(opt.x), float(-opt.fun)
+
+
+def unilateral_constraint(result, compiled, params, at_critical: bool) -> dict:
+    """Whether the fixed centrode can realize the motion: ``min_t F_N`` (eq. 44) and a flag.
+
+    The constraint is unilateral: where ``F_N < 0`` it would have to pull and the disk
+    detaches, i.e. ``E0`` is above the critical energy. Such a case is kept (the extremal
+    exists) but flagged ``above_critical`` with a warning. At the critical case itself
+    (``at_critical``) ``min F_N = 0`` to the search tolerance, so its sign carries no
+    information.
+
+    Returns
+    -------
+    dict
+        ``F_N_min`` [N], ``t_F_N_min`` [s], ``above_critical`` and ``warnings`` (sentences).
+    """
+    t_star, f_min = min_normal_reaction(result, compiled, params)
+    above = not at_critical and f_min < 0
+    warnings = []
+    if above:
+        warnings.append(
+            f"E0 = {result.E0:.9g} J is above the critical energy: the normal reaction of the "
+            f"fixed centrode reaches min F_N = {f_min:.6g} N < 0 at t = {t_star:.6g} s, so the "
+            "unilateral constraint would have to pull and the disk detaches; realizing this "
+            "motion needs toothed centrodes (gears), as the paper notes, not rolling ones"
+        )
+    return {
+        "F_N_min": f_min,
+        "t_F_N_min": t_star,
+        "above_critical": above,
+        "warnings": warnings,
+    }

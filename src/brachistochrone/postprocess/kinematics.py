@@ -1,0 +1,105 @@
+r"""Kinematics of the disk: the rim points, the centrodes (eqs. 42-43), the reactions (eq. 44).
+
+All functions are vectorised over trajectories: ``y`` has shape ``(9, n)`` (or ``(9,)``) and
+``ydot`` is the matching right-hand side.
+
+Rim points
+----------
+With ``lambda = (cos q3, sin q3)`` and ``mu = (-sin q3, cos q3)`` the unit vectors of the moving
+frame ``C xi eta`` (``C xi`` along the direction AB),
+
+.. math:: \vec r_C = (q^1, q^2), \qquad \vec r_B = \vec r_C + R\,\vec\lambda, \qquad
+          \vec r_A = \vec r_C - R\,\vec\lambda .
+
+Why these positions. A and B lie on the rim and the axis ``C xi`` through the centre has the
+direction AB, so they are diametrically opposite, A behind C and B ahead of it along ``xi``
+(which also puts the mass centre at C, as the kinetic energy (4) without cross terms requires).
+Their expelled particles have relative velocities ``-v_r lambda`` (A) and ``-v_r mu`` (B), eq. (2).
+The reactive part of the generalized forces (10), ``mdot v_rel . dr/dq``, then is
+
+* for ``q1, q2``: ``mdot v_r (sin q3 - cos q3)`` and ``-mdot v_r (sin q3 + cos q3)``, whatever
+  the rim positions, as in eq. (18);
+* for ``q3``: ``dr_B/dq3 = R mu`` gives ``-mdot v_r R`` from B, and ``dr_A/dq3 = -R mu`` is
+  orthogonal to ``-v_r lambda`` so A's thrust (radial, through C) has no moment. This is the
+  thrust moment ``-mdot v_r R`` of eq. (18) (printed divided by ``R^2``). With B at
+  ``C - R lambda`` instead the moment would change sign, so only ``B = C + R lambda`` fits.
+
+The terms ``mdot v . dr/dq`` of eq. (10) cancel against ``-a^{i delta} adot_ij qdot^j`` of eq. (7)
+for these positions (verified symbolically in the tests).
+
+Centrodes
+---------
+The instantaneous centre of zero velocity of the disk is where ``v_C + omega x r = 0``; with
+``omega = p3`` it lies at ``C + (-p2, p1) / p3``. Traced in the fixed frame it is the fixed
+centrode (base, eq. 42); in the body frame ``C xi eta`` the moving centrode (roulette, eq. 43).
+
+Reactions
+---------
+Realizing the motion by rolling of the moving centrode on the fixed one makes the controls
+``u = (u1, u2)`` the force of the constraint on the disk at the instantaneous centre. Resolved
+along the tangent of the base (unit vector ``v_b / |v_b|``) and its normal (tangent turned by
+-90 degrees, as in eq. 44) it gives ``F_T`` and ``F_N``; rolling without slipping needs a
+friction coefficient of at least ``|F_T| / F_N`` while ``F_N > 0`` (unilateral constraint).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def rim_points(y, R: float) -> dict:
+    """Fixed-frame positions of C, A and B on states ``y`` (shape ``(9, n)`` or ``(9,)``).
+
+    Returns a dict ``{"C": (x, y), "A": (x, y), "B": (x, y)}`` of arrays [m].
+    """
+    q1, q2, q3 = y[0], y[1], y[2]
+    c, s = np.cos(q3), np.sin(q3)
+    return {
+        "C": (q1, q2),
+        "A": (q1 - R * c, q2 - R * s),
+        "B": (q1 + R * c, q2 + R * s),
+    }
+
+
+def fixed_centrode(y):
+    """Base ``(x_b, y_b)`` of eq. (42)."""
+    q1, q2, p1, p2, p3 = y[0], y[1], y[4], y[5], y[6]
+    return q1 - p2 / p3, q2 + p1 / p3
+
+
+def moving_centrode(y):
+    """Roulette ``(xi_r, eta_r)`` of eq. (43), in the body frame."""
+    q3, p1, p2, p3 = y[2], y[4], y[5], y[6]
+    s, c = np.sin(q3), np.cos(q3)
+    return (p1 * s - p2 * c) / p3, (p1 * c + p2 * s) / p3
+
+
+def fixed_centrode_velocity(y, ydot):
+    """Time derivative ``(x_b', y_b')`` of eq. (42) along the motion."""
+    p1, p2, p3 = y[4], y[5], y[6]
+    p1dot, p2dot, p3dot = ydot[4], ydot[5], ydot[6]
+    xb_dot = p1 - (p2dot * p3 - p2 * p3dot) / p3**2
+    yb_dot = p2 + (p1dot * p3 - p1 * p3dot) / p3**2
+    return xb_dot, yb_dot
+
+
+def body_to_fixed(y, xi, eta):
+    """Fixed-frame position of the body point ``(xi, eta)`` of frame ``C xi eta``."""
+    q1, q2, q3 = y[0], y[1], y[2]
+    s, c = np.sin(q3), np.cos(q3)
+    return q1 + xi * c - eta * s, q2 + xi * s + eta * c
+
+
+def reactions(y, ydot, u):
+    """Tangential and normal reactions ``(F_T, F_N)`` of eq. (44) [N]."""
+    xb_dot, yb_dot = fixed_centrode_velocity(y, ydot)
+    speed = np.hypot(xb_dot, yb_dot)
+    u1, u2 = u
+    return (u1 * xb_dot + u2 * yb_dot) / speed, (u1 * yb_dot - u2 * xb_dot) / speed
+
+
+def friction_coefficient(F_T, F_N):
+    """Coefficient ``|F_T| / F_N`` needed for rolling without slipping (inf where F_N <= 0)."""
+    F_T, F_N = np.asarray(F_T, dtype=float), np.asarray(F_N, dtype=float)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.where(F_N > 0, np.abs(F_T) / F_N, np.inf)

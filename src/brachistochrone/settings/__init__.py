@@ -1,0 +1,1 @@
+"""The workflow's configuration: validation with messages for people (key, value, allowed)."""

@@ -1,0 +1,266 @@
+"""The shooting map of the singular-arc TPBVP: final unknowns -> boundary residuals at t = 0.
+
+The unknowns are ``z = (p1(tf), p2(tf), p3(tf), tf)``. From the final state (eqs. 13, 36, 37)
+the nine reduced ODEs are integrated backward to ``t = 0``; the residuals are the initial
+position (eq. 12) and the initial energy. Two backends give the same map: ``"native"``
+(default) runs DOP853 in C with the variational equations, so one integration yields the
+residuals and their exact Jacobian (:mod:`brachistochrone.numeric.native`); ``"scipy"`` runs
+:func:`scipy.integrate.solve_ivp` on the Python right-hand side with a forward-difference
+Jacobian (the reference implementation, ~60x slower).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..core import tolerances as tol
+from ..core.params import Params
+from ..numeric import native
+from ..numeric.compiled import CompiledModel
+from . import newton as _newton
+from .result import ShootingResult
+
+#: Backends of :class:`ShootingMap` (see the module docstring).
+BACKENDS = ("native", "scipy")
+
+
+class IntegrationFailure(ArithmeticError):
+    """The backward integration could not reach t = 0."""
+
+
+@dataclass
+class Shot:
+    """End of one backward integration by the native backend (mimics ``solve_ivp``'s result).
+
+    ``t = (t_f, 0)`` and ``y`` of shape ``(9, 2)`` hold the final and the initial state;
+    ``sensitivity`` is ``dy(0)/dz`` of shape ``(9, 4)`` and ``sol`` the dense interpolant
+    ``sol(t) -> y`` (:class:`~brachistochrone.numeric.native.DenseSolution`) when asked for.
+    """
+
+    t: np.ndarray
+    y: np.ndarray
+    sensitivity: np.ndarray | None
+    nfev: int
+    sol: object = None
+    status: int = 0
+    message: str = "success"
+
+
+class ShootingMap:
+    """Shooting map of one model and parameter set (see the module docstring).
+
+    ``nfev`` counts the backward integrations made through this map.
+    """
+
+    def __init__(
+        self,
+        params: Params,
+        compiled: CompiledModel,
+        rtol: float = tol.RTOL,
+        atol: float = tol.ATOL,
+        backend: str = "native",
+    ):
+        if backend not in BACKENDS:
+            raise ValueError(f"backend: {backend!r} is not one of {', '.join(BACKENDS)}")
+        if compiled.name != params.model:
+            raise ValueError(
+                f"model: params ask for {params.model!r}, compiled code is {compiled.name!r}"
+            )
+        self.params = params
+        self.compiled = compiled
+        self.rtol, self.atol = rtol, atol
+        self.nfev = 0
+        self._par = self.params.physical
+        rhs = self.compiled.scalar.rhs
+        par = self._par
+        self._rhs = lambda t, y: rhs(t, y.tolist(), par)
+        self.backend = backend
+        self._native = self.compiled.native if backend == "native" else None
+        self._par_array = np.array(par, dtype=float)
+
+    def final_state(self, z) -> list:
+        p1, p2, p3, tf = (float(v) for v in z)
+        q1, q2, q3 = self.params.q_final
+        lam3 = self.compiled.scalar.lambda3_final(p1, p2, p3, tf, self._par)
+        return [q1, q2, q3, tf, p1, p2, p3, lam3, 0.0]
+
+    def final_sensitivity(self, z, y_final) -> np.ndarray:
+        """``dy/dz`` at the start of the backward flow, shape ``(9, 4)``.
+
+        ``y(t_f)`` depends on ``p(t_f)`` directly and through ``lambda3`` (eq. 37); ``t_f`` is
+        also the start time of the autonomous flow, which adds ``-f(y(t_f))`` to its column
+        (``d/dt0 phi(0; t0, y) = -(d phi/dy) f(y)``).
+        """
+        p1, p2, p3, tf = (float(v) for v in z)
+        grad = self.compiled.scalar.lambda3_final_grad(p1, p2, p3, tf, self._par)
+        S = np.zeros((9, 4))
+        S[4, 0] = S[5, 1] = S[6, 2] = S[3, 3] = 1.0
+        S[7, :] = grad
+        S[:, 3] -= self.compiled.scalar.rhs(tf, y_final, self._par)
+        return S
+
+    def integrate(self, z, dense: bool = False, sensitivity: bool = False):
+        """Integrate backward from ``tf`` to 0; raise :class:`IntegrationFailure` if it stops.
+
+        With the native backend the result is a :class:`Shot` (end states, ``dy(0)/dz`` if
+        ``sensitivity``, the interpolant ``sol`` if ``dense``); with scipy, ``solve_ivp``'s.
+        """
+        tf = float(z[3])
+        if not (0.0 < tf < self.params.mass_depletion_time):
+            raise IntegrationFailure(
+                f"t_f = {tf:.6g} s is outside (0, m0/k = {self.params.mass_depletion_time:.6g} s)"
+            )
+        if abs(z[2]) <= tol.P3_GUARD:
+            raise IntegrationFailure(f"p3(t_f) = {z[2]:.3g} is on the p3 = 0 guard")
+        self.nfev += 1
+        if self._native is not None:
+            return self._shoot(z, sensitivity, dense)
+        return self._shoot_scipy(z, tf, dense)
+
+    def _shoot_scipy(self, z, tf: float, dense: bool):
+        from scipy.integrate import solve_ivp  # the reference backend only
+
+        def p3_guard(t, y):
+            return abs(y[6]) - tol.P3_GUARD
+
+        p3_guard.terminal = True
+        try:
+            with np.errstate(all="raise"):
+                sol = solve_ivp(
+                    self._rhs,
+                    (tf, 0.0),
+                    self.final_state(z),
+                    method="DOP853",
+                    rtol=self.rtol,
+                    atol=self.atol,
+                    events=p3_guard,
+                    dense_output=dense,
+                )
+        except (ZeroDivisionError, OverflowError, FloatingPointError, ValueError) as exc:
+            raise IntegrationFailure(f"arithmetic failure in the right-hand side ({exc})") from exc
+        if sol.status != 0:
+            where = sol.t[-1]
+            reason = "|p3| reached the guard" if sol.status == 1 else sol.message
+            raise IntegrationFailure(f"integration stopped at t = {where:.6g} s: {reason}")
+        return sol
+
+    def _shoot(self, z, sensitivity: bool, dense: bool) -> Shot:
+        y_final = self.final_state(z)
+        S0 = self.final_sensitivity(z, y_final) if sensitivity else None
+        out = self._native.integrate(
+            self._par_array,
+            float(z[3]),
+            0.0,
+            y_final,
+            S0,
+            rtol=self.rtol,
+            atol=self.atol,
+            guard_index=6,
+            guard=tol.P3_GUARD,
+            max_steps=tol.MAX_STEPS,
+            dense=dense,
+        )
+        if out.status == native.NONFINITE:
+            raise IntegrationFailure(
+                f"arithmetic failure in the right-hand side at t = {out.t:.6g} s"
+            )
+        if out.status != native.OK:
+            reason = "|p3| reached the guard" if out.status == native.GUARD else out.message
+            raise IntegrationFailure(f"integration stopped at t = {out.t:.6g} s: {reason}")
+        return Shot(
+            t=np.array([float(z[3]), out.t]),
+            y=np.column_stack([y_final, out.y]),
+            sensitivity=out.S,
+            nfev=out.nfev,
+            sol=out.sol,
+        )
+
+    def residual(self, z, E0: float, sol=None) -> np.ndarray:
+        """Boundary residuals ``(q1(0)/a, q2(0)/a, q3(0), (E(0) - E0)/E0)`` of the shot ``z``."""
+        sol = sol if sol is not None else self.integrate(z)
+        y0 = sol.y[:, -1]
+        energy = self.compiled.scalar.energy(y0.tolist(), self._par)
+        a = self.params.a
+        return np.array([y0[0] / a, y0[1] / a, y0[2], (energy - E0) / E0])
+
+    def residual_jacobian(self, z, E0: float) -> tuple[np.ndarray, np.ndarray | None]:
+        """Residuals and, with the native backend, their exact Jacobian from one integration.
+
+        ``dr/dz`` is read off the variational solution ``S = dy(0)/dz``: the position rows
+        of ``S`` (scaled like the residuals) and ``grad E(y(0)) S / E0``. With the scipy
+        backend the Jacobian is ``None`` (use :meth:`jacobian`).
+        """
+        if self._native is None:
+            return self.residual(z, E0), None
+        sol = self.integrate(z, sensitivity=True)
+        r = self.residual(z, E0, sol)
+        S = sol.sensitivity
+        a = self.params.a
+        grad = np.array(self.compiled.scalar.energy_grad(sol.y[:, -1].tolist(), self._par))
+        return r, np.vstack([S[0] / a, S[1] / a, S[2], grad @ S / E0])
+
+    def jacobian(self, z, r, E0: float) -> np.ndarray:
+        """Forward-difference Jacobian of the residuals at ``z`` (four more integrations)."""
+        J = np.empty((4, 4))
+        for j in range(4):
+            h = tol.FD_STEP * max(abs(z[j]), tol.FD_STEP_FLOOR)
+            for step in (h, -h):
+                zp = z.copy()
+                zp[j] += step
+                try:
+                    J[:, j] = (self.residual(zp, E0) - r) / step
+                    break
+                except IntegrationFailure:
+                    continue
+            else:
+                raise IntegrationFailure(f"Jacobian column {j}: both perturbed integrations failed")
+        return J
+
+    def newton(
+        self, z0, E0: float, maxiter: int = tol.MAX_NEWTON_ITER, min_iter: int = 0
+    ) -> ShootingResult:
+        """Damped Newton (:func:`~.newton.newton`) on the residuals at ``E0`` from ``z0``.
+
+        At least ``min_iter`` Newton steps are taken even if ``z0`` already meets the
+        residual tolerance (to re-converge a solution under other integration settings).
+        """
+        start = self.nfev
+
+        def evaluate(z, want_jacobian: bool):
+            if want_jacobian:
+                return self.residual_jacobian(z, E0)
+            return self.residual(z, E0), None
+
+        out = _newton.newton(
+            evaluate,
+            z0,
+            tol_residual=tol.RESIDUAL_TOL,
+            maxiter=maxiter,
+            jacobian=lambda z, r: self.jacobian(z, r, E0),
+            min_iter=min_iter,
+            failure=IntegrationFailure,
+        )
+        residuals = tuple(float(v) for v in out.r) if out.r is not None else (math.nan,) * 4
+        return ShootingResult(
+            E0=float(E0),
+            tf=float(out.x[3]),
+            p_final=tuple(float(v) for v in out.x[:3]),
+            success=out.success,
+            status=out.status,
+            message=out.message,
+            residuals=residuals,
+            residual_norm=float(np.max(np.abs(residuals))),
+            nit=out.nit,
+            nfev=self.nfev - start,
+        )
+
+    def trajectory(self, result: ShootingResult, n: int) -> ShootingResult:
+        """Attach the dense trajectory on ``n`` points uniform in t to a converged result."""
+        sol = self.integrate(result.z, dense=True)
+        t = np.linspace(0.0, result.tf, n)
+        y = sol.sol(t)
+        result.t, result.y, result.sol = t, y, sol.sol
+        return result

@@ -1,0 +1,137 @@
+"""Solving one case: cold start or warm start, the dense trajectory, the tolerance check, and
+rebuilding a stored solution."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ..core import tolerances as tol
+from ..core.params import Params
+from ..numeric.compiled import CompiledModel
+from .continuation import anchor, continue_to
+from .result import ShootingResult, SolveError
+from .shooting import ShootingMap
+
+
+def solve(
+    E0: float,
+    params: Params,
+    compiled: CompiledModel,
+    *,
+    guess=None,
+    n_points: int = 2001,
+    rtol: float = tol.RTOL,
+    atol: float = tol.ATOL,
+    backend: str = "native",
+) -> ShootingResult:
+    r"""Solve the brachistochrone TPBVP of the variable-mass disk for initial energy ``E0``.
+
+    Find the singular extremal that takes the disk from rest position ``q(0) = 0`` with
+    mechanical energy ``T + Pi = E0`` (eq. 12) to ``q(t_f) = (0.7 a, 0, pi/2)`` (eq. 13) in
+    minimum time, under the state equations (18) with controls of zero total power (eq. 11).
+    Pontryagin's maximum principle with first-order singular controls (eqs. 20-38, derived
+    automatically, see :mod:`brachistochrone.symbolic.derivation`) reduces it to nine ODEs in
+    ``(q1, q2, q3, q4, p1, p2, p3, lambda3, v3)`` with ``v(t_f) = 0``, ``lambda4(t_f) = 0``,
+    ``H(t_f) = 0``. They are shot backward from ``t_f`` on the unknowns
+    ``(p1(t_f), p2(t_f), p3(t_f), t_f)`` until ``q(0) = 0`` and ``E(0) = E0``.
+
+    Parameters
+    ----------
+    E0 : float
+        Initial mechanical energy [J], > 0.
+    params : Params
+        Parameters and model variant.
+    compiled : CompiledModel
+        Generated code of ``params.model`` (from the ``derive`` rule, or
+        :func:`brachistochrone.symbolic.compile.compile_model`).
+    guess : array_like of 4 floats, optional
+        Starting unknowns. Without one, a cold start is made: a crude straight-line guess
+        (:func:`~.continuation.physical_guess`) at an anchor energy, then continuation in E0.
+    n_points : int
+        Points of the returned dense trajectory, uniform in t.
+    rtol, atol : float
+        Integration tolerances.
+    backend : {"native", "scipy"}
+        Integrator of the shots (see :mod:`.shooting`); both give the same ``t_f`` to ~1e-12 s.
+
+    Returns
+    -------
+    ShootingResult
+        ``tf``, ``p_final``, ``success``, ``message``, residuals, iteration counts and the
+        trajectory ``t``, ``y``. A failed solve has ``success = False`` and no trajectory.
+    """
+    if not (E0 > 0 and math.isfinite(E0)):
+        raise ValueError(f"E0: {E0!r} is not a positive finite energy [J]")
+    shooting = ShootingMap(params, compiled, rtol=rtol, atol=atol, backend=backend)
+    if guess is not None:
+        result = shooting.newton(np.asarray(guess, dtype=float), E0)
+    else:
+        try:
+            result = continue_to(shooting, anchor(shooting, E0), E0)
+        except SolveError as exc:
+            return ShootingResult(
+                E0,
+                math.nan,
+                (math.nan,) * 3,
+                False,
+                3,
+                str(exc),
+                (math.nan,) * 4,
+                math.nan,
+                0,
+                shooting.nfev,
+            )
+        result.nfev = shooting.nfev
+    if result.success:
+        shooting.trajectory(result, n_points)
+    return result
+
+
+def tolerance_halving(
+    result: ShootingResult,
+    params: Params,
+    compiled: CompiledModel,
+    rtol: float = tol.RTOL,
+    atol: float = tol.ATOL,
+) -> dict:
+    """Re-solve from ``result`` with the integration tolerances halved; report the change.
+
+    ``rtol`` and ``atol`` are the tolerances ``result`` was solved with; they are halved.
+    At least one Newton step is taken at the halved tolerances, so ``tf_delta`` measures the
+    distance between the roots of the two shooting maps, not merely that ``result`` still
+    passes the residual test.
+
+    Returns ``{"tf_delta": |dt_f| [s], "p_final_delta": max |dp(t_f)|, "success": bool}``;
+    ``tf_delta`` must stay below ``tolerances.TF_HALVING_TOL`` for a trustworthy ``t_f``.
+    """
+    half = ShootingMap(params, compiled, rtol=rtol / 2, atol=atol / 2)
+    again = half.newton(result.z, result.E0, min_iter=1)
+    return {
+        "success": bool(again.success),
+        "tf_delta": abs(again.tf - result.tf),
+        "p_final_delta": float(np.max(np.abs(np.subtract(again.p_final, result.p_final)))),
+    }
+
+
+def reconstruct(record: dict, compiled: CompiledModel) -> ShootingResult:
+    """Rebuild a converged result with its dense-output interpolant from a JSON record.
+
+    One backward integration from the stored unknowns: lets post-processing sample the
+    solution anywhere (extrema of sharp features) without storing huge grids.
+
+    Raises
+    ------
+    SolveError
+        If the stored unknowns no longer meet the boundary conditions.
+    """
+    params = Params(**record["params"])
+    shooting = ShootingMap(params, compiled)
+    z = np.array([*record["p_final"], record["tf"]])
+    result = shooting.newton(z, record["E0"], maxiter=0)
+    if not result.success:
+        raise SolveError(
+            f"stored solution of case {record['case']} does not reproduce: {result.message}"
+        )
+    return shooting.trajectory(result, 2)

@@ -1,0 +1,83 @@
+"""Energy sweep: t_f, final velocities, min_t F_N and max_t |F_T|/F_N on a dense E0 grid.
+
+The extremal is followed by continuation in E0 inside one process
+(:func:`~.continuation.continue_to` from each grid point to the next), anchored once at the
+top of the grid where the straight-line cold start converges at once, then walked down. At
+each energy the dense-output trajectory gives
+
+* ``min_t F_N`` and where it is reached (eq. 44, ``postprocess.extrema.min_normal_reaction``);
+* ``max_t mu`` with ``mu = |F_T| / F_N`` (the friction coefficient rolling needs), located on
+  the same fine grid and refined by bounded Brent maximisation (the maximum is as sharp as the
+  minimum of ``F_N`` near the critical energy); infinite where ``F_N`` reaches zero.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..core.params import Params
+from ..numeric.compiled import CompiledModel
+from ..postprocess.extrema import max_friction, min_normal_reaction
+from .continuation import anchor, continue_to
+from .result import SolveError
+from .shooting import ShootingMap
+
+COLUMNS = (
+    "E0",
+    "tf",
+    "p1f",
+    "p2f",
+    "p3f",
+    "min_F_N",
+    "t_min_F_N",
+    "max_friction",
+    "t_max_friction",
+    "nit",
+)
+
+
+def energy_grid(E_low: float, E_high: float, n: int) -> np.ndarray:
+    """``n`` energies uniform from ``E_low`` to ``E_high`` [J], both included."""
+    if not (0 < E_low < E_high and n >= 2):
+        raise ValueError(
+            f"sweep grid: need 0 < low < high and n >= 2, got low={E_low!r}, "
+            f"high={E_high!r}, n={n!r}"
+        )
+    return np.linspace(E_low, E_high, n)
+
+
+def sweep(energies, params: Params, compiled: CompiledModel) -> list[dict]:
+    """Solve at every energy of ``energies`` by continuation; one row (:data:`COLUMNS`) each.
+
+    Raises
+    ------
+    SolveError
+        If the continuation stalls or a solve does not converge (the message names E0).
+    """
+    energies = sorted(float(e) for e in energies)
+    shooter = ShootingMap(params, compiled)
+    current = anchor(shooter, energies[-1])
+    rows = []
+    for E0 in reversed(energies):
+        current = continue_to(shooter, current, E0)
+        if not current.success:
+            raise SolveError(f"sweep: no converged extremal at E0 = {E0!r} J: {current.message}")
+        shooter.trajectory(current, 2)
+        t_n, f_n = min_normal_reaction(current, compiled, params)
+        t_mu, mu = max_friction(current, compiled, params)
+        p1, p2, p3 = current.p_final
+        rows.append(
+            {
+                "E0": E0,
+                "tf": current.tf,
+                "p1f": p1,
+                "p2f": p2,
+                "p3f": p3,
+                "min_F_N": f_n,
+                "t_min_F_N": t_n,
+                "max_friction": mu,
+                "t_max_friction": t_mu,
+                "nit": current.nit,
+            }
+        )
+    return rows[::-1]
