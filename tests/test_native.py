@@ -103,7 +103,7 @@ def test_missing_compiler_is_a_clear_error(compiled, monkeypatch, tmp_path):
     monkeypatch.setenv("CC", str(tmp_path / "no-such-cc"))
     monkeypatch.setenv("BRACHISTOCHRONE_CACHE", str(tmp_path / "cache"))
     with pytest.raises(native.NativeBuildError, match="C compiler .*no-such-cc.* not found"):
-        native.NativeIntegrator(compiled.scalar.C_SOURCE)
+        native.NativeIntegrator(compiled.scalar.C_MODEL)
 
 
 def test_compile_errors_are_reported(monkeypatch, tmp_path):
@@ -114,9 +114,9 @@ def test_compile_errors_are_reported(monkeypatch, tmp_path):
 
 def test_library_is_cached_by_content(compiled, monkeypatch, tmp_path):
     monkeypatch.setenv("BRACHISTOCHRONE_CACHE", str(tmp_path))
-    native.NativeIntegrator(compiled.scalar.C_SOURCE)
+    native.NativeIntegrator(compiled.scalar.C_MODEL)
     built = sorted(p.name for p in tmp_path.iterdir())
-    native.NativeIntegrator(compiled.scalar.C_SOURCE)
+    native.NativeIntegrator(compiled.scalar.C_MODEL)
     assert sorted(p.name for p in tmp_path.iterdir()) == built
     assert len(built) == 1 and built[0].endswith(".so")
 
@@ -140,3 +140,17 @@ def test_cold_start_cost_is_bounded(compiled, k, E0, most):
     res = solve(E0, Params(k=k), compiled=compiled, n_points=3)
     assert res.success, res.message
     assert res.nfev <= most
+
+
+def test_shipped_tableau_is_scipys():
+    """The digits of the DOP853 tableau in dop853.c are exactly scipy's coefficients."""
+    import re
+
+    from scipy.integrate import DOP853
+
+    text = native.INTEGRATOR.read_text()
+    for name in ("A", "B", "C", "E3", "E5", "A_EXTRA", "D"):
+        match = re.search(rf"static const double {name}\[[^=]*= (\{{.*?\}});\n", text, re.S)
+        assert match, name
+        values = [float(v) for v in re.findall(r"-?[\d.]+(?:e[-+]?\d+)?", match.group(1))]
+        assert values == np.asarray(getattr(DOP853, name), float).ravel().tolist(), name

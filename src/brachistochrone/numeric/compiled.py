@@ -40,13 +40,13 @@ class CompiledModel:
 
     @functools.cached_property
     def native(self) -> NativeIntegrator:
-        """DOP853 with variational equations in C around ``C_SOURCE`` (see :mod:`.native`)."""
-        if not hasattr(self.scalar, "C_SOURCE"):
+        """DOP853 with variational equations in C around ``C_MODEL`` (see :mod:`.native`)."""
+        if not hasattr(self.scalar, "C_MODEL"):
             raise NativeBuildError(
-                f"generated code of model {self.name!r} has no C_SOURCE: it predates the "
-                "native backend; re-run the derive rule"
+                f"generated code of model {self.name!r} has no C_MODEL: it predates this "
+                "version of the native backend; re-run the derive rule"
             )
-        return NativeIntegrator(self.scalar.C_SOURCE)
+        return NativeIntegrator(self.scalar.C_MODEL)
 
 
 def load(source: str, name: str = "generated") -> tuple[ModuleType, ModuleType]:
