@@ -63,8 +63,11 @@ class NativeBuildError(RuntimeError):
     """The C source could not be compiled or loaded."""
 
 
+#: Files next to this module that it reads (read off by ``pipeline.deps``, so that a rule
+#: using this module re-runs when they change): the integrator's C source.
+PACKAGE_DATA = ("dop853.c",)
 #: The integrator's C source, shipped with the package (its model comes from ``model.h``).
-INTEGRATOR = Path(__file__).with_name("dop853.c")
+INTEGRATOR = Path(__file__).with_name(PACKAGE_DATA[0])
 
 
 def cache_dir() -> Path:

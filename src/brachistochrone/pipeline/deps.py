@@ -6,7 +6,8 @@ table formatter would re-solve every case); declaring none leaves stale results.
 set is the transitive closure of the script's imports inside the package, which can be read
 statically from the sources: ``import a.b``, ``from a.b import c`` (``c`` a submodule or a name
 of ``a.b``) and relative imports, each importing also the ``__init__`` of every package on the
-way.
+way. A module that reads files shipped next to it names them in ``PACKAGE_DATA`` (a tuple
+of file names); they count as sources too.
 
 Granularity. A module imported as a whole counts with every import it makes anywhere (also
 inside functions: conservative). A module from which only functions or classes are imported
@@ -26,6 +27,8 @@ from __future__ import annotations
 import ast
 import functools
 from pathlib import Path
+
+from . import parse_cache
 
 
 class DependencyError(ValueError):
@@ -77,7 +80,14 @@ def package_sources(script, package_dir, package: str = "brachistochrone") -> li
                     new = want
                 scanned[prefix] = new
                 todo.append((files[prefix], prefix, new))
-    return sorted(str(p) for p in files.values())
+    data = [path.parent / name for path in files.values() for name in _package_data(path)]
+    return sorted(str(p) for p in [*files.values(), *data])
+
+
+def _package_data(path: Path) -> tuple[str, ...]:
+    """The names in a module's top-level ``PACKAGE_DATA = ("file", ...)``: files next to it
+    that it reads, which count as its sources too."""
+    return tuple(_index(path)["data"])
 
 
 def _prefixes(module: str) -> list[str]:
@@ -86,6 +96,7 @@ def _prefixes(module: str) -> list[str]:
     return [".".join(parts[: i + 1]) for i in range(len(parts))]
 
 
+@functools.cache
 def _source(module: str, package: str, package_dir: Path) -> Path | None:
     """File of a dotted module of ``package``: ``x/y/__init__.py`` or ``x/y.py``; else None."""
     if not _inside(module, package):
@@ -116,66 +127,118 @@ def _definitions(tree: ast.Module) -> dict[str, ast.AST]:
     }
 
 
-def _scope(tree: ast.Module, names) -> list[ast.AST]:
-    """The nodes whose imports count when only ``names`` are taken from the module: every
-    top-level statement that is not a definition, the definitions of ``names``, and those of
-    the top-level definitions they refer to, transitively."""
-    if names is WHOLE:
-        return [tree]
+def _describe(node) -> list:
+    """An import statement as JSON: ``["import", names]`` or ``["from", module, level, names]``."""
+    if isinstance(node, ast.Import):
+        return ["import", [a.name for a in node.names]]
+    return ["from", node.module or "", node.level, [a.name for a in node.names]]
+
+
+def _compute_index(text: str, path: Path) -> dict:
+    """What the closure needs of one module: its import statements by top-level definition
+    (``""``: the statements outside definitions), the top-level names each definition refers
+    to, and its ``PACKAGE_DATA``."""
+    tree = ast.parse(text, filename=str(path))
     definitions = _definitions(tree)
-    nodes = [node for node in tree.body if node not in definitions.values()]
-    todo, seen = [n for n in names if n in definitions], set()
+    imports: dict[str, list] = {}
+    refers: dict[str, set] = {name: set() for name in definitions}
+    data: list = []
+    for statement in tree.body:
+        owner = statement.name if statement in definitions.values() else ""
+        for node in ast.walk(statement):
+            if isinstance(node, (ast.Import, ast.ImportFrom)):
+                imports.setdefault(owner, []).append(_describe(node))
+            elif owner and isinstance(node, ast.Name) and node.id in definitions:
+                refers[owner].add(node.id)
+        if isinstance(statement, ast.Assign) and any(
+            isinstance(t, ast.Name) and t.id == "PACKAGE_DATA" for t in statement.targets
+        ):
+            data = list(ast.literal_eval(statement.value))
+    return {
+        "imports": imports,
+        "refers": {name: sorted(names) for name, names in refers.items()},
+        "data": data,
+    }
+
+
+#: Indexes by file path and content hash, kept between parses of the workflow (parse_cache).
+_INDEXES: dict | None = None
+_CACHE_NAME = "deps"
+
+
+def _index(path: Path) -> dict:
+    """The index of one module (:func:`_compute_index`), from the cache if its text is known."""
+    global _INDEXES
+    if _INDEXES is None:
+        _INDEXES = parse_cache.load(_CACHE_NAME) or {}
+    text = path.read_text()
+    digest = parse_cache.key(text)
+    entry = _INDEXES.get(str(path))
+    if entry is None or entry.get("sha") != digest:
+        entry = {"sha": digest, **_compute_index(text, path)}
+        _INDEXES[str(path)] = entry
+        parse_cache.store(_CACHE_NAME, _INDEXES)
+    return entry
+
+
+def _scope(path: Path, names) -> list:
+    """The import statements that count when only ``names`` are taken from the module: those
+    outside definitions, in the definitions of ``names`` and in the top-level definitions they
+    refer to, transitively (all of them when ``names`` is ``WHOLE``)."""
+    index = _index(path)
+    imports, refers = index["imports"], index["refers"]
+    if names is WHOLE:
+        return [node for nodes in imports.values() for node in nodes]
+    found = list(imports.get("", []))
+    todo, seen = [n for n in names if n in refers], set()
     while todo:
         name = todo.pop()
-        if name in seen:
-            continue
-        seen.add(name)
-        nodes.append(definitions[name])
-        for node in ast.walk(definitions[name]):
-            if isinstance(node, ast.Name) and node.id in definitions and node.id not in seen:
-                todo.append(node.id)
-    return nodes
+        if name not in seen:
+            seen.add(name)
+            found += imports.get(name, [])
+            todo += [n for n in refers[name] if n not in seen]
+    return found
 
 
+@functools.cache
 def _imported_modules(path: Path, name: str | None, names, package: str, package_dir: Path):
     """``(module, restriction)`` of each ``package`` module that ``path`` (module ``name``,
     scanned for ``names`` or whole) imports; the restriction is ``WHOLE`` or the set of
     functions and classes imported from that module."""
-    tree = _parse(path)
     if name is None:
         here = None  # a script outside the package: no relative imports
     else:
         here = name if _is_package(path) else name.rpartition(".")[0]
     found = []
-    for scope in _scope(tree, names):
-        for node in ast.walk(scope):
-            if isinstance(node, ast.Import):
-                found += [(a.name, WHOLE) for a in node.names if _inside(a.name, package)]
-            elif isinstance(node, ast.ImportFrom):
-                found += _from_import(node, here, path, package, package_dir)
+    for statement in _scope(path, names):
+        if statement[0] == "import":
+            found += [(m, WHOLE) for m in statement[1] if _inside(m, package)]
+        else:
+            found += _from_import(statement, here, path, package, package_dir)
     for module, _wanted in found:
         if _source(module, package, package_dir) is None:
             raise DependencyError(f"{path}: imports {module}, which has no source file")
-    return found
+    return tuple(found)
 
 
-def _from_import(node: ast.ImportFrom, here, path, package, package_dir) -> list[tuple]:
+def _from_import(statement, here, path, package, package_dir) -> list[tuple]:
     """``(module, restriction)`` pairs of one ``from base import ...`` statement."""
-    base = _absolute(node, here, path)
+    _kind, module, level, names = statement
+    base = _absolute(module, level, here, path)
     if not _inside(base, package):
         return []
     source = _source(base, package, package_dir)
     found, taken, whole = [], set(), False
-    for alias in node.names:
-        if alias.name == "*":
+    for alias in names:
+        if alias == "*":
             whole = True
-        elif _source(f"{base}.{alias.name}", package, package_dir) is not None:
-            found.append((f"{base}.{alias.name}", WHOLE))
+        elif _source(f"{base}.{alias}", package, package_dir) is not None:
+            found.append((f"{base}.{alias}", WHOLE))
         elif _is_package(source):
-            _defined_in_init(alias.name, base, package, package_dir, path)
+            _defined_in_init(alias, base, package, package_dir, path)
             whole = True
-        elif source is not None and alias.name in _definitions(_parse(source)):
-            taken.add(alias.name)
+        elif source is not None and alias in _index(source)["refers"]:
+            taken.add(alias)
         else:
             whole = True  # a constant or a name the module imports: all of it counts
     if whole or source is None:
@@ -189,16 +252,16 @@ def _inside(module: str, package: str) -> bool:
     return module == package or module.startswith(package + ".")
 
 
-def _absolute(node: ast.ImportFrom, here: str | None, path: Path) -> str:
-    if node.level == 0:
-        return node.module or ""
+def _absolute(module: str, level: int, here: str | None, path: Path) -> str:
+    if level == 0:
+        return module
     if here is None:
         raise DependencyError(f"{path}: relative import outside a package")
     parts = here.split(".")
-    if node.level - 1 >= len(parts):
+    if level - 1 >= len(parts):
         raise DependencyError(f"{path}: relative import beyond the top-level package")
-    base = ".".join(parts[: len(parts) - (node.level - 1)])
-    return f"{base}.{node.module}" if node.module else base
+    base = ".".join(parts[: len(parts) - (level - 1)])
+    return f"{base}.{module}" if module else base
 
 
 def _defined_in_init(attr: str, base: str, package: str, package_dir: Path, path: Path) -> None:
