@@ -16,6 +16,7 @@ include: "workflow/rules/figures.smk"
 include: "workflow/rules/manifest.smk"
 include: "workflow/rules/study.smk"
 include: "workflow/rules/audit.smk"
+include: "workflow/rules/realization.smk"
 include: "workflow/rules/direct.smk"
 
 
@@ -25,5 +26,6 @@ rule all:
         PAPER_FIGURES,
         CLAIMS,
         AUDIT,
+        REALIZATION,
         f"{RESULTS}/table1_vs_paper.csv" if COMPARE else [],
         MANIFEST,

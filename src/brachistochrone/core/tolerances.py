@@ -176,3 +176,48 @@ DIRECT_TF_DEPLETION_FRACTION = 0.999
 #: Direct and indirect t_f agree when they differ by at most this [s]: the mesh-convergence
 #: tolerance DIRECT_TF_TOL with a margin for the discretisation error.
 DIRECT_AGREE_TOL = 1e-6
+
+# -- realization by centrodes (rolling the real disk on its centrodes) ---------------------------
+
+#: Relative and absolute tolerance of the rolled integration (DOP853). The states are of order
+#: one (sigma ~ 0.3-0.9 s, u ~ 2-4 m/s, the work w ~ 10-100 J); at 1e-12 the rolled time is
+#: accurate to ~1e-12 s, far inside the 1e-8 s the realization must meet.
+REALIZATION_RTOL = 1e-12
+REALIZATION_ATOL = 1e-12
+
+#: Complex step of the second derivative ``y'' = Im f(y + i h y') / h``: its truncation error
+#: is ~(h |y'|)^2 relative, nil at 1e-20, and there is no subtraction, so no round-off is lost.
+REALIZATION_COMPLEX_STEP = 1e-20
+
+#: Grid (points on the curves' span) on which the 2 pi branch of phi is continued from its
+#: start: it needs phi to change by less than pi between neighbours (the extremals turn by
+#: pi/2 in all), and costs one vectorised evaluation of the curves.
+REALIZATION_BRANCH_POINTS = 2001
+
+#: Samples of the rolled motion, uniform in t (the per-case table), and of the curves, uniform
+#: in sigma (validation of the rebuilt pose and of no slip). Local minima of F_N and of the
+#: base speed between samples are refined by Brent's method to REALIZATION_SHARP_XTOL [s].
+REALIZATION_TABLE_POINTS = 2001
+REALIZATION_VALIDATION_POINTS = 4001
+REALIZATION_SHARP_XTOL = 1e-12
+
+#: A sampled local minimum is refined only if it lies below both neighbours by this fraction
+#: of the largest sample: far above round-off (~1e-15), far below any real dip (a sharp F_N
+#: dip of the extremals drops by >1e-3 of the scale at the nearest sample).
+REALIZATION_MINIMUM_PROMINENCE = 1e-9
+
+#: A body still rolling at this many times the span of the curves (in time) has neither
+#: arrived, stalled nor detached within any plausible time: reported as a failure. For a
+#: variable mass the horizon is also cut at the depletion time m0 / k.
+REALIZATION_HORIZON_FACTOR = 50.0
+
+#: Root of F_N = 0 (detachment) located to this [s]; scipy's brentq default xtol 2e-12 is
+#: close to the integration accuracy already.
+REALIZATION_ROOT_XTOL = 1e-13
+
+#: Normal reaction [N] within which F_N "touches" zero rather than changes sign. At the critical
+#: energy min F_N = 0 by definition, but it is indeterminate there to ~1e-6 N: the minimum
+#: moves by dF_N/dE0 ~ 100-500 N/J (measured on both models) times the energy accuracy of a
+#: solved extremal (~1e-8 J), and two solves at the same E0 differ by ~7e-7 N. A body detaches
+#: only where F_N < -REALIZATION_CONTACT_TOL; it then leaves at the zero of F_N just before.
+REALIZATION_CONTACT_TOL = 1e-5

@@ -1,0 +1,55 @@
+"""Rules of ``workflow/rules/realization.smk``: the disk rolled on its own centrodes, per case
+and model, and the table of all of them."""
+
+from __future__ import annotations
+
+import math
+
+from ..core.artifacts import read_json, write_columns, write_json, write_table
+
+
+def _finite_or_none(value):
+    """JSON has no NaN or infinity: a time that never comes (nan) is stored as null."""
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    return value
+
+
+def realization(*, case, solution, code, table, summary) -> None:
+    """Roll the real disk of eq. (4) on the centrodes of one solved case; write the rolled
+    motion (``table``) and its scalars (``summary``, without wall-clock timings)."""
+    from ..core.params import Params
+    from ..numeric.compiled import load_model
+    from ..postprocess.realization import realize
+    from ..solving.solve import reconstruct
+
+    record = read_json(solution)
+    if record["case"] != case:
+        raise ValueError(f"{solution}: holds case {record['case']!r}, not {case!r}")
+    compiled = load_model(code)
+    params = Params(**record["params"])
+    rolled = realize(reconstruct(record, compiled), compiled, params, case)
+    if not rolled.success:
+        raise RuntimeError(f"case E0={case} ({params.model}): rolling failed: {rolled.message}")
+    scalars = {k: _finite_or_none(v) for k, v in rolled.summary.items() if k != "timings"}
+    write_columns(table, rolled.table)
+    write_json(scalars, summary)
+    s = rolled.summary
+    print(
+        f"case E0={case}, model {params.model}: {rolled.message}\n"
+        f"t_rolled - t_f = {s['rolled_minus_tf']!r} s; pose rebuilt from the centrodes within "
+        f"{s['max_position_error_m']:.3g} m, {s['max_angle_error_rad']:.3g} rad\n"
+        f"min F_N rolled = {s['min_F_N_rolled']!r} N at t = {s['t_min_F_N_rolled']!r} s; "
+        f"{len(rolled.table['t'])} samples in {s['timings']['total_s']:.2f} s"
+    )
+
+
+def realization_table(*, summaries, realization) -> None:
+    """``realization.csv``: one row per model and case, in the order of ``summaries``."""
+    from ..postprocess.realization import ROW_COLUMNS
+
+    rows = []
+    for path in summaries:
+        s = read_json(path)
+        rows.append([math.nan if s.get(c) is None else s[c] for c in ROW_COLUMNS])
+    write_table(realization, ROW_COLUMNS, rows)

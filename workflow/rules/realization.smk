@@ -1,0 +1,39 @@
+# The paper's title claim: the disk rolled on its own centrodes, driven by gravity and thrust
+# only, for every case of both models; and the table of all of them.
+
+REALIZATION_SUMMARIES = [
+    f"{tree}/cases/E0={case}/realization.json" for tree in TREES for case in CASES
+]
+REALIZATION = f"{RESULTS}/realization.csv"
+INTERMEDIATE += REALIZATION_SUMMARIES
+INTERMEDIATE += [p.replace(".json", ".csv") for p in REALIZATION_SUMMARIES]
+
+
+rule realization:
+    input:
+        package=package_sources("realization.py"),
+        code="{tree}/derivation/reduced.py",
+        solution="{tree}/cases/E0={case}/solution.json",
+    output:
+        table="{tree}/cases/E0={case}/realization.csv",
+        summary="{tree}/cases/E0={case}/realization.json",
+    log:
+        "{tree}/logs/realization_E0={case}.log",
+    conda:
+        "../envs/replication.yaml"
+    script:
+        "../scripts/realization.py"
+
+
+rule realization_table:
+    input:
+        package=package_sources("realization_table.py"),
+        summaries=REALIZATION_SUMMARIES,
+    output:
+        realization=REALIZATION,
+    log:
+        f"{RESULTS}/logs/realization_table.log",
+    conda:
+        "../envs/replication.yaml"
+    script:
+        "../scripts/realization_table.py"
