@@ -4,13 +4,16 @@
 # key, value and what is allowed (brachistochrone.settings.validate.report), printed to
 # stderr by sys.exit. An exception raised here would print as "<Error> in file common.smk,
 # line N:" plus traceback lines of the package, which is not a message for a user.
+import os
 import re
 import sys
 from pathlib import Path
 
 import yaml
 
+from brachistochrone.core import integrity
 from brachistochrone.core.cases import cases
+from brachistochrone.core.defaults import DEFAULTS
 from brachistochrone.core.params import MODELS
 from brachistochrone.pipeline.deps import package_sources as _closure
 from brachistochrone.settings import validate as settings
@@ -22,13 +25,50 @@ except settings.ConfigError as error:
     sys.exit(settings.report(error))
 
 MODEL = config["model"]
-# The default model writes where the paper's artifacts are expected; variants keep their own.
-RESULTS = "results" if MODEL == "as_printed" else f"results/{MODEL}"
-FIGURES = "paper_figures" if MODEL == "as_printed" else f"paper_figures/{MODEL}"
+
+
+def _departures(config):
+    """The keys of params, boundary and model where the configuration is not the paper's."""
+    found = []
+    for section in ("params", "boundary"):
+        found += [
+            (f"{section}.{key}", value, DEFAULTS[section][key])
+            for key, value in config[section].items()
+            if value != DEFAULTS[section][key]
+        ]
+    if config["model"] != DEFAULTS["model"]:
+        found.append(("model", config["model"], DEFAULTS["model"]))
+    return found
+
+
+# Runs apart. The paper's physics (params, boundary, model) is the run "paper", with the
+# paper's paths; any other physics must name its own run (key `run`), which writes under
+# results/runs/<run>/ and paper_figures/runs/<run>/. A run that changes only the model is
+# named after it (the documented `--config model=consistent`).
+RUN = config.get("run", DEFAULTS["run"])
+DEPARTURES = _departures(config)
+if RUN == "paper" and DEPARTURES:
+    if [key for key, _v, _p in DEPARTURES] == ["model"]:
+        RUN = MODEL
+    else:
+        changed = "; ".join(
+            f"{k} = {v!r} (the paper's: {p!r})" for k, v, p in DEPARTURES
+        )
+        sys.exit(
+            f"This configuration is not the paper's: {changed}. Give it a run name of its "
+            "own, so that its results stay apart from the paper's: add `run: my-study` to "
+            "your config file (or --config run=my-study); it then writes under "
+            "results/runs/my-study/ and paper_figures/runs/my-study/."
+        )
+RESULTS = "results" if RUN == "paper" else f"results/runs/{RUN}"
+FIGURES = "paper_figures" if RUN == "paper" else f"paper_figures/runs/{RUN}"
 CASES = cases(config)
 TABLE1 = [f"{FIGURES}/table1.{ext}" for ext in ("csv", "md", "tex")]
-# The diff against the printed Table 1 is meaningful for the paper's model only.
-COMPARE = MODEL == "as_printed"
+# The diff against the printed Table 1 is meaningful for the paper's physics only.
+COMPARE = not DEPARTURES
+for folder in (RESULTS, FIGURES):
+    if Path(folder).exists() and not os.access(folder, os.W_OK | os.X_OK):
+        sys.exit(f"{folder}/ is not writable: the run cannot write its results there.")
 PHYSICS = dict(physical=config["params"], boundary=config["boundary"])
 
 # The results of each model live in a tree of their own: the configured model's in RESULTS,
@@ -59,6 +99,29 @@ def model_of(wildcards):
 INTERMEDIATE = []
 MANIFEST = f"{RESULTS}/MANIFEST.sha256"
 PROVENANCE = f"{RESULTS}/provenance.json"
+
+# Integrity: every job recorded what it wrote (brachistochrone.core.integrity). An artifact
+# that is missing or differs from its record is named here and made again in this run, with
+# everything made from it: Snakemake re-reads its options before it parses the Snakefile, so
+# the run is restarted once with the damaged files added to --forcerun (in a dry run too,
+# which then shows the repair it would make). BRACHISTOCHRONE_REPAIR marks the restart.
+if workflow.is_main_process:
+    DAMAGED = integrity.check(RESULTS, MANIFEST)
+    if DAMAGED and "BRACHISTOCHRONE_REPAIR" not in os.environ:
+        print(
+            f"Integrity check of {RESULTS}/: {len(DAMAGED)} artifact(s) differ from what "
+            "their rules wrote:",
+            *(f"  {damage}" for damage in DAMAGED),
+            "They are made again in this run, with everything made from them.",
+            sep="\n",
+            file=sys.stderr,
+            flush=True,
+        )
+        os.environ["BRACHISTOCHRONE_REPAIR"] = "1"
+        forced = ["--forcerun", *(damage.path for damage in DAMAGED)]
+        os.execv(
+            sys.executable, [sys.executable, "-m", "snakemake", *sys.argv[1:], *forced]
+        )
 
 
 def package_sources(script):

@@ -4,7 +4,8 @@ A workflow script is one line, ``run(snakemake, task)``: the task receives the r
 inputs (all but ``package``, which only tracks the sources), outputs, params and wildcards as
 keywords, so each name is spelled in the rule and in the task's signature and nowhere else.
 What the task prints goes to the terminal and to the rule's log file; on failure the log gets
-the error too (Snakemake keeps the logs of failed jobs and points to them).
+the error too (Snakemake keeps the logs of failed jobs and points to them). When the task has
+written its outputs, the job records their SHA-256 (:mod:`brachistochrone.core.integrity`).
 """
 
 from __future__ import annotations
@@ -13,6 +14,8 @@ import contextlib
 import sys
 import traceback
 from pathlib import Path
+
+from ..core.integrity import record_job
 
 #: Inputs that are not passed to the task: the package sources a rule tracks (see .deps).
 TRACKING_INPUTS = ("package",)
@@ -82,6 +85,8 @@ def arguments(snakemake) -> dict:
 
 
 def run(snakemake, task) -> None:
-    """Run ``task(**arguments(snakemake))`` with its output and errors in the job's log."""
+    """Run ``task(**arguments(snakemake))`` with its output and errors in the job's log, then
+    record what it wrote (:func:`brachistochrone.core.integrity.record_job`)."""
     with logged(snakemake.log[0]):
         task(**arguments(snakemake))
+        record_job(snakemake.rule, snakemake.output, snakemake.input)

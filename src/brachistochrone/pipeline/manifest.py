@@ -13,7 +13,7 @@ def provenance(*, record: dict, provenance) -> None:
 
 
 def manifest(*, artifacts, manifest) -> None:
-    """Write the SHA-256 manifest of ``artifacts``."""
-    from ..reporting.provenance import manifest as checksums
+    """Write the SHA-256 manifest of ``artifacts``, each checked against its job's record."""
+    from ..core.integrity import manifest_lines, run_root
 
-    Path(manifest).write_text(checksums(artifacts))
+    Path(manifest).write_text(manifest_lines(artifacts, run_root(manifest)))

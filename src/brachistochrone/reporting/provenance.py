@@ -1,11 +1,11 @@
-"""Provenance of a run, and the manifest of its artifacts.
+"""Provenance of a run: what made its artifacts.
 
 The record names what made the artifacts: the configuration (and its SHA-256), the package
 version, the git commit (and whether tracked files differed from it), the Python version and
 the versions of the numerical dependencies. It holds nothing that differs between two clean
 runs of the same commit in two directories (no absolute path, time, host or user), so that
-the manifest, which lists the SHA-256 of every artifact and of the record itself, is the same
-bytes for the same inputs.
+the manifest (:mod:`brachistochrone.core.integrity`), which lists the SHA-256 of every artifact
+and of the record itself, is the same bytes for the same inputs.
 """
 
 from __future__ import annotations
@@ -73,20 +73,3 @@ def record(config: dict, root) -> dict:
 def write_record(data: dict, path) -> None:
     """JSON with sorted keys and a final newline (same data, same bytes)."""
     Path(path).write_text(json.dumps(data, indent=2, sort_keys=True, allow_nan=False) + "\n")
-
-
-def sha256_file(path) -> str:
-    digest = hashlib.sha256()
-    with open(path, "rb") as fh:
-        for block in iter(lambda: fh.read(1 << 20), b""):
-            digest.update(block)
-    return digest.hexdigest()
-
-
-def manifest(paths) -> str:
-    """``sha256sum`` lines ``<hex>  <path>`` of ``paths``, sorted by path.
-
-    The paths are written as given (relative to the workflow's directory), so
-    ``sha256sum -c results/MANIFEST.sha256`` run there verifies every artifact.
-    """
-    return "".join(f"{sha256_file(p)}  {p}\n" for p in sorted(set(map(str, paths))))

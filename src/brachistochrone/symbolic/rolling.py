@@ -1,12 +1,13 @@
-r"""Symbolic derivation of the rolling equation used by :mod:`brachistochrone.postprocess.realization` (sympy only here).
+r"""Symbolic derivation of the rolling equation of the realization by centrodes (sympy).
 
 The body of eq. (4) is a disk of mass ``M`` and inertia ``M R^2`` about its centre C with the
-variable-mass points A and B at ``C -/+ R lambda`` (:mod:`brachistochrone.postprocess.kinematics`), each of mass
-``m(t) = m0 - k t`` and expelling particles with relative velocities ``-v_r lambda`` (A) and
-``-v_r mu`` (B), eq. (2). It rolls without slipping along a prescribed pose
-``(X(sigma), Y(sigma), Phi(sigma))`` (generic functions of the rolling parameter): one degree
-of freedom ``sigma(t)``. Lagrange's equation with a time-dependent kinetic energy, which is
-eq. (7) in covariant form (``a q'' + Gamma q' q' + adot q' = Q``), reads
+variable-mass points A and B at ``C -/+ R lambda`` (see
+:mod:`brachistochrone.postprocess.kinematics`), each of mass ``m(t) = m0 - k t`` and expelling
+particles with relative velocities ``-v_r lambda`` (A) and ``-v_r mu`` (B), eq. (2). It rolls
+without slipping along a prescribed pose ``(X(sigma), Y(sigma), Phi(sigma))`` (generic functions
+of the rolling parameter): one degree of freedom ``sigma(t)``. Lagrange's equation with a
+time-dependent kinetic energy, which is eq. (7) in covariant form (``a q'' + Gamma q' q' + adot
+q' = Q``), reads
 
 .. math:: \frac{d}{dt}\frac{\partial T}{\partial\dot\sigma} - \frac{\partial T}{\partial\sigma}
           = Q_\sigma, \qquad
@@ -19,7 +20,8 @@ kinetic energy is summed from the disk and the two points, not copied from eq. (
 its agreement with eq. (4) is a result. :func:`derive` solves for ``sigma''``;
 :func:`centrodes_of_pose` gives the fixed and moving centrodes of a pose (eqs. 42-43 with
 ``p = (X', Y')`` and ``p3 = Phi'``) and :func:`reaction_of_pose` the reaction of Newton-Euler,
-so that the numerical rolling of :mod:`brachistochrone.postprocess.rolling` is tested against this derivation.
+so that the numerical rolling of :mod:`brachistochrone.postprocess.rolling` is tested against
+this derivation.
 """
 
 from __future__ import annotations
