@@ -24,6 +24,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..core import tolerances as tol
+from ..core.artifacts import CENTRODE_COLUMNS, KELLEY_COLUMNS, REACTION_COLUMNS
 from ..core.params import Params
 from . import kelley
 from .extrema import locate_maximum, min_normal_reaction
@@ -37,27 +38,6 @@ from .kinematics import (
     rim_points,
 )
 from .sampling import refine
-
-#: Columns of the three per-case tables (all on the same grid).
-REACTION_COLUMNS = ("t", "u1", "u2", "u3", "F_T", "F_N", "mu", "base_speed")
-KELLEY_COLUMNS = ("t", "K11", "K12", "K21", "K22", "eig_min", "eig_max", "eq39_sum")
-CENTRODE_COLUMNS = (
-    "t",
-    "x_C",
-    "y_C",
-    "x_A",
-    "y_A",
-    "x_B",
-    "y_B",
-    "x_b",
-    "y_b",
-    "xi_r",
-    "eta_r",
-    "x_r0",
-    "y_r0",
-    "x_rf",
-    "y_rf",
-)
 
 
 @dataclass(frozen=True)

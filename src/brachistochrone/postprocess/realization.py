@@ -37,6 +37,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..core import tolerances as tol
+from ..core.artifacts import REALIZATION_COLUMNS
 from .kinematics import friction_coefficient, reactions, rim_points
 from .rolling import (
     Body,
@@ -48,25 +49,8 @@ from .rolling import (
     roll,
 )
 
-#: Columns of the per-case table of the rolled motion. ``F_T_extremal``, ``F_N_extremal`` are
-#: eq. (44) on the extremal at the same rolling parameter sigma (the contact point).
-TABLE_COLUMNS = (
-    "t",
-    "sigma",
-    "x_C",
-    "y_C",
-    "phi",
-    "speed",
-    "F_T",
-    "F_N",
-    "mu",
-    "x_A",
-    "y_A",
-    "x_B",
-    "y_B",
-    "F_T_extremal",
-    "F_N_extremal",
-)
+#: Columns of the per-case table of the rolled motion (see core.artifacts).
+TABLE_COLUMNS = REALIZATION_COLUMNS
 
 #: Columns of ``results/realization.csv``: one row per model and case (issue 12).
 ROW_COLUMNS = (

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..core.artifacts import SWEEP_COLUMNS
 from ..core.params import Params
 from ..numeric.compiled import CompiledModel
 from ..postprocess.extrema import max_friction, min_normal_reaction
@@ -22,18 +23,8 @@ from .continuation import anchor, continue_to
 from .result import SolveError
 from .shooting import ShootingMap
 
-COLUMNS = (
-    "E0",
-    "tf",
-    "p1f",
-    "p2f",
-    "p3f",
-    "min_F_N",
-    "t_min_F_N",
-    "max_friction",
-    "t_max_friction",
-    "nit",
-)
+#: Columns of the sweep's table (see core.artifacts).
+COLUMNS = SWEEP_COLUMNS
 
 
 def energy_grid(E_low: float, E_high: float, n: int) -> np.ndarray:
