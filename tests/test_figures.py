@@ -136,3 +136,18 @@ def test_centrode_case_outside_energies_is_solved_for_figure_6(tmp_path):
     # a Table 1 with other energies does not need it
     proc = snakemake(repo, "-n", "paper_figures/table1.csv")
     assert proc.returncode == 0 and "case=95" not in proc.stdout + proc.stderr
+
+
+def test_case_styles_tell_neighbours_apart():
+    """One colour per case in config order; neighbours differ; the critical case is black."""
+    records = [{"case": c} for c in ("10", "30", "60", "90", "150", "201", "critical")]
+    styles = plotting.case_styles(records)
+    colors = [matplotlib.colors.to_hex(s["color"]) for s in styles]
+    assert len(set(colors)) == len(colors)
+    assert colors[-1] == "#000000" and styles[-1]["zorder"] > 2
+    assert colors[:6] == [c.lower() for c in plotting.CASE_PALETTE]
+    # the critical case keeps its style wherever it is listed; the others keep their order
+    moved = plotting.case_styles([records[-1], *records[:-1]])
+    assert moved[0] == styles[-1] and moved[1:] == styles[:-1]
+    many = plotting.case_styles([{"case": str(e)} for e in range(12)])
+    assert len({matplotlib.colors.to_hex(s["color"]) for s in many}) == 12

@@ -1,76 +1,117 @@
-"""The paper's Figures 2-6 and the sweep figure, drawn from the stored per-case tables.
+"""The paper's Figures 2-6, the sweep figure and the realization figure, drawn from stored tables.
 
 Each function takes the summaries (``summary.json``) and tables (column name -> array) that
-rule ``analysis`` wrote, as read by the pipeline, and draws exactly their columns, so every
-plotted number can be read back from ``results/``.
+the rules wrote, as read by the pipeline, and draws exactly their columns, so every plotted
+number can be read back from ``results/``. Each case keeps one colour in every figure
+(:func:`.plotting.case_styles`); every line style and marker is explained in a legend outside
+the panels.
 """
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
+from matplotlib.lines import Line2D
 
 from . import plotting
 
-#: Line styles of the two members of a pair of curves (u1/u2, eig_min/eig_max).
-SOLID, DASHED = "-", (0, (4, 2))
+#: Line styles of the two members of a pair of curves (u1/u2; printed/consistent model).
+SOLID, DASHED, DOTTED = "-", (0, (4, 2)), (0, (1, 1.2))
+
+#: Grey of the legend entries that explain a style rather than a case.
+KEY_GREY = "0.3"
+
+#: Grey of the zero lines: lighter than the black of the critical case, which touches them.
+ZERO_GREY = "0.6"
+#: ... drawn under the curves (above the grid), so that a curve on zero stays visible.
+ZERO_Z = 1.6
+
+#: Size of the dots and crosses that mark points of a curve [pt].
+MARK = 2.5
 
 #: Margin of the zoom of Figure 3 around its sharp feature [s].
 ZOOM_MARGIN = 0.005
 
+#: Margin around the drawing of Figure 6, fraction of its extent.
+FRAME_MARGIN = 0.03
 
-def _cases(records, tables):
-    return records, tables, plotting.case_colors(len(records))
+#: Width [in] Figure 6 loses to the y label and ticks, and its height above and below the
+#: panels (titles, x label, legend): the panels get the aspect of the drawing, so the figure
+#: height follows from its width and no panel space is left blank beside an equal-aspect panel.
+FIG6_SIDE, FIG6_TITLE, FIG6_BOTTOM = 0.52, 0.2, 0.72
 
 
-def _legend_below(fig, ax, styles=(), ncols: int = 3) -> None:
-    """One legend under the axes: the cases (colours, from the labelled lines of ``ax``) and
-    the line styles ``styles = ((linestyle, text), ...)`` drawn in grey (``"none"``: a dot)."""
-    handles, _labels = ax.get_legend_handles_labels()
-    for ls, text in styles:
-        marker = "o" if ls == "none" else ""
-        (line,) = ax.plot([], [], color="0.3", linestyle=ls, marker=marker, markersize=2.5)
-        line.set_label(text)
-        handles.append(line)
+def _key(text: str, linestyle="-", marker: str = "", **kw) -> Line2D:
+    """A legend entry explaining a style: a grey line and/or marker labelled ``text``."""
+    style = {"color": KEY_GREY, "linestyle": linestyle, "marker": marker, "markersize": MARK}
+    return Line2D([], [], label=text, **(style | kw))
+
+
+def _case_keys(records, styles, label=plotting.energy_label) -> list:
+    """Legend entries of the cases: a line of each case's colour labelled by its energy."""
+    return [Line2D([], [], label=label(r), **s) for r, s in zip(records, styles, strict=True)]
+
+
+def _legend_below(fig, handles, ncols: int = 3) -> None:
+    """One legend under the panels, outside them."""
     fig.legend(handles=handles, loc="outside lower center", ncols=ncols)
+
+
+def _grouped_legend_below(fig, groups) -> None:
+    """One legend under the panels in which each group ``(handles, columns)`` fills whole
+    columns of its own (the styles apart from the cases), padded with blank entries."""
+    rows = max(math.ceil(len(handles) / columns) for handles, columns in groups)
+    padded = []
+    for handles, columns in groups:
+        blanks = rows * columns - len(handles)
+        padded += list(handles) + [Line2D([], [], linestyle="none", label=" ")] * blanks
+    ncols = sum(columns for _handles, columns in groups)
+    fig.legend(handles=padded, loc="outside lower center", ncols=ncols)
 
 
 def fig2_controls(summaries, reactions, pdf, png) -> None:
     """Figure 2: optimal controls u1 (solid) and u2 (dashed) vs t, one colour per E0."""
-    records, data, colors = _cases(summaries, reactions)
+    styles = plotting.case_styles(summaries)
     with plotting.style():
         fig, axes = plotting.new_figure(3.1)
         ax = axes[0, 0]
-        for rec, d, c in zip(records, data, colors, strict=True):
-            ax.plot(d["t"], d["u1"], color=c, linestyle=SOLID, label=plotting.energy_label(rec))
-            ax.plot(d["t"], d["u2"], color=c, linestyle=DASHED)
+        for d, s in zip(reactions, styles, strict=True):
+            ax.plot(d["t"], d["u1"], linestyle=SOLID, **s)
+            ax.plot(d["t"], d["u2"], linestyle=DASHED, **s)
         ax.set_xlabel("$t$ [s]")
         ax.set_ylabel("control force [N]")
-        _legend_below(fig, ax, ((SOLID, "$u_1$"), (DASHED, "$u_2$")))
+        keys = [_key("$u_1$", SOLID), _key("$u_2$", DASHED)]
+        _legend_below(fig, _case_keys(summaries, styles) + keys)
         plotting.save(fig, pdf, png)
+
+
+def _zoom_window(low: dict) -> tuple:
+    """Times [s] spanning a case's sharp feature: from the near-cusp of its fixed centrode
+    (least base speed) to its minimum of ``F_N``, +-:data:`ZOOM_MARGIN`."""
+    ends = (low["t_base_speed_min"], low["t_F_N_min"])
+    return min(ends) - ZOOM_MARGIN, max(ends) + ZOOM_MARGIN
 
 
 def fig3_reactions(summaries, reactions, pdf, png) -> None:
     """Figure 3: reactions F_T and F_N of the fixed centrode vs t (eq. 44), and a zoom.
 
-    The zoom spans the sharp feature of the case with the lowest normal reaction: from the
-    near-cusp of its fixed centrode (least base speed) to its minimum of ``F_N``, +-5 ms.
+    The zoom spans the sharp feature of the case with the lowest normal reaction
+    (:func:`_zoom_window`) and shows the cases whose sharp feature lies inside it.
     """
-    records, data, colors = _cases(summaries, reactions)
-    low = min(records, key=lambda r: r["F_N_min"])
-    window = (
-        min(low["t_base_speed_min"], low["t_F_N_min"]) - ZOOM_MARGIN,
-        max(low["t_base_speed_min"], low["t_F_N_min"]) + ZOOM_MARGIN,
-    )
+    styles = plotting.case_styles(summaries)
+    low = min(summaries, key=lambda r: r["F_N_min"])
+    window = _zoom_window(low)
     with plotting.style():
         fig, axes = plotting.new_figure(5.6, nrows=3, height_ratios=(1.0, 1.0, 0.8))
         top, middle, zoom = axes[:, 0]
-        for rec, d, c in zip(records, data, colors, strict=True):
-            top.plot(d["t"], d["F_T"], color=c, label=plotting.energy_label(rec))
-            middle.plot(d["t"], d["F_N"], color=c)
-            middle.plot(rec["t_F_N_min"], rec["F_N_min"], "o", color=c, markersize=2.5)
-            zoom.plot(1e3 * d["t"], d["F_N"], color=c)
-            if window[0] <= rec["t_F_N_min"] <= window[1]:
-                zoom.plot(1e3 * rec["t_F_N_min"], rec["F_N_min"], "o", color=c, markersize=2.5)
+        for rec, d, s in zip(summaries, reactions, styles, strict=True):
+            top.plot(d["t"], d["F_T"], **s)
+            middle.plot(d["t"], d["F_N"], **s)
+            middle.plot(rec["t_F_N_min"], rec["F_N_min"], "o", markersize=MARK, **s)
+            if window[0] <= min(_zoom_window(rec)) and max(_zoom_window(rec)) <= window[1]:
+                zoom.plot(1e3 * d["t"], d["F_N"], **s)
+                zoom.plot(1e3 * rec["t_F_N_min"], rec["F_N_min"], "o", markersize=MARK, **s)
         top.sharex(middle)
         top.tick_params(labelbottom=False)
         top.set_ylabel("$F_T$ [N]")
@@ -81,21 +122,22 @@ def fig3_reactions(summaries, reactions, pdf, png) -> None:
         zoom.set_xlim(1e3 * window[0], 1e3 * window[1])
         zoom.set_title(f"zoom near the minimum of $F_N$ at {plotting.energy_label(low)}")
         for ax in (middle, zoom):
-            ax.axhline(0.0, color="0.2", linewidth=0.6)
-        _legend_below(fig, top, (("none", "dots: min $F_N$"),))
+            ax.axhline(0.0, color=ZERO_GREY, linewidth=0.6, zorder=ZERO_Z)
+        keys = [_key("minimum of $F_N$", "none", "o")]
+        _legend_below(fig, _case_keys(summaries, styles) + keys)
         plotting.save(fig, pdf, png)
 
 
 def fig4_friction(summaries, reactions, pdf, png) -> None:
     """Figure 4: friction coefficient |F_T|/F_N needed for rolling without slipping (log)."""
-    records, data, colors = _cases(summaries, reactions)
-    floor = min(rec["grid"]["mu_floor"] for rec in records)
+    styles = plotting.case_styles(summaries)
+    floor = min(rec["grid"]["mu_floor"] for rec in summaries)
     with plotting.style():
         fig, axes = plotting.new_figure(3.1)
         ax = axes[0, 0]
-        for rec, d, c in zip(records, data, colors, strict=True):
+        for rec, d, s in zip(summaries, reactions, styles, strict=True):
             mu = np.where(np.isfinite(d["mu"]), d["mu"], np.nan)
-            ax.plot(d["t"], mu, color=c, label=plotting.energy_label(rec))
+            ax.plot(d["t"], mu, **s)
             if rec["mu_unbounded"]:
                 ax.annotate(
                     r"$F_N \to 0$: $|F_T|/F_N \to \infty$",
@@ -109,37 +151,73 @@ def fig4_friction(summaries, reactions, pdf, png) -> None:
         ax.set_ylim(bottom=floor)
         ax.set_xlabel("$t$ [s]")
         ax.set_ylabel(r"$|F_T|\,/\,F_N$ [-]")
-        _legend_below(fig, ax)
+        _legend_below(fig, _case_keys(summaries, styles))
         plotting.save(fig, pdf, png)
 
 
 def fig5_kelley(summaries, kelley, pdf, png) -> None:
-    """Figure 5: eigenvalues of the Kelley matrix K (eq. 39) vs t; positive means it holds."""
-    records, data, colors = _cases(summaries, kelley)
+    """Figure 5: eigenvalues of the Kelley matrix K (eq. 39) vs t; positive means it holds.
+
+    Two panels, the smallest eigenvalue above the largest, so that no two curves of one
+    colour cross.
+    """
+    styles = plotting.case_styles(summaries)
+    unit = r"[N$^{-2}$ s$^{-2}$]"
     with plotting.style():
-        fig, axes = plotting.new_figure(3.1)
-        ax = axes[0, 0]
-        for rec, d, c in zip(records, data, colors, strict=True):
-            ax.plot(
-                d["t"], d["eig_min"], color=c, linestyle=SOLID, label=plotting.energy_label(rec)
-            )
-            ax.plot(d["t"], d["eig_max"], color=c, linestyle=DASHED)
-        ax.set_yscale("log")
-        ax.set_xlabel("$t$ [s]")
-        ax.set_ylabel(r"eigenvalues of $K$ [N$^{-2}$ s$^{-2}$]")
-        _legend_below(fig, ax, ((SOLID, r"$\lambda_{\min}(K)$"), (DASHED, r"$\lambda_{\max}(K)$")))
+        fig, axes = plotting.new_figure(4.4, nrows=2, sharex=True)
+        panels = (("eig_min", r"$\lambda_{\min}(K)$"), ("eig_max", r"$\lambda_{\max}(K)$"))
+        for ax, (name, label) in zip(axes[:, 0], panels, strict=True):
+            for d, s in zip(kelley, styles, strict=True):
+                ax.plot(d["t"], d[name], **s)
+            ax.set_yscale("log")
+            ax.set_ylabel(f"{label} {unit}")
+        axes[-1, 0].set_xlabel("$t$ [s]")
+        _legend_below(fig, _case_keys(summaries, styles))
         plotting.save(fig, pdf, png)
 
 
+def _extent(values) -> tuple:
+    """``(low, high)`` of the finite values, widened by :data:`FRAME_MARGIN` on each side."""
+    flat = np.concatenate([np.ravel(v) for v in values])
+    low, high = float(np.nanmin(flat)), float(np.nanmax(flat))
+    pad = FRAME_MARGIN * (high - low)
+    return low - pad, high + pad
+
+
+def _drawing(d, R: float):
+    """``(xs, ys)``: every coordinate Figure 6 draws of one case (the disks by their boxes)."""
+    xs = [d[f"x_{name}"] for name in ("C", "A", "B", "b", "r0", "rf")]
+    ys = [d[f"y_{name}"] for name in ("C", "A", "B", "b", "r0", "rf")]
+    for j in (0, -1):
+        xs.append(d["x_C"][j] + R * np.array([-1.0, 1.0]))
+        ys.append(d["y_C"][j] + R * np.array([-1.0, 1.0]))
+    return xs, ys
+
+
 def fig6_centrodes(summaries, centrodes, R: float, pdf, png) -> None:
-    """Figure 6: paths of A, B, C, the fixed centrode and the moving one at t = 0 and t_f."""
-    records, data = summaries, centrodes
+    """Figure 6: paths of A, B, C, the fixed centrode and the moving one at t = 0 and t_f.
+
+    One panel per case, stacked, on one x range and one scale (equal aspect); each panel is as
+    tall as its own drawing, and the figure height follows, so no panel space is left blank.
+    """
     ring = np.linspace(0.0, 2 * np.pi, 361)
+    points = (("C", "k"), ("A", "tab:blue"), ("B", "tab:red"))
+    curves = (
+        ("b", {"color": "tab:green", "linewidth": 1.6}, "fixed centrode"),
+        ("r0", {"color": "tab:purple", "linestyle": DASHED}, "moving, $t=0$"),
+        ("rf", {"color": "tab:orange", "linestyle": DOTTED}, "moving, $t=t_f$"),
+    )
+    drawings = [_drawing(d, R) for d in centrodes]
+    xlim = _extent([x for xs, _ys in drawings for x in xs])
+    ylims = [_extent(ys) for _xs, ys in drawings]
+    spans = [high - low for low, high in ylims]
+    scale = (plotting.COLUMN_WIDTH - FIG6_SIDE) / (xlim[1] - xlim[0])  # [in / m]
+    height = scale * sum(spans) + FIG6_TITLE * len(spans) + FIG6_BOTTOM
     with plotting.style():
         fig, axes = plotting.new_figure(
-            2.6 * len(records) + 0.5, nrows=len(records), sharex=True, sharey=True
+            height, nrows=len(summaries), sharex=True, height_ratios=spans
         )
-        for ax, rec, d in zip(axes[:, 0], records, data, strict=True):
+        for ax, rec, d, ylim in zip(axes[:, 0], summaries, centrodes, ylims, strict=True):
             for j in (0, -1):
                 ax.plot(
                     d["x_C"][j] + R * np.cos(ring),
@@ -147,53 +225,63 @@ def fig6_centrodes(summaries, centrodes, R: float, pdf, png) -> None:
                     color="0.75",
                     linewidth=0.5,
                 )
-            ax.plot(d["x_C"], d["y_C"], color="k", label="C")
-            ax.plot(d["x_A"], d["y_A"], color="tab:blue", label="A")
-            ax.plot(d["x_B"], d["y_B"], color="tab:red", label="B")
-            ax.plot(d["x_b"], d["y_b"], color="tab:green", linewidth=1.6, label="fixed centrode")
-            ax.plot(
-                d["x_r0"], d["y_r0"], color="tab:purple", linestyle=DASHED, label="moving, $t=0$"
-            )
-            ax.plot(
-                d["x_rf"],
-                d["y_rf"],
-                color="tab:orange",
-                linestyle=(0, (1, 1.2)),
-                label="moving, $t=t_f$",
-            )
-            for name, color in (("C", "k"), ("A", "tab:blue"), ("B", "tab:red")):
-                ax.plot(d[f"x_{name}"][0], d[f"y_{name}"][0], "o", color=color, markersize=2.5)
+            for name, color in points:
+                ax.plot(d[f"x_{name}"], d[f"y_{name}"], color=color)
+            for name, kw, _label in curves:
+                ax.plot(d[f"x_{name}"], d[f"y_{name}"], **kw)
+            for name, color in points:
+                ax.plot(d[f"x_{name}"][0], d[f"y_{name}"][0], "o", color=color, markersize=MARK)
+            ax.set_xlim(*xlim)
+            ax.set_ylim(*ylim)
             ax.set_aspect("equal")
             ax.set_title(plotting.energy_label(rec))
             ax.set_ylabel("$y$ [m]")
         axes[-1, 0].set_xlabel("$x$ [m]")
-        _legend_below(fig, axes[0, 0])
+        handles = [Line2D([], [], color=color, label=name) for name, color in points]
+        handles += [Line2D([], [], label=label, **kw) for _name, kw, label in curves]
+        handles += [
+            _key("start", "none", "o"),
+            Line2D(
+                [], [], color="0.75", linestyle="none", marker="o", markersize=7,
+                markerfacecolor="none", markeredgewidth=0.6, label="disk at $t = 0$, $t_f$",
+            ),
+        ]  # fmt: skip
+        _legend_below(fig, handles, ncols=4)
         plotting.save(fig, pdf, png)
 
 
 def sweep_energy(data: dict, cases: list, pdf, png) -> None:
     """Four panels against E0 (t_f; final velocities; min F_N; max friction coefficient), with
-    the solved cases (Table 1 rows, their ``solution.json`` records ``cases``) marked."""
+    the solved cases (Table 1 rows, their ``solution.json`` records ``cases``) marked by dots
+    of their colour in the other figures."""
+    styles = plotting.case_styles(cases)
+    finals = (("p1f", "$p^1_f$ [m/s]", SOLID), ("p2f", "$p^2_f$ [m/s]", DASHED))
+    finals += (("p3f", "$p^3_f$ [rad/s]", DOTTED),)
     with plotting.style():
-        fig, axes = plotting.new_figure(4.6, nrows=4, sharex=True)
+        fig, axes = plotting.new_figure(5.0, nrows=4, sharex=True)
         ax_t, ax_p, ax_n, ax_mu = axes[:, 0]
         ax_t.plot(data["E0"], data["tf"], color="k")
-        ax_t.plot([c["E0"] for c in cases], [c["tf"] for c in cases], "o", ms=3, color="C3")
         ax_t.set_ylabel("$t_f$ [s]")
-        for i, (name, label) in enumerate(
-            (("p1f", "$p^1_f$ [m/s]"), ("p2f", "$p^2_f$ [m/s]"), ("p3f", "$p^3_f$ [rad/s]"))
-        ):
-            ax_p.plot(data["E0"], data[name], color=f"C{i}", label=label)
-            ax_p.plot(
-                [c["E0"] for c in cases], [c["p_final"][i] for c in cases], "o", ms=3, color=f"C{i}"
-            )
+        for name, _label, ls in finals:
+            ax_p.plot(data["E0"], data[name], color="k", linestyle=ls)
         ax_p.set_ylabel("final velocity")
-        ax_p.legend(loc="upper left", ncols=3)
         ax_n.plot(data["E0"], data["min_F_N"], color="k")
-        ax_n.axhline(0.0, color="0.5", lw=0.6)
+        ax_n.axhline(0.0, color=ZERO_GREY, linewidth=0.6, zorder=ZERO_Z)
         ax_n.set_ylabel(r"$\min_t F_N$ [N]")
+        for c, s in zip(cases, styles, strict=True):
+            dot = {"marker": "o", "linestyle": "none", "markersize": 3} | s
+            ax_t.plot(c["E0"], c["tf"], **dot)
+            for i in range(len(finals)):
+                ax_p.plot(c["E0"], c["p_final"][i], **dot)
+            ax_n.plot(c["E0"], c["F_N_min"], **dot)
         finite = np.isfinite(data["max_friction"])
         ax_mu.semilogy(data["E0"][finite], data["max_friction"][finite], color="k")
         ax_mu.set_ylabel(r"$\max_t |F_T|/F_N$")
         ax_mu.set_xlabel("$E_0$ [J]")
+        lines = [_key(label, ls, color="k") for _name, label, ls in finals]
+        dots = [
+            Line2D([], [], marker="o", linestyle="none", markersize=3, label=label, **s)
+            for label, s in zip((plotting.energy_label(c) for c in cases), styles, strict=True)
+        ]
+        _grouped_legend_below(fig, ((lines, 1), (dots, 2)))
         plotting.save(fig, pdf, png)

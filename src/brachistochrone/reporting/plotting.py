@@ -3,7 +3,7 @@
 Every figure is drawn inside :func:`style` (a local ``plt.rc_context``, backend Agg, fixed
 sizes fit for a paper column) and written by :func:`save` as PDF and PNG whose bytes depend on
 the data only: no creation date or software stamp in the metadata, fixed DPI.
-Each energy case keeps its colour in every figure (:func:`case_colors`, by config order).
+Each energy case keeps its colour in every figure (:func:`case_styles`, by config order).
 """
 
 from __future__ import annotations
@@ -64,10 +64,42 @@ def new_figure(height: float, nrows: int = 1, ncols: int = 1, width: float = COL
     )
 
 
-def case_colors(n: int) -> list:
-    """``n`` colours from viridis in case order (its pale end excluded, to stay readable)."""
-    cmap = matplotlib.colormaps["viridis"]
-    return [cmap(x) for x in np.linspace(0.0, 0.85, n)] if n > 1 else [cmap(0.0)]
+#: Colours of the cases in config order: the colour-blind-safe qualitative palette of Okabe and
+#: Ito (B. Wong, "Points of view: Color blindness", Nature Methods 8, 441, 2011), its yellow
+#: left out (too pale for thin lines on white) and its black kept for the critical case. The
+#: order puts a strong change of hue between neighbouring cases, whose curves lie side by side
+#: (a sequential map such as viridis gives seven neighbouring shades that cannot be told apart
+#: where the curves meet, as 201 J and the critical case do).
+CASE_PALETTE = ("#0072B2", "#E69F00", "#009E73", "#CC79A7", "#56B4E9", "#D55E00")
+
+#: The computed critical case: black, thinner, drawn above the other cases. Its curves lie on
+#: those of the energy just below it (201 J in Table 1) for most of the motion; drawn thin on
+#: top, the critical line runs inside the other one, and both stay visible.
+CRITICAL_STYLE = {"color": "#000000", "linewidth": 0.55, "zorder": 2.5}
+
+#: Sequential map of the cases when there are more than :data:`CASE_PALETTE` holds (a
+#: parameter study): ordered shades, its pale end excluded to stay readable.
+MANY_CASES_CMAP, MANY_CASES_TOP = "viridis", 0.85
+
+
+def case_styles(records) -> list:
+    """Keyword arguments of ``plot`` (``color``, ``zorder``) of each case, in the given order.
+
+    ``records`` are dicts with the case key ``case`` (summaries, solution records); the
+    computed critical case gets :data:`CRITICAL_STYLE`, the others :data:`CASE_PALETTE` in
+    order, or shades of :data:`MANY_CASES_CMAP` if there are more of them than it holds.
+    """
+    keys = [rec["case"] for rec in records]
+    n = sum(key != "critical" for key in keys)
+    if n <= len(CASE_PALETTE):
+        colors = list(CASE_PALETTE[:n])
+    else:
+        cmap = matplotlib.colormaps[MANY_CASES_CMAP]
+        colors = [cmap(x) for x in np.linspace(0.0, MANY_CASES_TOP, n)]
+    styles = []
+    for key in keys:
+        styles.append(dict(CRITICAL_STYLE) if key == "critical" else {"color": colors.pop(0)})
+    return styles
 
 
 def energy_label(summary: dict) -> str:
