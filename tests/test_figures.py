@@ -3,16 +3,24 @@
 from __future__ import annotations
 
 import csv
+import math
 import subprocess
 from pathlib import Path
 
 import matplotlib
+import numpy as np
 import pipeline
 import pytest
 
 from brachistochrone.core.artifacts import read_columns, read_json
 from brachistochrone.postprocess.analysis import CENTRODE_COLUMNS, KELLEY_COLUMNS, REACTION_COLUMNS
 from brachistochrone.reporting import figures, plotting
+
+#: Columns of a per-case table of the realization by centrodes (issue 12), as the figure reads.
+REALIZATION_COLUMNS = (
+    "t", "sigma", "x_C", "y_C", "phi", "speed", "F_T", "F_N", "mu",
+    "x_A", "y_A", "x_B", "y_B", "F_T_extremal", "F_N_extremal",
+)  # fmt: skip
 
 FIGURES = ("fig2_controls", "fig3_reactions", "fig4_friction", "fig5_kelley", "fig6_centrodes")
 
@@ -136,6 +144,57 @@ def test_centrode_case_outside_energies_is_solved_for_figure_6(tmp_path):
     # a Table 1 with other energies does not need it
     proc = snakemake(repo, "-n", "paper_figures/table1.csv")
     assert proc.returncode == 0 and "case=95" not in proc.stdout + proc.stderr
+
+
+def synthetic_realization(model: str, case: str, E0: float, tf: float, lead: float) -> tuple:
+    """Summary and table of a rolled case, made up (the realization step is not in this tree):
+    the body runs ``lead`` s ahead of ``sigma = t`` at the end, ``F_N`` a bump that the rolled
+    motion exaggerates (not at all with no lead) and that reaches zero for a critical case with a
+    lead."""
+    t_rolled = tf - lead
+    t = np.linspace(0.0, t_rolled, 301)
+    sigma = t + lead * (t / t_rolled) ** 2
+    bump = np.exp(-(((sigma - tf / 2) / (tf / 5)) ** 2))
+    F_N_extremal = 100.0 + 600.0 * bump
+    F_N = F_N_extremal * (1.0 + 5.0 * lead) - (5e3 * lead if case == "critical" else 0.0)
+    table = {name: np.zeros_like(t) for name in REALIZATION_COLUMNS}
+    table.update(t=t, sigma=sigma, F_N=F_N, F_N_extremal=F_N_extremal)
+    detaches = bool(np.any(F_N <= 0.0))
+    i = int(np.argmax(F_N <= 0.0))
+    summary = {
+        "model": model,
+        "case": case,
+        "E0": E0,
+        "tf": tf,
+        "t_rolled": t_rolled,
+        "detaches": detaches,
+        "t_detach": float(t[i]) if detaches else math.nan,
+        "sigma_detach": float(sigma[i]) if detaches else math.nan,
+    }
+    return summary, table
+
+
+def test_realization_figure_is_deterministic(tmp_path):
+    """Drawn twice from the same (synthetic) tables: identical bytes; cases must match."""
+    cases = {
+        "as_printed": (("90", 90.0, 0.57, 0.12), ("critical", 203.3, 0.35, 0.03)),
+        "consistent": (("90", 90.0, 0.43, 0.0), ("critical", 132.8, 0.38, 0.0)),
+    }
+    made = {m: [synthetic_realization(m, *c) for c in cs] for m, cs in cases.items()}
+    summaries = {m: [s for s, _t in made[m]] for m in made}
+    tables = {m: [t for _s, t in made[m]] for m in made}
+    assert summaries["as_printed"][1]["detaches"] and not summaries["consistent"][1]["detaches"]
+    produced = []
+    for run in ("a", "b"):
+        pdf, png = tmp_path / f"{run}.pdf", tmp_path / f"{run}.png"
+        figures.realization(summaries, tables, pdf, png)
+        produced.append((pdf.read_bytes(), png.read_bytes()))
+    assert produced[0][0][:5] == b"%PDF-" and produced[0][1][:8] == b"\x89PNG\r\n\x1a\n"
+    assert b"CreationDate" not in produced[0][0]
+    assert produced[0] == produced[1]
+    summaries["consistent"] = summaries["consistent"][::-1]
+    with pytest.raises(ValueError, match="cases differ"):
+        figures.realization(summaries, tables, tmp_path / "c.pdf", tmp_path / "c.png")
 
 
 def test_case_styles_tell_neighbours_apart():

@@ -285,3 +285,93 @@ def sweep_energy(data: dict, cases: list, pdf, png) -> None:
         ]
         _grouped_legend_below(fig, ((lines, 1), (dots, 2)))
         plotting.save(fig, pdf, png)
+
+
+#: Short names of the two models in the legend, and the titles of their panels.
+MODEL_NAMES = {"as_printed": "printed", "consistent": "consistent"}
+MODEL_TITLES = {"as_printed": "printed eq. (18)", "consistent": "consistent (inertia $W R^2$)"}
+
+#: Eq. (44)'s F_N under the rolled one: a wide pale band of the case's colour, so that the
+#: pair of one case is told apart where it crosses (a dashed partner is lost there).
+BAND = {"linewidth": 3.2, "alpha": 0.3, "solid_capstyle": "butt"}
+
+
+def _realization_label(case: str, by_model: dict) -> str:
+    """``E0 = 90 J``; the critical case names each model's own critical energy, one a line."""
+    first = next(iter(by_model.values()))
+    if case != "critical":
+        return plotting.energy_label(first)
+    energies = ",\n".join(f"{MODEL_NAMES.get(m, m)} {s['E0']:.1f} J" for m, s in by_model.items())
+    return f"critical: {energies}"
+
+
+def realization(summaries: dict, tables: dict, pdf, png) -> None:
+    """The realization by centrodes: the rolled time law and normal reaction of every case.
+
+    Panels, one colour per case: ``sigma(t) - t``, how far the body rolled on the case's
+    centrodes is ahead of the extremal's own time law ``sigma = t`` (printed model solid,
+    consistent dashed; dots at the arrival ``sigma = t_f``, crosses where ``F_N`` first
+    reaches zero); then, per model, the rolled ``F_N`` (line) against eq. (44)'s on the
+    extremal at the same contact (band) over the rolling parameter ``sigma``.
+
+    Parameters
+    ----------
+    summaries : dict
+        Model name -> list of per-case summaries (dicts with ``case``, ``E0``, ``tf``,
+        ``t_rolled`` (nan if the body did not arrive), ``detaches``, ``t_detach``,
+        ``sigma_detach``), the same cases in the same order for every model.
+    tables : dict
+        Model name -> list of the matching tables (column name -> array, with ``t``,
+        ``sigma``, ``F_N``, ``F_N_extremal``).
+    pdf, png : path-like
+        Output files.
+    """
+    models = list(summaries)
+    cases = [s["case"] for s in summaries[models[0]]]
+    for model in models:
+        if [s["case"] for s in summaries[model]] != cases:
+            raise ValueError(f"model {model!r}: cases differ from those of {models[0]!r}")
+    styles = plotting.case_styles(summaries[models[0]])
+    cross = {"marker": "x", "markersize": 3.5, "markeredgewidth": 0.8, "linestyle": "none"}
+    dot = {"marker": "o", "markersize": MARK, "linestyle": "none"}
+    with plotting.style():
+        fig, axes = plotting.new_figure(6.6, nrows=1 + len(models))
+        law = axes[0, 0]
+        for model, ls in zip(models, (SOLID, DASHED), strict=False):
+            for s, d, st in zip(summaries[model], tables[model], styles, strict=True):
+                law.plot(d["t"], d["sigma"] - d["t"], linestyle=ls, **st)
+                if not math.isnan(s["t_rolled"]):
+                    law.plot(s["t_rolled"], s["tf"] - s["t_rolled"], **(dot | st))
+                if s["detaches"]:
+                    law.plot(s["t_detach"], s["sigma_detach"] - s["t_detach"], **(cross | st))
+        law.axhline(0.0, color=ZERO_GREY, linewidth=0.6, zorder=ZERO_Z)
+        law.set_xlabel("$t$ [s]")
+        law.set_ylabel(r"$\sigma(t) - t$ [s]")
+        law.set_title(r"rolled time law against the extremal's $\sigma = t$")
+        for ax, model in zip(axes[1:, 0], models, strict=True):
+            for s, d, st in zip(summaries[model], tables[model], styles, strict=True):
+                ax.plot(d["sigma"], d["F_N_extremal"], **(st | BAND | {"zorder": 1.5}))
+                ax.plot(d["sigma"], d["F_N"], **st)
+                if s["detaches"]:
+                    ax.plot(s["sigma_detach"], 0.0, **(cross | st))
+            ax.axhline(0.0, color=ZERO_GREY, linewidth=0.6, zorder=ZERO_Z)
+            ax.set_ylabel("$F_N$ [N]")
+            ax.set_title(f"normal reaction, {MODEL_TITLES.get(model, model)}")
+        axes[-1, 0].set_xlabel(r"rolling parameter $\sigma$ (extremal's time at the contact) [s]")
+        by_case = [{m: summaries[m][i] for m in models} for i in range(len(cases))]
+        case_keys = [
+            Line2D([], [], label=_realization_label(case, by_model), **st)
+            for case, by_model, st in zip(cases, by_case, styles, strict=True)
+        ]
+        keys = [
+            _key(f"top: {MODEL_NAMES.get(m, m)}", ls)
+            for m, ls in zip(models, (SOLID, DASHED), strict=False)
+        ]
+        keys += [
+            _key("arrival", "none", "o"),
+            _key(r"first $F_N = 0$", **cross, color=KEY_GREY),
+            _key("below: rolled $F_N$"),
+            _key("below: eq. (44) on the extremal", **BAND),
+        ]
+        _grouped_legend_below(fig, ((case_keys, 1), (keys, 1)))
+        plotting.save(fig, pdf, png)
