@@ -27,5 +27,6 @@ rule all:
         CLAIMS,
         AUDIT,
         REALIZATION,
+        REALIZATION_FIGURE,
         f"{RESULTS}/table1_vs_paper.csv" if COMPARE else [],
         MANIFEST,

@@ -4,9 +4,11 @@
 REALIZATION_SUMMARIES = [
     f"{tree}/cases/E0={case}/realization.json" for tree in TREES for case in CASES
 ]
+REALIZATION_TABLES = [p.replace(".json", ".csv") for p in REALIZATION_SUMMARIES]
 REALIZATION = f"{RESULTS}/realization.csv"
+REALIZATION_FIGURE = [f"{FIGURES}/realization.{ext}" for ext in ("pdf", "png")]
 INTERMEDIATE += REALIZATION_SUMMARIES
-INTERMEDIATE += [p.replace(".json", ".csv") for p in REALIZATION_SUMMARIES]
+INTERMEDIATE += REALIZATION_TABLES
 
 
 rule realization:
@@ -37,3 +39,23 @@ rule realization_table:
         "../envs/replication.yaml"
     script:
         "../scripts/realization_table.py"
+
+
+rule realization_figure:
+    input:
+        package=package_sources("realization_figure.py"),
+        summaries=REALIZATION_SUMMARIES,
+        tables=REALIZATION_TABLES,
+    output:
+        pdf=f"{FIGURES}/realization.pdf",
+        png=report(
+            f"{FIGURES}/realization.png",
+            caption="../report/realization.rst",
+            category="Realization by centrodes",
+        ),
+    log:
+        f"{RESULTS}/logs/realization_figure.log",
+    conda:
+        "../envs/replication.yaml"
+    script:
+        "../scripts/realization_figure.py"

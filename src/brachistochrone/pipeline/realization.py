@@ -53,3 +53,19 @@ def realization_table(*, summaries, realization) -> None:
         s = read_json(path)
         rows.append([math.nan if s.get(c) is None else s[c] for c in ROW_COLUMNS])
     write_table(realization, ROW_COLUMNS, rows)
+
+
+def realization_figure(*, summaries, tables, pdf, png) -> None:
+    """The rolled time laws and normal reactions of every case of both models."""
+    from ..core.artifacts import read_columns
+    from ..reporting.figures import realization as draw
+
+    by_model: dict = {}
+    for summary_path, table_path in zip(summaries, tables, strict=True):
+        s = {k: math.nan if v is None else v for k, v in read_json(summary_path).items()}
+        by_model.setdefault(s["model"], ([], []))
+        by_model[s["model"]][0].append(s)
+        by_model[s["model"]][1].append(read_columns(table_path))
+    draw(
+        {m: v[0] for m, v in by_model.items()}, {m: v[1] for m, v in by_model.items()}, pdf, png
+    )
