@@ -11,12 +11,12 @@ include: "workflow/rules/common.smk"
 include: "workflow/rules/derive.smk"
 include: "workflow/rules/solve.smk"
 include: "workflow/rules/table.smk"
+include: "workflow/rules/realization.smk"
 include: "workflow/rules/analysis.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/manifest.smk"
 include: "workflow/rules/study.smk"
 include: "workflow/rules/audit.smk"
-include: "workflow/rules/realization.smk"
 include: "workflow/rules/direct.smk"
 
 

@@ -34,6 +34,7 @@ rule claims:
         package=package_sources("claims.py"),
         summaries=SUMMARIES,
         reactions=REACTION_TABLES,
+        realizations=REALIZATION_SUMMARIES,
     output:
         claims=CLAIMS,
     log:

@@ -216,7 +216,55 @@ def friction_unbounded(summaries) -> list[Claim]:
     return [first, second]
 
 
-def check_all(summaries, curves) -> list[Claim]:
+def realized_by_centrodes(realizations) -> list[Claim]:
+    """The title claim, per model: the disk rolled on its own centrodes follows the extremal.
+
+    ``realizations`` are the per-case summaries of rule ``realization`` (both models). A model's
+    extremals are realized when in every case the rolled body arrives within
+    ``REALIZATION_TIME_TOL`` of t_f and the pose rebuilt from the centrodes is within
+    ``REALIZATION_POSE_TOL`` of the extremal's; where the rolled normal reaction changes sign
+    the one-sided track of the paper loses the body (it needs toothed centrodes there).
+    """
+    claims = []
+    for model in dict.fromkeys(r["model"] for r in realizations):
+        rows = sorted((r for r in realizations if r["model"] == model), key=lambda r: r["E0"])
+        gaps = [r["rolled_minus_tf"] for r in rows]
+        arrived = all(g is not None for g in gaps)
+        worst = max((abs(g) for g in gaps if g is not None), default=float("nan"))
+        pose = max(max(r["max_position_error_m"], r["max_angle_error_rad"]) for r in rows)
+        holds = arrived and worst <= tol.REALIZATION_TIME_TOL and pose <= tol.REALIZATION_POSE_TOL
+        detached = [r for r in rows if r["detaches"]]
+        evidence = (
+            "t_rolled - t_f [s] per case: "
+            + "; ".join(
+                f"{_e(r['E0'])} J: {'never arrives' if g is None else f'{g:+.3g}'}"
+                for r, g in zip(rows, gaps, strict=True)
+            )
+            + f"; pose rebuilt from the centrodes within {pose:.2g} (m, rad); min F_N rolled "
+            "[N]: " + "; ".join(f"{_e(r['E0'])} J: {_e(r['min_F_N_rolled'])}" for r in rows)
+        )
+        where = (
+            f"all cases, |t_rolled - t_f| <= {worst:.2g} s"
+            if holds
+            else f"the rolled disk misses t_f by up to {worst:.3g} s"
+        )
+        if detached:
+            where += "; on a one-sided track the disk detaches (F_N < 0) at " + ", ".join(
+                f"{_e(r['E0'])} J" for r in detached
+            )
+        claims.append(
+            Claim(
+                f"the extremal is realized by its centrodes (model {model})",
+                "title; Section 2 (eqs. 42-44)",
+                evidence,
+                "yes" if holds else "no",
+                where,
+            )
+        )
+    return claims
+
+
+def check_all(summaries, curves, realizations=()) -> list[Claim]:
     """All checked statements, in the order of the paper's text."""
     p = [lambda r, i=i: r["p_final"][i] for i in range(3)]
     return [
@@ -255,4 +303,5 @@ def check_all(summaries, curves) -> list[Claim]:
         reaction_zero_at_critical(summaries),
         *reaction_decreases(summaries, curves),
         *friction_unbounded(summaries),
+        *realized_by_centrodes(list(realizations)),
     ]

@@ -221,3 +221,10 @@ REALIZATION_ROOT_XTOL = 1e-13
 #: solved extremal (~1e-8 J), and two solves at the same E0 differ by ~7e-7 N. A body detaches
 #: only where F_N < -REALIZATION_CONTACT_TOL; it then leaves at the zero of F_N just before.
 REALIZATION_CONTACT_TOL = 1e-5
+
+#: The extremal counts as realized by its centrodes when the disk rolled on them arrives within
+#: this of t_f [s] and the pose rebuilt from the two curves alone is within REALIZATION_POSE_TOL
+#: of the extremal's configuration [m and rad]: the rolled integration is accurate to ~1e-12 s,
+#: the extremal's dense output to ~1e-10, so 1e-8 leaves two orders of margin (issue 12).
+REALIZATION_TIME_TOL = 1e-8
+REALIZATION_POSE_TOL = 1e-8

@@ -38,14 +38,15 @@ def analysis(*, case, solution, code, grid: dict, reactions, kelley, centrodes, 
     )
 
 
-def claims(*, summaries, reactions, claims) -> None:
+def claims(*, summaries, reactions, realizations, claims) -> None:
     """Write ``claims.csv`` (claim, paper, evidence, holds, where), one row per statement."""
     from ..audit.claims import CLAIM_COLUMNS, check_all
 
     records = [read_json(p) for p in summaries]
     curves = [read_columns(p) for p in reactions]
+    rolled = [read_json(p) for p in realizations]
     with open(claims, "w", newline="") as handle:
         writer = csv.writer(handle, lineterminator="\n")
         writer.writerow(CLAIM_COLUMNS)
-        for claim in check_all(records, curves):
+        for claim in check_all(records, curves, rolled):
             writer.writerow(claim.row())

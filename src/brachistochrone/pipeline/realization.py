@@ -66,6 +66,4 @@ def realization_figure(*, summaries, tables, pdf, png) -> None:
         by_model.setdefault(s["model"], ([], []))
         by_model[s["model"]][0].append(s)
         by_model[s["model"]][1].append(read_columns(table_path))
-    draw(
-        {m: v[0] for m, v in by_model.items()}, {m: v[1] for m, v in by_model.items()}, pdf, png
-    )
+    draw({m: v[0] for m, v in by_model.items()}, {m: v[1] for m, v in by_model.items()}, pdf, png)
