@@ -2,10 +2,11 @@
 
 from __future__ import annotations
 
-from .core import tolerances as tol
-from .core.params import Params
+from .core.defaults import DEFAULTS
+from .core.params import Params, energy
 from .numeric.compiled import CompiledModel
 from .solving.result import ShootingResult
+from .solving.solve import require_params
 from .solving.solve import solve as _solve
 
 
@@ -14,17 +15,20 @@ def solve(
     params: Params | None = None,
     *,
     guess=None,
-    n_points: int = 2001,
+    n_points: int = DEFAULTS["solver"]["trajectory_points"],
     compiled: CompiledModel | None = None,
-    rtol: float = tol.RTOL,
-    atol: float = tol.ATOL,
+    rtol: float = DEFAULTS["solver"]["rtol"],
+    atol: float = DEFAULTS["solver"]["atol"],
     backend: str = "native",
 ) -> ShootingResult:
     """Solve the brachistochrone TPBVP for initial energy ``E0`` (see
     :func:`brachistochrone.solving.solve.solve`, whose parameters these are).
 
     ``params`` defaults to the paper's (eq. 40, model ``as_printed``); without ``compiled`` the
-    model is derived in this process first (about 2 s of sympy, once per process).
+    model is derived in this process first (about 2 s of sympy, once per process). A value that
+    is not allowed (``E0`` not a positive finite number, or a ``Params`` value, checked when
+    the ``Params`` is made) raises :class:`~brachistochrone.core.params.ParameterError`, a
+    ``ValueError`` whose message names the key, the value and what is allowed.
 
     Examples
     --------
@@ -33,7 +37,9 @@ def solve(
     >>> res.success, round(res.tf, 4)
     (True, 0.8721)
     """
-    params = params or Params()
+    E0 = energy(E0)  # before the derivation of the model, which takes seconds
+    params = Params() if params is None else params
+    require_params(params)
     if compiled is None:
         from .symbolic.compile import compile_model
 

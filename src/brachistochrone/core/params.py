@@ -1,9 +1,24 @@
-"""Parameters of the example: eq. (40), boundary conditions (12)-(13), model variant."""
+"""Parameters of the example: eq. (40), boundary conditions (12)-(13), model variant; what
+values each may take, and the words that reject one.
+
+The rules here are those of the workflow's configuration, and so is their wording: the
+configuration's validation (:mod:`brachistochrone.settings.validate`) builds its messages with
+:func:`not_allowed`, :func:`allowed_number` and :func:`one_of`, and ``tests/test_defaults.py``
+checks :data:`RULES` against ``workflow/schemas/config.schema.yaml``. So ``Params(M=-1)`` and a
+configuration with ``params: {M: -1}`` are rejected by the same line::
+
+    params.M = -1 is not allowed; allowed: a number > 0 (Disk mass [kg], eq. (40))
+"""
 
 from __future__ import annotations
 
+import json
 import math
-from dataclasses import asdict, dataclass
+import numbers
+from dataclasses import asdict, dataclass, fields
+from typing import NamedTuple
+
+from .defaults import DEFAULTS
 
 #: Model variants (see :mod:`brachistochrone.symbolic.model`).
 MODELS = ("as_printed", "consistent")
@@ -12,47 +27,134 @@ MODELS = ("as_printed", "consistent")
 PARAM_NAMES = ("M", "m0", "k", "v_r", "R", "g")
 
 
+class ParameterError(ValueError):
+    """A value is not allowed; ``problems`` holds one line per rejected value, each naming the
+    key, the value and what is allowed."""
+
+    def __init__(self, problems):
+        self.problems = list(problems)
+        super().__init__("\n".join(self.problems))
+
+
+class Rule(NamedTuple):
+    """What a number may be: its key in the configuration, its bounds (JSON-schema keywords:
+    ``exclusiveMinimum``, ``minimum``, ``exclusiveMaximum``, ``maximum``) and its meaning (the
+    first sentence of its description in the schema)."""
+
+    key: str
+    bounds: dict
+    meaning: str
+
+
+#: The rule of each numeric field of :class:`Params`, as the schema states it.
+RULES = {
+    "M": Rule("params.M", {"exclusiveMinimum": 0}, "Disk mass [kg], eq. (40)"),
+    "m0": Rule(
+        "params.m0",
+        {"exclusiveMinimum": 0},
+        "Initial mass of each point A and B [kg], eq. (1)",
+    ),
+    "k": Rule(
+        "params.k",
+        {"minimum": 0},
+        "Mass rate of each point [kg/s], m = m0 - k t, eq. (1); 0 is the constant-mass limit",
+    ),
+    "v_r": Rule(
+        "params.v_r",
+        {"minimum": 0},
+        "Relative speed of the expelled particles [m/s], eq. (2)",
+    ),
+    "R": Rule("params.R", {"exclusiveMinimum": 0}, "Disk radius [m], eq. (4)"),
+    "g": Rule("params.g", {"exclusiveMinimum": 0}, "Gravitational acceleration [m/s^2], eq. (18)"),
+    "a": Rule(
+        "params.a",
+        {"exclusiveMinimum": 0},
+        "Length scale of the final position [m], eq. (13)",
+    ),
+    "q1_final_over_a": Rule("boundary.q1_final_over_a", {}, "Final q1 in units of a [-], eq. (13)"),
+    "q2_final": Rule("boundary.q2_final", {}, "Final q2 [m], eq. (13)"),
+    "q3_final_over_pi": Rule(
+        "boundary.q3_final_over_pi", {}, "Final q3 in units of pi [-], eq. (13)"
+    ),
+}
+
+#: Why the final q3 may not be 0 (a rule a JSON schema does not state in words).
+Q3_NONZERO = (
+    "the controls (15) divide by dq3/dt, so q3 is strictly monotone along the motion and cannot "
+    "return to its initial value 0, eq. 12"
+)
+
+#: The model variant: its key and meaning (the first sentence of its schema description).
+MODEL_RULE = Rule("model", {}, "Model variant")
+
+#: The initial energy of a solve (an item of ``energies`` in the configuration, which also
+#: allows the word critical and caps it at 1e6 J).
+ENERGY_RULE = Rule("E0", {"exclusiveMinimum": 0}, "Initial mechanical energy [J], eq. (12)")
+
+_P, _B = DEFAULTS["params"], DEFAULTS["boundary"]
+
+
 @dataclass(frozen=True)
 class Params:
     """Physical parameters (eq. 40) and boundary conditions (eqs. 12-13).
 
+    Defaults are the paper's (:data:`brachistochrone.core.defaults.DEFAULTS`). Every value is
+    checked (:data:`RULES`) and stored as a float: ``Params(M=20) == Params(M=20.0)``.
+
     Attributes
     ----------
     M : float
-        Disk mass [kg].
+        Disk mass [kg], > 0.
     m0 : float
-        Initial mass of each of the points A and B [kg] (eq. 1).
+        Initial mass of each of the points A and B [kg] (eq. 1), > 0.
     k : float
-        Mass rate of each point [kg/s] (eq. 1; eq. 40 prints "1/s").
+        Mass rate of each point [kg/s] (eq. 1; eq. 40 prints "1/s"), >= 0.
     v_r : float
-        Relative speed of the expelled particles [m/s] (eq. 2).
+        Relative speed of the expelled particles [m/s] (eq. 2), >= 0.
     R : float
-        Disk radius [m].
+        Disk radius [m], > 0.
     g : float
-        Gravitational acceleration [m/s^2].
+        Gravitational acceleration [m/s^2], > 0.
     a : float
-        Length scale of the final position [m] (eq. 13).
+        Length scale of the final position [m] (eq. 13), > 0.
     q1_final_over_a, q2_final, q3_final_over_pi : float
-        Final position ``q1 = 0.7 a``, ``q2 = 0``, ``q3 = pi/2`` (eq. 13).
+        Final position ``q1 = 0.7 a``, ``q2 = 0``, ``q3 = pi/2`` (eq. 13); q3 not 0.
     model : str
         Model variant, one of :data:`MODELS`.
+
+    Raises
+    ------
+    ParameterError
+        Naming every value that is not allowed, worded as the configuration's validation.
     """
 
-    M: float = 20.0
-    m0: float = 10.0
-    k: float = 0.4
-    v_r: float = 10.0
-    R: float = 0.5
-    g: float = 9.80665
-    a: float = 1.0
-    q1_final_over_a: float = 0.7
-    q2_final: float = 0.0
-    q3_final_over_pi: float = 0.5
-    model: str = "as_printed"
+    M: float = _P["M"]
+    m0: float = _P["m0"]
+    k: float = _P["k"]
+    v_r: float = _P["v_r"]
+    R: float = _P["R"]
+    g: float = _P["g"]
+    a: float = _P["a"]
+    q1_final_over_a: float = _B["q1_final_over_a"]
+    q2_final: float = _B["q2_final"]
+    q3_final_over_pi: float = _B["q3_final_over_pi"]
+    model: str = DEFAULTS["model"]
 
     def __post_init__(self):
-        if self.model not in MODELS:
-            raise ValueError(f"model: {self.model!r} is not one of {', '.join(MODELS)}")
+        problems = []
+        for name in (f.name for f in fields(self) if f.name in RULES):
+            value = getattr(self, name)
+            problem = number_problem(value, RULES[name])
+            if not problem and name == "q3_final_over_pi" and value == 0:
+                problem = not_allowed(RULES[name].key, value, "a number other than 0", Q3_NONZERO)
+            if problem:
+                problems.append(problem)
+            else:
+                object.__setattr__(self, name, float(value))
+        if not (isinstance(self.model, str) and self.model in MODELS):
+            problems.append(not_allowed("model", self.model, one_of(MODELS), MODEL_RULE.meaning))
+        if problems:
+            raise ParameterError(problems)
 
     @property
     def physical(self) -> tuple:
@@ -76,3 +178,106 @@ class Params:
 def from_sections(model: str, physical: dict, boundary: dict) -> Params:
     """:class:`Params` from the ``model``, ``params`` and ``boundary`` sections of a config."""
     return Params(model=model, **physical, **boundary)
+
+
+def energy(E0) -> float:
+    """``E0`` as a float if it is an allowed initial energy [J] (eq. 12); else raise.
+
+    Raises
+    ------
+    ParameterError
+        If ``E0`` is not a number, not finite or not positive (the message names ``E0``).
+    """
+    problem = number_problem(E0, ENERGY_RULE)
+    if problem:
+        raise ParameterError([problem])
+    return float(E0)
+
+
+# -- the words of a rejection (shared with the configuration's validation) ---------------------
+
+
+def is_number(value) -> bool:
+    """A real number, as JSON schema's ``type: number`` sees it (true and false are not)."""
+    return isinstance(value, numbers.Real) and not isinstance(value, bool)
+
+
+def number_problem(value, rule: Rule) -> str | None:
+    """The line rejecting ``value`` under ``rule``, or None if it is allowed.
+
+    In the order of the configuration's validation: the type and bounds first (the schema),
+    then finiteness; so ``-inf`` breaks the bound ``> 0`` and ``inf`` is not finite.
+    """
+    if not is_number(value) or not within(value, rule.bounds):
+        return not_allowed(rule.key, value, allowed_number(rule.bounds), rule.meaning)
+    if not math.isfinite(value):
+        return not_allowed(rule.key, value, "a finite number", rule.meaning)
+    return None
+
+
+def within(value, bounds: dict) -> bool:
+    """Whether ``value`` meets JSON-schema ``bounds`` (NaN meets every bound, as in jsonschema)."""
+    checks = {
+        "exclusiveMinimum": lambda b: not value <= b,
+        "minimum": lambda b: not value < b,
+        "exclusiveMaximum": lambda b: not value >= b,
+        "maximum": lambda b: not value > b,
+    }
+    return all(checks[name](bound) for name, bound in bounds.items())
+
+
+def not_allowed(key: str, value, allowed: str, meaning: str = "") -> str:
+    """``<key> = <value> is not allowed; allowed: <allowed> (<meaning>)``."""
+    return f"{key} = {show(value)} is not allowed; allowed: {allowed}" + (
+        f" ({meaning})" if meaning else ""
+    )
+
+
+def allowed_number(bounds: dict, integer: bool = False) -> str:
+    """A number with JSON-schema ``bounds``, in words: ``a number > 0 and <= 1e+06``."""
+    ops = (
+        ("exclusiveMinimum", ">"),
+        ("minimum", ">="),
+        ("exclusiveMaximum", "<"),
+        ("maximum", "<="),
+    )
+    words = [f"{op} {bound(bounds[name])}" for name, op in ops if name in bounds]
+    return " ".join(["an integer" if integer else "a number", " and ".join(words)]).strip()
+
+
+def one_of(values) -> str:
+    """``one of "as_printed", "consistent"``."""
+    return "one of " + ", ".join(show(v) for v in values)
+
+
+def bound(value) -> str:
+    """A bound, short: ``1e+06``, ``1e-13``, ``0``, ``9.80665``."""
+    text = format(value, "g")
+    return text if float(text) == value else repr(value)
+
+
+def show(value) -> str:
+    """A value as it would be written in the YAML file (flow style), shortened."""
+    if isinstance(value, bool):
+        text = "true" if value else "false"
+    elif value is None:
+        text = "null"
+    elif isinstance(value, numbers.Integral):
+        text = str(int(value))
+    elif isinstance(value, numbers.Real):
+        value = float(value)  # numpy's repr would be np.float64(...)
+        if math.isnan(value):
+            text = ".nan"
+        elif math.isinf(value):
+            text = ".inf" if value > 0 else "-.inf"
+        else:
+            text = repr(value)
+    elif isinstance(value, str):
+        text = json.dumps(value)
+    elif isinstance(value, dict):
+        text = "{" + ", ".join(f"{k}: {show(v)}" for k, v in value.items()) + "}"
+    elif isinstance(value, (list, tuple)):
+        text = "[" + ", ".join(show(v) for v in value) + "]"
+    else:
+        text = repr(value)
+    return text if len(text) <= 80 else text[:77] + "..."

@@ -9,19 +9,15 @@ import sys
 
 # -- backward integration (DOP853) -------------------------------------------------------------
 
-#: Relative and absolute tolerance of the backward integration (DOP853). At 1e-12 the
-#: integration error in t_f is ~1e-11, two orders below the 1e-9 stability the replication
-#: promises, and the step count stays small (~35 steps per trajectory). The workflow takes
-#: them from the configuration (``solver``), whose defaults they are.
-RTOL = 1e-12
-ATOL = 1e-12
+#: The relative and absolute tolerances of the backward integration are configuration
+#: (``solver.rtol``, ``solver.atol``); their defaults are in :mod:`.defaults`.
 
 #: The singular-surface formulas divide by p3 (eqs. 15, 17, 30, 31, 38); the integration stops
 #: when |p3| falls below this [rad/s], far below any value on a solved extremal (>0.3 rad/s).
 P3_GUARD = 1e-8
 
 #: Step limit of one compiled backward integration: a converged extremal takes ~35 DOP853 steps
-#: at RTOL; a Newton trial that needs 30 times more is far off the extremal (and would cost up
+#: at rtol 1e-12; a Newton trial that needs 30 times more is far off the extremal (and would cost up
 #: to seconds per shot), so it fails fast instead.
 MAX_STEPS = 1_000
 
@@ -49,7 +45,7 @@ NEWTON_MIN_STEP = 1.0 / 1024
 FD_STEP = 1e-6
 FD_STEP_FLOOR = 0.1
 
-#: t_f must agree to this [s] when RTOL and ATOL are halved (the promise of the replication).
+#: t_f must agree to this [s] when rtol and atol are halved (the promise of the replication).
 TF_HALVING_TOL = 1e-9
 
 # -- cold start and continuation in E0 -----------------------------------------------------------

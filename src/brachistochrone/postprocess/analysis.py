@@ -24,6 +24,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..core import tolerances as tol
+from ..core.defaults import DEFAULTS
 from ..core.params import Params
 from . import kelley
 from .extrema import locate_maximum, min_normal_reaction
@@ -60,9 +61,13 @@ CENTRODE_COLUMNS = (
 )
 
 
+_GRID = DEFAULTS["analysis"]
+
+
 @dataclass(frozen=True)
 class GridSettings:
-    """How finely a case is sampled (the ``analysis`` section of the configuration).
+    """How finely a case is sampled (the ``analysis`` section of the configuration; defaults
+    from :data:`brachistochrone.core.defaults.DEFAULTS`).
 
     Attributes
     ----------
@@ -81,12 +86,12 @@ class GridSettings:
         Bisection rounds at most.
     """
 
-    grid_points: int = 2001
-    max_turn_deg: float = 1.0
-    max_reaction_step: float = 0.005
-    max_log_mu_step: float = 0.02
-    mu_floor: float = 0.01
-    max_rounds: int = 40
+    grid_points: int = _GRID["grid_points"]
+    max_turn_deg: float = _GRID["max_turn_deg"]
+    max_reaction_step: float = _GRID["max_reaction_step"]
+    max_log_mu_step: float = _GRID["max_log_mu_step"]
+    mu_floor: float = _GRID["mu_floor"]
+    max_rounds: int = _GRID["max_rounds"]
 
 
 @dataclass

@@ -17,6 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..core import tolerances as tol
+from ..core.defaults import DEFAULTS
 from ..core.params import Params
 from ..numeric import native
 from ..numeric.compiled import CompiledModel
@@ -59,8 +60,8 @@ class ShootingMap:
         self,
         params: Params,
         compiled: CompiledModel,
-        rtol: float = tol.RTOL,
-        atol: float = tol.ATOL,
+        rtol: float = DEFAULTS["solver"]["rtol"],
+        atol: float = DEFAULTS["solver"]["atol"],
         backend: str = "native",
     ):
         if backend not in BACKENDS:

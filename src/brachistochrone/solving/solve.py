@@ -7,8 +7,8 @@ import math
 
 import numpy as np
 
-from ..core import tolerances as tol
-from ..core.params import Params
+from ..core.defaults import DEFAULTS
+from ..core.params import ParameterError, Params, energy, not_allowed
 from ..numeric.compiled import CompiledModel
 from .continuation import anchor, continue_to
 from .result import ShootingResult, SolveError
@@ -21,9 +21,9 @@ def solve(
     compiled: CompiledModel,
     *,
     guess=None,
-    n_points: int = 2001,
-    rtol: float = tol.RTOL,
-    atol: float = tol.ATOL,
+    n_points: int = DEFAULTS["solver"]["trajectory_points"],
+    rtol: float = DEFAULTS["solver"]["rtol"],
+    atol: float = DEFAULTS["solver"]["atol"],
     backend: str = "native",
 ) -> ShootingResult:
     r"""Solve the brachistochrone TPBVP of the variable-mass disk for initial energy ``E0``.
@@ -61,9 +61,15 @@ def solve(
     ShootingResult
         ``tf``, ``p_final``, ``success``, ``message``, residuals, iteration counts and the
         trajectory ``t``, ``y``. A failed solve has ``success = False`` and no trajectory.
+
+    Raises
+    ------
+    ParameterError
+        If ``E0`` is not a positive finite number or ``params`` not a :class:`Params` (whose
+        values :class:`Params` itself has checked); the message names the key.
     """
-    if not (E0 > 0 and math.isfinite(E0)):
-        raise ValueError(f"E0: {E0!r} is not a positive finite energy [J]")
+    E0 = energy(E0)
+    require_params(params)
     shooting = ShootingMap(params, compiled, rtol=rtol, atol=atol, backend=backend)
     if guess is not None:
         result = shooting.newton(np.asarray(guess, dtype=float), E0)
@@ -89,12 +95,19 @@ def solve(
     return result
 
 
+def require_params(params) -> None:
+    """Raise :class:`ParameterError` unless ``params`` is a :class:`Params` (checked values)."""
+    if not isinstance(params, Params):
+        problem = not_allowed("params", params, "a brachistochrone.Params")
+        raise ParameterError([problem])
+
+
 def tolerance_halving(
     result: ShootingResult,
     params: Params,
     compiled: CompiledModel,
-    rtol: float = tol.RTOL,
-    atol: float = tol.ATOL,
+    rtol: float = DEFAULTS["solver"]["rtol"],
+    atol: float = DEFAULTS["solver"]["atol"],
 ) -> dict:
     """Re-solve from ``result`` with the integration tolerances halved; report the change.
 

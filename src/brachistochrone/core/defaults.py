@@ -1,0 +1,74 @@
+"""The default of every configuration key, in one place: the paper's configuration.
+
+:data:`DEFAULTS` mirrors the workflow's configuration key by key (every key of every section).
+``Params``, ``GridSettings`` and the defaults of the solver's keyword arguments read it;
+``config/config.yaml`` and ``config/README.md`` are generated from it and from the schema
+(``python -m brachistochrone.settings.docs --write``), and the schema
+(``workflow/schemas/config.schema.yaml``) carries the types, bounds and descriptions but no
+defaults. ``tests/test_defaults.py`` checks that the three have the same keys and that the
+committed files are what the generator writes.
+
+The values are typed as the YAML file writes them (``20.0`` a float, ``2001`` an int), since
+the artifacts embed them: an int where a float was would change their bytes.
+"""
+
+from __future__ import annotations
+
+DEFAULTS = {
+    # The paper's configuration is the run "paper" (results/, paper_figures/).
+    "run": "paper",
+    # Eq. (18) exactly as printed: Table 1 was computed with it.
+    "model": "as_printed",
+    "params": {
+        "M": 20.0,  # disk mass [kg], eq. (40)
+        "m0": 10.0,  # initial mass of each point A, B [kg], eqs. (1), (40)
+        "k": 0.4,  # mass rate of each point [kg/s], eqs. (1), (40) (printed "1/s")
+        "v_r": 10.0,  # relative speed of the expelled particles [m/s], eqs. (2), (40)
+        "R": 0.5,  # disk radius [m], eq. (40)
+        "g": 9.80665,  # gravitational acceleration [m/s^2], eq. (40)
+        "a": 1.0,  # length scale of the final position [m], eqs. (13), (40)
+    },
+    # Final position q(t_f) = (0.7 a, 0, pi/2), eq. (13); the initial one is q = 0, eq. (12).
+    "boundary": {
+        "q1_final_over_a": 0.7,  # eq. (13)
+        "q2_final": 0.0,  # [m], eq. (13)
+        "q3_final_over_pi": 0.5,  # eq. (13)
+    },
+    # Initial energies E0 [J] of eq. (12): the rows of Table 1, and the critical energy.
+    "energies": [10, 30, 60, 90, 150, 201, "critical"],
+    "solver": {
+        # DOP853 tolerances of the backward integration: at 1e-12 the error in t_f is ~1e-11,
+        # two orders below the 1e-9 s stability the replication promises.
+        "rtol": 1.0e-12,
+        "atol": 1.0e-12,
+        "trajectory_points": 2001,  # samples of each stored trajectory, uniform in t
+        "backend": "auto",  # native where a C compiler works, else scipy
+    },
+    # Critical energy (min_t F_N = 0, the end of Table 1): bracketing upward, then Brent.
+    "critical": {
+        "search_start": 100.0,  # [J], eq. (12); min_t F_N > 0 there (Table 1)
+        "growth": 1.05,  # bracketing factor [-]
+    },
+    # Sampling of the tables behind Figures 2-6 and the Kelley check, eq. (39).
+    "analysis": {
+        "grid_points": 2001,  # uniform base grid on [0, t_f]
+        "max_turn_deg": 1.0,  # [deg], tangent of the fixed centrode, eq. (42)
+        "max_reaction_step": 0.005,  # F_T, F_N of eq. (44), fraction of max |u|
+        "max_log_mu_step": 0.02,  # [decades] of |F_T|/F_N, eq. (44)
+        "mu_floor": 0.01,  # bottom of Figure 4
+        "max_rounds": 40,  # bisection rounds
+    },
+    "figures": {
+        "centrode_energies": [90, 150],  # [J], the panels of Figure 6
+    },
+    # Parameter study (target `study`): a small grid; config/study.yaml is the cluster one.
+    "study": {
+        "energies": [60, 150],  # [J], eq. (12)
+        "k": [0.2, 0.4],  # [kg/s], eq. (1)
+    },
+    # Energy sweep up to the critical energy, by continuation.
+    "sweep": {
+        "low": 1.0,  # [J], eq. (12)
+        "points": 100,  # grid points, both ends included
+    },
+}
