@@ -3,7 +3,12 @@
 :func:`check` validates a configuration against the JSON schema and then by the checks a
 schema cannot express, and reports every violation at once, each as one line naming the key,
 the value and what is allowed (jsonschema's own messages name neither the key nor the
-alternatives in words). The workflow prints :func:`report` instead of a traceback.
+alternatives in words). The workflow prints :func:`report` instead of a traceback. The words
+are those with which :class:`brachistochrone.core.params.Params` rejects a value given in
+Python: both build the line with :func:`~brachistochrone.core.params.not_allowed`.
+
+:func:`read_command_line` first reads the values given with ``--config`` as a config file
+would give them (Snakemake leaves every number inside a list or a mapping as text).
 
 What the checks decide about the mass of the points, m(t) = m0 - k t (eq. 1): m0 > 0 and
 k >= 0 are required (k = 0 is the constant-mass limit; k < 0 would mean particles are
@@ -19,8 +24,10 @@ from __future__ import annotations
 import json
 import math
 import re
+from collections.abc import Mapping
 
 from ..core.cases import CRITICAL, case_key
+from ..core.params import Q3_NONZERO, RULES, allowed_number, not_allowed, one_of, show
 
 
 class ConfigError(ValueError):
@@ -55,6 +62,50 @@ def report(error: ConfigError) -> str:
     return "\n".join(lines)
 
 
+# -- values given on the command line --------------------------------------------------------
+
+
+def read_command_line(config: dict, overrides: Mapping) -> None:
+    """Read the text inside the lists and mappings of ``--config`` as YAML, in ``config``.
+
+    Snakemake parses ``--config key=value`` by trying int, float, a boolean, then YAML with
+    its BaseLoader, which keeps every scalar inside a list or mapping as text:
+    ``energies=[45,120]`` arrives as ``["45", "120"]``, ``params={M: 30}`` as
+    ``{"M": "30"}``. ``overrides`` is what Snakemake parsed (``workflow.config_settings.config``)
+    and ``config`` the merged configuration, updated in place: each such text is replaced by
+    what a config file would have given (YAML's safe loader: ``45`` a number, ``critical`` a
+    word, ``1e-12`` text as in a file). A value at the top level (``E0=...``, ``model=...``) is
+    left as Snakemake parsed it.
+    """
+    _read(config, overrides, nested=False)
+
+
+def _read(config: dict, overrides: Mapping, nested: bool) -> None:
+    for key, value in overrides.items():
+        if isinstance(value, Mapping) and isinstance(config.get(key), dict):
+            _read(config[key], value, nested=True)
+        elif isinstance(value, (list, Mapping)) or (nested and isinstance(value, str)):
+            config[key] = _as_yaml(value)
+
+
+def _as_yaml(value):
+    """A value of Snakemake's BaseLoader, its text leaves read by YAML's safe loader."""
+    import yaml
+
+    if isinstance(value, Mapping):
+        return {k: _as_yaml(v) for k, v in value.items()}
+    if isinstance(value, list):
+        return [_as_yaml(v) for v in value]
+    if isinstance(value, str):
+        try:
+            read = yaml.safe_load(value)
+        except yaml.YAMLError:
+            return value
+        # A scalar only: text that would read as a list or mapping stays the text it was.
+        return read if isinstance(read, (str, int, float, bool)) or read is None else value
+    return value
+
+
 # -- schema violations, in words -------------------------------------------------------------
 
 
@@ -79,7 +130,7 @@ def _explain(error, root: dict) -> list[str]:
         props = sub.get("properties", {})
         return [
             f"{_key(path + [name])} is missing; required: {_allowed(props.get(name, {}))}"
-            f"{_meaning(props.get(name, {}))}"
+            f"{_in_parentheses(meaning(props.get(name, {})))}"
             for name in error.validator_value
             if name not in error.instance
         ]
@@ -95,13 +146,11 @@ def _explain(error, root: dict) -> list[str]:
         same = [_same(v) for v in error.instance]
         twice = [v for v, s in zip(error.instance, same, strict=True) if same.count(s) > 1]
         return [
-            f"{key} = {_show(error.instance)} is not allowed; allowed: each value at most once "
-            f"(equal values: {', '.join(_show(v) for v in twice)})"
+            f"{key} = {show(error.instance)} is not allowed; allowed: each value at most once "
+            f"(equal values: {', '.join(show(v) for v in twice)})"
         ]
-    return [
-        f"{key} = {_show(error.instance)} is not allowed; allowed: {_allowed(sub)}"
-        f"{_meaning(_at(root, path))}{_hint(error.instance)}"
-    ]
+    described = meaning(_at(root, path))
+    return [not_allowed(key, error.instance, _allowed(sub), described) + _hint(error.instance)]
 
 
 def _same(value):
@@ -128,36 +177,29 @@ def _at(schema: dict, path) -> dict:
     return schema
 
 
-def _meaning(schema: dict) -> str:
-    """First sentence of the key's description, in parentheses (or nothing)."""
+def meaning(schema: dict) -> str:
+    """The first sentence of a key's description (or nothing): the words in parentheses after
+    a rejection; :data:`brachistochrone.core.params.RULES` holds the same for ``Params``."""
     text = " ".join(str(schema.get("description", "")).split())
-    text = re.split(r"\.\s+(?=[A-Z])", text)[0].rstrip(".")
+    return re.split(r"\.\s+(?=[A-Z])", text)[0].rstrip(".")
+
+
+def _in_parentheses(text: str) -> str:
     return f" ({text})" if text else ""
 
 
 def _allowed(schema: dict) -> str:
     """What a schema allows, in words."""
     if "const" in schema:
-        return _show(schema["const"])
+        return show(schema["const"])
     if "enum" in schema:
-        return "one of " + ", ".join(_show(v) for v in schema["enum"])
+        return one_of(schema["enum"])
     for key in ("oneOf", "anyOf"):
         if key in schema:
             return " or ".join(_allowed(s) for s in schema[key])
     kind = schema.get("type")
     if kind in ("number", "integer"):
-        noun = "a number" if kind == "number" else "an integer"
-        bounds = [
-            f"{op} {_number(schema[name])}"
-            for name, op in (
-                ("exclusiveMinimum", ">"),
-                ("minimum", ">="),
-                ("exclusiveMaximum", "<"),
-                ("maximum", "<="),
-            )
-            if name in schema
-        ]
-        return " ".join([noun, " and ".join(bounds)]).strip()
+        return allowed_number(schema, integer=kind == "integer")
     if kind == "array":
         lo, hi = schema.get("minItems", 0), schema.get("maxItems")
         if hi is not None:
@@ -169,16 +211,10 @@ def _allowed(schema: dict) -> str:
     if kind == "object":
         return "a mapping with the keys " + ", ".join(schema.get("properties", {}))
     if kind == "string":
-        return "a string"
+        return f"a string matching {schema['pattern']}" if "pattern" in schema else "a string"
     if kind == "boolean":
         return "true or false"
     return "see the schema"
-
-
-def _number(value) -> str:
-    """A bound, short: ``1e+06``, ``1e-13``, ``0``, ``9.80665``."""
-    text = format(value, "g")
-    return text if float(text) == value else repr(value)
 
 
 def _hint(value) -> str:
@@ -198,29 +234,6 @@ def _hint(value) -> str:
     return ""
 
 
-def _show(value) -> str:
-    """A value as it would be written in the YAML file (flow style), shortened."""
-    if isinstance(value, bool):
-        text = "true" if value else "false"
-    elif value is None:
-        text = "null"
-    elif isinstance(value, float):
-        text = (
-            ".nan"
-            if math.isnan(value)
-            else ((".inf" if value > 0 else "-.inf") if math.isinf(value) else repr(value))
-        )
-    elif isinstance(value, str):
-        text = json.dumps(value)
-    elif isinstance(value, dict):
-        text = "{" + ", ".join(f"{k}: {_show(v)}" for k, v in value.items()) + "}"
-    elif isinstance(value, (list, tuple)):
-        text = "[" + ", ".join(_show(v) for v in value) + "]"
-    else:
-        text = repr(value)
-    return text if len(text) <= 80 else text[:77] + "..."
-
-
 # -- semantic checks -------------------------------------------------------------------------
 
 
@@ -228,24 +241,20 @@ def semantic_problems(config: dict, schema: dict | None = None) -> list[str]:
     """Violations a schema cannot express, on a configuration of the schema's types."""
     schema = schema or {}
     problems = [
-        f"{_key(path)} = {_show(value)} is not allowed; allowed: a finite number"
-        f"{_meaning(_at(schema, path))}"
+        not_allowed(_key(path), value, "a finite number", meaning(_at(schema, path)))
         for path, value in _numbers(config, [])
         if not math.isfinite(value)
     ]
     keys = [case_key(e) for e in config.get("energies", []) if _finite_or_word(e)]
     for key in dict.fromkeys(k for k in keys if keys.count(k) > 1):
         problems.append(
-            f"energies = {_show(config['energies'])} is not allowed; allowed: each energy at "
+            f"energies = {show(config['energies'])} is not allowed; allowed: each energy at "
             f"most once (E0 = {key} appears {keys.count(key)} times)"
         )
     q3 = config.get("boundary", {}).get("q3_final_over_pi")
     if q3 == 0:
-        problems.append(
-            "boundary.q3_final_over_pi = 0 is not allowed; allowed: a number other than 0 "
-            "(the controls (15) divide by dq3/dt, so q3 is strictly monotone along the motion "
-            "and cannot return to its initial value 0, eq. 12)"
-        )
+        rule = RULES["q3_final_over_pi"]
+        problems.append(not_allowed(rule.key, q3, "a number other than 0", Q3_NONZERO))
     return problems
 
 
