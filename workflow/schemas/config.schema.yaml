@@ -2,43 +2,57 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 description: >-
   Configuration of the brachistochrone replication (see config/README.md). Every key is
   required and no other key is allowed; config/config.yaml gives them all, and a file of
-  overrides (--configfile) changes some. The defaults below document config/config.yaml; they
-  are not filled in. The workflow rejects a configuration with one line per violation, naming
-  the key, the value and what is allowed (src/brachistochrone/settings.py, which also checks
-  what a schema cannot: finite numbers, q3_final_over_pi != 0).
+  overrides (--configfile) or --config changes some. This schema gives each key its type,
+  bounds and description; the defaults are in src/brachistochrone/core/defaults.py, and
+  config/config.yaml and config/README.md are generated from the two
+  (python -m brachistochrone.settings.docs --write). The workflow rejects a configuration with
+  one line per violation, naming the key, the value and what is allowed
+  (src/brachistochrone/settings/validate.py, which also checks what a schema cannot: finite
+  numbers, q3_final_over_pi != 0). The first sentence of a description is the meaning quoted
+  in such a line and the comment of the key in config/config.yaml.
 type: object
 additionalProperties: false
-required: [model, params, boundary, energies, solver, critical, analysis, figures, study]
+required: [run, model, params, boundary, energies, solver, critical, analysis, figures, study, sweep]
 properties:
+  run:
+    type: string
+    pattern: "^[A-Za-z0-9][A-Za-z0-9._-]*$"
+    description: >-
+      Name of this run: the paper's configuration is the run 'paper' (results in results/ and
+      paper_figures/); a configuration whose params, boundary or model differ from the paper's
+      must name its own run, which then writes under results/runs/<run>/ and
+      paper_figures/runs/<run>/
   model:
     type: string
     enum: [as_printed, consistent]
-    default: as_printed
     description: >-
-      Model variant. as_printed is eq. (18) as printed (default; Table 1 was computed with
-      it). consistent lets the control moment act through the inertia (M + 2m) R^2 of eq. (4).
+      Model variant of eq. (18). The variant as_printed is eq. (18) exactly as printed (Table 1
+      was computed with it); consistent lets the control moment act through the inertia
+      (M + 2m) R^2 of eq. (4).
   params:
     type: object
     description: Physical parameters, eq. (40).
     additionalProperties: false
     required: [M, m0, k, v_r, R, g, a]
     properties:
-      M: {type: number, exclusiveMinimum: 0, default: 20.0, description: "Disk mass [kg], eq. (40)."}
-      m0: {type: number, exclusiveMinimum: 0, default: 10.0, description: "Initial mass of each point A and B [kg], eq. (1)."}
-      k: {type: number, minimum: 0, default: 0.4, description: "Mass rate of each point [kg/s], m = m0 - k t, eq. (1); 0 is the constant-mass limit. That m stays positive up to t_f (t_f < m0/k) is checked by the solver: t_f is known only after solving."}
-      v_r: {type: number, minimum: 0, default: 10.0, description: "Relative speed of the expelled particles [m/s], eq. (2)."}
-      R: {type: number, exclusiveMinimum: 0, default: 0.5, description: "Disk radius [m], eq. (4)."}
-      g: {type: number, exclusiveMinimum: 0, default: 9.80665, description: "Gravitational acceleration [m/s^2], eq. (18)."}
-      a: {type: number, exclusiveMinimum: 0, default: 1.0, description: "Length scale of the final position [m], eq. (13)."}
+      M: {type: number, exclusiveMinimum: 0, description: "Disk mass [kg], eq. (40)."}
+      m0: {type: number, exclusiveMinimum: 0, description: "Initial mass of each point A and B [kg], eq. (1)."}
+      k: {type: number, minimum: 0, description: "Mass rate of each point [kg/s], m = m0 - k t, eq. (1); 0 is the constant-mass limit. Eq. (40) prints its unit as 1/s; eq. (1) needs kg/s. That m stays positive up to t_f (t_f < m0/k) is checked by the solver: t_f is known only after solving."}
+      v_r: {type: number, minimum: 0, description: "Relative speed of the expelled particles [m/s], eq. (2)."}
+      R: {type: number, exclusiveMinimum: 0, description: "Disk radius [m], eq. (4)."}
+      g: {type: number, exclusiveMinimum: 0, description: "Gravitational acceleration [m/s^2], eq. (18)."}
+      a: {type: number, exclusiveMinimum: 0, description: "Length scale of the final position [m], eq. (13)."}
   boundary:
     type: object
-    description: Final position, eq. (13); the initial position is q = 0, eq. (12).
+    description: >-
+      Final position, eq. (13): the paper's is q1 = 0.7 a, q2 = 0, q3 = pi/2. The initial
+      position is q = 0, eq. (12).
     additionalProperties: false
     required: [q1_final_over_a, q2_final, q3_final_over_pi]
     properties:
-      q1_final_over_a: {type: number, default: 0.7, description: "Final q1 in units of a [-], eq. (13)."}
-      q2_final: {type: number, default: 0.0, description: "Final q2 [m], eq. (13)."}
-      q3_final_over_pi: {type: number, default: 0.5, description: "Final q3 in units of pi [-], eq. (13)."}
+      q1_final_over_a: {type: number, description: "Final q1 in units of a [-], eq. (13)."}
+      q2_final: {type: number, description: "Final q2 [m], eq. (13)."}
+      q3_final_over_pi: {type: number, description: "Final q3 in units of pi [-], eq. (13). Not 0: the controls (15) divide by dq3/dt, so q3 is strictly monotone along the motion."}
   energies:
     type: array
     minItems: 1
@@ -49,45 +63,54 @@ properties:
       (the computed energy at which min_t F_N first reaches zero). An energy above the
       critical one is solved, but its solution.json says above_critical: true with a warning:
       the unilateral constraint of the fixed centrode would have to pull (F_N < 0).
-    default: [10, 30, 60, 90, 150, 201, critical]
     items:
       oneOf:
         - {type: number, exclusiveMinimum: 0, maximum: 1.0e+6}
         - {type: string, const: critical}
   solver:
     type: object
-    description: Shooting integration and output sampling.
+    description: Shooting integration (DOP853, backward from t_f) and output sampling.
     additionalProperties: false
-    required: [rtol, atol, trajectory_points]
+    required: [rtol, atol, trajectory_points, backend]
     properties:
-      rtol: {type: number, minimum: 1.0e-13, maximum: 1.0e-10, default: 1.0e-12, description: "Relative tolerance of the DOP853 integration [-]. Below 1e-13 DOP853 meets its floor 100 eps = 2.2e-14 (scipy clamps it); above 1e-10 t_f drifts towards the 1e-9 s that the tolerance-halving check allows (rtol 1e-9 moves t_f by 1.3e-10 s at E0 = 201 J, 1e-8 by 2.1e-9 s)."}
-      atol: {type: number, minimum: 1.0e-13, maximum: 1.0e-10, default: 1.0e-12, description: "Absolute tolerance of the DOP853 integration (states of order 1: m, m/s, rad/s); same range as rtol."}
-      trajectory_points: {type: integer, minimum: 11, maximum: 200001, default: 2001, description: "Points of each stored trajectory, uniform in t [-]."}
+      rtol: {type: number, minimum: 1.0e-13, maximum: 1.0e-10, description: "Relative tolerance of the DOP853 integration [-]. Below 1e-13 DOP853 meets its floor 100 eps = 2.2e-14 (scipy clamps it); above 1e-10 t_f drifts towards the 1e-9 s that the tolerance-halving check allows (rtol 1e-9 moves t_f by 1.3e-10 s at E0 = 201 J, 1e-8 by 2.1e-9 s)."}
+      atol: {type: number, minimum: 1.0e-13, maximum: 1.0e-10, description: "Absolute tolerance of the DOP853 integration (states of order 1: m, m/s, rad/s) [-]; same range as rtol."}
+      trajectory_points: {type: integer, minimum: 11, maximum: 200001, description: "Points of each stored trajectory, uniform in t [-]."}
+      backend:
+        type: string
+        enum: [auto, native, scipy]
+        description: >-
+          Integrator of the shooting: native (DOP853 in C, needs a C compiler), scipy
+          (solve_ivp, no compiler, ~30-60x slower), auto (native where a C compiler works,
+          else scipy with a warning)
   critical:
     type: object
-    description: Search for the critical energy.
+    description: >-
+      Search for the critical energy, where min_t F_N first reaches zero: bracketing upward
+      from search_start by the factor growth, then Brent's method.
     additionalProperties: false
     required: [search_start, growth]
     properties:
-      search_start: {type: number, exclusiveMinimum: 0, maximum: 1.0e+4, default: 100.0, description: "Energy [J] where the upward bracketing starts; min_t F_N must be positive there (checked when the search runs). At most 1e4 J, where the search gives up."}
-      growth: {type: number, exclusiveMinimum: 1, maximum: 2, default: 1.05, description: "Bracketing factor [-]."}
+      search_start: {type: number, exclusiveMinimum: 0, maximum: 1.0e+4, description: "Energy [J] where the upward bracketing starts; min_t F_N must be positive there (checked when the search runs). At most 1e4 J, where the search gives up."}
+      growth: {type: number, exclusiveMinimum: 1, maximum: 2, description: "Bracketing factor [-]."}
   analysis:
     type: object
     description: >-
       Sampling of each solved case for the tables behind Figures 2-6 and the Kelley check
-      (eq. 39): a uniform grid bisected until the monitored quantities change slowly.
+      (eq. 39): a uniform grid bisected until the monitored quantities change slowly (near
+      the critical energy the reactions of eq. (44) change within ~0.1 ms).
     additionalProperties: false
     required: [grid_points, max_turn_deg, max_reaction_step, max_log_mu_step, mu_floor, max_rounds]
     properties:
-      grid_points: {type: integer, minimum: 11, maximum: 200001, default: 2001, description: "Points of the uniform base grid on [0, t_f] [-]."}
-      max_turn_deg: {type: number, exclusiveMinimum: 0, maximum: 30, default: 1.0, description: "Largest turn of the tangent of the fixed centrode between neighbouring samples [deg]."}
-      max_reaction_step: {type: number, exclusiveMinimum: 0, maximum: 0.5, default: 0.005, description: "Largest change of F_T or F_N between samples, as a fraction of max |u| [-]."}
-      max_log_mu_step: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.02, description: "Largest change of log10 of the friction coefficient |F_T|/F_N between samples [decades]."}
-      mu_floor: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.01, description: "Friction coefficients below this are not resolved (where F_T crosses zero log10 |F_T|/F_N dives to minus infinity); the bottom of Figure 4 [-]."}
-      max_rounds: {type: integer, minimum: 0, maximum: 60, default: 40, description: "Bisection rounds at most; the finest spacing is the uniform one over 2**max_rounds [-]."}
+      grid_points: {type: integer, minimum: 11, maximum: 200001, description: "Points of the uniform base grid on [0, t_f] [-]."}
+      max_turn_deg: {type: number, exclusiveMinimum: 0, maximum: 30, description: "Largest turn of the tangent of the fixed centrode between neighbouring samples [deg]."}
+      max_reaction_step: {type: number, exclusiveMinimum: 0, maximum: 0.5, description: "Largest change of F_T or F_N between samples, as a fraction of max |u| [-]."}
+      max_log_mu_step: {type: number, exclusiveMinimum: 0, maximum: 1, description: "Largest change of log10 of the friction coefficient |F_T|/F_N between samples [decades]."}
+      mu_floor: {type: number, exclusiveMinimum: 0, maximum: 1, description: "Friction coefficients below this are not resolved, the bottom of Figure 4 [-]. Where F_T crosses zero log10 |F_T|/F_N dives to minus infinity, which no grid resolves."}
+      max_rounds: {type: integer, minimum: 0, maximum: 60, description: "Bisection rounds at most [-]; the finest spacing is the uniform one over 2**max_rounds."}
   figures:
     type: object
-    description: Choices of the paper's figures.
+    description: Choices of the paper's Figures 2-6.
     additionalProperties: false
     required: [centrode_energies]
     properties:
@@ -95,7 +118,6 @@ properties:
         type: array
         minItems: 1
         uniqueItems: true
-        default: [90, 150]
         description: >-
           Energies E0 [J] (or the word critical) whose centrodes and paths of A, B, C Figure 6
           draws, one panel each; one that is not among energies is solved for the figure
@@ -109,7 +131,7 @@ properties:
     description: >-
       Parameter study (workflow/rules/study.smk, target `study`; not part of rule all): every
       energy at every mass rate k, one independent job each, the other parameters as in
-      params. config/study.yaml is a larger grid for a cluster.
+      params. A small grid by default; config/study.yaml is a larger one for a cluster.
     additionalProperties: false
     required: [energies, k]
     properties:
@@ -117,23 +139,22 @@ properties:
         type: array
         minItems: 1
         uniqueItems: true
-        default: [60, 150]
         description: Initial energies E0 [J], eq. (12), of the study (numbers only).
         items: {type: number, exclusiveMinimum: 0, maximum: 1.0e+6}
       k:
         type: array
         minItems: 1
         uniqueItems: true
-        default: [0.2, 0.4]
         description: Mass rates k [kg/s] of eq. (1) of the study, each replacing params.k.
         items: {type: number, minimum: 0}
   sweep:
     type: object
     description: >-
-      Energy sweep (rule sweep): a uniform grid of E0 from low to the computed critical
-      energy, solved by continuation in one job.
+      Energy sweep (rule sweep, part of the default run): t_f, the final velocities, min_t F_N
+      and max_t |F_T|/F_N on a uniform grid of E0 from low to the computed critical energy,
+      solved by continuation in one job.
     additionalProperties: false
     required: [low, points]
     properties:
-      low: {type: number, exclusiveMinimum: 0, default: 1.0, description: "Lowest energy of the sweep [J], eq. (12); below the critical energy."}
-      points: {type: integer, minimum: 2, maximum: 100000, default: 100, description: "Grid points, both ends included [-]."}
+      low: {type: number, exclusiveMinimum: 0, description: "Lowest energy of the sweep [J], eq. (12); below the critical energy."}
+      points: {type: integer, minimum: 2, maximum: 100000, description: "Grid points, both ends included [-]."}

@@ -85,7 +85,7 @@ Q3_NONZERO = (
 )
 
 #: The model variant: its key and meaning (the first sentence of its schema description).
-MODEL_RULE = Rule("model", {}, "Model variant")
+MODEL_RULE = Rule("model", {}, "Model variant of eq. (18)")
 
 #: The initial energy of a solve (an item of ``energies`` in the configuration, which also
 #: allows the word critical and caps it at 1e6 J).

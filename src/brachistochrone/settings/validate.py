@@ -129,7 +129,7 @@ def _explain(error, root: dict) -> list[str]:
     if kind == "required":
         props = sub.get("properties", {})
         return [
-            f"{_key(path + [name])} is missing; required: {_allowed(props.get(name, {}))}"
+            f"{_key(path + [name])} is missing; required: {allowed(props.get(name, {}))}"
             f"{_in_parentheses(meaning(props.get(name, {})))}"
             for name in error.validator_value
             if name not in error.instance
@@ -150,7 +150,7 @@ def _explain(error, root: dict) -> list[str]:
             f"(equal values: {', '.join(show(v) for v in twice)})"
         ]
     described = meaning(_at(root, path))
-    return [not_allowed(key, error.instance, _allowed(sub), described) + _hint(error.instance)]
+    return [not_allowed(key, error.instance, allowed(sub), described) + _hint(error.instance)]
 
 
 def _same(value):
@@ -188,7 +188,7 @@ def _in_parentheses(text: str) -> str:
     return f" ({text})" if text else ""
 
 
-def _allowed(schema: dict) -> str:
+def allowed(schema: dict) -> str:
     """What a schema allows, in words."""
     if "const" in schema:
         return show(schema["const"])
@@ -196,7 +196,7 @@ def _allowed(schema: dict) -> str:
         return one_of(schema["enum"])
     for key in ("oneOf", "anyOf"):
         if key in schema:
-            return " or ".join(_allowed(s) for s in schema[key])
+            return " or ".join(allowed(s) for s in schema[key])
     kind = schema.get("type")
     if kind in ("number", "integer"):
         return allowed_number(schema, integer=kind == "integer")
@@ -207,7 +207,7 @@ def _allowed(schema: dict) -> str:
         else:
             size = f"at least {lo}" if lo else "any number of"
         distinct = " distinct" if schema.get("uniqueItems") else ""
-        return f"a list of {size}{distinct} items, each {_allowed(schema.get('items', {}))}"
+        return f"a list of {size}{distinct} items, each {allowed(schema.get('items', {}))}"
     if kind == "object":
         return "a mapping with the keys " + ", ".join(schema.get("properties", {}))
     if kind == "string":
