@@ -2,7 +2,8 @@
 
 Each bad configuration is tried through :func:`brachistochrone.settings.check` directly, and
 18 of them also through ``snakemake -n`` in a copy of the repository (the message the user
-sees on stderr, no traceback, nothing written).
+sees on stderr, no traceback, nothing written). Values given with ``--config`` are read as a
+config file would give them (:func:`brachistochrone.settings.validate.read_command_line`).
 """
 
 from __future__ import annotations
@@ -16,7 +17,7 @@ import yaml
 from pipeline import ROOT, copy_repo, snakemake, write_config
 
 from brachistochrone.core.cases import case_key
-from brachistochrone.settings.validate import ConfigError, check, report
+from brachistochrone.settings.validate import ConfigError, check, read_command_line, report
 
 SCHEMA = yaml.safe_load((ROOT / "workflow/schemas/config.schema.yaml").read_text())
 DEFAULT = yaml.safe_load((ROOT / "config/config.yaml").read_text())
@@ -25,7 +26,8 @@ DEFAULT = yaml.safe_load((ROOT / "config/config.yaml").read_text())
 BAD_OVERRIDES = [
     (
         "energy: [10]\n",
-        "energy is not a known key; allowed top-level keys: model, params, boundary, energies",
+        "energy is not a known key; allowed top-level keys: run, model, params, boundary, "
+        "energies, solver, critical, analysis, figures, study, sweep",
     ),
     ("params: {mass: 20}\n", "params.mass is not a known key; allowed keys of params: M, m0, k"),
     ("params: {M: -1}\n", "params.M = -1 is not allowed; allowed: a number > 0 (Disk mass [kg]"),
@@ -70,6 +72,17 @@ BAD_OVERRIDES = [
         "boundary.q3_final_over_pi = 0 is not allowed; allowed: a number other than 0",
     ),
     ("params: null\n", "params = null is not allowed; allowed: a mapping with the keys M, m0, k"),
+    (
+        "run: my study\n",
+        'run = "my study" is not allowed; allowed: a string matching '
+        "^[A-Za-z0-9][A-Za-z0-9._-]*$ (Name of this run: the paper's configuration is the run "
+        "'paper'",
+    ),
+    (
+        "solver: {backend: C}\n",
+        'solver.backend = "C" is not allowed; allowed: one of "auto", "native", "scipy" '
+        "(Integrator of the shooting: native (DOP853 in C, needs a C compiler)",
+    ),
 ]
 
 #: Checked through settings.check only: each repeats a code path of another case above, and
@@ -81,6 +94,8 @@ SAME_PATH = {
     "solver: {atol: 1.0e-6}\n",
     "energies: [10, '30']\n",
     "params: null\n",
+    "run: my study\n",
+    "solver: {backend: C}\n",
 }
 THROUGH_WORKFLOW = [case for case in BAD_OVERRIDES if case[0] not in SAME_PATH]
 
@@ -178,6 +193,32 @@ def test_workflow_reports_every_problem_at_once(repo):
         assert key in proc.stderr
 
 
+#: Whether the workflow reads --config values with settings.read_command_line (the one line
+#: ``settings.read_command_line(config, workflow.config_settings.config)`` before
+#: ``settings.check`` in workflow/rules/common.smk).
+COMMAND_LINE_READ = "read_command_line" in (ROOT / "workflow/rules/common.smk").read_text()
+
+
+@pytest.mark.xfail(
+    not COMMAND_LINE_READ,
+    strict=True,
+    reason="workflow/rules/common.smk does not call settings.read_command_line yet",
+)
+def test_workflow_reads_lists_and_mappings_given_with_config(repo):
+    """--config 'energies=[45,120]' solves 45 J and 120 J (Snakemake hands over ["45", "120"])."""
+    proc = snakemake(repo, "-n", "--config", "energies=[45,120]", "solver={trajectory_points: 101}")
+    assert proc.returncode == 0, proc.stderr
+    assert "Invalid configuration" not in proc.stderr
+    for case in ("45", "120"):
+        assert f"results/cases/E0={case}/solution.json" in proc.stdout
+    bad = snakemake(repo, "-n", "--config", "energies=[45,-1]")
+    assert_rejected(
+        (repo, bad),
+        'energies[1] = -1 is not allowed; allowed: a number > 0 and <= 1e+06 or "critical"',
+    )
+    assert "quotes" not in bad.stderr
+
+
 def test_workflow_accepts_good_override(repo):
     config = write_config(repo, "energies: [90, 150, 250, 12.5, critical]\n", "ok.yaml")
     proc = snakemake(repo, "-n", "--configfile", config)
@@ -254,6 +295,60 @@ def test_semantic_checks_wait_for_the_schema():
 )
 def test_check_accepts_meaningful_configs(override):
     check(merged(DEFAULT, override), SCHEMA)
+
+
+@pytest.mark.parametrize("section", list(DEFAULT))
+def test_check_names_every_missing_section(section):
+    """The schema requires every section (it used to lack sweep)."""
+    assert mentions(problems_of(without(DEFAULT, section)), f"{section} is missing; required: ")
+
+
+def given_with_config(*entries: str) -> tuple[dict, dict]:
+    """(the merged configuration, the overrides), as Snakemake makes them from --config."""
+    from snakemake.cli import parse_config
+    from snakemake.utils import update_config
+
+    overrides = parse_config(list(entries))
+    config = copy.deepcopy(DEFAULT)
+    update_config(config, overrides)
+    return config, overrides
+
+
+@pytest.mark.parametrize(
+    ("entries", "dotted", "expected"),
+    [
+        (["energies=[45,120]"], "energies", [45, 120]),
+        (["energies=[45, 12.5, critical]"], "energies", [45, 12.5, "critical"]),
+        (["params={M: 30, k: 0}"], "params.M", 30),
+        (["params={M: 30, k: 0}"], "params.k", 0),
+        (["params={M: 30}"], "params.m0", 10.0),  # the rest of the section is kept
+        (["solver={trajectory_points: 101}"], "solver.trajectory_points", 101),
+        (["solver={rtol: 1.0e-13}"], "solver.rtol", 1.0e-13),
+        (["study={k: [0, 0.5]}"], "study.k", [0, 0.5]),
+        (["model=consistent"], "model", "consistent"),
+        (["energies=[45,'x: y']"], "energies", [45, "x: y"]),  # never a mapping from a word
+    ],
+)
+def test_command_line_values_read_as_in_a_file(entries, dotted, expected):
+    config, overrides = given_with_config(*entries)
+    read_command_line(config, overrides)
+    node = config
+    for part in dotted.split("."):
+        node = node[part]
+    assert node == expected and type(node) is type(expected)
+
+
+def test_command_line_values_are_checked_as_from_a_file():
+    config, overrides = given_with_config("energies=[45,120]", "params={M: 30}")
+    assert config["energies"] == ["45", "120"]  # what Snakemake hands over
+    read_command_line(config, overrides)
+    check(config, SCHEMA)
+    config, overrides = given_with_config("energies=[45,-1]", "solver={rtol: 1e-12}")
+    read_command_line(config, overrides)
+    problems = problems_of(config)
+    assert mentions(problems, "energies[1] = -1 is not allowed; allowed: a number > 0")
+    assert mentions(problems, "YAML reads 1e-12 as text: write 1.0e-12")  # as in a file
+    assert not mentions(problems, "quotes")
 
 
 def test_report_has_no_traceback_and_names_the_docs():
