@@ -19,6 +19,7 @@ from scipy.integrate import solve_ivp
 
 from brachistochrone.api import solve
 from brachistochrone.core import tolerances as tol
+from brachistochrone.core.defaults import DEFAULTS
 from brachistochrone.core.params import MODELS, Params
 from brachistochrone.postprocess import realization as rz
 from brachistochrone.postprocess import rolling
@@ -265,7 +266,12 @@ def solved():
         params = Params(model=model)
         compiled = compile_model(model)
         energies = {c: float(c) for c in CASES[:-1]}
-        energies["critical"] = critical_energy(params, compiled, E_start=100.0, growth=1.05).E0c
+        energies["critical"] = critical_energy(
+            params,
+            compiled,
+            E_start=DEFAULTS["critical"]["search_start"],
+            growth=DEFAULTS["critical"]["growth"],
+        ).E0c
         for case, E0 in energies.items():
             result = solve(E0, params, compiled=compiled)
             assert result.success, result.message

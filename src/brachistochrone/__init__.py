@@ -14,6 +14,7 @@ __version__ = "0.1.0"
 #: Public name -> submodule defining it.
 _PUBLIC = {
     "Params": "core.params",
+    "ParameterError": "core.params",
     "ShootingResult": "solving.result",
     "SolveError": "solving.result",
     "solve": "api",

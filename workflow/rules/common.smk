@@ -19,6 +19,9 @@ from brachistochrone.pipeline.deps import package_sources as _closure
 from brachistochrone.settings import validate as settings
 
 SCHEMA = Path(workflow.basedir) / "workflow" / "schemas" / "config.schema.yaml"
+# Lists and mappings given on the command line (--config energies=[45,120]) are read as a
+# config file would read them (Snakemake splits them into strings).
+settings.read_command_line(config, workflow.config_settings.config)
 try:
     settings.check(config, yaml.safe_load(SCHEMA.read_text()))
 except settings.ConfigError as error:

@@ -18,7 +18,7 @@ import subprocess
 from pathlib import Path
 
 #: Distributions whose versions can change the numbers or the files.
-DEPENDENCIES = ("numpy", "scipy", "sympy", "pandas", "matplotlib", "snakemake")
+DEPENDENCIES = ("numpy", "scipy", "sympy", "matplotlib", "snakemake")
 
 
 def config_sha256(config: dict) -> str:
