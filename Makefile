@@ -3,7 +3,7 @@ PYTHON ?= python3.11
 VENV := .venv
 BIN := $(VENV)/bin
 
-.PHONY: venv replicate test lint clean
+.PHONY: venv replicate test test-fast lint verify clean
 
 $(BIN)/snakemake: requirements.lock pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -25,6 +25,13 @@ lint: venv
 
 test: venv lint
 	$(BIN)/pytest
+
+test-fast: venv
+	$(BIN)/pytest -m "not workflow"
+
+# Check the stored results (manifests, records, boundary residuals) without rebuilding.
+verify: venv
+	$(BIN)/python -m brachistochrone.pipeline.verify results
 
 clean:
 	rm -rf results paper_figures .snakemake

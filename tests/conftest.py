@@ -20,6 +20,31 @@ INVARIANT_TOL = 1e-8
 FD_REL_TOL = 1e-6
 
 
+#: Fixtures that run the pipeline (Snakemake, in a temporary copy of the repository): a test
+#: using one belongs to the `workflow` tier (`make test`, not `make test-fast`). Tests that
+#: call snakemake themselves carry the mark explicitly.
+WORKFLOW_FIXTURES = {
+    "snapshot",
+    "small_run",
+    "second_run",
+    "finished",
+    "dag_rules",
+    "default_run",
+    "figure_run",
+    "failed_run",
+    "interrupted",
+    "rejections",
+    "repaired",
+    "apart",
+}
+
+
+def pytest_collection_modifyitems(config, items):
+    for item in items:
+        if WORKFLOW_FIXTURES & set(getattr(item, "fixturenames", ())):
+            item.add_marker(pytest.mark.workflow)
+
+
 @pytest.fixture(scope="session")
 def compiled():
     """Generated code of the default (as printed) model, derived once per test session."""

@@ -18,9 +18,11 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 SNAKEMAKE = Path(sys.executable).with_name("snakemake")
 
+#: The test configurations, as the Snakemake workflow catalog keeps them.
+TEST_CONFIGS = ROOT / ".test" / "config"
 #: Two cases of Table 1 (those of Figure 6, the default figures.centrode_energies) with short
 #: trajectories: every rule runs, in about a minute.
-SMALL_CONFIG = "energies: [90, 150]\nsolver: {trajectory_points: 201}\n"
+SMALL_CONFIG = (TEST_CONFIGS / "small.yaml").read_text()
 
 #: Fixed identity and dates: two copies of the same files get the same commit.
 GIT_ENV = {

@@ -185,6 +185,7 @@ def test_workflow_names_missing_key(rejections, dotted, expected):
     assert_rejected(rejections[dotted], expected)
 
 
+@pytest.mark.workflow
 def test_workflow_reports_every_problem_at_once(repo):
     config = write_config(repo, "params: {M: -1, R: 0}\nmodel: printed\n", "bad.yaml")
     proc = snakemake(repo, "-n", "--configfile", config)
@@ -193,17 +194,7 @@ def test_workflow_reports_every_problem_at_once(repo):
         assert key in proc.stderr
 
 
-#: Whether the workflow reads --config values with settings.read_command_line (the one line
-#: ``settings.read_command_line(config, workflow.config_settings.config)`` before
-#: ``settings.check`` in workflow/rules/common.smk).
-COMMAND_LINE_READ = "read_command_line" in (ROOT / "workflow/rules/common.smk").read_text()
-
-
-@pytest.mark.xfail(
-    not COMMAND_LINE_READ,
-    strict=True,
-    reason="workflow/rules/common.smk does not call settings.read_command_line yet",
-)
+@pytest.mark.workflow
 def test_workflow_reads_lists_and_mappings_given_with_config(repo):
     """--config 'energies=[45,120]' solves 45 J and 120 J (Snakemake hands over ["45", "120"])."""
     proc = snakemake(repo, "-n", "--config", "energies=[45,120]", "solver={trajectory_points: 101}")
@@ -219,6 +210,7 @@ def test_workflow_reads_lists_and_mappings_given_with_config(repo):
     assert "quotes" not in bad.stderr
 
 
+@pytest.mark.workflow
 def test_workflow_accepts_good_override(repo):
     config = write_config(repo, "energies: [90, 150, 250, 12.5, critical]\n", "ok.yaml")
     proc = snakemake(repo, "-n", "--configfile", config)

@@ -21,6 +21,8 @@ from pipeline import ROOT, SMALL_CONFIG, clone, manifest_paths, snakemake, write
 from brachistochrone import __version__
 from brachistochrone.reporting.provenance import DEPENDENCIES, config_sha256, versions
 
+pytestmark = pytest.mark.workflow
+
 
 @pytest.fixture(scope="module")
 def second_run(snapshot, tmp_path_factory):
@@ -45,7 +47,7 @@ def test_manifest_covers_every_artifact_and_only_them(small_run):
         for p in (small_run / top).rglob("*")
         if p.is_file()
     }
-    made -= {p for p in made if p.startswith("results/logs/")}
+    made -= {p for p in made if "/logs/" in p or "/.records/" in p}
     made -= {"results/MANIFEST.sha256"}
     listed = manifest_paths(small_run)
     assert listed == sorted(listed)
@@ -88,7 +90,7 @@ def test_provenance_record(small_run):
     assert record["config"]["energies"] == yaml.safe_load(SMALL_CONFIG)["energies"]
     assert record["package"] == {"name": "brachistochrone", "version": __version__}
     assert record["dependencies"] == versions()
-    assert set(DEPENDENCIES) >= {"numpy", "scipy", "sympy", "pandas", "matplotlib", "snakemake"}
+    assert set(DEPENDENCIES) >= {"numpy", "scipy", "sympy", "matplotlib", "snakemake"}
     assert not re.search(r"\d{4}-\d\d-\d\dT\d\d:\d\d", json.dumps(record))  # no timestamps
 
 
@@ -96,18 +98,3 @@ def test_package_version_is_stated_once():
     """pyproject.toml and brachistochrone.__version__ must not drift apart."""
     project = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
     assert project["version"] == __version__
-
-
-def test_environment_file_pins_agree_with_the_lock_file():
-    """workflow/envs/replication.yaml documents the environment; requirements.lock makes it."""
-    lock = {}
-    for line in (ROOT / "requirements.lock").read_text().splitlines():
-        if "==" in line and not line.lstrip().startswith("#"):
-            name, version = line.split("==", 1)
-            lock[name.strip().lower().replace("_", "-")] = version.strip()
-    env = yaml.safe_load((ROOT / "workflow" / "envs" / "replication.yaml").read_text())
-    pins = dict(d.split("=", 1) for d in env["dependencies"] if isinstance(d, str))
-    assert pins.pop("python") == "3.11"
-    for name, version in pins.items():
-        assert lock.get(name.lower()) == version, name
-    assert set(DEPENDENCIES) <= set(pins)

@@ -12,9 +12,13 @@ from __future__ import annotations
 import json
 
 import pytest
-from pipeline import copy_repo, planned_jobs, snakemake, write_config
+from pipeline import TEST_CONFIGS, copy_repo, planned_jobs, snakemake, write_config
 
-FAILING = "params: {m0: 0.2, k: 0.4}\nenergies: [10, 90, 150]\nsolver: {trajectory_points: 201}\n"
+pytestmark = pytest.mark.workflow
+
+FAILING = (TEST_CONFIGS / "failing.yaml").read_text()
+#: Where the failing run writes (it has other physics than the paper's: a run of its own).
+RESULTS = "results/runs/failing"
 
 
 @pytest.fixture(scope="module")
@@ -41,7 +45,7 @@ def test_the_job_reports_why(failed_run):
 
 def test_the_failed_case_leaves_no_output(failed_run):
     repo, _, _ = failed_run
-    case = repo / "results" / "cases" / "E0=10"
+    case = repo / RESULTS / "cases" / "E0=10"
     assert not (case / "solution.json").exists()
     assert not (case / "trajectory.csv").exists()
 
@@ -49,22 +53,22 @@ def test_the_failed_case_leaves_no_output(failed_run):
 def test_the_other_cases_are_solved(failed_run):
     repo, _, _ = failed_run
     for E0, tf_max in (("90", 0.5), ("150", 0.5)):
-        record = json.loads((repo / f"results/cases/E0={E0}/solution.json").read_text())
+        record = json.loads((repo / f"{RESULTS}/cases/E0={E0}/solution.json").read_text())
         assert record["success"] and 0 < record["tf"] < tf_max  # m(t_f) > 0
-        assert (repo / f"results/cases/E0={E0}/trajectory.csv").exists()
+        assert (repo / f"{RESULTS}/cases/E0={E0}/trajectory.csv").exists()
 
 
 def test_keep_going_built_everything_not_needing_the_failed_case(failed_run):
     """What is left to do is the failed case and what needs it, nothing of the other cases."""
     repo, config, _ = failed_run
-    assert not (repo / "paper_figures" / "table1.csv").exists()
-    assert not (repo / "results" / "MANIFEST.sha256").exists()
+    assert not (repo / "paper_figures" / "runs" / "failing" / "table1.csv").exists()
+    assert not (repo / RESULTS / "MANIFEST.sha256").exists()
     dry = snakemake(repo, "-n", "--configfile", config)
     assert dry.returncode == 0, dry.stderr
     jobs = planned_jobs(dry.stdout + dry.stderr)
     assert jobs, "nothing left to do although one case failed"
     pending = dry.stdout + dry.stderr
-    assert "wildcards: case=10\n" in pending
+    assert "case=10\n" in pending
     for other in ("90", "150"):
-        assert f"wildcards: case={other}\n" not in pending
+        assert f"case={other}\n" not in pending
     assert "derive" not in jobs and "provenance" not in jobs

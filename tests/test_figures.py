@@ -133,6 +133,7 @@ def test_style_stays_local(figure_run, tmp_path):
     assert plotting.RC["font.size"] != before["font.size"]  # the style did differ
 
 
+@pytest.mark.workflow
 def test_centrode_case_outside_energies_is_solved_for_figure_6(tmp_path):
     repo = pipeline.copy_repo(tmp_path)
     small = SMALL.replace("centrode_energies: [90, 150]", "centrode_energies: [95]")

@@ -16,6 +16,8 @@ import time
 import pytest
 from pipeline import SMALL_CONFIG, clone, snakemake, start, write_config
 
+pytestmark = pytest.mark.workflow
+
 #: Longest wait for the run to reach the point where it is interrupted [s]; a loaded CI
 #: machine takes ~20 s to the first solved case.
 REACH_TIMEOUT = 600

@@ -120,6 +120,7 @@ def test_report_fails_on_missing_number(inputs, tmp_path, key, edit, match):
     assert not out.exists()
 
 
+@pytest.mark.workflow
 def test_report_rule_fails_on_missing_number(inputs, tmp_path):
     """The workflow's own script, run by Snakemake, fails the job and leaves no report."""
     files, figures, captions = inputs

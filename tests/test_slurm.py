@@ -20,6 +20,8 @@ from pipeline import ROOT, SNAKEMAKE, copy_repo
 
 from brachistochrone import Params, solve
 
+pytestmark = pytest.mark.workflow
+
 PROFILE = "workflow/profiles/slurm"
 #: 2 energies x 2 mass rates: four independent SLURM jobs (and the summary job).
 SMALL_STUDY = {"study": {"energies": [60, 150], "k": [0.2, 0.4]}}

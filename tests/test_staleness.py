@@ -138,7 +138,10 @@ def triggered_by(jobs: dict, reason: str) -> set[str]:
 
 def edit(repo, module: str) -> None:
     path = repo / "src" / "brachistochrone" / module
-    path.write_text(path.read_text() + "\n# edited by test_staleness\n")
+    comment = (
+        "/* edited by test_staleness */" if path.suffix == ".c" else "# edited by test_staleness"
+    )
+    path.write_text(path.read_text() + f"\n{comment}\n")
 
 
 def assert_rest_is_downstream(jobs: dict, direct: set) -> None:
@@ -167,10 +170,12 @@ def dag_rules(small_run) -> set[str]:
 @pytest.mark.parametrize(
     ("module", "must", "must_not"),
     [
-        ("table.py", {"table1", "compare_table1"}, {"derive", "solve"}),
-        ("provenance.py", {"provenance", "manifest"}, {"derive", "solve", "table1"}),
-        ("derivation_doc.py", {"derive"}, set()),
-        ("reactions.py", {"solve"}, {"derive"}),
+        ("audit/table1.py", {"table1", "compare_table1"}, {"derive", "solve"}),
+        ("reporting/provenance.py", {"provenance"}, {"derive", "solve", "table1"}),
+        ("symbolic/document.py", {"derive"}, set()),
+        ("postprocess/kinematics.py", {"solve"}, {"derive"}),
+        ("pipeline/figures.py", {"fig2_controls", "fig6_centrodes"}, {"solve", "analysis"}),
+        ("numeric/dop853.c", {"solve", "analysis"}, {"derive", "table1"}),
     ],
 )
 def test_edited_module_reruns_exactly_its_dependants(finished, dag_rules, module, must, must_not):
@@ -188,7 +193,7 @@ def test_edited_module_reruns_exactly_its_dependants(finished, dag_rules, module
 
 def test_module_only_the_workflow_imports_reruns_no_computation(finished):
     """deps.py runs at parse time only (it computes the inputs); no job's output uses it."""
-    edit(finished, "deps.py")
+    edit(finished, "pipeline/deps.py")
     jobs, out = plan(finished)
     assert set(jobs) == {"provenance", "manifest"}, out[-2000:]  # the tree is now dirty
     assert_rest_is_downstream(jobs, set())
@@ -199,7 +204,7 @@ def test_changed_solver_parameter_reruns_the_solves(finished):
         finished, SMALL_CONFIG.replace("trajectory_points: 201", "trajectory_points: 101")
     )
     direct = triggered_by(jobs, "Params have changed")
-    assert direct == {"solve", "solve_variant", "provenance"}, out[-3000:]
+    assert direct == {"solve", "provenance"}, out[-3000:]
     assert "derive" not in jobs
     assert_rest_is_downstream(jobs, direct)
 

@@ -78,6 +78,7 @@ def test_variants_table_rejects_mismatched_cases(tmp_path):
         variants_task(solutions=[a], variant_solutions=[a], variants=tmp_path / "v.csv")
 
 
+@pytest.mark.workflow
 def test_consistent_run_writes_its_own_folders(tmp_path):
     """`--config model=consistent` targets results/consistent and paper_figures/consistent."""
     from pipeline import copy_repo, snakemake

@@ -10,6 +10,8 @@ from pathlib import Path
 import pipeline
 import pytest
 
+pytestmark = pytest.mark.workflow
+
 
 def run(cwd: Path, *args: str) -> subprocess.CompletedProcess:
     return pipeline.snakemake(cwd, *args)

@@ -1,0 +1,184 @@
+"""Nothing changed, deleted or foreign survives a rerun; other configurations run apart.
+
+The corruption matrix damages each kind of artifact (solution sidecar, trajectory, per-case
+table, generated code, paper table, paper figure) in each way (truncated, a garbage row, one
+changed number, deleted). Each cell needs a rerun of the pipeline, so the 24 cells are laid
+out as a Latin square over four reruns of copies of the finished small run: in round ``r`` kind
+``i`` gets damage ``(i + r) % 4``, so every kind meets every damage once and each round
+damages six artifacts at once. For every cell: the rerun names the artifact with its path and
+the right words, makes it again with the same bytes, and ends with the clean run's manifest.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import shutil
+import stat
+
+import pytest
+from pipeline import SMALL_CONFIG, TEST_CONFIGS, clone, manifest_paths, snakemake, write_config
+
+from brachistochrone.core.integrity import CHANGED, MISSING
+
+#: One artifact of each kind in the small run (energies 90 and 150 J).
+KINDS = {
+    "solution sidecar": "results/cases/E0=90/solution.json",
+    "trajectory": "results/cases/E0=150/trajectory.csv",
+    "per-case table": "results/cases/E0=90/reactions.csv",
+    "generated code": "results/derivation/reduced.py",
+    "paper table": "paper_figures/table1.csv",
+    "paper figure": "paper_figures/fig5_kelley.png",
+}
+DAMAGES = ("truncated", "garbage row", "changed number", "deleted")
+
+
+def damage(path, how: str) -> None:
+    data = path.read_bytes()
+    if how == "truncated":
+        path.write_bytes(data[: len(data) // 2])
+    elif how == "garbage row":
+        cut = data.index(b"\n", len(data) // 2) + 1 if b"\n" in data[len(data) // 2 :] else 0
+        path.write_bytes(data[:cut] + b"garbage,row,%%\n" + data[cut:])
+    elif how == "changed number":
+        digits = [i for i in range(len(data) // 3, len(data)) if data[i : i + 1].isdigit()]
+        i = digits[0] if digits else len(data) // 2
+        new = b"7" if data[i : i + 1] != b"7" else b"3"
+        path.write_bytes(data[:i] + new + data[i + 1 :])
+    else:
+        path.unlink()
+
+
+def sha(path) -> str:
+    return hashlib.sha256(path.read_bytes()).hexdigest()
+
+
+def cells(round_: int) -> dict[str, str]:
+    """Path -> damage of one round of the Latin square."""
+    return {path: DAMAGES[(i + round_) % 4] for i, path in enumerate(KINDS.values())}
+
+
+@pytest.fixture(scope="module")
+def repaired(small_run, tmp_path_factory):
+    """Four damaged copies of the small run, each rerun once: round -> (repo, process)."""
+    out = {}
+    for round_ in range(4):
+        repo = clone(small_run, tmp_path_factory.mktemp(f"round{round_}"))
+        for path, how in cells(round_).items():
+            damage(repo / path, how)
+        out[round_] = (repo, snakemake(repo, "--configfile", "test.yaml"))
+    return out
+
+
+def test_the_matrix_covers_every_kind_with_every_damage():
+    seen = {(path, how) for r in range(4) for path, how in cells(r).items()}
+    assert seen == {(p, d) for p in KINDS.values() for d in DAMAGES}
+
+
+@pytest.mark.parametrize("round_", range(4))
+def test_damaged_artifacts_are_named_rebuilt_and_the_manifest_is_clean(small_run, repaired, round_):
+    repo, proc = repaired[round_]
+    out = proc.stdout + proc.stderr
+    assert proc.returncode == 0, out[-3000:]
+    for path, how in cells(round_).items():
+        words = MISSING if how == "deleted" else CHANGED
+        assert f"  {path}: {words}" in proc.stderr, (path, how, proc.stderr[-2000:])
+        assert sha(repo / path) == sha(small_run / path), f"{path} ({how}) not rebuilt"
+    clean = (small_run / "results" / "MANIFEST.sha256").read_bytes()
+    assert (repo / "results" / "MANIFEST.sha256").read_bytes() == clean
+    again = snakemake(repo, "-n", "--configfile", "test.yaml")
+    assert "Nothing to be done" in again.stdout + again.stderr
+    assert "Integrity check" not in again.stderr
+
+
+def test_an_untouched_run_reports_nothing(small_run):
+    proc = snakemake(small_run, "-n", "--configfile", "test.yaml")
+    assert "Integrity check" not in proc.stderr
+    assert "Nothing to be done" in proc.stdout + proc.stderr
+
+
+def test_a_dry_run_shows_the_repair_and_changes_nothing(small_run, tmp_path):
+    repo = clone(small_run, tmp_path / "dry")
+    damage(repo / KINDS["trajectory"], "changed number")
+    before = sha(repo / KINDS["trajectory"])
+    proc = snakemake(repo, "-n", "--configfile", "test.yaml")
+    assert f"  {KINDS['trajectory']}: {CHANGED}" in proc.stderr
+    assert "reason: Forced execution" in proc.stdout + proc.stderr
+    assert sha(repo / KINDS["trajectory"]) == before
+
+
+# -- runs apart ----------------------------------------------------------------------------------
+
+
+def tree_hashes(repo, top: str, skip: str) -> dict[str, str]:
+    return {
+        str(p.relative_to(repo)): sha(p)
+        for p in sorted((repo / top).rglob("*"))
+        if p.is_file() and not str(p.relative_to(repo)).startswith(skip)
+        and "/logs/" not in str(p) and "/.records/" not in str(p)
+    }  # fmt: skip
+
+
+@pytest.fixture(scope="module")
+def apart(small_run, tmp_path_factory):
+    """The small run's copy, then a run with another mass rate (config: other_physics.yaml)."""
+    repo = clone(small_run, tmp_path_factory.mktemp("apart"))
+    before = {top: tree_hashes(repo, top, f"{top}/runs/") for top in ("results", "paper_figures")}
+    shutil.copy(TEST_CONFIGS / "other_physics.yaml", repo / "other.yaml")
+    proc = snakemake(repo, "--configfile", "other.yaml")
+    return repo, before, proc
+
+
+def test_other_physics_runs_apart(apart):
+    repo, before, proc = apart
+    assert proc.returncode == 0, (proc.stdout + proc.stderr)[-3000:]
+    run = repo / "results" / "runs" / "k0.2"
+    assert (run / "MANIFEST.sha256").is_file()
+    assert (repo / "paper_figures" / "runs" / "k0.2" / "table1.csv").is_file()
+    assert not (run / "table1_vs_paper.csv").exists()  # no diff against the paper: other k
+    listed = manifest_paths(repo, "results/runs/k0.2")
+    assert all(p.startswith(("results/runs/k0.2/", "paper_figures/runs/k0.2/")) for p in listed)
+
+
+def test_other_physics_leaves_every_byte_of_the_papers_run(apart):
+    repo, before, _ = apart
+    for top in ("results", "paper_figures"):
+        assert tree_hashes(repo, top, f"{top}/runs/") == before[top]
+
+
+def test_other_physics_without_a_run_name_stops_before_any_job(small_run, tmp_path):
+    repo = clone(small_run, tmp_path / "unnamed")
+    config = write_config(repo, SMALL_CONFIG + "params: {k: 0.2}\n", "unnamed.yaml")
+    proc = snakemake(repo, "--configfile", config)
+    assert proc.returncode != 0
+    assert "params.k = 0.2 (the paper's: 0.4)" in proc.stderr
+    assert "run: my-study" in proc.stderr and "results/runs/my-study/" in proc.stderr
+    assert "Traceback" not in proc.stdout + proc.stderr
+    assert not (repo / "results" / "runs").exists()
+
+
+def test_energies_no_longer_configured_stay_out_of_the_manifest(small_run, tmp_path):
+    repo = clone(small_run, tmp_path / "fewer")
+    fewer = "energies: [150]\nfigures: {centrode_energies: [150]}\n"
+    config = write_config(repo, fewer + "solver: {trajectory_points: 201}\n", "fewer.yaml")
+    proc = snakemake(repo, "--configfile", config)
+    assert proc.returncode == 0, (proc.stdout + proc.stderr)[-3000:]
+    listed = manifest_paths(repo)
+    assert not [p for p in listed if "E0=90" in p]
+    assert (repo / "results" / "cases" / "E0=90" / "solution.json").is_file()  # kept, unlisted
+
+
+def test_read_only_results_is_one_line(small_run, tmp_path):
+    repo = clone(small_run, tmp_path / "readonly")
+    results = repo / "results"
+    mode = results.stat().st_mode
+    results.chmod(mode & ~(stat.S_IWUSR | stat.S_IWGRP | stat.S_IWOTH))
+    try:
+        if os.access(results, os.W_OK):
+            pytest.skip("running as a user who may write anywhere (root): no read-only folder")
+        proc = snakemake(repo, "--configfile", "test.yaml")
+    finally:
+        results.chmod(mode)
+    assert proc.returncode != 0
+    assert "results/ is not writable" in proc.stderr
+    assert "Traceback" not in proc.stdout + proc.stderr
