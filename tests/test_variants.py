@@ -80,14 +80,15 @@ def test_variants_table_rejects_mismatched_cases(tmp_path):
 
 @pytest.mark.workflow
 def test_consistent_run_writes_its_own_folders(tmp_path):
-    """`--config model=consistent` targets results/consistent and paper_figures/consistent."""
+    """`--config model=consistent` is the run "consistent": results/runs/consistent/ and
+    paper_figures/runs/consistent/, beside the paper's run."""
     from pipeline import copy_repo, snakemake
 
     repo = copy_repo(tmp_path)
     proc = snakemake(repo, "-n", "--config", "model=consistent")
     assert proc.returncode == 0, proc.stderr[-2000:]
     out = proc.stdout
-    assert "results/consistent/cases/E0=10/solution.json" in out
-    assert "results/consistent/variants/as_printed/cases/E0=10/solution.json" in out
-    assert "paper_figures/consistent/sweep_energy.pdf" in out
+    assert "results/runs/consistent/cases/E0=10/solution.json" in out
+    assert "results/runs/consistent/variants/as_printed/cases/E0=10/solution.json" in out
+    assert "paper_figures/runs/consistent/sweep_energy.pdf" in out
     assert re.search(r"(^|[\s,])(results/cases|paper_figures/fig)", out) is None
