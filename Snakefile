@@ -7,6 +7,9 @@ min_version("9.0")
 configfile: "config/config.yaml"
 
 
+report: "workflow/report/workflow.rst"
+
+
 include: "workflow/rules/common.smk"
 include: "workflow/rules/derive.smk"
 include: "workflow/rules/solve.smk"
@@ -30,3 +33,12 @@ rule all:
         REALIZATION_FIGURE,
         f"{RESULTS}/table1_vs_paper.csv" if COMPARE else [],
         MANIFEST,
+
+
+# The last lines of a run: warnings by model, where the reports are, Table 1's verdict.
+onsuccess:
+    print(run_summary(RUN, RESULTS, FIGURES, TREES), file=sys.stderr)
+
+
+onerror:
+    print(run_summary(RUN, RESULTS, FIGURES, TREES, failed=True), file=sys.stderr)

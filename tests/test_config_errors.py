@@ -381,7 +381,7 @@ def test_energy_above_critical_is_solved_and_flagged(compiled, params):
     assert below["above_critical"] is False and below["warnings"] == []
     assert below["F_N_min"] > 0
     assert above["above_critical"] is True and above["F_N_min"] < 0
-    assert "E0 = 210 J is above the critical energy" in above["warnings"][0]
+    assert "E0 = 210 J is above the critical energy of model as_printed" in above["warnings"][0]
     assert 0 < above["t_F_N_min"] < solved[210.0].tf
     # At the critical case itself the sign of min F_N is noise: never flagged.
     assert constraint_check("critical", solved[210.0], compiled, params)["above_critical"] is False

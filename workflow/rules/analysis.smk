@@ -36,7 +36,7 @@ rule claims:
         reactions=REACTION_TABLES,
         realizations=REALIZATION_SUMMARIES,
     output:
-        claims=CLAIMS,
+        claims=report(CLAIMS, caption="../report/claims.rst", category="Audit"),
     log:
         f"{RESULTS}/logs/claims.log",
     conda:

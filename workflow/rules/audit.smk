@@ -32,7 +32,7 @@ rule variants:
         solutions=SOLUTIONS,
         variant_solutions=VARIANT_SOLUTIONS,
     output:
-        variants=VARIANTS,
+        variants=report(VARIANTS, caption="../report/variants.rst", category="Audit"),
     log:
         f"{RESULTS}/logs/variants.log",
     conda:
@@ -48,7 +48,9 @@ rule transversality:
         solutions=[*SOLUTIONS, *VARIANT_SOLUTIONS],
         trajectories=[*TRAJECTORIES, *VARIANT_TRAJECTORIES],
     output:
-        transversality=TRANSVERSALITY,
+        transversality=report(
+            TRANSVERSALITY, caption="../report/transversality.rst", category="Audit"
+        ),
     log:
         f"{RESULTS}/logs/transversality.log",
     conda:

@@ -16,6 +16,7 @@ from brachistochrone.core.cases import cases
 from brachistochrone.core.defaults import DEFAULTS
 from brachistochrone.core.params import MODELS
 from brachistochrone.pipeline.deps import package_sources as _closure
+from brachistochrone.pipeline.summary import run_summary
 from brachistochrone.settings import validate as settings
 
 SCHEMA = Path(workflow.basedir) / "workflow" / "schemas" / "config.schema.yaml"

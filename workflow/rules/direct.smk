@@ -44,7 +44,11 @@ rule direct_compare:
         transversality=TRANSVERSALITY,
         codes=[CODE, VARIANT_CODE],
     output:
-        comparison=DIRECT_COMPARISON,
+        comparison=report(
+            DIRECT_COMPARISON,
+            caption="../report/direct_vs_indirect.rst",
+            category="Audit",
+        ),
     log:
         f"{RESULTS}/logs/direct_compare.log",
     conda:

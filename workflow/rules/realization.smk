@@ -32,7 +32,11 @@ rule realization_table:
         package=package_sources("realization_table.py"),
         summaries=REALIZATION_SUMMARIES,
     output:
-        realization=REALIZATION,
+        realization=report(
+            REALIZATION,
+            caption="../report/realization_table.rst",
+            category="Realization by centrodes",
+        ),
     log:
         f"{RESULTS}/logs/realization_table.log",
     conda:

@@ -6,7 +6,11 @@ rule table1:
         package=package_sources("table1.py"),
         solutions=[solution(c) for c in CASES],
     output:
-        csv=f"{FIGURES}/table1.csv",
+        csv=report(
+            f"{FIGURES}/table1.csv",
+            caption="../report/table1.rst",
+            category="Table 1",
+        ),
         md=f"{FIGURES}/table1.md",
         tex=f"{FIGURES}/table1.tex",
     log:
@@ -23,7 +27,11 @@ rule compare_table1:
         solutions=[solution(c) for c in CASES],
         paper="config/paper/table1.csv",
     output:
-        comparison=f"{RESULTS}/table1_vs_paper.csv",
+        comparison=report(
+            f"{RESULTS}/table1_vs_paper.csv",
+            caption="../report/table1_vs_paper.rst",
+            category="Table 1",
+        ),
     log:
         f"{RESULTS}/logs/compare_table1.log",
     conda:

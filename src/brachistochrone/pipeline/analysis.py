@@ -48,5 +48,13 @@ def claims(*, summaries, reactions, realizations, claims) -> None:
     with open(claims, "w", newline="") as handle:
         writer = csv.writer(handle, lineterminator="\n")
         writer.writerow(CLAIM_COLUMNS)
-        for claim in check_all(records, curves, rolled):
+        found = check_all(records, curves, rolled)
+        for claim in found:
             writer.writerow(claim.row())
+    verdicts = [c.holds for c in found]
+    print(
+        f"{len(found)} statements of the paper checked on {len(records)} cases: "
+        + ", ".join(f"{verdicts.count(v)} {v}" for v in dict.fromkeys(verdicts))
+    )
+    for claim in found:
+        print(f"  {claim.holds}: {claim.claim}")

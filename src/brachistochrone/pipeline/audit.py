@@ -3,6 +3,8 @@ energy sweep and its figure."""
 
 from __future__ import annotations
 
+import time
+
 from ..core.artifacts import read_columns, read_json, read_trajectory, write_table
 
 
@@ -13,7 +15,13 @@ def variants(*, solutions, variant_solutions, variants) -> None:
     pairs = [
         (read_json(a), read_json(b)) for a, b in zip(solutions, variant_solutions, strict=True)
     ]
-    write_table(variants, COLUMNS, compare(pairs))
+    rows = compare(pairs)
+    write_table(variants, COLUMNS, rows)
+    rel = [dict(zip(COLUMNS, r, strict=True))["tf_rel_diff"] for r in rows]
+    print(
+        f"{len(rows)} cases under both models: t_f consistent vs as printed changes by "
+        f"{min(rel):+.2%} to {max(rel):+.2%}"
+    )
 
 
 def transversality(*, codes, solutions, trajectories, transversality) -> None:
@@ -42,6 +50,10 @@ def transversality(*, codes, solutions, trajectories, transversality) -> None:
         row = {"model": params.model, "case": record["case"], "E0": record["E0"]}
         row.update(check_initial(y0, compiled[params.model], params))
         rows.append([row[c] for c in COLUMNS])
+        print(
+            f"model {params.model}, case {record['case']}: v(0) makes {row['angle_deg']:.3g} "
+            f"degrees with grad_p E (claim 34 {'holds' if row['holds'] else 'fails'})"
+        )
     write_table(transversality, COLUMNS, rows)
 
 
@@ -54,7 +66,21 @@ def sweep(*, code, model, physical, boundary, grid, critical, sweep) -> None:
 
     params = from_sections(model, physical, boundary)
     E_high = read_json(critical)["E0c"]
-    rows = follow(energy_grid(grid["low"], E_high, grid["points"]), params, load_model(code))
+    start = time.perf_counter()
+
+    def progress(done, total, row):
+        elapsed = time.perf_counter() - start
+        eta = elapsed / done * (total - done)
+        print(
+            f"[{done}/{total}] E0 = {row['E0']:.6g} J: t_f = {row['tf']:.9g} s, "
+            f"min F_N = {row['min_F_N']:.6g} N, {row['nit']} Newton iterations "
+            f"({elapsed:.1f} s, about {eta:.0f} s to go)",
+            flush=True,
+        )
+
+    energies = energy_grid(grid["low"], E_high, grid["points"])
+    print(f"{len(energies)} energies from {grid['low']:g} J to E0c = {E_high!r} J, downwards")
+    rows = follow(energies, params, load_model(code), progress)
     write_table(sweep, COLUMNS, [[r[c] for c in COLUMNS] for r in rows])
 
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import time
 from pathlib import Path
 
 
@@ -11,6 +12,16 @@ def derive(*, model: str, code, doc) -> None:
     from ..symbolic.derivation import derive as derive_model
     from ..symbolic.document import markdown
 
+    start = time.perf_counter()
     d = derive_model(model)
+    derived = time.perf_counter()
     Path(code).write_text(generate_source(d))
+    generated = time.perf_counter()
     Path(doc).write_text(markdown(d))
+    print(
+        f"model {model}: H^a, {{H^1, H^2}} = {d.bracket_12} (checked), v_a, lambda_a, b, K, "
+        f"u = -K^-1 b, the costate equations and lambda3(t_f) derived by Poisson brackets in "
+        f"{derived - start:.2f} s; code generated (common subexpressions eliminated, Python "
+        f"and C) in {generated - derived:.2f} s; the document in "
+        f"{time.perf_counter() - generated:.2f} s"
+    )

@@ -22,9 +22,19 @@ def direct_solve(*, case, variant, physical, boundary, record, mesh, critical=No
     E0 = read_json(critical)["E0c"] if case == CRITICAL else float(case)
     problem = direct.disk_problem(E0, params)
     start = time.perf_counter()
-    run = direct.refine(problem, progress=lambda row: print(row, flush=True))
+
+    def progress(row):
+        print(
+            f"level {row['level']}: {row['intervals']} intervals, t_f = {row['tf']:.10g} s "
+            f"(change {row['tf_change']:.3g} s), max local error {row['max_error']:.3g}, "
+            f"IPOPT {row['status']} in {row['iterations']} iterations ({row['seconds']:.1f} s)",
+            flush=True,
+        )
+
+    print(f"model {variant}, E0 = {E0!r} J: Radau collocation + IPOPT with mesh refinement")
+    run = direct.refine(problem, progress=progress)
     seconds = time.perf_counter() - start
-    print(run.message)
+    print(f"{run.message} ({seconds:.1f} s)")
     write_table(
         mesh, direct.MESH_COLUMNS, [[r[c] for c in direct.MESH_COLUMNS] for r in run.levels]
     )

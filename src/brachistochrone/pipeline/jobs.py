@@ -3,8 +3,10 @@
 A workflow script is one line, ``run(snakemake, task)``: the task receives the rule's named
 inputs (all but ``package``, which only tracks the sources), outputs, params and wildcards as
 keywords, so each name is spelled in the rule and in the task's signature and nowhere else.
-What the task prints goes to the terminal and to the rule's log file; on failure the log gets
-the error too (Snakemake keeps the logs of failed jobs and points to them). When the task has
+What the task prints goes to the rule's log file and, each line labelled with the job (rule,
+wildcards, model), to the terminal; at its end every log says which files the job wrote and
+how long it took, and on failure the log gets the error too (Snakemake keeps the logs of
+failed jobs and points to them). When the task has
 written its outputs, the job records their SHA-256 (:mod:`brachistochrone.core.integrity`).
 """
 
@@ -12,6 +14,7 @@ from __future__ import annotations
 
 import contextlib
 import sys
+import time
 import traceback
 from pathlib import Path
 
@@ -24,29 +27,36 @@ TRACKING_INPUTS = ("package",)
 ROUTING_WILDCARDS = ("tree",)
 
 
-class _Tee:
-    """A text stream writing to several streams at once."""
+class _Labelled:
+    """A text stream that copies what is written to the log as it is, and to the terminal
+    with the job's label at the start of each line (parallel jobs then stay apart)."""
 
-    def __init__(self, *streams):
-        self.streams = streams
+    def __init__(self, terminal, log, label: str):
+        self.terminal, self.log, self.prefix = terminal, log, f"[{label}] "
+        self._at_line_start = True
 
     def write(self, text: str) -> int:
-        for stream in self.streams:
-            stream.write(text)
+        self.log.write(text)
+        for piece in text.splitlines(keepends=True):
+            if self._at_line_start:
+                self.terminal.write(self.prefix)
+            self.terminal.write(piece)
+            self._at_line_start = piece.endswith("\n")
         return len(text)
 
     def flush(self) -> None:
-        for stream in self.streams:
-            stream.flush()
+        self.log.flush()
+        self.terminal.flush()
 
 
 @contextlib.contextmanager
-def logged(path):
-    """Copy stdout and stderr into the log file ``path``; on failure, add the error there."""
+def logged(path, label: str = "job"):
+    """Copy stdout and stderr into the log file ``path`` (and, labelled, to the terminal); on
+    failure, add the error there."""
     Path(path).parent.mkdir(parents=True, exist_ok=True)
     with Path(path).open("w") as log:
         out, err = sys.stdout, sys.stderr
-        sys.stdout, sys.stderr = _Tee(out, log), _Tee(err, log)
+        sys.stdout, sys.stderr = _Labelled(out, log, label), _Labelled(err, log, label)
         try:
             yield
         except BaseException as exc:
@@ -84,9 +94,25 @@ def arguments(snakemake) -> dict:
     return kwargs
 
 
+def label(snakemake) -> str:
+    """How the job is named on the terminal: its rule, wildcards and model, e.g.
+    ``solve E0=90 consistent``."""
+    parts = [snakemake.rule]
+    parts += [f"{k}={v}" for k, v in snakemake.wildcards.items() if k not in ROUTING_WILDCARDS]
+    model = dict(snakemake.params.items()).get("model")
+    if model is not None and model != "as_printed":
+        parts.append(str(model))
+    return " ".join(parts)
+
+
 def run(snakemake, task) -> None:
-    """Run ``task(**arguments(snakemake))`` with its output and errors in the job's log, then
-    record what it wrote (:func:`brachistochrone.core.integrity.record_job`)."""
-    with logged(snakemake.log[0]):
+    """Run ``task(**arguments(snakemake))`` with its output and errors in the job's log, say
+    what it wrote and how long it took, then record it
+    (:func:`brachistochrone.core.integrity.record_job`)."""
+    start = time.perf_counter()
+    with logged(snakemake.log[0], label(snakemake)):
         task(**arguments(snakemake))
+        for path in snakemake.output:
+            print(f"wrote {path} ({Path(path).stat().st_size} bytes)")
+        print(f"done in {time.perf_counter() - start:.2f} s")
         record_job(snakemake.rule, snakemake.output, snakemake.input)

@@ -17,3 +17,4 @@ def manifest(*, artifacts, manifest) -> None:
     from ..core.integrity import manifest_lines, run_root
 
     Path(manifest).write_text(manifest_lines(artifacts, run_root(manifest)))
+    print(f"{len(set(artifacts))} artifacts listed, each checked against its job's record")

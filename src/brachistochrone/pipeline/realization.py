@@ -52,6 +52,11 @@ def realization_table(*, summaries, realization) -> None:
     for path in summaries:
         s = read_json(path)
         rows.append([math.nan if s.get(c) is None else s[c] for c in ROW_COLUMNS])
+        gap = s.get("rolled_minus_tf")
+        print(
+            f"model {s['model']}, case {s['case']}: {s['outcome']}, t_rolled - t_f = "
+            f"{'never arrives' if gap is None else f'{gap:+.3g} s'}"
+        )
     write_table(realization, ROW_COLUMNS, rows)
 
 

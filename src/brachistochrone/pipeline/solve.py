@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-import sys
+import time
 
 from ..core import tolerances as tol
 from ..core.artifacts import read_json, write_json, write_solution
@@ -16,7 +16,14 @@ def critical_energy(*, code, model, physical, boundary, search, critical) -> Non
     from ..solving.critical import critical_energy as locate
 
     params = from_sections(model, physical, boundary)
+    start = time.perf_counter()
     c = locate(params, load_model(code), E_start=search["search_start"], growth=search["growth"])
+    print(
+        f"model {model}: min_t F_N(E0) = 0 bracketed in [{c.bracket[0]:.9g}, {c.bracket[1]:.9g}] J"
+        f" from {search['search_start']:g} J by factors {search['growth']:g}, then Brent: "
+        f"E0c = {c.E0c!r} J ({c.evaluations} solves, {time.perf_counter() - start:.2f} s); "
+        f"F_N reaches {c.F_N_min:.3g} N at t* = {c.t_star!r} s"
+    )
     write_json(
         {
             "E0c": c.E0c,
@@ -47,7 +54,13 @@ def solve(
     compiled = load_model(code)
     E0 = read_json(critical)["E0c"] if case == CRITICAL else float(case)
     rtol, atol = solver["rtol"], solver["atol"]
+    start = time.perf_counter()
     result = shoot(E0, params, compiled, n_points=solver["trajectory_points"], rtol=rtol, atol=atol)
+    print(
+        f"model {model}, E0 = {E0!r} J: {result.message} after {result.nit} Newton iterations "
+        f"({result.nfev} integrations in all, cold start and continuation included, "
+        f"{time.perf_counter() - start:.3f} s); max |residual| = {result.residual_norm:.3g}"
+    )
     if not result.success:
         raise SolveError(
             f"case E0={case}: shooting failed: {result.message} "
@@ -57,8 +70,14 @@ def solve(
     if not halving["success"] or halving["tf_delta"] > tol.TF_HALVING_TOL:
         raise SolveError(f"case E0={case}: t_f not stable under halved tolerances: {halving}")
     check = unilateral_constraint(result, compiled, params, at_critical=case == CRITICAL)
-    for warning in check["warnings"]:
-        print(f"warning: case E0={case}: {warning}", file=sys.stderr)
+    p1, p2, p3 = result.p_final
+    print(
+        f"t_f = {result.tf!r} s, p(t_f) = ({p1!r}, {p2!r}, {p3!r}); halved tolerances move t_f "
+        f"by {halving['tf_delta']:.2g} s; min F_N = {check['F_N_min']:.6g} N at "
+        f"t = {check['t_F_N_min']:.6g} s"
+    )
+    for warning in check["warnings"]:  # the run's summary repeats it with the model's E0c
+        print(f"note (model {model}): {warning}")
     write_solution(
         result,
         params,

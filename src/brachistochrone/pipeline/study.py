@@ -50,3 +50,4 @@ def study_summary(*, solutions, summary) -> None:
             )
         )
     write_table(summary, STUDY_COLUMNS, sorted(rows))
+    print(f"{len(rows)} solved cases of the study collected")

@@ -88,7 +88,8 @@ def unilateral_constraint(result, compiled, params, at_critical: bool) -> dict:
     warnings = []
     if above:
         warnings.append(
-            f"E0 = {result.E0:.9g} J is above the critical energy: the normal reaction of the "
+            f"E0 = {result.E0:.9g} J is above the critical energy of model {params.model}: the "
+            "normal reaction of the "
             f"fixed centrode reaches min F_N = {f_min:.6g} N < 0 at t = {t_star:.6g} s, so the "
             "unilateral constraint would have to pull and the disk detaches; realizing this "
             "motion needs toothed centrodes (gears), as the paper notes, not rolling ones"

@@ -37,8 +37,10 @@ def energy_grid(E_low: float, E_high: float, n: int) -> np.ndarray:
     return np.linspace(E_low, E_high, n)
 
 
-def sweep(energies, params: Params, compiled: CompiledModel) -> list[dict]:
+def sweep(energies, params: Params, compiled: CompiledModel, progress=None) -> list[dict]:
     """Solve at every energy of ``energies`` by continuation; one row (:data:`COLUMNS`) each.
+
+    ``progress(done, total, row)``, if given, is called after each energy (for the job's log).
 
     Raises
     ------
@@ -71,4 +73,6 @@ def sweep(energies, params: Params, compiled: CompiledModel) -> list[dict]:
                 "nit": current.nit,
             }
         )
+        if progress is not None:
+            progress(len(rows), len(energies), rows[-1])
     return rows[::-1]

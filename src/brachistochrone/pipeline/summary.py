@@ -1,0 +1,103 @@
+"""The few lines a run ends with: its warnings, where its reports are, and Table 1's verdict.
+
+Printed by the workflow's ``onsuccess`` and ``onerror`` handlers from the artifacts on disk
+(whatever exists: a run of part of the targets says what it has). The verdict comes last, so
+that it is the last thing on the terminal.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+from pathlib import Path
+
+#: Words of a passing cell in table1_vs_paper.csv.
+PASS = {"PASSED", "holds", "true", "True", "yes"}
+
+
+def _json(path: Path):
+    try:
+        return json.loads(path.read_text())
+    except (OSError, ValueError):
+        return None
+
+
+def _rows(path: Path) -> list[dict]:
+    try:
+        with path.open(newline="") as fh:
+            return list(csv.DictReader(fh))
+    except OSError:
+        return []
+
+
+def _above_critical(tree: Path, model: str) -> list[str]:
+    """One line if cases of this model's tree are above that model's critical energy."""
+    above = []
+    for path in sorted(tree.glob("cases/E0=*/solution.json")):
+        record = _json(path)
+        if record and record.get("above_critical"):
+            above.append(record)
+    if not above:
+        return []
+    above.sort(key=lambda r: r["E0"])
+    critical = _json(tree / "critical_energy.json")
+    own = f"its own critical energy {critical['E0c']:.7g} J" if critical else "its critical energy"
+    energies = ", ".join(f"{r['E0']:.6g} J" for r in above)
+    return [
+        f"warning: model {model} ({tree}/): E0 = {energies} above {own}: the normal reaction of "
+        "the fixed centrode would have to pull, so these motions need toothed centrodes"
+    ]
+
+
+def _realization(results: Path) -> list[str]:
+    rows = _rows(results / "realization.csv")
+    lines = []
+    for model in dict.fromkeys(r["model"] for r in rows):
+        mine = [r for r in rows if r["model"] == model]
+        gaps = [float(r["rolled_minus_tf"]) for r in mine if r["rolled_minus_tf"] != "nan"]
+        detached = [r["case"] for r in mine if r["detaches"] == "True"]
+        text = (
+            f"realization by centrodes, model {model}: the rolled disk arrives "
+            f"{min(gaps):+.3g} to {max(gaps):+.3g} s from t_f"
+            if gaps
+            else f"realization by centrodes, model {model}: the rolled disk never arrives"
+        )
+        if detached:
+            text += f"; a one-sided track loses it at E0 = {', '.join(detached)}"
+        lines.append(text + f" ({results}/realization.csv)")
+    return lines
+
+
+def _table1(results: Path) -> list[str]:
+    cells = _rows(results / "table1_vs_paper.csv")
+    if not cells:
+        return []
+    passed = sum(c.get("verdict") in PASS for c in cells)
+    failed = len(cells) - passed
+    verdict = "reproduced" if not failed else "NOT reproduced"
+    return [
+        f"Table 1 {verdict}: {passed} passed, {failed} failed "
+        f"(cells within one unit of the paper's last printed digit; {results}/table1_vs_paper.csv)"
+    ]
+
+
+def run_summary(run: str, results, figures, trees: dict, failed: bool = False) -> str:
+    """The closing lines of a run: warnings by model, reports, and Table 1's verdict last.
+
+    ``trees`` maps each model's results folder to the model's name.
+    """
+    results, figures = Path(results), Path(figures)
+    lines = [f"Summary of run {run!r} ({'failed' if failed else 'finished'}):"]
+    for tree, model in trees.items():
+        lines += _above_critical(Path(tree), model)
+    lines += _realization(results)
+    report = figures / "REPLICATION.md"
+    lines.append(
+        f"replication report: {report}"
+        if report.is_file()
+        else f"replication report: {report} is made by `snakemake -j2 direct`"
+    )
+    lines.append("Snakemake report with every figure and table: snakemake --report report.html")
+    table = _table1(results)
+    lines += table or ["Table 1: no comparison with the paper in this run"]
+    return "\n".join(lines)
