@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from brachistochrone.audit import claims
+from brachistochrone.core.verdicts import FAILS, HOLDS, NOT_EVALUATED, VERDICTS
 
 
 def summary(E0, tf=1.0, p=(1.0, 1.0, 1.0), F_N_min=10.0, F_N_mean=20.0, case=None, **kw):
@@ -29,16 +30,16 @@ def summary(E0, tf=1.0, p=(1.0, 1.0, 1.0), F_N_min=10.0, F_N_mean=20.0, case=Non
 def test_monotone_claim_reports_where_it_holds():
     s = [summary(E, F_N_min=v) for E, v in ((10, 1.0), (30, 3.0), (60, 2.0), (90, 1.0))]
     c = claims.monotone(s, lambda r: r["F_N_min"], True, "falls", "p", "min F_N")
-    assert c.holds == "no"
+    assert c.verdict == FAILS
     assert c.where == "only for E0 from 30 to 90 J"
     c = claims.monotone(s[2:], lambda r: r["F_N_min"], True, "falls", "p", "min F_N")
-    assert c.holds == "yes"
+    assert c.verdict == HOLDS
 
 
 def test_monotone_claim_sorts_by_energy_and_needs_two_cases():
     s = [summary(90, tf=0.5), summary(10, tf=0.9)]
-    assert claims.monotone(s, lambda r: r["tf"], True, "c", "p", "t_f").holds == "yes"
-    assert claims.monotone(s[:1], lambda r: r["tf"], True, "c", "p", "t").holds == "not evaluated"
+    assert claims.monotone(s, lambda r: r["tf"], True, "c", "p", "t_f").verdict == HOLDS
+    assert claims.monotone(s[:1], lambda r: r["tf"], True, "c", "p", "t").verdict == NOT_EVALUATED
 
 
 def test_rises_then_falls():
@@ -49,24 +50,24 @@ def test_rises_then_falls():
         return r["p_final"][1]
 
     up_down = [case(10, 1.0), case(30, 2.0), case(60, 1.5)]
-    assert claims.rises_then_falls(up_down, key, "c", "p", "p2").holds == "yes"
+    assert claims.rises_then_falls(up_down, key, "c", "p", "p2").verdict == HOLDS
     only_up = [case(10, 1.0), case(30, 2.0), case(60, 2.5)]
-    assert claims.rises_then_falls(only_up, key, "c", "p", "p2").holds == "no"
+    assert claims.rises_then_falls(only_up, key, "c", "p", "p2").verdict == FAILS
 
 
 def test_reaction_zero_at_critical_and_unbounded_friction():
     s = [summary(100, F_N_min=40.0), summary(203.3, F_N_min=1e-7, case="critical")]
     zero = claims.reaction_zero_at_critical(s)
-    assert zero.holds == "yes"
+    assert zero.verdict == HOLDS
     s[1]["F_N_min"] = 1.0  # 1 N of 100 N is not zero
-    assert claims.reaction_zero_at_critical(s).holds == "no"
-    assert claims.reaction_zero_at_critical(s[:1]).holds == "not evaluated"
+    assert claims.reaction_zero_at_critical(s).verdict == FAILS
+    assert claims.reaction_zero_at_critical(s[:1]).verdict == NOT_EVALUATED
     s[1].update(F_N_min=-1e-7, mu_at_F_N_min=None, mu_max=None)
     unbounded, across = claims.friction_unbounded(s)
-    assert unbounded.holds == "yes"
-    assert across.holds == "yes"  # inf at the lower F_N, 1.25 at the higher one
+    assert unbounded.verdict == HOLDS
+    assert across.verdict == HOLDS  # inf at the lower F_N, 1.25 at the higher one
     s[1]["F_T_at_F_N_min"] = 0.0  # 0/0: no divergence is shown
-    assert claims.friction_unbounded(s)[0].holds == "no"
+    assert claims.friction_unbounded(s)[0].verdict == FAILS
 
 
 def test_pointwise_comparison_of_normal_reactions():
@@ -75,7 +76,7 @@ def test_pointwise_comparison_of_normal_reactions():
     curves = [{"t": t, "F_N": 3.0 - t}, {"t": t, "F_N": 2.0 - t}, {"t": t, "F_N": 2.5 - 2 * t}]
     rows = claims.reaction_decreases(s, curves)
     pointwise = rows[-1]
-    assert pointwise.holds == "no"
+    assert pointwise.verdict == FAILS
     assert "10->20 J: 1.000" in pointwise.evidence
     assert pointwise.where.endswith("10->20 J")
 
@@ -85,5 +86,5 @@ def test_check_all_rows_have_a_verdict():
     curves = [{"t": np.linspace(0, 1 / E, 5), "F_N": np.full(5, 10.0)} for E in (10, 20, 30)]
     rows = claims.check_all(s, curves)
     assert len(rows) == 11
-    assert all(r.holds in ("yes", "no", "not evaluated") for r in rows)
+    assert all(r.verdict in VERDICTS for r in rows)
     assert all(len(r.row()) == len(claims.CLAIM_COLUMNS) for r in rows)

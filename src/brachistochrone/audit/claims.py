@@ -2,8 +2,9 @@
 
 Each check takes the per-case summaries written by rule ``analysis`` (sorted here by ``E0``)
 and returns a :class:`Claim`: the statement, where the paper makes it, the numbers that decide
-it, whether it holds (``"yes"``, ``"no"``, or ``"not evaluated"`` when the configured cases
-cannot decide it), and over which range of ``E0`` it holds where it holds only in part.
+it, its verdict (:mod:`brachistochrone.core.verdicts`: ``holds``, ``fails``, or
+``not evaluated`` when the configured cases cannot decide it), and over which range of ``E0``
+it holds where it holds only in part.
 """
 
 from __future__ import annotations
@@ -13,8 +14,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..core import tolerances as tol
+from ..core.verdicts import NOT_EVALUATED, verdict
 
-CLAIM_COLUMNS = ("claim", "paper", "evidence", "holds", "where")
+CLAIM_COLUMNS = ("claim", "paper", "evidence", "verdict", "where")
 
 
 @dataclass(frozen=True)
@@ -22,11 +24,11 @@ class Claim:
     claim: str
     paper: str
     evidence: str
-    holds: str
+    verdict: str
     where: str = ""
 
     def row(self) -> tuple:
-        return (self.claim, self.paper, self.evidence, self.holds, self.where)
+        return (self.claim, self.paper, self.evidence, self.verdict, self.where)
 
 
 def _e(value: float) -> str:
@@ -65,27 +67,27 @@ def monotone(summaries, key: str, decreasing: bool, claim: str, paper: str, labe
     """Claim that ``key`` of the summaries falls (or rises) strictly as E0 rises."""
     s = _ordered(summaries)
     if len(s) < 2:
-        return Claim(claim, paper, "needs at least two energies", "not evaluated")
+        return Claim(claim, paper, "needs at least two energies", NOT_EVALUATED)
     E = [r["E0"] for r in s]
     v = [key(r) for r in s]
     runs = _runs(E, v, decreasing)
     holds = len(runs) == 1 and runs[0] == (E[0], E[-1])
     where = _where(runs) if holds else f"only for {_where(runs)}"
-    return Claim(claim, paper, f"{label}: {_series(s, v)}", "yes" if holds else "no", where)
+    return Claim(claim, paper, f"{label}: {_series(s, v)}", verdict(holds), where)
 
 
 def rises_then_falls(summaries, key, claim: str, paper: str, label: str) -> Claim:
     """Claim that ``key`` rises strictly to an interior maximum, then falls strictly."""
     s = _ordered(summaries)
     if len(s) < 3:
-        return Claim(claim, paper, "needs at least three energies", "not evaluated")
+        return Claim(claim, paper, "needs at least three energies", NOT_EVALUATED)
     E = [r["E0"] for r in s]
     v = np.array([key(r) for r in s])
     k = int(np.argmax(v))
     up, down = np.diff(v[: k + 1]), np.diff(v[k:])
     holds = 0 < k < len(v) - 1 and bool(np.all(up > 0) and np.all(down < 0))
     evidence = f"{label}: {_series(s, v)}; largest at {_e(E[k])} J"
-    return Claim(claim, paper, evidence, "yes" if holds else "no", f"peak at E0 = {_e(E[k])} J")
+    return Claim(claim, paper, evidence, verdict(holds), f"peak at E0 = {_e(E[k])} J")
 
 
 def kelley_everywhere(summaries) -> Claim:
@@ -102,7 +104,7 @@ def kelley_everywhere(summaries) -> Claim:
         "Kelley's condition holds for every case (K positive definite)",
         "Fig. 5, eq. (39)",
         evidence,
-        "yes" if ok else "no",
+        verdict(ok),
         "all cases" if ok else "",
     )
 
@@ -113,7 +115,7 @@ def reaction_zero_at_critical(summaries) -> Claim:
     s = _ordered(summaries)
     critical = [r for r in s if r["case"] == "critical"]
     if not critical:
-        return Claim(claim, paper, "no 'critical' case among the energies", "not evaluated")
+        return Claim(claim, paper, "no 'critical' case among the energies", NOT_EVALUATED)
     c = critical[0]
     zero = abs(c["F_N_min"]) <= tol.ZERO_REACTION_REL_TOL * c["F_N_max"]
     below = [r for r in s if r["E0"] < c["E0"]]
@@ -123,7 +125,7 @@ def reaction_zero_at_critical(summaries) -> Claim:
         f"(zero within {tol.ZERO_REACTION_REL_TOL:g} x max F_N = {c['F_N_max']:.4g} N); below E0c: "
         + _series(below, [r["F_N_min"] for r in below])
     )
-    return Claim(claim, paper, evidence, "yes" if zero and positive else "no")
+    return Claim(claim, paper, evidence, verdict(zero and positive))
 
 
 def _pointwise_fractions(s, curves) -> list[float]:
@@ -162,7 +164,7 @@ def reaction_decreases(summaries, curves) -> list[Claim]:
             claim + " (at every t/t_f)",
             paper,
             evidence,
-            "yes" if len(whole) == len(pairs) else "no",
+            verdict(len(whole) == len(pairs)),
             "pairs where it holds at every t/t_f: " + ("; ".join(whole) or "none"),
         )
     )
@@ -188,15 +190,15 @@ def friction_unbounded(summaries) -> list[Claim]:
         )
     )
     if not reaches_zero:
-        verdict, where = "not evaluated", "no case has min F_N = 0 (add the critical case)"
+        decided, where = NOT_EVALUATED, "no case has min F_N = 0 (add the critical case)"
     else:
-        verdict = "yes" if tangential else "no"
+        decided = verdict(tangential)
         where = f"at E0 = {_e(low['E0'])} J, t = {_e(low['t_F_N_min'])} s" if tangential else ""
     first = Claim(
         "the friction coefficient |F_T|/F_N tends to infinity as F_N -> 0",
         "Fig. 4 text",
         evidence,
-        verdict,
+        decided,
         where,
     )
     by_reaction = sorted(s, key=lambda r: r["F_N_min"])
@@ -210,7 +212,7 @@ def friction_unbounded(summaries) -> list[Claim]:
             f"{_e(r['E0'])} J: ({_e(r['F_N_min'])}, {_e(p)})"
             for r, p in zip(by_reaction, peaks, strict=True)
         ),
-        "yes" if ordered else "no",
+        verdict(ordered),
         "max |F_T|/F_N falls monotonically with rising min F_N" if ordered else "",
     )
     return [first, second]

@@ -8,6 +8,7 @@ from decimal import Decimal
 from pathlib import Path
 
 from ..core import tolerances as tol
+from ..core import verdicts
 
 COLUMNS = ("E0", "tf", "p1f", "p2f", "p3f")
 HEADERS = {
@@ -86,7 +87,7 @@ class CellComparison:
             self.printed,
             self.regenerated,
             f"{self.units:+.3f}",
-            "PASSED" if self.passed else "FAILED",
+            verdicts.verdict(self.passed),
         ]
 
 
@@ -112,14 +113,17 @@ def compare(rows, paper_rows, columns=COLUMNS) -> list[CellComparison]:
 
 
 def verdict_lines(cells) -> str:
-    """One line per case with its verdict and cells, then the count of passed and failed."""
+    """One line per case with its verdict and cells, then the count of each cell verdict:
+    ``Table 1 cells: 29 holds, 0 fails``."""
     lines = []
     for case in dict.fromkeys(c.case for c in cells):
         mine = [c for c in cells if c.case == case]
-        verdict = "PASSED" if all(c.passed for c in mine) else "FAILED"
+        verdict = verdicts.verdict(all(c.passed for c in mine))
         worst = max(mine, key=lambda c: abs(c.units))
         detail = "  ".join(f"{c.column}={c.regenerated:.7g}({c.units:+.2f})" for c in mine)
         lines.append(f"E0={case}: {verdict}  {detail}  worst {worst.column} {worst.units:+.2f}")
-    n_pass = sum(c.passed for c in cells)
-    lines.append(f"{n_pass} passed, {len(cells) - n_pass} failed")
+    n = verdicts.count(verdicts.verdict(c.passed) for c in cells)
+    lines.append(
+        f"Table 1 cells: {n[verdicts.HOLDS]} {verdicts.HOLDS}, {n[verdicts.FAILS]} {verdicts.FAILS}"
+    )
     return "\n".join(lines) + "\n"

@@ -39,7 +39,7 @@ def analysis(*, case, solution, code, grid: dict, reactions, kelley, centrodes, 
 
 
 def claims(*, summaries, reactions, claims) -> None:
-    """Write ``claims.csv`` (claim, paper, evidence, holds, where), one row per statement."""
+    """Write ``claims.csv`` (claim, paper, evidence, verdict, where), one row per statement."""
     from ..audit.claims import CLAIM_COLUMNS, check_all
 
     records = [read_json(p) for p in summaries]
