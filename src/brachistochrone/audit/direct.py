@@ -17,6 +17,7 @@ import numpy as np
 
 from ..core import tolerances as tol
 from ..core.params import Params
+from ..core.verdicts import verdict
 from ..symbolic.export import state_equations_on
 from .collocation import MeshRefinement, MinTimeProblem, control_work, refine
 
@@ -76,7 +77,9 @@ def solve_direct(E0: float, params: Params | None = None, **options) -> MeshRefi
     return refine(disk_problem(E0, params), **options)
 
 
-#: Columns of the mesh-refinement table of one direct solve (one row per level).
+#: Columns of the mesh-refinement table of one direct solve (one row per level). The wall time
+#: of a level is not among them: it differs between two runs of the same configuration, so it
+#: goes to the job's log (and the benchmarks), never into an artifact.
 MESH_COLUMNS = (
     "level",
     "intervals",
@@ -85,14 +88,15 @@ MESH_COLUMNS = (
     "max_error",
     "status",
     "iterations",
-    "seconds",
 )
 
 
 def record(
-    case: str, E0: float, params: Params, problem: MinTimeProblem, run: MeshRefinement, seconds
+    case: str, E0: float, params: Params, problem: MinTimeProblem, run: MeshRefinement
 ) -> dict:
-    """JSON-ready record of one direct solve: its t_f, start and end, and what the controls do."""
+    """JSON-ready record of one direct solve: its t_f, start and end, and what the controls do.
+
+    No wall time (it would make the same configuration give other bytes): see the job log."""
     sol = run.solution
     p0 = sol.x[4:, 0]
     R2p3 = params.R**2 * p0[2] ** 2
@@ -106,7 +110,6 @@ def record(
         "message": run.message,
         "levels": len(run.levels),
         "intervals": sol.n_intervals,
-        "seconds": seconds,
         "p_initial": [float(v) for v in p0],
         "spin_share_initial": float(R2p3 / (p0[0] ** 2 + p0[1] ** 2 + R2p3)),
         "p_final": [float(v) for v in sol.x[4:, -1]],
@@ -118,7 +121,11 @@ def record(
     }
 
 
-#: Columns of ``direct_vs_indirect.csv``, one row per model and case.
+#: Columns of ``direct_vs_indirect.csv``, one row per model and case. ``verdict``
+#: (:mod:`brachistochrone.core.verdicts`): whether the direct t_f equals the indirect one
+#: within ``DIRECT_AGREE_TOL``; ``outcome``: which way it differs (``agrees``,
+#: ``direct shorter``, ``direct longer``); ``mesh_verdict``: whether the direct t_f converged
+#: under mesh refinement.
 COMPARE_COLUMNS = (
     "model",
     "case",
@@ -142,11 +149,11 @@ COMPARE_COLUMNS = (
     "max_abs_control",
     "first_interval",
     "tf_impulsive_limit",
-    "converged",
+    "mesh_verdict",
     "levels",
     "intervals",
-    "seconds",
     "verdict",
+    "outcome",
 )
 
 
@@ -166,14 +173,14 @@ def compare(direct: dict, indirect: dict, initial: dict, compiled) -> list:
     pf_ind = [float(indirect[f"{q}_{model}"]) for q in ("p1f", "p2f", "p3f")]
     diff = d["tf"] - tf_ind
     if abs(diff) <= tol.DIRECT_AGREE_TOL:
-        verdict, limit = "agrees", math.nan
+        outcome, limit = "agrees", math.nan
     elif diff < 0:
-        verdict = "direct shorter"
+        outcome = "direct shorter"
         params = Params(**d["params"])
         weight = invariant_weight_value(model, params.physical)
         limit = impulsive_infimum(d["E0"], params, compiled, (*pf_ind, tf_ind), weight)
     else:
-        verdict, limit = "direct longer", math.nan
+        outcome, limit = "direct longer", math.nan
     return [
         model,
         d["case"],
@@ -191,9 +198,9 @@ def compare(direct: dict, indirect: dict, initial: dict, compiled) -> list:
         d["max_abs_control"],
         d["first_interval"],
         limit,
-        d["converged"],
+        verdict(d["converged"]),
         d["levels"],
         d["intervals"],
-        d["seconds"],
-        verdict,
+        verdict(outcome == "agrees"),
+        outcome,
     ]

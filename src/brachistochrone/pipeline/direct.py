@@ -15,7 +15,8 @@ from ..core.params import from_sections
 def direct_solve(*, case, variant, physical, boundary, record, mesh, critical=None) -> None:
     """Solve one case by the direct method with mesh refinement; write its record and table.
 
-    Each refinement level is printed as it is solved (the rule's log)."""
+    Each refinement level is printed as it is solved, and the wall time at the end: the rule's
+    log holds the run times, the artifacts do not (same configuration, same bytes)."""
     from ..audit import direct
 
     params = from_sections(variant, physical, boundary)
@@ -24,11 +25,11 @@ def direct_solve(*, case, variant, physical, boundary, record, mesh, critical=No
     start = time.perf_counter()
     run = direct.refine(problem, progress=lambda row: print(row, flush=True))
     seconds = time.perf_counter() - start
-    print(run.message)
+    print(f"{params.model} E0={case}: {run.message}; wall time {seconds:.1f} s")
     write_table(
         mesh, direct.MESH_COLUMNS, [[r[c] for c in direct.MESH_COLUMNS] for r in run.levels]
     )
-    write_json(direct.record(case, E0, params, problem, run, seconds), record)
+    write_json(direct.record(case, E0, params, problem, run), record)
 
 
 def _rows(path) -> list[dict]:
