@@ -81,6 +81,7 @@ rule replication_report:
         captions=REPORT_CAPTIONS,
     output:
         report=REPLICATION,
+        numbers=f"{RESULTS}/replication_numbers.json",
     log:
         f"{RESULTS}/logs/replication_report.log",
     conda:

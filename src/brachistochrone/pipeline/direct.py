@@ -56,8 +56,9 @@ def direct_compare(*, records, variants, transversality, codes, comparison) -> N
     write_table(comparison, direct.COMPARE_COLUMNS, rows)
 
 
-def replication_report(*, figures, captions, report, **inputs) -> None:
-    """Write ``REPLICATION.md``; fails on a missing number (``MissingNumber``)."""
+def replication_report(*, figures, captions, report, numbers, **inputs) -> None:
+    """Write ``REPLICATION.md`` and the numbers it states (``numbers``, JSON); fails on a
+    missing number (``MissingNumber``) and then writes neither."""
     from ..reporting.replication import write_report
 
-    write_report(inputs, list(figures), list(captions), report)
+    write_report(inputs, list(figures), list(captions), report, numbers)

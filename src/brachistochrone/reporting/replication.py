@@ -1,9 +1,23 @@
-"""The replication report ``REPLICATION.md``, written from the pipeline's results only.
+"""The replication report ``REPLICATION.md``: numbers read from the pipeline's results, prose
+from a template.
 
-Every number in the report is read from an artifact and the artifact is named next to it.
-A number that is missing (absent file, column, row or key, an empty cell, or NaN where a value
-is required) raises :class:`MissingNumber` naming the file and the key: the report is never
-written with a stale, empty or invented sentence.
+Two steps, kept apart (prose apart from numbers):
+
+1. :func:`collect_numbers` reads the input artifacts (:data:`INPUTS`, the figures and their
+   captions) and computes every number the report states into one JSON-ready dict, written
+   next to the report as ``results/replication_numbers.json``. A number that is missing
+   (absent file, column, row or key, an empty cell, NaN where a value is required, a verdict
+   cell that is not a verdict word) raises :class:`MissingNumber` naming the file and the key.
+2. :func:`render` fills the Jinja2 template ``templates/REPLICATION.md.j2`` (all the prose)
+   from those numbers. Numbers are stored at full precision and formatted in the template by
+   the filters of :data:`FILTERS`, so the precision of a printed number sits next to the
+   sentence printing it and the numbers file stays usable as data. Undefined names fail
+   (``StrictUndefined``), and every ``{{ value }}`` passes :func:`_finalize`, which refuses
+   ``None``, empty text and any float not formatted by a filter: no sentence is written with
+   an empty, missing or unformatted value.
+
+:func:`write_report` does both and writes the two files only when both steps succeed. The
+output depends on the inputs only (no clock, no machine): the same results give the same bytes.
 """
 
 from __future__ import annotations
@@ -14,6 +28,13 @@ import math
 from pathlib import Path
 
 import numpy as np
+
+from ..core import verdicts
+
+#: The template holding the report's prose, next to this module (a source of the report rule:
+#: see :mod:`brachistochrone.pipeline.deps`).
+PACKAGE_DATA = ("templates/REPLICATION.md.j2",)
+TEMPLATE = Path(__file__).parent / PACKAGE_DATA[0]
 
 #: Inputs of :func:`write_report`, by key: what each artifact is.
 INPUTS = {
@@ -27,9 +48,25 @@ INPUTS = {
     "sweep": "the energy sweep",
 }
 
+#: The two models, in the order the report lists them.
+MODEL_ORDER = ("as_printed", "consistent")
+#: Quantities of the sweep whose monotone ranges the report states: column -> printed name.
+SWEEP_TRENDS = {
+    "tf": "t_f",
+    "p1f": "p1(t_f)",
+    "p2f": "p2(t_f)",
+    "p3f": "p3(t_f)",
+    "min_F_N": "min_t F_N",
+}
+#: Descriptive outcome of a direct solve whose t_f is below the indirect one.
+SHORTER = "direct shorter"
+
 
 class MissingNumber(ValueError):
     """A number the report needs is not in its input; the message names file and key."""
+
+
+# -- reading the inputs, checked -------------------------------------------------------------
 
 
 class Table:
@@ -60,10 +97,27 @@ class Table:
         return value
 
     def number(self, row: dict, key: str, allow_nan: bool = False) -> float:
-        value = float(self.text(row, key))
+        text = self.text(row, key)
+        try:
+            value = float(text)
+        except ValueError:
+            raise MissingNumber(f"{self.path}: column {key!r} is {text!r}, not a number") from None
         if math.isnan(value) and not allow_nan:
             raise MissingNumber(f"{self.path}: column {key!r} is NaN in row {row}")
         return value
+
+    def integer(self, row: dict, key: str) -> int:
+        value = self.number(row, key)
+        if value != int(value):
+            raise MissingNumber(f"{self.path}: column {key!r} is {value!r}, not a count")
+        return int(value)
+
+    def verdict(self, row: dict, key: str = "verdict") -> str:
+        word = self.text(row, key)
+        try:
+            return verdicts.check(word, f"{self.path}: column {key!r}")
+        except ValueError as exc:
+            raise MissingNumber(str(exc)) from None
 
     def column(self, key: str) -> list[float]:
         return [self.number(r, key) for r in self.rows]
@@ -86,197 +140,239 @@ def _get(data: dict, key: str, path) -> float:
 
 def _caption(path) -> str:
     """First sentence (the bold title) of a report caption file."""
+    if not Path(path).is_file():
+        raise MissingNumber(f"{path}: caption file missing")
     text = Path(path).read_text().strip()
     if not text:
         raise MissingNumber(f"{path}: empty caption")
     return text.split("**")[1] if text.startswith("**") else text.split(". ")[0]
 
 
-def _bool(text: str) -> bool:
-    return text.strip().lower() in ("true", "yes", "1", "passed")
+def _span(values) -> dict:
+    """``{"min": ..., "max": ...}`` of a non-empty sequence of floats."""
+    return {"min": float(min(values)), "max": float(max(values))}
 
 
-def write_report(inputs: dict, figures: list, captions: list, out) -> None:
-    """Write ``REPLICATION.md`` from ``inputs`` (keys of :data:`INPUTS`) and the figure PNGs
-    with their caption files (same order)."""
+def _counts(words) -> dict:
+    return verdicts.count(words)
+
+
+# -- the numbers -----------------------------------------------------------------------------
+
+
+def collect_numbers(inputs: dict, figures: list, captions: list) -> dict:
+    """Every number (and every text cell) the report states, JSON-ready, from the artifacts.
+
+    Parameters
+    ----------
+    inputs : dict
+        Paths by the keys of :data:`INPUTS`.
+    figures, captions : list
+        The figure PNGs and their caption files, in the same order.
+
+    Returns
+    -------
+    dict
+        One entry per section of the report (``table1``, ``figures``, ``variants``,
+        ``transversality``, ``direct``, ``claims``, ``sweep``, ``units``), plus ``sources``
+        (the input paths) and ``verdict_words``. Floats are finite and at full precision.
+
+    Raises
+    ------
+    MissingNumber
+        Naming the file and the key of the first number that is missing.
+    """
     missing = [k for k in INPUTS if k not in inputs]
     if missing:
         raise MissingNumber(f"report inputs missing: {', '.join(missing)}")
     if len(figures) != len(captions):
         raise MissingNumber("report: one caption per figure is needed")
-    lines = ["# Replication report", ""]
-    lines += [
-        "Generated by the `replication_report` rule from the artifacts named in each section;",
-        "nothing here is typed by hand. The paper's printed numbers are used for comparison only.",
-        "",
+    table1 = Table(inputs["table1_vs_paper"])
+    sweep = Table(inputs["sweep"])
+    numbers = {
+        "sources": {key: str(inputs[key]) for key in INPUTS},
+        "verdict_words": list(verdicts.VERDICTS),
+        "table1": _table1(table1),
+        "figures": _figures(figures, captions),
+        "variants": _variants(inputs),
+        "transversality": _transversality(Table(inputs["transversality"])),
+        "direct": _direct(Table(inputs["direct"])),
+        "claims": _claims(Table(inputs["claims"])),
+        "sweep": _sweep(sweep),
+        "units": _units(inputs, table1, sweep),
+    }
+    _require_finite(numbers, "numbers")
+    return numbers
+
+
+def _table1(t: Table) -> dict:
+    cells = [
+        {
+            "case": t.text(r, "case"),
+            "cell": t.text(r, "cell"),
+            "paper": t.text(r, "paper"),
+            "regenerated": t.number(r, "regenerated"),
+            "last_digit_units": t.number(r, "last_digit_units"),
+            "verdict": t.verdict(r),
+        }
+        for r in t.rows
     ]
-    lines += _table1_section(inputs)
-    lines += _figures_section(figures, captions)
-    lines += _variants_section(inputs)
-    lines += _transversality_section(inputs)
-    lines += _direct_section(inputs)
-    lines += _claims_section(inputs)
-    lines += _sweep_section(inputs)
-    lines += _units_section(inputs)
-    Path(out).write_text("\n".join(lines) + "\n")
+    worst = max(cells, key=lambda c: abs(c["last_digit_units"]))
+    return {
+        "source": t.path,
+        "cells": cells,
+        "count": len(cells),
+        "verdicts": _counts(c["verdict"] for c in cells),
+        "worst": {k: worst[k] for k in ("case", "cell", "last_digit_units")},
+    }
 
 
-def _table1_section(inputs) -> list[str]:
-    t = Table(inputs["table1_vs_paper"])
-    n_pass = sum(t.text(r, "verdict") == "PASSED" for r in t.rows)
-    worst = max(t.rows, key=lambda r: abs(t.number(r, "last_digit_units")))
-    lines = [
-        "## Table 1, cell by cell",
-        "",
-        f"{n_pass} of {len(t.rows)} printed cells reproduced within one unit of the last "
-        f"printed digit; the largest deviation is {t.number(worst, 'last_digit_units'):+.3f} "
-        f"units (case {t.text(worst, 'case')}, {t.text(worst, 'cell')}). "
-        f"Source: `{t.path}`.",
-        "",
-        "| case | cell | paper | regenerated | last-digit units | verdict |",
-        "|---|---|---:|---:|---:|---|",
-    ]
-    for r in t.rows:
-        lines.append(
-            f"| {t.text(r, 'case')} | {t.text(r, 'cell')} | {t.text(r, 'paper')} | "
-            f"{t.number(r, 'regenerated'):.9g} | {t.number(r, 'last_digit_units'):+.3f} | "
-            f"{t.text(r, 'verdict')} |"
-        )
-    return lines + [""]
-
-
-def _figures_section(figures, captions) -> list[str]:
-    lines = ["## Figures", ""]
-    if not figures:
-        return lines + ["No figure was an input of this report.", ""]
-    lines += ["| figure | what it shows |", "|---|---|"]
+def _figures(figures, captions) -> list:
+    rows = []
     for fig, cap in zip(figures, captions, strict=True):
         if not Path(fig).is_file() or Path(fig).stat().st_size == 0:
             raise MissingNumber(f"{fig}: figure missing or empty")
-        lines.append(f"| `{fig}` | {_caption(cap)} |")
-    return lines + [""]
+        rows.append({"path": str(fig), "caption": _caption(cap)})
+    return rows
 
 
-def _variants_section(inputs) -> list[str]:
+def _variants(inputs) -> dict:
     v = Table(inputs["variants"])
     crit = _json(inputs["critical"])
     crit_v = _json(inputs["critical_variant"])
-    rel = v.column("tf_rel_diff")
-    lines = [
-        "## The missing R^2 in eq. (18) and its effect",
-        "",
-        "Eq. (18) divides the control moment by (M + 2m) where the kinetic energy (4) implies "
-        "(M + 2m) R^2. The `consistent` variant restores it (same automated derivation). "
-        f"With R = {_get(crit['params'], 'R', inputs['critical'])} m its t_f is shorter by "
-        f"{-max(rel) * 100:.2f} % to {-min(rel) * 100:.2f} % over the cases "
-        f"(source: `{v.path}`):",
-        "",
-        "| case | E0 [J] | t_f as printed [s] | t_f consistent [s] | relative difference |",
-        "|---|---:|---:|---:|---:|",
+    rows = [
+        {
+            "case": v.text(r, "case"),
+            "E0": v.number(r, "E0"),
+            "tf_as_printed": v.number(r, "tf_as_printed"),
+            "tf_consistent": v.number(r, "tf_consistent"),
+            "tf_rel_diff": v.number(r, "tf_rel_diff"),
+        }
+        for r in v.rows
     ]
-    for r in v.rows:
-        lines.append(
-            f"| {v.text(r, 'case')} | {v.number(r, 'E0'):.9g} | "
-            f"{v.number(r, 'tf_as_printed'):.6f} | {v.number(r, 'tf_consistent'):.6f} | "
-            f"{v.number(r, 'tf_rel_diff') * 100:+.2f} % |"
-        )
-    lines += [
-        "",
-        f"Critical energy (min_t F_N = 0): {_get(crit, 'E0c', inputs['critical']):.7f} J as "
-        f"printed (`{inputs['critical']}`), {_get(crit_v, 'E0c', inputs['critical_variant']):.7f}"
-        f" J consistent (`{inputs['critical_variant']}`).",
-        "",
-    ]
-    return lines
+    params = _get(crit, "params", inputs["critical"])
+    return {
+        "source": v.path,
+        "R": _get(params, "R", inputs["critical"]),
+        "rows": rows,
+        # the consistent model's t_f is shorter by this fraction of the printed one's
+        "tf_shorter": _span([-r["tf_rel_diff"] for r in rows]),
+        "E0c": {
+            "as_printed": _get(crit, "E0c", inputs["critical"]),
+            "consistent": _get(crit_v, "E0c", inputs["critical_variant"]),
+        },
+        "E0c_source": {
+            "as_printed": str(inputs["critical"]),
+            "consistent": str(inputs["critical_variant"]),
+        },
+    }
 
 
-def _transversality_section(inputs) -> list[str]:
-    t = Table(inputs["transversality"])
-    lines = ["## Transversality at t0 (eqs. 28-34)", ""]
-    for model in ("as_printed", "consistent"):
+def _transversality(t: Table) -> dict:
+    models = []
+    for model in MODEL_ORDER:
         rows = t.where(model=model)
-        holds = sum(_bool(t.text(r, "holds")) for r in rows)
-        angles = [t.number(r, "angle_deg") for r in rows]
-        rates = [t.number(r, "tf_rate_tangential") for r in rows]
-        ratio = [t.number(r, "claim34_ratio_1") for r in rows]
-        lines.append(
-            f"- `{model}`: v(0) is parallel to grad_p E (claim 34 holds) in {holds} of "
-            f"{len(rows)} cases; angle between them {min(angles):.3g} to {max(angles):.3g} "
-            f"degrees; tangential part of v(0), the first-order rate at which t_f could drop "
-            f"by turning the initial velocity, {min(rates):.3g} to {max(rates):.3g} s per m/s; "
-            f"v1 over the value claimed in (34): {min(ratio):.6g} to {max(ratio):.6g}."
+        words = [t.verdict(r) for r in rows]
+        models.append(
+            {
+                "model": model,
+                "cases": len(rows),
+                "verdicts": _counts(words),
+                "angle_deg": _span([t.number(r, "angle_deg") for r in rows]),
+                "tf_rate_tangential": _span([t.number(r, "tf_rate_tangential") for r in rows]),
+                "claim34_ratio_1": _span([t.number(r, "claim34_ratio_1") for r in rows]),
+            }
         )
-    lines += [
-        "",
-        "On the singular surface H^a = 0 gives v proportional to (p1, p2, c p3) with c the "
-        "weight of the quadratic form the controls conserve (c = R^2 consistent, c = 1 as "
-        "printed), while eq. (33) needs v proportional to (p1, p2, R^2 p3): so the claim holds "
-        "identically in the consistent model and fails by the factor R^2 as printed. "
-        f"Source: `{t.path}`.",
-        "",
-    ]
-    return lines
+    return {"source": t.path, "models": models}
 
 
-def _direct_section(inputs) -> list[str]:
-    d = Table(inputs["direct"])
-    lines = [
-        "## Independent direct method (Radau collocation + IPOPT, no costates)",
-        "",
-        "| model | case | t_f direct [s] | t_f indirect [s] | difference [s] | verdict | "
-        "mesh levels / intervals | t_f converged | run time [s] |",
-        "|---|---|---:|---:|---:|---|---|---|---:|",
-    ]
+def _direct(d: Table) -> dict:
+    rows, shorter = [], []
     for r in d.rows:
-        lines.append(
-            f"| {d.text(r, 'model')} | {d.text(r, 'case')} | {d.number(r, 'tf_direct'):.8f} | "
-            f"{d.number(r, 'tf_indirect'):.8f} | {d.number(r, 'tf_diff'):+.2e} | "
-            f"{d.text(r, 'verdict')} | {d.text(r, 'levels')} / {d.text(r, 'intervals')} | "
-            f"{d.text(r, 'converged')} | {d.number(r, 'seconds'):.1f} |"
-        )
-    shorter = [r for r in d.rows if d.text(r, "verdict") == "direct shorter"]
-    lines.append("")
-    if shorter:
-        lines.append(
-            "Where the direct method is shorter, it starts in pure spin and turns the velocity "
-            "impulsively in the first mesh interval: the controls of eq. (18) as printed "
-            "conserve |p|^2, not the energy (12), so spin converted into translation raises "
-            "the energy."
-        )
-        lines += [
-            "",
-            "| model | case | spin share of E at t=0 | E after first interval [J] | "
-            "control work [J] | first interval [s] | t_f impulsive limit [s] | "
-            "direct - limit [s] |",
-            "|---|---|---:|---:|---:|---:|---:|---:|",
-        ]
-        for r in shorter:
+        row = {
+            "model": d.text(r, "model"),
+            "case": d.text(r, "case"),
+            "tf_direct": d.number(r, "tf_direct"),
+            "tf_indirect": d.number(r, "tf_indirect"),
+            "tf_diff": d.number(r, "tf_diff"),
+            "tf_rel_diff": d.number(r, "tf_rel_diff"),
+            "verdict": d.verdict(r),
+            "outcome": d.text(r, "outcome"),
+            "levels": d.integer(r, "levels"),
+            "intervals": d.integer(r, "intervals"),
+            "mesh_verdict": d.verdict(r, "mesh_verdict"),
+        }
+        rows.append(row)
+        if row["outcome"] == SHORTER:
             limit = d.number(r, "tf_impulsive_limit")
-            lines.append(
-                f"| {d.text(r, 'model')} | {d.text(r, 'case')} | "
-                f"{d.number(r, 'spin_share_initial'):.6f} | "
-                f"{d.number(r, 'energy_after_first_interval'):.4g} | "
-                f"{d.number(r, 'control_work'):.4g} | {d.number(r, 'first_interval'):.3g} | "
-                f"{limit:.8f} | {d.number(r, 'tf_direct') - limit:+.2e} |"
+            shorter.append(
+                {
+                    "model": row["model"],
+                    "case": row["case"],
+                    "spin_share_initial": d.number(r, "spin_share_initial"),
+                    "energy_after_first_interval": d.number(r, "energy_after_first_interval"),
+                    "control_work": d.number(r, "control_work"),
+                    "first_interval": d.number(r, "first_interval"),
+                    "tf_impulsive_limit": limit,
+                    "tf_above_limit": row["tf_direct"] - limit,
+                }
             )
-    lines += ["", f"Source: `{d.path}` and the mesh tables `direct/<model>/E0=<case>_mesh.csv`."]
-    return lines + [""]
-
-
-def _claims_section(inputs) -> list[str]:
-    c = Table(inputs["claims"])
-    lines = [
-        "## The paper's textual claims",
-        "",
-        "| claim | holds | where | evidence |",
-        "|---|---|---|---|",
-    ]
-    for r in c.rows:
-        lines.append(
-            f"| {c.text(r, 'claim')} | {c.text(r, 'holds')} | {r.get('where') or '-'} | "
-            f"{c.text(r, 'evidence')} |"
+    by_model = []
+    for model in MODEL_ORDER:
+        mine = [r for r in rows if r["model"] == model]
+        if not mine:
+            continue
+        short = [r for r in mine if r["outcome"] == SHORTER]
+        by_model.append(
+            {
+                "model": model,
+                "cases": len(mine),
+                "verdicts": _counts(r["verdict"] for r in mine),
+                "mesh_verdicts": _counts(r["mesh_verdict"] for r in mine),
+                "outcomes": {o: sum(r["outcome"] == o for r in mine) for o in _outcomes(mine)},
+                "max_abs_tf_diff": max(abs(r["tf_diff"]) for r in mine),
+                "shorter": len(short),
+                # by how much the direct t_f is below the indirect one, where it is
+                "shorter_by": _span([-r["tf_diff"] for r in short]) if short else None,
+                "shorter_by_rel": _span([-r["tf_rel_diff"] for r in short]) if short else None,
+                "control_work": (
+                    _span([s["control_work"] for s in shorter if s["model"] == model])
+                    if short
+                    else None
+                ),
+            }
         )
-    return lines + ["", f"Source: `{c.path}`.", ""]
+    return {
+        "source": d.path,
+        "mesh_tables": str(Path(d.path).parent / "direct" / "<model>" / "E0=<case>_mesh.csv"),
+        "rows": rows,
+        "shorter": shorter,
+        "models": by_model,
+        "max_tf_above_limit": max((s["tf_above_limit"] for s in shorter), default=None),
+    }
+
+
+def _outcomes(rows) -> list[str]:
+    """The outcomes present, in order of first appearance."""
+    return list(dict.fromkeys(r["outcome"] for r in rows))
+
+
+def _claims(c: Table) -> dict:
+    rows = [
+        {
+            "claim": c.text(r, "claim"),
+            "verdict": c.verdict(r),
+            "where": r.get("where") or "",
+            "evidence": c.text(r, "evidence"),
+        }
+        for r in c.rows
+    ]
+    return {
+        "source": c.path,
+        "rows": rows,
+        "count": len(rows),
+        "verdicts": _counts(r["verdict"] for r in rows),
+    }
 
 
 def monotone_ranges(E0, values) -> list[tuple]:
@@ -291,69 +387,195 @@ def monotone_ranges(E0, values) -> list[tuple]:
     return ranges
 
 
-def _ranges(E0, values) -> str:
-    parts = []
-    for lo, hi, sign in monotone_ranges(E0, values):
-        trend = {1: "rises", -1: "falls", 0: "is flat"}[sign]
-        parts.append(f"{trend} on [{lo:.4g}, {hi:.4g}] J")
-    return ", ".join(parts)
+TRENDS = {1: "rises", -1: "falls", 0: "is flat"}
 
 
-def _sweep_section(inputs) -> list[str]:
-    s = Table(inputs["sweep"])
+def _sweep(s: Table) -> dict:
     E0 = s.column("E0")
-    lines = [
-        "## Energy sweep (what the seven rows sample)",
-        "",
-        f"{len(E0)} energies from {E0[0]:.4g} J to {E0[-1]:.7g} J (source: `{s.path}`):",
-        "",
-    ]
-    for key, name in (
-        ("tf", "t_f"),
-        ("p1f", "p1(t_f)"),
-        ("p2f", "p2(t_f)"),
-        ("p3f", "p3(t_f)"),
-        ("min_F_N", "min_t F_N"),
-    ):
-        lines.append(f"- {name} {_ranges(E0, s.column(key))}.")
+    if len(E0) < 2:
+        raise MissingNumber(f"{s.path}: fewer than two energies")
+    trends = []
+    for key, name in SWEEP_TRENDS.items():
+        ranges = [
+            {"low": lo, "high": hi, "trend": TRENDS[sign]}
+            for lo, hi, sign in monotone_ranges(E0, s.column(key))
+        ]
+        trends.append({"quantity": name, "ranges": ranges})
     mu = [s.number(r, "max_friction", allow_nan=True) for r in s.rows]
     finite = [m for m in mu if math.isfinite(m)]
     if not finite:
         raise MissingNumber(f"{s.path}: no finite max_friction")
-    unbounded = sum(not math.isfinite(m) for m in mu)
-    lines.append(
-        f"- max_t |F_T|/F_N ranges from {min(finite):.4g} to {max(finite):.4g} on the grid "
-        f"below the critical energy, and is unbounded at it ({unbounded} grid point(s) with "
-        "F_N reaching zero)."
-    )
-    return lines + [""]
+    falls = [r for r in trends[-1]["ranges"] if r["trend"] == "falls"]
+    return {
+        "source": s.path,
+        "points": len(E0),
+        "E0_low": E0[0],
+        "E0_high": E0[-1],
+        "trends": trends,
+        "reaction_falls": falls,
+        "max_friction": _span(finite),
+        "unbounded_points": sum(not math.isfinite(m) for m in mu),
+    }
 
 
-def _units_section(inputs) -> list[str]:
+def _units(inputs, t: Table, s: Table) -> dict:
     crit = _json(inputs["critical"])
-    s = Table(inputs["sweep"])
+    E0c = _get(crit, "E0c", inputs["critical"])
+    k = _get(_get(crit, "params", inputs["critical"]), "k", inputs["critical"])
     last, before = s.rows[-1], s.rows[-2]
     slope = (s.number(last, "tf") - s.number(before, "tf")) / (
         s.number(last, "E0") - s.number(before, "E0")
     )
-    t = Table(inputs["table1_vs_paper"])
     row7 = t.where(case="critical")
-    e_row = t.one(case="critical", cell="E0")
-    worst = max(abs(t.number(r, "last_digit_units")) for r in row7)
-    k = _get(crit["params"], "k", inputs["critical"])
-    return [
-        "## Units and the energy of row 7",
-        "",
-        f"- k: eq. (40) prints k = {k:g} 1/s, but m = m0 - k t (eq. 1) makes k a mass rate; "
-        f"the replication uses k = {k:g} kg/s, with which Table 1 reproduces as above.",
-        f"- Row 7 is printed at E0 = {t.text(e_row, 'paper')} J. The computed critical energy "
-        f"is {_get(crit, 'E0c', inputs['critical']):.7f} J (`{inputs['critical']}`); solved "
-        f"there, every cell of row 7 is within {worst:.3f} units of the printed last digit. "
-        f"The printed digits cannot tell E0c from {t.text(e_row, 'paper')} J: near E0c "
-        f"dt_f/dE0 = {slope:.4g} s/J (`{s.path}`), so the difference of "
-        f"{float(t.text(e_row, 'paper')) - _get(crit, 'E0c', inputs['critical']):.3g} J moves "
-        f"t_f by {abs(slope * (float(t.text(e_row, 'paper')) - crit['E0c'])):.2g} s, a fraction "
-        "of the last printed digit: row 7 was computed at the critical energy, to the "
-        "precision printed.",
-        "",
-    ]
+    printed = t.text(t.one(case="critical", cell="E0"), "paper")
+    try:
+        difference = float(printed) - E0c
+    except ValueError:
+        raise MissingNumber(f"{t.path}: printed E0 of row 7 is {printed!r}") from None
+    return {
+        "k": k,
+        "row7_printed_E0": printed,
+        "E0c": E0c,
+        "row7_worst_units": max(abs(t.number(r, "last_digit_units")) for r in row7),
+        "dtf_dE0": slope,
+        "E0_difference": difference,
+        "tf_shift": abs(slope * difference),
+    }
+
+
+def _require_finite(value, where: str) -> None:
+    """No NaN or infinity among the numbers (JSON has none, and the report prints none)."""
+    if isinstance(value, dict):
+        for key, item in value.items():
+            if item is not None:
+                _require_finite(item, f"{where}.{key}")
+    elif isinstance(value, list):
+        for i, item in enumerate(value):
+            _require_finite(item, f"{where}[{i}]")
+    elif isinstance(value, float) and not math.isfinite(value):
+        raise MissingNumber(f"report numbers: {where} is {value!r}")
+
+
+# -- the prose -------------------------------------------------------------------------------
+
+
+def _number(value, name: str) -> float:
+    """The float a formatting filter prints; anything else is a template error."""
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise ValueError(f"report template: filter {name!r} got {value!r}, not a number")
+    if not math.isfinite(value):
+        raise ValueError(f"report template: filter {name!r} got {value!r}")
+    return float(value)
+
+
+def fixed(value, digits: int) -> str:
+    """``digits`` decimals: ``fixed(0.8721, 6) -> "0.872100"``."""
+    return f"{_number(value, 'fixed'):.{digits}f}"
+
+
+def signed(value, digits: int) -> str:
+    """``digits`` decimals with a sign: ``signed(0.427, 3) -> "+0.427"``."""
+    return f"{_number(value, 'signed'):+.{digits}f}"
+
+
+def sig(value, digits: int) -> str:
+    """``digits`` significant digits (``g``): ``sig(203.3218828, 4) -> "203.3"``."""
+    return f"{_number(value, 'sig'):.{digits}g}"
+
+
+def sci(value, digits: int, sign: bool = True) -> str:
+    """Scientific notation, signed unless ``sign=False``: ``sci(2.33e-8, 2) -> "+2.33e-08"``."""
+    number = _number(value, "sci")
+    return f"{number:+.{digits}e}" if sign else f"{number:.{digits}e}"
+
+
+def pct(value, digits: int, sign: bool = False) -> str:
+    """A fraction as per cent: ``pct(-0.2317, 2, sign=True) -> "-23.17 %"``."""
+    percent = 100 * _number(value, "pct")
+    return f"{percent:+.{digits}f} %" if sign else f"{percent:.{digits}f} %"
+
+
+def cell(value) -> str:
+    """Text for a Markdown table cell: ``|`` escaped (claims quote ``|F_T|/F_N``)."""
+    if not isinstance(value, str):
+        raise ValueError(f"report template: filter 'cell' got {value!r}, not text")
+    return value.replace("|", r"\|")
+
+
+#: The formatting filters the template uses, by name.
+FILTERS = {"fixed": fixed, "signed": signed, "sig": sig, "sci": sci, "pct": pct, "cell": cell}
+
+
+def _finalize(value):
+    """Every ``{{ value }}``: text that is not empty or a count; a float must have been
+    formatted by a filter (its precision is a decision of the template, not of ``str``)."""
+    if value is None or isinstance(value, (bool, float, dict, list)):
+        raise ValueError(f"report template: {value!r} printed as is (format numbers with a filter)")
+    if isinstance(value, str) and not value.strip():
+        raise ValueError("report template: an empty value")
+    return value
+
+
+def environment():
+    """The Jinja2 environment of the report: strict, no escaping (Markdown), filters."""
+    import jinja2
+
+    env = jinja2.Environment(
+        loader=jinja2.FileSystemLoader(str(TEMPLATE.parent)),
+        undefined=jinja2.StrictUndefined,
+        autoescape=False,
+        trim_blocks=True,
+        lstrip_blocks=True,
+        keep_trailing_newline=True,
+        finalize=_finalize,
+    )
+    env.filters.update(FILTERS)
+    return env
+
+
+#: Starts of the Markdown lines that begin a block (a heading, a table row, a list item).
+BLOCK_STARTS = ("#", "|", "- ")
+
+
+def unwrap(text: str) -> str:
+    """Join the wrapped lines of each paragraph and list item into one line.
+
+    The template wraps its prose at 100 columns to be read and reviewed; where a value's width
+    varies, the wrapped output would be ragged. Markdown renders both the same, so each
+    paragraph and each list item becomes one line: a line continues the one before unless
+    either is blank, or it (without its indent) starts a block (:data:`BLOCK_STARTS`), or the
+    one before is a heading or a table row.
+    """
+    out: list[str] = []
+    for line in text.split("\n"):
+        body = line.lstrip()
+        previous = out[-1].lstrip() if out else ""
+        continues = (
+            body
+            and previous
+            and not body.startswith(BLOCK_STARTS)
+            and not previous.startswith(("#", "|"))
+        )
+        if continues:
+            out[-1] = f"{out[-1]} {body}"
+        else:
+            out.append(line)
+    return "\n".join(out)
+
+
+def render(numbers: dict) -> str:
+    """The report's Markdown from :func:`collect_numbers`' dict (see :func:`unwrap`)."""
+    return unwrap(environment().get_template(TEMPLATE.name).render(**numbers))
+
+
+def write_report(inputs: dict, figures: list, captions: list, out, numbers_out=None) -> None:
+    """Write ``REPLICATION.md`` (``out``) from ``inputs`` (keys of :data:`INPUTS`) and the
+    figure PNGs with their caption files (same order); and, if ``numbers_out`` is given, the
+    numbers it states as JSON. Nothing is written unless both are complete."""
+    numbers = collect_numbers(inputs, figures, captions)
+    text = render(numbers)
+    if numbers_out is not None:
+        Path(numbers_out).write_text(
+            json.dumps(numbers, indent=2, sort_keys=True, allow_nan=False) + "\n"
+        )
+    Path(out).write_text(text)
