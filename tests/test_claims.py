@@ -3,8 +3,10 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
 from brachistochrone.audit import claims
+from brachistochrone.core import verdicts
 from brachistochrone.core.verdicts import FAILS, HOLDS, NOT_EVALUATED, VERDICTS
 
 
@@ -88,3 +90,15 @@ def test_check_all_rows_have_a_verdict():
     assert len(rows) == 11
     assert all(r.verdict in VERDICTS for r in rows)
     assert all(len(r.row()) == len(claims.CLAIM_COLUMNS) for r in rows)
+
+
+def test_verdict_words_are_one_closed_set():
+    """core.verdicts: a bool becomes holds/fails; a reader accepts those three words only."""
+    assert VERDICTS == ("holds", "fails", "not evaluated")
+    assert verdicts.verdict(True) == HOLDS and verdicts.verdict(np.bool_(False)) == FAILS
+    assert verdicts.passed(HOLDS) and not verdicts.passed(FAILS)
+    assert not verdicts.passed(NOT_EVALUATED)
+    for old in ("PASSED", "yes", "True", "agrees", ""):
+        with pytest.raises(ValueError, match=f"claims.csv: {old!r} is not a verdict"):
+            verdicts.check(old, "claims.csv")
+    assert verdicts.count([HOLDS, FAILS, HOLDS]) == {HOLDS: 2, FAILS: 1, NOT_EVALUATED: 0}

@@ -7,6 +7,7 @@ from pathlib import Path
 import pytest
 
 from brachistochrone.audit import table1 as table
+from brachistochrone.core.verdicts import FAILS, HOLDS
 
 PAPER = Path(__file__).resolve().parents[1] / "config" / "paper" / "table1.csv"
 
@@ -49,3 +50,18 @@ def test_formats_have_one_line_per_row():
     rows = [_row("10"), _row("30", E0=30.0)]
     assert len(table.format_markdown(rows).splitlines()) == 4
     assert table.format_latex(rows).count(r"\\") == 3
+
+
+def test_cell_verdicts_are_holds_or_fails():
+    """table1_vs_paper.csv and the job log state verdicts in the words of core.verdicts."""
+    paper = table.read_paper_table(PAPER)
+    near = table.compare([_row("10", tf=0.8721 + 0.9e-4)], paper)
+    far = table.compare([_row("10", tf=0.8721 + 1.1e-4)], paper)
+    assert [c.row()[-1] for c in near] == [HOLDS] * 4
+    assert far[0].row()[-1] == FAILS
+    assert len(far[0].row()) == len(table.COMPARISON_COLUMNS)
+    assert table.COMPARISON_COLUMNS[-1] == "verdict"
+    lines = table.verdict_lines(near + far).splitlines()
+    assert lines[0].startswith("E0=10: fails  tf=")  # one cell of the case fails
+    assert lines[-1] == "Table 1 cells: 7 holds, 1 fails"
+    assert table.verdict_lines(near).splitlines()[0].startswith("E0=10: holds  ")

@@ -153,10 +153,6 @@ def _span(values) -> dict:
     return {"min": float(min(values)), "max": float(max(values))}
 
 
-def _counts(words) -> dict:
-    return verdicts.count(words)
-
-
 # -- the numbers -----------------------------------------------------------------------------
 
 
@@ -222,7 +218,7 @@ def _table1(t: Table) -> dict:
         "source": t.path,
         "cells": cells,
         "count": len(cells),
-        "verdicts": _counts(c["verdict"] for c in cells),
+        "verdicts": verdicts.count(c["verdict"] for c in cells),
         "worst": {k: worst[k] for k in ("case", "cell", "last_digit_units")},
     }
 
@@ -277,7 +273,7 @@ def _transversality(t: Table) -> dict:
             {
                 "model": model,
                 "cases": len(rows),
-                "verdicts": _counts(words),
+                "verdicts": verdicts.count(words),
                 "angle_deg": _span([t.number(r, "angle_deg") for r in rows]),
                 "tf_rate_tangential": _span([t.number(r, "tf_rate_tangential") for r in rows]),
                 "claim34_ratio_1": _span([t.number(r, "claim34_ratio_1") for r in rows]),
@@ -327,8 +323,8 @@ def _direct(d: Table) -> dict:
             {
                 "model": model,
                 "cases": len(mine),
-                "verdicts": _counts(r["verdict"] for r in mine),
-                "mesh_verdicts": _counts(r["mesh_verdict"] for r in mine),
+                "verdicts": verdicts.count(r["verdict"] for r in mine),
+                "mesh_verdicts": verdicts.count(r["mesh_verdict"] for r in mine),
                 "outcomes": {o: sum(r["outcome"] == o for r in mine) for o in _outcomes(mine)},
                 "max_abs_tf_diff": max(abs(r["tf_diff"]) for r in mine),
                 "shorter": len(short),
@@ -371,7 +367,7 @@ def _claims(c: Table) -> dict:
         "source": c.path,
         "rows": rows,
         "count": len(rows),
-        "verdicts": _counts(r["verdict"] for r in rows),
+        "verdicts": verdicts.count(r["verdict"] for r in rows),
     }
 
 
