@@ -121,8 +121,8 @@ def test_report_states_the_numbers(inputs, tmp_path):
     assert "k = 0.4 kg/s" in text
     # the findings summarise the direct method's margin, relative and absolute
     flat = _flat(text)
-    assert "shorter in 1 of 1, by 0.12 to 0.12 s (13.6 % to 13.6 % of the indirect t_f)" in flat
-    assert "- fails: the friction coefficient |F_T|/F_N grows (nowhere)." in text
+    assert "shorter in 1 of 1, by 0.119 to 0.119 s (13.6 % to 13.6 % of the indirect t_f)" in flat
+    assert "- fails: the friction coefficient |F_T|/F_N grows; nowhere." in text
 
 
 def test_verdicts_are_the_words_of_core_verdicts(inputs, tmp_path):

@@ -61,4 +61,11 @@ def replication_report(*, figures, captions, report, numbers, **inputs) -> None:
     missing number (``MissingNumber``) and then writes neither."""
     from ..reporting.replication import write_report
 
-    write_report(inputs, list(figures), list(captions), report, numbers)
+    stated = write_report(inputs, list(figures), list(captions), report, numbers)
+    cells, claims = stated["table1"]["verdicts"], stated["claims"]["verdicts"]
+    print(
+        f"{report}: from {len(inputs)} artifacts and {len(figures)} figures\n"
+        f"{numbers}: the numbers it states\n"
+        f"Table 1 cells: {', '.join(f'{n} {word}' for word, n in cells.items())}\n"
+        f"claims: {', '.join(f'{n} {word}' for word, n in claims.items())}"
+    )

@@ -564,10 +564,11 @@ def render(numbers: dict) -> str:
     return unwrap(environment().get_template(TEMPLATE.name).render(**numbers))
 
 
-def write_report(inputs: dict, figures: list, captions: list, out, numbers_out=None) -> None:
+def write_report(inputs: dict, figures: list, captions: list, out, numbers_out=None) -> dict:
     """Write ``REPLICATION.md`` (``out``) from ``inputs`` (keys of :data:`INPUTS`) and the
     figure PNGs with their caption files (same order); and, if ``numbers_out`` is given, the
-    numbers it states as JSON. Nothing is written unless both are complete."""
+    numbers it states as JSON. Nothing is written unless both are complete. Returns the
+    numbers."""
     numbers = collect_numbers(inputs, figures, captions)
     text = render(numbers)
     if numbers_out is not None:
@@ -575,3 +576,4 @@ def write_report(inputs: dict, figures: list, captions: list, out, numbers_out=N
             json.dumps(numbers, indent=2, sort_keys=True, allow_nan=False) + "\n"
         )
     Path(out).write_text(text)
+    return numbers
