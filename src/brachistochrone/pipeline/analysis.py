@@ -13,6 +13,7 @@ def analysis(*, case, solution, code, grid: dict, reactions, kelley, centrodes, 
     Fails (raises) if Kelley's condition does not hold at every sample of the case.
     """
     from ..core.params import Params
+    from ..core.verdicts import verdict
     from ..numeric.compiled import load_model
     from ..postprocess.analysis import GridSettings, analyse
     from ..solving.solve import reconstruct
@@ -33,8 +34,8 @@ def analysis(*, case, solution, code, grid: dict, reactions, kelley, centrodes, 
         f"case E0={case}: {s['samples']} samples on [0, {s['tf']!r}] s\n"
         f"min F_N = {s['F_N_min']!r} N at t = {s['t_F_N_min']!r} s\n"
         f"max |F_T|/F_N = {s['mu_max']!r} at t = {s['t_mu_max']!r} s\n"
-        f"Kelley: positive definite = {k['positive_definite']}, min eigenvalue "
-        f"{k['eig_min']!r} at t = {k['t_eig_min']!r} s",
+        f"Kelley's condition (K positive definite): {verdict(k['positive_definite'])}, "
+        f"min eigenvalue {k['eig_min']!r} at t = {k['t_eig_min']!r} s",
     )
 
 
