@@ -52,7 +52,7 @@ def transversality(*, codes, solutions, trajectories, transversality) -> None:
         rows.append([row[c] for c in COLUMNS])
         print(
             f"model {params.model}, case {record['case']}: v(0) makes {row['angle_deg']:.3g} "
-            f"degrees with grad_p E (claim 34 {'holds' if row['holds'] else 'fails'})"
+            f"degrees with grad_p E (claim 34: {row['verdict']})"
         )
     write_table(transversality, COLUMNS, rows)
 

@@ -15,7 +15,8 @@ from ..core.params import from_sections
 def direct_solve(*, case, variant, physical, boundary, record, mesh, critical=None) -> None:
     """Solve one case by the direct method with mesh refinement; write its record and table.
 
-    Each refinement level is printed as it is solved (the rule's log)."""
+    Each refinement level is printed as it is solved, and the wall time at the end: the rule's
+    log holds the run times, the artifacts do not (same configuration, same bytes)."""
     from ..audit import direct
 
     params = from_sections(variant, physical, boundary)
@@ -34,11 +35,11 @@ def direct_solve(*, case, variant, physical, boundary, record, mesh, critical=No
     print(f"model {variant}, E0 = {E0!r} J: Radau collocation + IPOPT with mesh refinement")
     run = direct.refine(problem, progress=progress)
     seconds = time.perf_counter() - start
-    print(f"{run.message} ({seconds:.1f} s)")
+    print(f"{params.model} E0={case}: {run.message}; wall time {seconds:.1f} s")
     write_table(
         mesh, direct.MESH_COLUMNS, [[r[c] for c in direct.MESH_COLUMNS] for r in run.levels]
     )
-    write_json(direct.record(case, E0, params, problem, run, seconds), record)
+    write_json(direct.record(case, E0, params, problem, run), record)
 
 
 def _rows(path) -> list[dict]:
@@ -65,8 +66,16 @@ def direct_compare(*, records, variants, transversality, codes, comparison) -> N
     write_table(comparison, direct.COMPARE_COLUMNS, rows)
 
 
-def replication_report(*, figures, captions, report, **inputs) -> None:
-    """Write ``REPLICATION.md``; fails on a missing number (``MissingNumber``)."""
+def replication_report(*, figures, captions, report, numbers, **inputs) -> None:
+    """Write ``REPLICATION.md`` and the numbers it states (``numbers``, JSON); fails on a
+    missing number (``MissingNumber``) and then writes neither."""
     from ..reporting.replication import write_report
 
-    write_report(inputs, list(figures), list(captions), report)
+    stated = write_report(inputs, list(figures), list(captions), report, numbers)
+    cells, claims = stated["table1"]["verdicts"], stated["claims"]["verdicts"]
+    print(
+        f"{report}: from {len(inputs)} artifacts and {len(figures)} figures\n"
+        f"{numbers}: the numbers it states\n"
+        f"Table 1 cells: {', '.join(f'{n} {word}' for word, n in cells.items())}\n"
+        f"claims: {', '.join(f'{n} {word}' for word, n in claims.items())}"
+    )

@@ -11,8 +11,7 @@ import csv
 import json
 from pathlib import Path
 
-#: Words of a passing cell in table1_vs_paper.csv.
-PASS = {"PASSED", "holds", "true", "True", "yes"}
+from ..core.verdicts import FAILS, HOLDS, count
 
 
 def _json(path: Path):
@@ -72,12 +71,11 @@ def _table1(results: Path) -> list[str]:
     cells = _rows(results / "table1_vs_paper.csv")
     if not cells:
         return []
-    passed = sum(c.get("verdict") in PASS for c in cells)
-    failed = len(cells) - passed
-    verdict = "reproduced" if not failed else "NOT reproduced"
+    counts = count(c.get("verdict") for c in cells)
+    verdict = "reproduced" if counts[FAILS] == 0 else "NOT reproduced"
     return [
-        f"Table 1 {verdict}: {passed} passed, {failed} failed "
-        f"(cells within one unit of the paper's last printed digit; {results}/table1_vs_paper.csv)"
+        f"Table 1 {verdict}: {counts[HOLDS]} cells hold, {counts[FAILS]} fail (within one unit "
+        f"of the paper's last printed digit; {results}/table1_vs_paper.csv)"
     ]
 
 
