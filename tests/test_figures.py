@@ -81,9 +81,9 @@ def test_data_behind_the_figures(figure_run):
             assert len(lines) > 201  # the uniform grid plus its refinement
     with (figure_run / "results" / "claims.csv").open() as fh:
         rows = list(csv.DictReader(fh))
-    verdicts = {r["claim"]: r["holds"] for r in rows}
-    assert verdicts["t_f falls as E0 rises"] == "yes"
-    assert verdicts["Kelley's condition holds for every case (K positive definite)"] == "yes"
+    verdicts = {r["claim"]: r["verdict"] for r in rows}
+    assert verdicts["t_f falls as E0 rises"] == "holds"
+    assert verdicts["Kelley's condition holds for every case (K positive definite)"] == "holds"
     # two cases cannot show a rise and a fall; no critical case among them
     assert verdicts["the vertical final speed p2(t_f) first rises, then falls with E0"] == (
         "not evaluated"

@@ -21,7 +21,7 @@ def test_claim_34_holds_in_consistent_model(E0):
     res = solve(E0, params, compiled=compiled)
     assert res.success, res.message
     check = check_initial(res.y[:, 0], compiled, params)
-    assert check["holds"]
+    assert check["verdict"] == "holds"
     assert check["residual"] <= PARALLEL_TOL
     for i in (1, 2, 3):
         assert check[f"claim34_ratio_{i}"] == pytest.approx(1.0, abs=TRANSVERSALITY_TOL)
@@ -31,7 +31,7 @@ def test_claim_34_holds_in_consistent_model(E0):
 def test_claim_34_fails_by_R_squared_as_printed(compiled, params, E0):
     res = solve(E0, params, compiled=compiled)
     check = check_initial(res.y[:, 0], compiled, params)
-    assert not check["holds"]
+    assert check["verdict"] == "fails"
     assert check["angle_deg"] > 1.0
     # On the printed model's singular surface v1 = v3 p1 / p3: R^2 times what (34) claims.
     assert check["claim34_ratio_1"] == pytest.approx(params.R**2, rel=TRANSVERSALITY_TOL)

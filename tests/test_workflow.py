@@ -31,8 +31,11 @@ def test_table1_matches_paper_on_default_config(default_run):
     with (repo / "results" / "table1_vs_paper.csv").open() as fh:
         cells = list(csv.DictReader(fh))
     assert len(cells) == 29  # 7 rows x (t_f, p1, p2, p3) + the critical E0
-    assert all(c["verdict"] == "PASSED" for c in cells)
-    assert "29 passed, 0 failed" in proc.stdout + proc.stderr
+    assert all(c["verdict"] == "holds" for c in cells)
+    out = proc.stdout + proc.stderr
+    assert "Table 1 cells: 29 holds, 0 fails" in out
+    # the run's last line is the verdict
+    assert out.rstrip().splitlines()[-1].startswith("Table 1 reproduced: 29 cells hold, 0 fail")
     crit = json.loads((repo / "results" / "critical_energy.json").read_text())
     assert f"{crit['E0c']:.3f}" == "203.322"
 
