@@ -34,8 +34,10 @@ def test_table1_matches_paper_on_default_config(default_run):
     assert all(c["verdict"] == "holds" for c in cells)
     out = proc.stdout + proc.stderr
     assert "Table 1 cells: 29 holds, 0 fails" in out
-    # the run's last line is the verdict
-    assert out.rstrip().splitlines()[-1].startswith("Table 1 reproduced: 29 cells hold, 0 fail")
+    # the run ends with its summary, Table 1's verdict last (Snakemake adds two lines: the log
+    # file and the elapsed time)
+    last = out.rstrip().splitlines()[-4:]
+    assert any(line.startswith("Table 1 reproduced: 29 cells hold, 0 fail") for line in last)
     crit = json.loads((repo / "results" / "critical_energy.json").read_text())
     assert f"{crit['E0c']:.3f}" == "203.322"
 

@@ -65,7 +65,8 @@ rule direct:
 
 
 # The report needs the direct comparison, so it belongs to this target group too.
-REPORT_FIGURES = [f for f in PAPER_FIGURES if f.endswith(".png")] + [SWEEP_FIGURE[1]]
+REPORT_FIGURES = [f for f in PAPER_FIGURES if f.endswith(".png")]
+REPORT_FIGURES += [SWEEP_FIGURE[1], REALIZATION_FIGURE[1]]
 REPORT_CAPTIONS = [f"workflow/report/{Path(f).stem}.rst" for f in REPORT_FIGURES]
 REPLICATION = f"{FIGURES}/REPLICATION.md"
 
@@ -81,6 +82,7 @@ rule replication_report:
         direct=DIRECT_COMPARISON,
         claims=CLAIMS,
         sweep=SWEEP,
+        realization=REALIZATION,
         figures=REPORT_FIGURES,
         captions=REPORT_CAPTIONS,
     output:

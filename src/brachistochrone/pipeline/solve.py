@@ -52,7 +52,12 @@ def solve(
 
     params = from_sections(model, physical, boundary)
     compiled = load_model(code)
-    E0 = read_json(critical)["E0c"] if case == CRITICAL else float(case)
+    # The critical case of a model is solved at the critical energy of the configured model
+    # (the audit compares both models at the same energies): it is that model's own critical
+    # case only if the record is of the same model.
+    record = read_json(critical) if case == CRITICAL else None
+    E0 = record["E0c"] if record else float(case)
+    own_critical = record is not None and record["params"]["model"] == model
     rtol, atol = solver["rtol"], solver["atol"]
     start = time.perf_counter()
     result = shoot(E0, params, compiled, n_points=solver["trajectory_points"], rtol=rtol, atol=atol)
@@ -69,7 +74,7 @@ def solve(
     halving = tolerance_halving(result, params, compiled, rtol=rtol, atol=atol)
     if not halving["success"] or halving["tf_delta"] > tol.TF_HALVING_TOL:
         raise SolveError(f"case E0={case}: t_f not stable under halved tolerances: {halving}")
-    check = unilateral_constraint(result, compiled, params, at_critical=case == CRITICAL)
+    check = unilateral_constraint(result, compiled, params, at_critical=own_critical)
     p1, p2, p3 = result.p_final
     print(
         f"t_f = {result.tf!r} s, p(t_f) = ({p1!r}, {p2!r}, {p3!r}); halved tolerances move t_f "

@@ -71,7 +71,10 @@ def _table1(results: Path) -> list[str]:
     cells = _rows(results / "table1_vs_paper.csv")
     if not cells:
         return []
-    counts = count(c.get("verdict") for c in cells)
+    try:
+        counts = count(c.get("verdict") for c in cells)
+    except ValueError:
+        return [f"Table 1: {results}/table1_vs_paper.csv holds no verdicts (an old format)"]
     verdict = "reproduced" if counts[FAILS] == 0 else "NOT reproduced"
     return [
         f"Table 1 {verdict}: {counts[HOLDS]} cells hold, {counts[FAILS]} fail (within one unit "

@@ -29,6 +29,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..core import tolerances as tol
 from ..core import verdicts
 
 #: The template holding the report's prose, next to this module (a source of the report rule:
@@ -46,6 +47,7 @@ INPUTS = {
     "direct": "direct method against the indirect extremals",
     "claims": "the paper's textual claims checked",
     "sweep": "the energy sweep",
+    "realization": "the disk rolled on its own centrodes, every case of both models",
 }
 
 #: The two models, in the order the report lists them.
@@ -195,10 +197,64 @@ def collect_numbers(inputs: dict, figures: list, captions: list) -> dict:
         "direct": _direct(Table(inputs["direct"])),
         "claims": _claims(Table(inputs["claims"])),
         "sweep": _sweep(sweep),
+        "realization": _realization(Table(inputs["realization"])),
         "units": _units(inputs, table1, sweep),
     }
     _require_finite(numbers, "numbers")
     return numbers
+
+
+def _realization(t: Table) -> dict:
+    """Per model: how the disk rolled on the centrodes follows the extremal (issue 12)."""
+    models = []
+    for model in dict.fromkeys(t.text(r, "model") for r in t.rows):
+        rows = t.where(model=model)
+        gaps = [t.number(r, "rolled_minus_tf", allow_nan=True) for r in rows]
+        arrived = [g for g in gaps if not math.isnan(g)]
+        if not arrived:
+            raise MissingNumber(f"{t.path}: model {model}: the disk arrives in no case")
+        pose = [
+            max(t.number(r, "max_position_error_m"), t.number(r, "max_angle_error_rad"))
+            for r in rows
+        ]
+        worst = max(abs(g) for g in arrived)
+        realized = len(arrived) == len(rows) and worst <= tol.REALIZATION_TIME_TOL
+        realized = realized and max(pose) <= tol.REALIZATION_POSE_TOL
+        detached = [r for r in rows if t.text(r, "detaches") == "True"]
+        models.append(
+            {
+                "model": model,
+                "cases": len(rows),
+                "arrived": len(arrived),
+                "rolled_minus_tf": _span(arrived),
+                "max_abs_rolled_minus_tf": worst,
+                "max_pose_error": max(pose),
+                "verdict": verdicts.verdict(realized),
+                "detached": [
+                    {"case": t.text(r, "case"), "E0": t.number(r, "E0")} for r in detached
+                ],
+                "rows": [
+                    {
+                        "case": t.text(r, "case"),
+                        "E0": t.number(r, "E0"),
+                        "tf": t.number(r, "tf"),
+                        "t_rolled": _finite_or_none(t.number(r, "t_rolled", allow_nan=True)),
+                        "rolled_minus_tf": _finite_or_none(
+                            t.number(r, "rolled_minus_tf", allow_nan=True)
+                        ),
+                        "min_F_N_rolled": t.number(r, "min_F_N_rolled"),
+                        "detaches": t.text(r, "detaches") == "True",
+                    }
+                    for r in rows
+                ],
+            }
+        )
+    return {"source": t.path, "models": models, "time_tol": tol.REALIZATION_TIME_TOL}
+
+
+def _finite_or_none(value: float):
+    """A time that never comes (nan: the disk does not arrive) is ``None`` in the numbers."""
+    return None if math.isnan(value) else value
 
 
 def _table1(t: Table) -> dict:
