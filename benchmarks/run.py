@@ -1,4 +1,4 @@
-"""Benchmarks of the replication (issue 6): solver, direct baseline, pipeline, sweep, figures.
+"""Benchmarks of the replication: solver, direct baseline, pipeline, targets, sweep, figures.
 
 Run from the repository root (a few minutes; the figure section solves 100 cases)::
 
@@ -13,10 +13,10 @@ Sections
 solve
     (a) Cold-start solve (:func:`brachistochrone.solve`: cold start, Newton, 2001-point dense
     trajectory, as the ``solve`` rule does it) of every default case with the native backend
-    and with the scipy reference backend; warm start (:meth:`Shooter.continue_to` from the
-    previous case's solution, plus the trajectory); the critical-energy search.
+    and with the scipy reference backend; warm start (``solving.continuation.continue_to`` from
+    the previous case's solution, plus the trajectory); the critical-energy search.
 direct
-    (b) The direct-collocation baseline (:func:`brachistochrone.direct.solve_direct`, Radau
+    (b) The direct-collocation baseline (``brachistochrone.audit.direct.solve_direct``, Radau
     collocation + IPOPT with mesh refinement until t_f moves by <= 1e-7 s) on the same cases in
     the same run: its total time and that of its final mesh alone, their ratio to the cold-start
     shooting solve, and its t_f difference from the shooting t_f.
@@ -24,12 +24,23 @@ pipeline
     (c) ``snakemake -j2`` from clean in a temporary copy of the repository (fresh compile cache),
     then a no-op rerun; and from clean for the paper's artifacts alone (Table 1, Figures 2-6),
     without the audit that the default target adds. Wall and CPU time.
+targets
+    (c') The targets of issue 9, each measured against a trivial workflow of 40 rules (one
+    trivial job each) in the same run, the two commands alternating so that a change of load
+    hits both: the no-op ``snakemake -j2 -n`` (ratio), the full default run from clean with the
+    venv present (ratio), and one forced solve job ``snakemake -j2 -f <solution.json>`` (the
+    difference to one forced trivial job). hyperfine would time each command's runs one after
+    the other; alternating them is what a shared, noisy machine needs.
 sweep
     (d) 200 energies in [1, 203.3] J in one process: one cold start, then continuation from
     each solution to the next, with the dense trajectory of each; and the same grid through
-    :func:`brachistochrone.sweep.sweep` (adds min F_N and the largest friction coefficient).
+    ``brachistochrone.solving.sweep.sweep`` (adds min F_N and the largest friction
+    coefficient).
 figures
     (e) Each figure rule's job time (snakemake's own start/end record) with 1, 10 and 100 cases.
+realization
+    (f) Reconstruct and roll each case of both models on its centrodes (the work of one
+    ``realization`` job, without its start-up).
 """
 
 from __future__ import annotations
@@ -53,13 +64,19 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from brachistochrone.compiled import compile_model
-from brachistochrone.critical import critical_energy
-from brachistochrone.params import Params
-from brachistochrone.settings import CRITICAL, case_key
-from brachistochrone.shooting import Shooter, solve
+from brachistochrone.api import solve
+from brachistochrone.core.cases import CRITICAL, case_key
+from brachistochrone.core.defaults import DEFAULTS
+from brachistochrone.core.params import MODELS, Params
+from brachistochrone.solving.continuation import anchor, continue_to
+from brachistochrone.solving.critical import critical_energy
+from brachistochrone.solving.shooting import ShootingMap
+from brachistochrone.symbolic.compile import compile_model
 
 ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "tests"))
+from pipeline import copy_repo as _copy_repo  # noqa: E402  (the tests' clone helper, one copy)
+
 OUT = ROOT / "results" / "benchmarks.csv"
 COLUMNS = (
     "section",
@@ -74,7 +91,7 @@ COLUMNS = (
     "ratio_to_shooting",
     "detail",
 )
-SECTIONS = ("solve", "direct", "pipeline", "sweep", "figures")
+SECTIONS = ("solve", "direct", "pipeline", "targets", "sweep", "figures", "realization")
 SNAKEMAKE = Path(sys.executable).with_name("snakemake")
 FIGURE_CASES = (1, 10, 100)
 
@@ -101,8 +118,12 @@ def row(section, item, case="", runs=1, stats=(math.nan,) * 3, **extra) -> dict:
 
 
 def default_energies() -> list:
-    config = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
-    return config["energies"]
+    return DEFAULTS["energies"]
+
+
+def locate_critical(params, compiled):
+    search = DEFAULTS["critical"]
+    return critical_energy(params, compiled, search["search_start"], search["growth"])
 
 
 # -- (a) shooting ----------------------------------------------------------------------------
@@ -112,7 +133,7 @@ def bench_solve(state: dict, runs: int) -> list[dict]:
     params, compiled = state["params"], state["compiled"]
     assert compiled.native is not None  # build (or load) the library outside the timings
     rows = []
-    stats = timed(lambda: critical_energy(params, compiled), max(1, runs // 3))
+    stats = timed(lambda: locate_critical(params, compiled), max(1, runs // 3))
     state["E0c"] = stats[3].E0c
     rows.append(
         row(
@@ -161,13 +182,13 @@ def bench_solve(state: dict, runs: int) -> list[dict]:
                 detail=f"{res.nfev} shots",
             )
         )
-    shooter = Shooter(params, compiled)
+    shooter = ShootingMap(params, compiled)
     for i, (key, E0) in enumerate(energies):
         j = i - 1 if i > 0 else 1
         start = cold[energies[j][0]][1]
 
         def warm(start=start, E0=E0):
-            return shooter.trajectory(shooter.continue_to(start, E0), 2001)
+            return shooter.trajectory(continue_to(shooter, start, E0), 2001)
 
         stats = timed(warm, runs)
         rows.append(
@@ -190,7 +211,7 @@ def bench_solve(state: dict, runs: int) -> list[dict]:
 
 def bench_direct(state: dict, runs: int) -> list[dict]:
     try:
-        from brachistochrone.direct import solve_direct
+        from brachistochrone.audit.direct import solve_direct
     except ImportError as exc:
         return [row("direct", "direct collocation", detail=f"not available: {exc}")]
     params, rows = state["params"], []
@@ -221,8 +242,8 @@ def bench_direct(state: dict, runs: int) -> list[dict]:
                 detail=detail,
             )
         )
-        seconds = final.get("seconds")
-        if seconds is not None:
+        seconds = run.solution.seconds
+        if seconds:
             rows.append(
                 row(
                     "direct",
@@ -243,19 +264,9 @@ def bench_direct(state: dict, runs: int) -> list[dict]:
 
 
 def copy_repo(target: Path) -> Path:
-    """The tracked and untracked-but-not-ignored files of the repository, as a fresh tree."""
-    files = subprocess.run(
-        ["git", "ls-files", "-co", "--exclude-standard", "-z"],
-        cwd=ROOT,
-        capture_output=True,
-        check=True,
-    ).stdout.split(b"\0")
-    for name in filter(None, (f.decode() for f in files)):
-        source = ROOT / name
-        if source.is_file():
-            (target / name).parent.mkdir(parents=True, exist_ok=True)
-            shutil.copy2(source, target / name)
-    return target
+    """A fresh tree of the repository's files (tests/pipeline.py's helper)."""
+    target.mkdir(parents=True, exist_ok=True)
+    return _copy_repo(target)
 
 
 def run_snakemake(repo: Path, cache: Path, *args) -> tuple[float, float]:
@@ -311,6 +322,114 @@ def bench_pipeline(state: dict, runs: int) -> list[dict]:
     return rows
 
 
+# -- (c') targets of issue 9: ratios to a trivial workflow, measured interleaved ----------------
+
+#: Rules (and jobs) of the trivial baseline workflow.
+TRIVIAL_RULES = 40
+
+
+def trivial_workflow(folder: Path) -> Path:
+    """A Snakemake workflow of ``TRIVIAL_RULES`` rules, one trivial job each."""
+    folder.mkdir(parents=True, exist_ok=True)
+    rule = "\n".join(
+        [
+            "rule r{i}:",
+            "    output:",
+            '        "out/{i}.txt",',
+            "    shell:",
+            '        "echo {i} > {{output}}"',
+        ]
+    )
+    rules = [rule.format(i=i) for i in range(TRIVIAL_RULES)]
+    targets = ", ".join(f'"out/{i}.txt"' for i in range(TRIVIAL_RULES))
+    (folder / "Snakefile").write_text(
+        f"rule all:\n    input:\n        [{targets}],\n\n\n" + "\n\n".join(rules)
+    )
+    return folder
+
+
+def interleaved(commands: dict, runs: int, prepare=None) -> dict:
+    """Wall seconds of each command, run in turn (A, B, A, B, ...) so that a change of the
+    machine's load hits both alike; ``prepare(name)`` runs untimed before each."""
+    times = {name: [] for name in commands}
+    for _ in range(runs):
+        for name, (cwd, args, env) in commands.items():
+            if prepare is not None:
+                prepare(name)
+            start = time.perf_counter()
+            proc = subprocess.run(args, cwd=cwd, env=env, capture_output=True, text=True)
+            times[name].append(time.perf_counter() - start)
+            if proc.returncode != 0:
+                raise RuntimeError(f"{' '.join(args)} failed in {cwd}:\n{proc.stderr[-3000:]}")
+    return times
+
+
+def bench_targets(state: dict, runs: int) -> list[dict]:
+    """No-op, full run from clean and one forced solve job, each against the trivial workflow."""
+    rows = []
+    with tempfile.TemporaryDirectory() as tmp:
+        tmp = Path(tmp)
+        repo = copy_repo(tmp / "repo")
+        trivial = trivial_workflow(tmp / "trivial")
+        ours_env = dict(os.environ, PYTHONPATH=str(repo / "src"))
+        base_env = dict(os.environ)
+        sm = str(SNAKEMAKE)
+
+        def wipe(name):
+            folder = repo if name == "ours" else trivial
+            for sub in ("results", "paper_figures", "out", ".snakemake"):
+                shutil.rmtree(folder / sub, ignore_errors=True)
+
+        full = interleaved(
+            {"ours": (repo, [sm, "-j2"], ours_env), "trivial": (trivial, [sm, "-j2"], base_env)},
+            runs,
+            prepare=wipe,
+        )
+        noop = interleaved(
+            {
+                "ours": (repo, [sm, "-j2", "-n"], ours_env),
+                "trivial": (trivial, [sm, "-j2", "-n"], base_env),
+            },
+            runs,
+        )
+        target = "results/cases/E0=90/solution.json"
+        forced = interleaved(
+            {
+                "ours": (repo, [sm, "-j2", "-f", target], ours_env),
+                "trivial": (trivial, [sm, "-j2", "-f", "out/1.txt"], base_env),
+            },
+            runs,
+        )
+    load = os.getloadavg()[0]
+    for item, times, goal, how in (
+        ("no-op snakemake -j2 -n", noop, 1.4, "ratio"),
+        ("full default run from clean, venv present", full, 6.0, "ratio"),
+        ("one forced solve job (snakemake -j2 -f solution.json)", forced, 0.5, "difference"),
+    ):
+        ours, base = statistics.median(times["ours"]), statistics.median(times["trivial"])
+        stats = (ours, min(times["ours"]), max(times["ours"]))
+        if how == "ratio":
+            value, met = ours / base, ours / base <= goal
+            detail = f"{value:.2f}x the trivial {TRIVIAL_RULES}-rule workflow ({base:.2f} s); "
+            detail += f"target <= {goal}x: {'met' if met else 'missed'}"
+        else:
+            value, met = ours - base, ours - base <= goal
+            detail = f"{value:+.2f} s against a trivial forced job ({base:.2f} s); "
+            detail += f"target <= +{goal} s: {'met' if met else 'missed'}"
+        rows.append(
+            row(
+                "targets",
+                item,
+                "",
+                runs,
+                stats,
+                ratio_to_shooting=value,
+                detail=f"{detail}; load average {load:.1f}",
+            )  # fmt: skip
+        )
+    return rows
+
+
 # -- (d) sweep -------------------------------------------------------------------------------
 
 
@@ -319,11 +438,12 @@ def bench_sweep(state: dict, runs: int) -> list[dict]:
     energies = np.linspace(1.0, 203.3, 200)
 
     def sweep():
-        shooter = Shooter(params, compiled)
-        current = shooter.trajectory(shooter.continue_to(shooter.anchor(energies[0]), 1.0), 2001)
+        shooter = ShootingMap(params, compiled)
+        first = continue_to(shooter, anchor(shooter, energies[0]), 1.0)
+        current = shooter.trajectory(first, 2001)
         tfs = [current.tf]
         for E0 in energies[1:]:
-            current = shooter.trajectory(shooter.continue_to(current, float(E0)), 2001)
+            current = shooter.trajectory(continue_to(shooter, current, float(E0)), 2001)
             tfs.append(current.tf)
         return np.array(tfs), shooter.nfev
 
@@ -341,16 +461,14 @@ def bench_sweep(state: dict, runs: int) -> list[dict]:
             detail=f"{shots} shots; t_f from {tfs[0]:.6f} to {tfs[-1]:.6f} s",
         )
     ]
-    try:
-        from brachistochrone import sweep as sweep_module
-    except ImportError:
-        return rows
+    from brachistochrone.solving import sweep as sweep_module
+
     grid = sweep_module.energy_grid(1.0, 203.3, 200)
     stats = timed(lambda: sweep_module.sweep(grid, params, compiled), runs)
     rows.append(
         row(
             "sweep",
-            "200 energies, brachistochrone.sweep (t_f, p(t_f), min F_N, max friction), one process",
+            "200 energies, solving.sweep (t_f, p(t_f), min F_N, max friction), one process",
             "",
             runs,
             stats,
@@ -389,7 +507,7 @@ def job_times(repo: Path, rules) -> dict:
 
 def bench_figures(state: dict, runs: int, sizes=FIGURE_CASES) -> list[dict]:
     rules = figure_rules()
-    base = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
+    base = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())  # the workflow's
     centrodes = base.get("figures", {}).get("centrode_energies", [])
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
@@ -421,6 +539,43 @@ def bench_figures(state: dict, runs: int, sizes=FIGURE_CASES) -> list[dict]:
                         (statistics.median(xs), min(xs), max(xs)),
                     )
                 )
+    return rows
+
+
+# -- (f) realization by centrodes -------------------------------------------------------------
+
+
+def bench_realization(state: dict, runs: int) -> list[dict]:
+    """Reconstruct + roll each case of both models (the per-case work of rule realization)."""
+    from brachistochrone.core.artifacts import solution_record
+    from brachistochrone.postprocess.realization import realize
+    from brachistochrone.solving.solve import reconstruct
+
+    rows = []
+    for model in MODELS:
+        params = Params(model=model)
+        compiled = compile_model(model)
+        E0c = locate_critical(params, compiled).E0c
+        for case in ("10", "30", "60", "90", "150", "201", CRITICAL):
+            E0 = E0c if case == CRITICAL else float(case)
+            record = solution_record(solve(E0, params, compiled=compiled), params, case)
+
+            def rolled(r=record, c=compiled, p=params, k=case):
+                return realize(reconstruct(r, c), c, p, k)
+
+            stats = timed(rolled, runs)
+            s = stats[3].summary
+            rows.append(
+                row(
+                    "realization",
+                    f"reconstruct + roll on the centrodes ({model})",
+                    case,
+                    runs,
+                    stats,
+                    tf=s["tf"],
+                    detail=f"t_rolled - t_f = {s['rolled_minus_tf']:.3g} s, {s['outcome']}",
+                )
+            )
     return rows
 
 
@@ -463,6 +618,8 @@ def main(argv=None) -> None:
         "solve": lambda: bench_solve(state, args.runs),
         "direct": lambda: bench_direct(state, args.direct_runs),
         "pipeline": lambda: bench_pipeline(state, args.slow_runs),
+        "targets": lambda: bench_targets(state, args.slow_runs),
+        "realization": lambda: bench_realization(state, args.slow_runs),
         "sweep": lambda: bench_sweep(state, args.slow_runs),
         "figures": lambda: bench_figures(
             state, args.slow_runs, [int(n) for n in args.figure_cases.split(",")]
