@@ -1,30 +1,59 @@
-# Quick start: `make replicate` (venv + full pipeline) and `make test` (lint + tests).
+# Quick start: `make replicate` (venv with the runtime + the full pipeline) and `make test`
+# (venv with the development tools and both extras + lint + tests). requirements/ holds the
+# only pinned versions: runtime.txt, dev.txt (runtime + direct + slurm + tools), direct.txt and
+# slurm.txt (the optional extras of pyproject.toml).
 PYTHON ?= python3.11
 VENV := .venv
 BIN := $(VENV)/bin
+REQ := requirements
 
-.PHONY: venv replicate test lint clean
+.PHONY: venv venv-dev venv-direct venv-slurm replicate direct test test-fast lint clean
 
-$(BIN)/snakemake: requirements.lock pyproject.toml
+# One venv; each stamp in it says which requirements file it holds, so nothing is installed
+# again while its file is unchanged. A changed runtime.txt makes the venv anew (no package
+# of an older lock stays behind); the extras and tools are added on top.
+$(VENV)/.runtime: $(REQ)/runtime.txt
+	rm -rf $(VENV)
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/pip install --quiet --upgrade pip
-	$(BIN)/pip install --quiet -r requirements.lock
+	$(BIN)/pip install --quiet -r $(REQ)/runtime.txt
+	touch $@
+
+# The package itself, editable, without dependencies (the requirements files pin them).
+$(VENV)/.package: $(VENV)/.runtime pyproject.toml
 	$(BIN)/pip install --quiet --no-deps -e .
 	touch $@
 
-venv: $(BIN)/snakemake
+$(VENV)/.%: $(REQ)/%.txt $(VENV)/.package
+	$(BIN)/pip install --quiet -r $<
+	touch $@
+
+$(VENV)/.dev: $(REQ)/direct.txt $(REQ)/slurm.txt
+
+venv: $(VENV)/.package
+venv-dev: $(VENV)/.dev
+venv-direct: $(VENV)/.direct
+venv-slurm: $(VENV)/.slurm
 
 replicate: venv
 	$(BIN)/snakemake -j2
 
-lint: venv
+# The independent direct method of the audit (needs the `direct` extra, casadi).
+direct: venv-direct
+	$(BIN)/snakemake -j2 direct
+
+lint: venv-dev
 	$(BIN)/ruff check src workflow tests $(wildcard benchmarks)
 	$(BIN)/ruff format --check src workflow tests $(wildcard benchmarks)
 	$(BIN)/snakefmt --check Snakefile workflow/rules
 	$(BIN)/snakemake --lint
 
-test: venv lint
+test: venv-dev lint
 	$(BIN)/pytest
+
+# The tests without the ones that run the Snakemake pipeline (marker `workflow`).
+test-fast: venv-dev
+	$(BIN)/pytest -m "not workflow"
 
 clean:
 	rm -rf results paper_figures .snakemake

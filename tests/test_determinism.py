@@ -99,9 +99,9 @@ def test_package_version_is_stated_once():
 
 
 def test_environment_file_pins_agree_with_the_lock_file():
-    """workflow/envs/replication.yaml documents the environment; requirements.lock makes it."""
+    """workflow/envs/replication.yaml documents what requirements/runtime.txt installs."""
     lock = {}
-    for line in (ROOT / "requirements.lock").read_text().splitlines():
+    for line in (ROOT / "requirements" / "runtime.txt").read_text().splitlines():
         if "==" in line and not line.lstrip().startswith("#"):
             name, version = line.split("==", 1)
             lock[name.strip().lower().replace("_", "-")] = version.strip()
