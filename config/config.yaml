@@ -30,6 +30,7 @@ solver:
   rtol: 1.0e-12            # relative integration tolerance
   atol: 1.0e-12            # absolute integration tolerance
   trajectory_points: 2001  # points of each stored trajectory, uniform in t
+  backend: auto            # integrator: native (C, needs a compiler), scipy, or auto
 
 # Critical energy search: bracket upward from search_start by factor growth, then Brent.
 critical:

@@ -6,6 +6,7 @@ from .core import tolerances as tol
 from .core.params import Params
 from .numeric.compiled import CompiledModel
 from .solving.result import ShootingResult
+from .solving.shooting import DEFAULT_BACKEND
 from .solving.solve import solve as _solve
 
 
@@ -18,7 +19,7 @@ def solve(
     compiled: CompiledModel | None = None,
     rtol: float = tol.RTOL,
     atol: float = tol.ATOL,
-    backend: str = "native",
+    backend: str = DEFAULT_BACKEND,
 ) -> ShootingResult:
     """Solve the brachistochrone TPBVP for initial energy ``E0`` (see
     :func:`brachistochrone.solving.solve.solve`, whose parameters these are).

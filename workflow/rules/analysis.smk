@@ -25,6 +25,7 @@ rule analysis:
         "../envs/replication.yaml"
     params:
         grid=config["analysis"],
+        backend=config["solver"]["backend"],
     script:
         "../scripts/analysis.py"
 

@@ -72,6 +72,7 @@ rule sweep:
         **PHYSICS,
         model=MODEL,
         grid=config["sweep"],
+        backend=config["solver"]["backend"],
     script:
         "../scripts/sweep.py"
 

@@ -15,6 +15,7 @@ rule critical_energy:
         **PHYSICS,
         model=model_of,
         search=config["critical"],
+        backend=config["solver"]["backend"],
     script:
         "../scripts/critical_energy.py"
 

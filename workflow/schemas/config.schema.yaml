@@ -58,11 +58,12 @@ properties:
     type: object
     description: Shooting integration and output sampling.
     additionalProperties: false
-    required: [rtol, atol, trajectory_points]
+    required: [rtol, atol, trajectory_points, backend]
     properties:
       rtol: {type: number, minimum: 1.0e-13, maximum: 1.0e-10, default: 1.0e-12, description: "Relative tolerance of the DOP853 integration [-]. Below 1e-13 DOP853 meets its floor 100 eps = 2.2e-14 (scipy clamps it); above 1e-10 t_f drifts towards the 1e-9 s that the tolerance-halving check allows (rtol 1e-9 moves t_f by 1.3e-10 s at E0 = 201 J, 1e-8 by 2.1e-9 s)."}
       atol: {type: number, minimum: 1.0e-13, maximum: 1.0e-10, default: 1.0e-12, description: "Absolute tolerance of the DOP853 integration (states of order 1: m, m/s, rad/s); same range as rtol."}
       trajectory_points: {type: integer, minimum: 11, maximum: 200001, default: 2001, description: "Points of each stored trajectory, uniform in t [-]."}
+      backend: {type: string, enum: [auto, native, scipy], default: auto, description: "Integrator of the shooting (and of the critical energy, the sweep and the analysis). native is DOP853 in C, compiled at run time (needs a C compiler, $CC or cc, unless its library is cached); scipy is solve_ivp's DOP853, the same steps about 40 times slower, with no compiler; auto is native where a compiler works or the library is cached, otherwise scipy with one warning."}
   critical:
     type: object
     description: Search for the critical energy.

@@ -24,13 +24,19 @@ rule), or after ``MAX_STEPS`` steps (:mod:`brachistochrone.core.tolerances`).
 The C source is compiled once by the system C compiler (``$CC``, default ``cc``) with ``-O2
 -ffp-contract=off`` (no fused multiply-add, so the arithmetic is the same as Python's) and
 cached under ``$BRACHISTOCHRONE_CACHE`` (default ``$XDG_CACHE_HOME/brachistochrone`` or
-``~/.cache/brachistochrone``), keyed by the SHA-256 of the model, the integrator, the compiler,
-the flags and the machine.
+``~/.cache/brachistochrone``; workflow jobs use one under the working directory, see
+:mod:`brachistochrone.pipeline.jobs`), named by the SHA-256 of the model, the integrator, the
+flags and the machine, and of the compiler. A cached library needs no compiler: where none
+works (:func:`compiler_problem`, probed once per process), a library of the same source built
+by another compiler is used too, so that cluster nodes without one load what was built where
+one is. Without either, :func:`available` says why, and the shooting's ``"auto"`` backend
+uses scipy instead.
 """
 
 from __future__ import annotations
 
 import ctypes
+import functools
 import hashlib
 import os
 import platform
@@ -78,19 +84,93 @@ def cache_dir() -> Path:
     return Path(base) / "brachistochrone"
 
 
+def compiler() -> str:
+    """The C compiler used: ``$CC``, default ``cc``."""
+    return os.environ.get("CC", "cc")
+
+
+#: A translation unit of one function: compiled by :func:`compiler_problem` to probe the compiler.
+PROBE_SOURCE = "double probe(double x) { return 2.0 * x; }\n"
+
+
+def compiler_problem() -> str | None:
+    """Why :func:`compiler` cannot build the library (``None`` if it can).
+
+    Probed once per process and compiler by compiling :data:`PROBE_SOURCE` with the flags of
+    the integrator (tens of milliseconds).
+    """
+    return _probe(compiler())
+
+
+@functools.cache
+def _probe(cc: str) -> str | None:
+    with tempfile.TemporaryDirectory() as tmp:
+        source = Path(tmp) / "probe.c"
+        source.write_text(PROBE_SOURCE)
+        command = [cc, *FLAGS, "-o", str(Path(tmp) / "probe.so"), str(source), "-lm"]
+        try:
+            subprocess.run(command, check=True, capture_output=True, text=True, timeout=120)
+        except FileNotFoundError:
+            return f"{cc!r} not found"
+        except PermissionError:
+            return f"{cc!r} is not executable"
+        except subprocess.TimeoutExpired:
+            return f"{cc!r} did not compile a one-line file in 120 s"
+        except subprocess.CalledProcessError as exc:
+            last = (exc.stderr.strip().splitlines() or [f"exit status {exc.returncode}"])[-1]
+            return f"{cc!r} cannot build a shared library: {last}"
+    return None
+
+
+def _keys(model: str) -> tuple[str, str]:
+    """``(source key, compiler key)`` of the library of ``model``."""
+    parts = [model, INTEGRATOR.read_text(), *FLAGS, platform.machine()]
+    source = hashlib.sha256("\0".join(parts).encode()).hexdigest()[:24]
+    return source, hashlib.sha256(compiler().encode()).hexdigest()[:8]
+
+
+def library_path(model: str) -> Path:
+    """Where the library of ``model`` built by :func:`compiler` is cached."""
+    source, cc = _keys(model)
+    return cache_dir() / f"shoot_{source}_{cc}.so"
+
+
+def cached_library(model: str) -> Path | None:
+    """The cached library of ``model`` that :func:`build` would load, if there is one.
+
+    The one built by :func:`compiler`; where no compiler works, one of the same source built
+    by another compiler (the node of a cluster loading what the login node built).
+    """
+    exact = library_path(model)
+    if exact.exists():
+        return exact
+    if compiler_problem() is not None:
+        others = sorted(exact.parent.glob(f"shoot_{_keys(model)[0]}_*.so"))
+        return others[0] if others else None
+    return None
+
+
+def available(model: str) -> str | None:
+    """Why the native integrator of ``model`` cannot be had (``None`` if it can): neither a
+    cached library nor a working compiler."""
+    if cached_library(model) is not None:
+        return None
+    return compiler_problem()
+
+
 def _compile(model: str, target: Path) -> None:
-    compiler = os.environ.get("CC", "cc")
+    cc = compiler()
     with tempfile.TemporaryDirectory(dir=target.parent) as tmp:
         (Path(tmp) / "model.h").write_text(model)
         c_file = Path(tmp) / INTEGRATOR.name
         c_file.write_text(INTEGRATOR.read_text())
         so_file = Path(tmp) / target.name
-        command = [compiler, *FLAGS, "-I", tmp, "-o", str(so_file), str(c_file), "-lm"]
+        command = [cc, *FLAGS, "-I", tmp, "-o", str(so_file), str(c_file), "-lm"]
         try:
             subprocess.run(command, check=True, capture_output=True, text=True)
         except FileNotFoundError as exc:
             raise NativeBuildError(
-                f"C compiler {compiler!r} not found (set $CC, or install one: "
+                f"C compiler {cc!r} not found (set $CC, or install one: "
                 f"apt-get install gcc); the shooting backend 'native' needs it"
             ) from exc
         except subprocess.CalledProcessError as exc:
@@ -100,18 +180,15 @@ def _compile(model: str, target: Path) -> None:
 
 def build(model: str) -> ctypes.CDLL:
     """Compile the integrator around the C ``model`` (or reuse the cached library), load it."""
-    parts = [model, INTEGRATOR.read_text(), *FLAGS, os.environ.get("CC", "cc")]
-    key = hashlib.sha256("\0".join([*parts, platform.machine()]).encode()).hexdigest()[:24]
-    directory = cache_dir()
     try:
-        directory.mkdir(parents=True, exist_ok=True)
-        target = directory / f"shoot_{key}.so"
+        cache_dir().mkdir(parents=True, exist_ok=True)
+        target = cached_library(model) or library_path(model)
         if not target.exists():
             _compile(model, target)
         return ctypes.CDLL(str(target))
-    except OSError:  # no writable cache: build privately for this process
+    except OSError:  # no writable cache, or a cached library that does not load: build privately
         with tempfile.TemporaryDirectory() as tmp:
-            target = Path(tmp) / f"shoot_{key}.so"
+            target = Path(tmp) / library_path(model).name
             _compile(model, target)
             return ctypes.CDLL(str(target))
 
@@ -185,6 +262,8 @@ class NativeIntegrator:
     def __init__(self, model: str):
         self.model = model
         self._lib = build(model)
+        #: The shared library loaded (in the cache, or a private copy).
+        self.path = Path(self._lib._name)
         fn = self._lib.integrate
         d, p = ctypes.c_double, ctypes.c_void_p
         long = ctypes.c_long

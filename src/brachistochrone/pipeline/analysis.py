@@ -7,8 +7,11 @@ import csv
 from ..core.artifacts import read_columns, read_json, write_columns, write_json
 
 
-def analysis(*, case, solution, code, grid: dict, reactions, kelley, centrodes, summary) -> None:
-    """Rebuild the case from its stored solution, sample it finely, write tables and summary.
+def analysis(
+    *, case, solution, code, grid: dict, backend, reactions, kelley, centrodes, summary
+) -> None:
+    """Rebuild the case from its stored solution (one shot with the shooting's ``backend``),
+    sample it finely, write tables and summary.
 
     Fails (raises) if Kelley's condition does not hold at every sample of the case.
     """
@@ -22,7 +25,7 @@ def analysis(*, case, solution, code, grid: dict, reactions, kelley, centrodes, 
         raise ValueError(f"{solution}: holds case {record['case']!r}, not {case!r}")
     compiled = load_model(code)
     params = Params(**record["params"])
-    result = reconstruct(record, compiled)
+    result = reconstruct(record, compiled, backend)
     data = analyse(result, compiled, params, GridSettings(**grid), case)
     write_columns(reactions, data.reactions)
     write_columns(kelley, data.kelley)

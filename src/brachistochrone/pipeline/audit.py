@@ -45,7 +45,7 @@ def transversality(*, codes, solutions, trajectories, transversality) -> None:
     write_table(transversality, COLUMNS, rows)
 
 
-def sweep(*, code, model, physical, boundary, grid, critical, sweep) -> None:
+def sweep(*, code, model, physical, boundary, grid, backend, critical, sweep) -> None:
     """Sweep ``grid["points"]`` energies from ``grid["low"]`` to the critical energy."""
     from ..core.params import from_sections
     from ..numeric.compiled import load_model
@@ -54,7 +54,8 @@ def sweep(*, code, model, physical, boundary, grid, critical, sweep) -> None:
 
     params = from_sections(model, physical, boundary)
     E_high = read_json(critical)["E0c"]
-    rows = follow(energy_grid(grid["low"], E_high, grid["points"]), params, load_model(code))
+    energies = energy_grid(grid["low"], E_high, grid["points"])
+    rows = follow(energies, params, load_model(code), backend=backend)
     write_table(sweep, COLUMNS, [[r[c] for c in COLUMNS] for r in rows])
 
 

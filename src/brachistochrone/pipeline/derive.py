@@ -6,11 +6,31 @@ from pathlib import Path
 
 
 def derive(*, model: str, code, doc) -> None:
-    """Derive the reduced TPBVP of ``model``; write its generated code and its document."""
+    """Derive the reduced TPBVP of ``model``; write its generated code and its document.
+
+    Where a C compiler works, also build the compiled integrator of the shooting around the
+    generated model into the cache of the jobs (see :mod:`.jobs`), so that the jobs that shoot
+    load it even where no compiler is (the nodes of a cluster).
+    """
     from ..symbolic.codegen import generate_source
     from ..symbolic.derivation import derive as derive_model
     from ..symbolic.document import markdown
 
     d = derive_model(model)
-    Path(code).write_text(generate_source(d))
+    source = generate_source(d)
+    Path(code).write_text(source)
     Path(doc).write_text(markdown(d))
+    prebuild(source)
+
+
+def prebuild(source: str) -> None:
+    """Build (or find) the native integrator of generated ``source``; say where, or why not."""
+    from ..numeric import native
+    from ..numeric.compiled import from_source
+
+    compiled = from_source(source)
+    problem = native.available(compiled.scalar.C_MODEL)
+    if problem is not None:
+        print(f"native integrator not built here: no working C compiler ({problem})")
+        return
+    print(f"native integrator: {compiled.native.path}")

@@ -5,11 +5,18 @@ inputs (all but ``package``, which only tracks the sources), outputs, params and
 keywords, so each name is spelled in the rule and in the task's signature and nowhere else.
 What the task prints goes to the terminal and to the rule's log file; on failure the log gets
 the error too (Snakemake keeps the logs of failed jobs and points to them).
+
+Every job keeps the compiled integrator of the shooting (:mod:`brachistochrone.numeric.native`)
+in :data:`NATIVE_CACHE` under the working directory, unless ``$BRACHISTOCHRONE_CACHE`` names
+another place: the working directory is the one place every job of a run shares, also on a
+cluster, whose nodes may have a home of their own and no C compiler. The derive job builds the
+library there where a compiler works (:func:`.derive.derive`); the jobs that shoot load it.
 """
 
 from __future__ import annotations
 
 import contextlib
+import os
 import sys
 import traceback
 from pathlib import Path
@@ -19,6 +26,9 @@ TRACKING_INPUTS = ("package",)
 #: Wildcards that are not passed: the folder of a model's results, which only routes the
 #: paths (the task gets the model itself as a param).
 ROUTING_WILDCARDS = ("tree",)
+#: The compiled integrator's cache of workflow jobs, relative to the working directory (in
+#: Snakemake's own folder, git-ignored and removed by `make clean`, like its conda envs).
+NATIVE_CACHE = os.path.join(".snakemake", "brachistochrone")
 
 
 class _Tee:
@@ -83,5 +93,6 @@ def arguments(snakemake) -> dict:
 
 def run(snakemake, task) -> None:
     """Run ``task(**arguments(snakemake))`` with its output and errors in the job's log."""
+    os.environ.setdefault("BRACHISTOCHRONE_CACHE", os.path.abspath(NATIVE_CACHE))
     with logged(snakemake.log[0]):
         task(**arguments(snakemake))

@@ -10,13 +10,19 @@ from ..core.cases import CRITICAL
 from ..core.params import from_sections
 
 
-def critical_energy(*, code, model, physical, boundary, search, critical) -> None:
+def critical_energy(*, code, model, physical, boundary, search, backend, critical) -> None:
     """Locate the critical energy (min_t F_N = 0) and write its record ``critical``."""
     from ..numeric.compiled import load_model
     from ..solving.critical import critical_energy as locate
 
     params = from_sections(model, physical, boundary)
-    c = locate(params, load_model(code), E_start=search["search_start"], growth=search["growth"])
+    c = locate(
+        params,
+        load_model(code),
+        E_start=search["search_start"],
+        growth=search["growth"],
+        backend=backend,
+    )
     write_json(
         {
             "E0c": c.E0c,
@@ -40,6 +46,7 @@ def solve(
     from ..numeric.compiled import load_model
     from ..postprocess.extrema import unilateral_constraint
     from ..solving.result import SolveError
+    from ..solving.shooting import DEFAULT_BACKEND
     from ..solving.solve import solve as shoot
     from ..solving.solve import tolerance_halving
 
@@ -47,13 +54,22 @@ def solve(
     compiled = load_model(code)
     E0 = read_json(critical)["E0c"] if case == CRITICAL else float(case)
     rtol, atol = solver["rtol"], solver["atol"]
-    result = shoot(E0, params, compiled, n_points=solver["trajectory_points"], rtol=rtol, atol=atol)
+    backend = solver.get("backend", DEFAULT_BACKEND)
+    result = shoot(
+        E0,
+        params,
+        compiled,
+        n_points=solver["trajectory_points"],
+        rtol=rtol,
+        atol=atol,
+        backend=backend,
+    )
     if not result.success:
         raise SolveError(
             f"case E0={case}: shooting failed: {result.message} "
             f"(residuals {result.residuals}, {result.nit} iterations)"
         )
-    halving = tolerance_halving(result, params, compiled, rtol=rtol, atol=atol)
+    halving = tolerance_halving(result, params, compiled, rtol=rtol, atol=atol, backend=backend)
     if not halving["success"] or halving["tf_delta"] > tol.TF_HALVING_TOL:
         raise SolveError(f"case E0={case}: t_f not stable under halved tolerances: {halving}")
     check = unilateral_constraint(result, compiled, params, at_critical=case == CRITICAL)

@@ -17,7 +17,7 @@ from ..numeric.compiled import CompiledModel
 from ..postprocess.extrema import min_normal_reaction
 from .continuation import anchor, continue_to
 from .result import ShootingResult, SolveError
-from .shooting import ShootingMap
+from .shooting import DEFAULT_BACKEND, ShootingMap
 
 
 @dataclass
@@ -38,14 +38,16 @@ def critical_energy(
     E_start: float,
     growth: float,
     E_max: float = tol.CRITICAL_E_MAX,
+    backend: str = DEFAULT_BACKEND,
 ) -> CriticalEnergy:
     """Locate the critical energy by bracketing upward from ``E_start`` and Brent's method.
 
-    ``E_start`` and ``growth`` are the ``critical`` section of the configuration.
+    ``E_start`` and ``growth`` are the ``critical`` section of the configuration; ``backend``
+    is the shooting's (:mod:`.shooting`).
     """
     from scipy.optimize import brentq
 
-    shooter = ShootingMap(params, compiled)
+    shooter = ShootingMap(params, compiled, backend=backend)
     current = continue_to(shooter, anchor(shooter, E_start), E_start)
     evaluations = 0
     cache = {}

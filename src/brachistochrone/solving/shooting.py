@@ -2,16 +2,19 @@
 
 The unknowns are ``z = (p1(tf), p2(tf), p3(tf), tf)``. From the final state (eqs. 13, 36, 37)
 the nine reduced ODEs are integrated backward to ``t = 0``; the residuals are the initial
-position (eq. 12) and the initial energy. Two backends give the same map: ``"native"``
-(default) runs DOP853 in C with the variational equations, so one integration yields the
-residuals and their exact Jacobian (:mod:`brachistochrone.numeric.native`); ``"scipy"`` runs
+position (eq. 12) and the initial energy. Two backends give the same map: ``"native"`` runs
+DOP853 in C with the variational equations, so one integration yields the residuals and their
+exact Jacobian (:mod:`brachistochrone.numeric.native`); ``"scipy"`` runs
 :func:`scipy.integrate.solve_ivp` on the Python right-hand side with a forward-difference
-Jacobian (the reference implementation, ~60x slower).
+Jacobian (the reference implementation, :data:`SCIPY_SLOWDOWN` times slower). ``"auto"``
+(default) is native where its library is cached or a C compiler works, otherwise scipy, saying
+so once per process on stderr (:func:`choose_backend`).
 """
 
 from __future__ import annotations
 
 import math
+import sys
 from dataclasses import dataclass
 
 import numpy as np
@@ -23,8 +26,51 @@ from ..numeric.compiled import CompiledModel
 from . import newton as _newton
 from .result import ShootingResult
 
-#: Backends of :class:`ShootingMap` (see the module docstring).
-BACKENDS = ("native", "scipy")
+#: Backends of :class:`ShootingMap` (see the module docstring), the default first.
+BACKENDS = ("auto", "native", "scipy")
+DEFAULT_BACKEND = BACKENDS[0]
+#: Cost of a solve with scipy's solve_ivp over the native integrator, quoted in the warning of
+#: the "auto" fallback: 2.9 s against 0.067 s for a cold start at 90 J (median of 5 each,
+#: measured side by side on the 2-core development machine).
+SCIPY_SLOWDOWN = 40
+#: Whether this process has said that "auto" falls back to scipy (it says so once).
+_warned = False
+
+
+def choose_backend(backend: str, compiled: CompiledModel) -> str:
+    """The backend ``"native"`` or ``"scipy"`` that ``backend`` means for ``compiled``.
+
+    ``"auto"`` is native if the compiled integrator of the model is cached or a C compiler
+    works (:func:`brachistochrone.numeric.native.available`), otherwise scipy, with one
+    warning line on stderr per process that names the cost.
+    """
+    global _warned
+    if backend not in BACKENDS:
+        raise ValueError(
+            f"backend: {backend!r} is not one of native, scipy, or auto (native if a C "
+            "compiler works or the library is cached, else scipy)"
+        )
+    if backend != "auto":
+        return backend
+    model = getattr(compiled.scalar, "C_MODEL", None)
+    problem = native.available(model) if model is not None else None
+    if problem is None:
+        try:
+            _ = compiled.native  # build or load it now: a library that does not load counts too
+            return "native"
+        except native.NativeBuildError:
+            problem = native.compiler_problem()
+            if problem is None:  # a compiler works: the build failed for a reason to fix
+                raise
+    if not _warned:
+        _warned = True
+        print(
+            f"warning: no working C compiler ({problem}): the shooting uses scipy's solve_ivp, "
+            f"about {SCIPY_SLOWDOWN}x slower; install gcc or set $CC for the native integrator",
+            file=sys.stderr,
+            flush=True,
+        )
+    return "scipy"
 
 
 class IntegrationFailure(ArithmeticError):
@@ -61,10 +107,8 @@ class ShootingMap:
         compiled: CompiledModel,
         rtol: float = tol.RTOL,
         atol: float = tol.ATOL,
-        backend: str = "native",
+        backend: str = DEFAULT_BACKEND,
     ):
-        if backend not in BACKENDS:
-            raise ValueError(f"backend: {backend!r} is not one of {', '.join(BACKENDS)}")
         if compiled.name != params.model:
             raise ValueError(
                 f"model: params ask for {params.model!r}, compiled code is {compiled.name!r}"
@@ -77,8 +121,9 @@ class ShootingMap:
         rhs = self.compiled.scalar.rhs
         par = self._par
         self._rhs = lambda t, y: rhs(t, y.tolist(), par)
-        self.backend = backend
-        self._native = self.compiled.native if backend == "native" else None
+        #: The backend used, "native" or "scipy" (what "auto" chose).
+        self.backend = choose_backend(backend, compiled)
+        self._native = self.compiled.native if self.backend == "native" else None
         self._par_array = np.array(par, dtype=float)
 
     def final_state(self, z) -> list:

@@ -12,7 +12,7 @@ from ..core.params import Params
 from ..numeric.compiled import CompiledModel
 from .continuation import anchor, continue_to
 from .result import ShootingResult, SolveError
-from .shooting import ShootingMap
+from .shooting import DEFAULT_BACKEND, ShootingMap
 
 
 def solve(
@@ -24,7 +24,7 @@ def solve(
     n_points: int = 2001,
     rtol: float = tol.RTOL,
     atol: float = tol.ATOL,
-    backend: str = "native",
+    backend: str = DEFAULT_BACKEND,
 ) -> ShootingResult:
     r"""Solve the brachistochrone TPBVP of the variable-mass disk for initial energy ``E0``.
 
@@ -53,8 +53,9 @@ def solve(
         Points of the returned dense trajectory, uniform in t.
     rtol, atol : float
         Integration tolerances.
-    backend : {"native", "scipy"}
+    backend : {"auto", "native", "scipy"}
         Integrator of the shots (see :mod:`.shooting`); both give the same ``t_f`` to ~1e-12 s.
+        ``"auto"``: native where a C compiler works (or its library is cached), else scipy.
 
     Returns
     -------
@@ -95,10 +96,12 @@ def tolerance_halving(
     compiled: CompiledModel,
     rtol: float = tol.RTOL,
     atol: float = tol.ATOL,
+    backend: str = DEFAULT_BACKEND,
 ) -> dict:
     """Re-solve from ``result`` with the integration tolerances halved; report the change.
 
-    ``rtol`` and ``atol`` are the tolerances ``result`` was solved with; they are halved.
+    ``rtol`` and ``atol`` are the tolerances ``result`` was solved with; they are halved
+    (``backend`` as in :func:`solve`).
     At least one Newton step is taken at the halved tolerances, so ``tf_delta`` measures the
     distance between the roots of the two shooting maps, not merely that ``result`` still
     passes the residual test.
@@ -106,7 +109,7 @@ def tolerance_halving(
     Returns ``{"tf_delta": |dt_f| [s], "p_final_delta": max |dp(t_f)|, "success": bool}``;
     ``tf_delta`` must stay below ``tolerances.TF_HALVING_TOL`` for a trustworthy ``t_f``.
     """
-    half = ShootingMap(params, compiled, rtol=rtol / 2, atol=atol / 2)
+    half = ShootingMap(params, compiled, rtol=rtol / 2, atol=atol / 2, backend=backend)
     again = half.newton(result.z, result.E0, min_iter=1)
     return {
         "success": bool(again.success),
@@ -115,11 +118,14 @@ def tolerance_halving(
     }
 
 
-def reconstruct(record: dict, compiled: CompiledModel) -> ShootingResult:
+def reconstruct(
+    record: dict, compiled: CompiledModel, backend: str = DEFAULT_BACKEND
+) -> ShootingResult:
     """Rebuild a converged result with its dense-output interpolant from a JSON record.
 
-    One backward integration from the stored unknowns: lets post-processing sample the
-    solution anywhere (extrema of sharp features) without storing huge grids.
+    One backward integration from the stored unknowns (``backend`` as in :func:`solve`): lets
+    post-processing sample the solution anywhere (extrema of sharp features) without storing
+    huge grids.
 
     Raises
     ------
@@ -127,7 +133,7 @@ def reconstruct(record: dict, compiled: CompiledModel) -> ShootingResult:
         If the stored unknowns no longer meet the boundary conditions.
     """
     params = Params(**record["params"])
-    shooting = ShootingMap(params, compiled)
+    shooting = ShootingMap(params, compiled, backend=backend)
     z = np.array([*record["p_final"], record["tf"]])
     result = shooting.newton(z, record["E0"], maxiter=0)
     if not result.success:

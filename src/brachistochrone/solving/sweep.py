@@ -20,7 +20,7 @@ from ..numeric.compiled import CompiledModel
 from ..postprocess.extrema import max_friction, min_normal_reaction
 from .continuation import anchor, continue_to
 from .result import SolveError
-from .shooting import ShootingMap
+from .shooting import DEFAULT_BACKEND, ShootingMap
 
 COLUMNS = (
     "E0",
@@ -46,8 +46,11 @@ def energy_grid(E_low: float, E_high: float, n: int) -> np.ndarray:
     return np.linspace(E_low, E_high, n)
 
 
-def sweep(energies, params: Params, compiled: CompiledModel) -> list[dict]:
-    """Solve at every energy of ``energies`` by continuation; one row (:data:`COLUMNS`) each.
+def sweep(
+    energies, params: Params, compiled: CompiledModel, backend: str = DEFAULT_BACKEND
+) -> list[dict]:
+    """Solve at every energy of ``energies`` by continuation; one row (:data:`COLUMNS`) each
+    (``backend``: the shooting's, :mod:`.shooting`).
 
     Raises
     ------
@@ -55,7 +58,7 @@ def sweep(energies, params: Params, compiled: CompiledModel) -> list[dict]:
         If the continuation stalls or a solve does not converge (the message names E0).
     """
     energies = sorted(float(e) for e in energies)
-    shooter = ShootingMap(params, compiled)
+    shooter = ShootingMap(params, compiled, backend=backend)
     current = anchor(shooter, energies[-1])
     rows = []
     for E0 in reversed(energies):
