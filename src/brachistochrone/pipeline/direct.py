@@ -4,6 +4,8 @@ both models, its comparison with the indirect extremals, and the replication rep
 from __future__ import annotations
 
 import csv
+import importlib.util
+import sys
 import time
 from pathlib import Path
 
@@ -11,11 +13,24 @@ from ..core.artifacts import read_json, write_json, write_table
 from ..core.cases import CRITICAL
 from ..core.params import from_sections
 
+#: What a direct job says, and exits with, where casadi (the optional extra) is missing.
+MISSING_CASADI = (
+    "the direct method needs casadi, the optional extra 'direct': run `make direct`, "
+    "or `pip install -r requirements/direct.txt` and then `snakemake -j2 direct`"
+)
+
+
+def need_casadi() -> None:
+    """Exit with :data:`MISSING_CASADI` (one line, no traceback) if casadi is not installed."""
+    if importlib.util.find_spec("casadi") is None:
+        sys.exit(MISSING_CASADI)
+
 
 def direct_solve(*, case, variant, physical, boundary, record, mesh, critical=None) -> None:
     """Solve one case by the direct method with mesh refinement; write its record and table.
 
     Each refinement level is printed as it is solved (the rule's log)."""
+    need_casadi()
     from ..audit import direct
 
     params = from_sections(variant, physical, boundary)
@@ -38,6 +53,7 @@ def _rows(path) -> list[dict]:
 
 def direct_compare(*, records, variants, transversality, codes, comparison) -> None:
     """Direct against indirect per case and model (rows in the order of ``records``)."""
+    need_casadi()
     from ..audit import direct
     from ..numeric.compiled import load_model
 

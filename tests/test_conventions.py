@@ -1,0 +1,67 @@
+"""The repository's conventions (license, citation, changelog, ignored build folders) and what
+an optional target says when its extra is not installed."""
+
+from __future__ import annotations
+
+import importlib.util
+import subprocess
+
+import pytest
+import yaml
+from pipeline import ROOT
+
+from brachistochrone import __version__
+from brachistochrone.pipeline import direct
+
+
+def test_license_is_bsd_3_clause():
+    text = (ROOT / "LICENSE").read_text()
+    assert text.startswith("BSD 3-Clause License")
+    assert "the brachistochrone replication authors" in text
+
+
+def test_citation_cites_this_version_and_the_paper():
+    cff = yaml.safe_load((ROOT / "CITATION.cff").read_text())
+    assert cff["cff-version"] == "1.2.0"
+    assert cff["version"] == __version__
+    assert cff["license"] == "BSD-3-Clause"
+    (paper,) = cff["references"]
+    assert paper["type"] == "article"
+    title = (ROOT.parent / "shared" / "paper.md").read_text().splitlines()[0]
+    if title.startswith("# "):  # the copy of the paper's text, where it is beside the repo
+        assert paper["title"] == title[2:]
+    assert paper["title"] in cff["title"]
+
+
+def test_changelog_has_this_version_and_unreleased():
+    text = (ROOT / "CHANGELOG.md").read_text()
+    assert "## [Unreleased]" in text
+    assert f"## [{__version__}]" in text
+
+
+@pytest.mark.parametrize("folder", ["build", "dist"])
+def test_build_folders_are_ignored(folder):
+    proc = subprocess.run(
+        ["git", "check-ignore", "-q", f"{folder}/x"], cwd=ROOT, capture_output=True, check=False
+    )
+    assert proc.returncode == 0, f"{folder}/ is not git-ignored"
+
+
+@pytest.mark.parametrize(
+    ("task", "names"),
+    [
+        (direct.direct_solve, "case variant physical boundary record mesh"),
+        (direct.direct_compare, "records variants transversality codes comparison"),
+    ],
+)
+def test_direct_without_casadi_says_how_to_install_it(task, names, monkeypatch):
+    """One line naming `make direct` and the requirements file, instead of a traceback."""
+    real = importlib.util.find_spec
+    monkeypatch.setattr(
+        importlib.util, "find_spec", lambda name, *a: None if name == "casadi" else real(name, *a)
+    )
+    with pytest.raises(SystemExit) as exit_:
+        task(**dict.fromkeys(names.split()))
+    message = str(exit_.value.code)
+    assert "\n" not in message
+    assert "make direct" in message and "pip install -r requirements/direct.txt" in message
