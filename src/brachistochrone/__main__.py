@@ -1,0 +1,187 @@
+"""Command line: one case solved without Snakemake, the result printed as JSON.
+
+    python -m brachistochrone solve 90 --k 0.2
+    python -m brachistochrone solve --help
+    python -m brachistochrone --version
+
+Every field of :class:`~brachistochrone.core.params.Params` is an option of ``solve`` (the
+names of the configuration's ``params`` and ``boundary`` keys). The exit status is 0 for a
+converged solve, 1 for a failed one (its JSON is printed all the same, with ``success: false``),
+and 2 for input that is not allowed; a failure is one line on stderr, never a traceback.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import importlib.metadata
+import json
+import math
+import sys
+
+from .core.params import MODELS, Params
+
+PROG = "python -m brachistochrone"
+
+#: Params field -> (unit, what it is, the values allowed: "> 0", ">= 0", "!= 0" or "any"), as
+#: in workflow/schemas/config.schema.yaml (tests/test_cli.py checks that they agree).
+FIELDS = {
+    "M": ("kg", "disk mass, eq. (40)", "> 0"),
+    "m0": ("kg", "initial mass of each point A, B, eq. (1)", "> 0"),
+    "k": ("kg/s", "mass rate of each point, m = m0 - k t, eq. (1)", ">= 0"),
+    "v_r": ("m/s", "relative speed of the expelled particles, eq. (2)", ">= 0"),
+    "R": ("m", "disk radius, eq. (4)", "> 0"),
+    "g": ("m/s^2", "gravitational acceleration, eq. (18)", "> 0"),
+    "a": ("m", "length scale of the final position, eq. (13)", "> 0"),
+    "q1_final_over_a": ("-", "final q1 in units of a, eq. (13)", "any"),
+    "q2_final": ("m", "final q2, eq. (13)", "any"),
+    "q3_final_over_pi": ("-", "final q3 in units of pi, eq. (13)", "!= 0"),
+}
+ALLOWED = {
+    "> 0": lambda x: x > 0,
+    ">= 0": lambda x: x >= 0,
+    "!= 0": lambda x: x != 0,
+    "any": lambda x: True,
+}
+
+
+class Parser(argparse.ArgumentParser):
+    """An argument parser whose errors are one line (no usage block)."""
+
+    def error(self, message):
+        self.exit(2, f"{self.prog}: error: {message} (see --help)\n")
+
+
+def finite(text: str) -> float:
+    """A finite number (argparse type)."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
+    if not math.isfinite(value):
+        raise argparse.ArgumentTypeError(f"{text!r} is not a finite number")
+    return value
+
+
+def version() -> str:
+    try:
+        return importlib.metadata.version("brachistochrone")
+    except importlib.metadata.PackageNotFoundError:
+        return "(not installed: pip install -e .)"
+
+
+def parser() -> Parser:
+    from .solving.shooting import BACKENDS, DEFAULT_BACKEND
+
+    top = Parser(prog=PROG, description=__doc__.split("\n", 1)[0], allow_abbrev=False)
+    top.add_argument("--version", action="version", version=f"brachistochrone {version()}")
+    commands = top.add_subparsers(dest="command", required=True, parser_class=Parser)
+    solve = commands.add_parser(
+        "solve",
+        help="solve the brachistochrone TPBVP for one initial energy, print the result as JSON",
+        description="Solve the brachistochrone TPBVP of the variable-mass disk for the initial "
+        "energy E0 (cold start: straight-line guess, continuation in E0) and print E0, tf, "
+        "p_final, success, status, message, residuals, nit, nfev, params and backend as JSON. "
+        "The parameters default to the paper's (eq. 40, boundary conditions eqs. 12-13).",
+        allow_abbrev=False,
+    )
+    solve.add_argument("E0", type=finite, help="initial mechanical energy [J], > 0 (eq. 12)")
+    defaults = Params()
+    for name, (unit, what, allowed) in FIELDS.items():
+        bound = "" if allowed == "any" else f", {allowed}"
+        solve.add_argument(
+            f"--{name}",
+            type=finite,
+            default=getattr(defaults, name),
+            metavar=unit if unit != "-" else "X",
+            help=f"{what} [{unit}]{bound} (default: %(default)s)",
+        )
+    solve.add_argument(
+        "--model",
+        choices=MODELS,
+        default=defaults.model,
+        help="model variant: as_printed is eq. (18) as printed (Table 1's), consistent lets "
+        "the control moment act through (M + 2m) R^2 (default: %(default)s)",
+    )
+    solve.add_argument(
+        "--backend",
+        choices=BACKENDS,
+        default=DEFAULT_BACKEND,
+        help="integrator of the shooting: native (C, compiled at run time), scipy (solve_ivp, "
+        "no compiler, ~40x slower), auto: native if a C compiler works or its library is "
+        "cached, else scipy (default: %(default)s)",
+    )
+    solve.add_argument(
+        "--points",
+        type=int,
+        default=2001,
+        metavar="N",
+        help="points of the dense trajectory, uniform in t, >= 2; not printed, but they are "
+        "integrated (default: %(default)s)",
+    )
+    return top
+
+
+def check(args, cli: Parser) -> Params:
+    """The parameters of ``args``; a value that is not allowed ends with a one-line error."""
+    if not args.E0 > 0:
+        cli.error(f"E0 = {args.E0!r} J is not allowed; allowed: a number > 0")
+    if args.points < 2:
+        cli.error(f"--points = {args.points} is not allowed; allowed: an integer >= 2")
+    for name, (unit, _what, allowed) in FIELDS.items():
+        value = getattr(args, name)
+        if not ALLOWED[allowed](value):
+            cli.error(f"--{name} = {value!r} [{unit}] is not allowed; allowed: a number {allowed}")
+    return Params(model=args.model, **{name: getattr(args, name) for name in FIELDS})
+
+
+def as_json(value):
+    """JSON-ready: tuples as lists, non-finite floats as null."""
+    if isinstance(value, float):
+        return value if math.isfinite(value) else None
+    if isinstance(value, (list, tuple)):
+        return [as_json(v) for v in value]
+    if isinstance(value, dict):
+        return {k: as_json(v) for k, v in value.items()}
+    return value
+
+
+def solve(args, cli: Parser) -> int:
+    from .api import solve as api_solve
+    from .numeric.native import NativeBuildError
+    from .solving.result import SolveError
+    from .solving.shooting import choose_backend
+    from .symbolic.compile import compile_model
+
+    params = check(args, cli)
+    compiled = compile_model(params.model)
+    try:
+        backend = choose_backend(args.backend, compiled)
+        result = api_solve(
+            args.E0, params, compiled=compiled, n_points=args.points, backend=backend
+        )
+    except (NativeBuildError, SolveError, ValueError) as exc:
+        first = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+        print(f"{cli.prog}: error: {first}", file=sys.stderr)
+        return 1
+    fields = ("E0", "tf", "p_final", "success", "status", "message", "residuals", "nit", "nfev")
+    record = {name: getattr(result, name) for name in fields}
+    record.update(params=dataclasses.asdict(params), backend=backend)
+    print(json.dumps(as_json(record), indent=2, allow_nan=False))
+    if not result.success:
+        print(
+            f"{cli.prog}: error: no converged solution at E0 = {args.E0!r} J: {result.message}",
+            file=sys.stderr,
+        )
+        return 1
+    return 0
+
+
+def main(argv=None) -> int:
+    cli = parser()
+    args = cli.parse_args(argv)
+    return solve(args, cli)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
