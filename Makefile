@@ -28,7 +28,10 @@ $(VENV)/.%: $(REQ)/%.txt $(VENV)/.package
 	$(BIN)/pip install --quiet -r $<
 	touch $@
 
-$(VENV)/.dev: $(REQ)/direct.txt $(REQ)/slurm.txt
+# dev.txt includes both extras: their stamps are set too.
+$(VENV)/.dev: $(REQ)/dev.txt $(REQ)/direct.txt $(REQ)/slurm.txt $(VENV)/.package
+	$(BIN)/pip install --quiet -r $<
+	touch $(VENV)/.direct $(VENV)/.slurm $@
 
 venv: $(VENV)/.package
 venv-dev: $(VENV)/.dev
