@@ -71,7 +71,7 @@ def version() -> str:
 
 
 def parser() -> Parser:
-    from .solving.shooting import BACKENDS, DEFAULT_BACKEND
+    from .solving.shooting import BACKENDS, DEFAULT_BACKEND, SCIPY_SLOWDOWN
 
     top = Parser(prog=PROG, description=__doc__.split("\n", 1)[0], allow_abbrev=False)
     top.add_argument("--version", action="version", version=f"brachistochrone {version()}")
@@ -108,8 +108,8 @@ def parser() -> Parser:
         choices=BACKENDS,
         default=DEFAULT_BACKEND,
         help="integrator of the shooting: native (C, compiled at run time), scipy (solve_ivp, "
-        "no compiler, ~40x slower), auto: native if a C compiler works or its library is "
-        "cached, else scipy (default: %(default)s)",
+        f"no compiler, ~{SCIPY_SLOWDOWN}x slower), auto: native if a C compiler works or its "
+        "library is cached, else scipy (default: %(default)s)",
     )
     solve.add_argument(
         "--points",

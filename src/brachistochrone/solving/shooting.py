@@ -30,9 +30,11 @@ from .result import ShootingResult
 BACKENDS = ("auto", "native", "scipy")
 DEFAULT_BACKEND = BACKENDS[0]
 #: Cost of a solve with scipy's solve_ivp over the native integrator, quoted in the warning of
-#: the "auto" fallback: 2.9 s against 0.067 s for a cold start at 90 J (median of 5 each,
-#: measured side by side on the 2-core development machine).
-SCIPY_SLOWDOWN = 40
+#: the "auto" fallback: 0.32 s against 0.010 s for a cold start at 90 J with 2001 trajectory
+#: points (medians of 5 each, interleaved, twice: 30x and 35x, on the 2-core development
+#: machine; scipy's import, ~1 s once per process, not counted). A whole run of the pipeline
+#: costs less than that factor: most of it is not shooting (2x for energies [90, 150]).
+SCIPY_SLOWDOWN = 30
 #: Whether this process has said that "auto" falls back to scipy (it says so once).
 _warned = False
 
