@@ -209,11 +209,13 @@ def test_tolerances_hold_no_config_default():
 
 
 def lock_pins() -> dict:
+    """The pins of the runtime and of the `direct` extra (the rules' software)."""
     pins = {}
-    for line in (ROOT / "requirements.lock").read_text().splitlines():
-        if "==" in line and not line.lstrip().startswith("#"):
-            name, version = line.split("==", 1)
-            pins[name.strip().lower().replace("_", "-")] = version.strip()
+    for name in ("runtime.txt", "direct.txt"):
+        for line in (ROOT / "requirements" / name).read_text().splitlines():
+            if "==" in line and not line.lstrip().startswith("#"):
+                package, version = line.split("==", 1)
+                pins[package.strip().lower().replace("_", "-")] = version.strip()
     return pins
 
 

@@ -6,6 +6,7 @@ from .core.defaults import DEFAULTS
 from .core.params import Params, energy
 from .numeric.compiled import CompiledModel
 from .solving.result import ShootingResult
+from .solving.shooting import DEFAULT_BACKEND
 from .solving.solve import require_params
 from .solving.solve import solve as _solve
 
@@ -19,7 +20,7 @@ def solve(
     compiled: CompiledModel | None = None,
     rtol: float = DEFAULTS["solver"]["rtol"],
     atol: float = DEFAULTS["solver"]["atol"],
-    backend: str = "native",
+    backend: str = DEFAULT_BACKEND,
 ) -> ShootingResult:
     """Solve the brachistochrone TPBVP for initial energy ``E0`` (see
     :func:`brachistochrone.solving.solve.solve`, whose parameters these are).

@@ -74,6 +74,7 @@ rule sweep:
         **PHYSICS,
         model=MODEL,
         grid=config["sweep"],
+        backend=config["solver"]["backend"],
     script:
         "../scripts/sweep.py"
 

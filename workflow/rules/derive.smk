@@ -1,4 +1,10 @@
 # The automated derivation of each model's singular-arc TPBVP (generated code and document).
+# A local rule: on a cluster it runs where Snakemake runs (the login node, which has a C
+# compiler), and builds the native integrator into the working directory for the nodes.
+
+
+localrules:
+    derive,
 
 
 rule derive:

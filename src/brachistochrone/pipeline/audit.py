@@ -57,7 +57,7 @@ def transversality(*, codes, solutions, trajectories, transversality) -> None:
     write_table(transversality, COLUMNS, rows)
 
 
-def sweep(*, code, model, physical, boundary, grid, critical, sweep) -> None:
+def sweep(*, code, model, physical, boundary, grid, backend, critical, sweep) -> None:
     """Sweep ``grid["points"]`` energies from ``grid["low"]`` to the critical energy."""
     from ..core.params import from_sections
     from ..numeric.compiled import load_model
@@ -80,7 +80,7 @@ def sweep(*, code, model, physical, boundary, grid, critical, sweep) -> None:
 
     energies = energy_grid(grid["low"], E_high, grid["points"])
     print(f"{len(energies)} energies from {grid['low']:g} J to E0c = {E_high!r} J, downwards")
-    rows = follow(energies, params, load_model(code), progress)
+    rows = follow(energies, params, load_model(code), backend=backend, progress=progress)
     write_table(sweep, COLUMNS, [[r[c] for c in COLUMNS] for r in rows])
 
 

@@ -6,13 +6,20 @@ keywords, so each name is spelled in the rule and in the task's signature and no
 What the task prints goes to the rule's log file and, each line labelled with the job (rule,
 wildcards, model), to the terminal; at its end every log says which files the job wrote and
 how long it took, and on failure the log gets the error too (Snakemake keeps the logs of
-failed jobs and points to them). When the task has
-written its outputs, the job records their SHA-256 (:mod:`brachistochrone.core.integrity`).
+failed jobs and points to them). When the task has written its outputs, the job records their
+SHA-256 (:mod:`brachistochrone.core.integrity`).
+
+Every job keeps the compiled integrator of the shooting (:mod:`brachistochrone.numeric.native`)
+in :data:`NATIVE_CACHE` under the working directory, unless ``$BRACHISTOCHRONE_CACHE`` names
+another place: the working directory is the one place every job of a run shares, also on a
+cluster, whose nodes may have a home of their own and no C compiler. The derive job builds the
+library there where a compiler works (:func:`.derive.derive`); the jobs that shoot load it.
 """
 
 from __future__ import annotations
 
 import contextlib
+import os
 import sys
 import time
 import traceback
@@ -25,6 +32,9 @@ TRACKING_INPUTS = ("package",)
 #: Wildcards that are not passed: the folder of a model's results, which only routes the
 #: paths (the task gets the model itself as a param).
 ROUTING_WILDCARDS = ("tree",)
+#: The compiled integrator's cache of workflow jobs, relative to the working directory (in
+#: Snakemake's own folder, git-ignored and removed by `make clean`, like its conda envs).
+NATIVE_CACHE = os.path.join(".snakemake", "brachistochrone")
 
 
 class _Labelled:
@@ -109,6 +119,7 @@ def run(snakemake, task) -> None:
     """Run ``task(**arguments(snakemake))`` with its output and errors in the job's log, say
     what it wrote and how long it took, then record it
     (:func:`brachistochrone.core.integrity.record_job`)."""
+    os.environ.setdefault("BRACHISTOCHRONE_CACHE", os.path.abspath(NATIVE_CACHE))
     start = time.perf_counter()
     with logged(snakemake.log[0], label(snakemake)):
         task(**arguments(snakemake))

@@ -10,14 +10,20 @@ from ..core.cases import CRITICAL
 from ..core.params import from_sections
 
 
-def critical_energy(*, code, model, physical, boundary, search, critical) -> None:
+def critical_energy(*, code, model, physical, boundary, search, backend, critical) -> None:
     """Locate the critical energy (min_t F_N = 0) and write its record ``critical``."""
     from ..numeric.compiled import load_model
     from ..solving.critical import critical_energy as locate
 
     params = from_sections(model, physical, boundary)
     start = time.perf_counter()
-    c = locate(params, load_model(code), E_start=search["search_start"], growth=search["growth"])
+    c = locate(
+        params,
+        load_model(code),
+        E_start=search["search_start"],
+        growth=search["growth"],
+        backend=backend,
+    )
     print(
         f"model {model}: min_t F_N(E0) = 0 bracketed in [{c.bracket[0]:.9g}, {c.bracket[1]:.9g}] J"
         f" from {search['search_start']:g} J by factors {search['growth']:g}, then Brent: "
@@ -47,6 +53,7 @@ def solve(
     from ..numeric.compiled import load_model
     from ..postprocess.extrema import unilateral_constraint
     from ..solving.result import SolveError
+    from ..solving.shooting import DEFAULT_BACKEND
     from ..solving.solve import solve as shoot
     from ..solving.solve import tolerance_halving
 
@@ -59,8 +66,17 @@ def solve(
     E0 = record["E0c"] if record else float(case)
     own_critical = record is not None and record["params"]["model"] == model
     rtol, atol = solver["rtol"], solver["atol"]
+    backend = solver.get("backend", DEFAULT_BACKEND)
     start = time.perf_counter()
-    result = shoot(E0, params, compiled, n_points=solver["trajectory_points"], rtol=rtol, atol=atol)
+    result = shoot(
+        E0,
+        params,
+        compiled,
+        n_points=solver["trajectory_points"],
+        rtol=rtol,
+        atol=atol,
+        backend=backend,
+    )
     print(
         f"model {model}, E0 = {E0!r} J: {result.message} after {result.nit} Newton iterations "
         f"({result.nfev} integrations in all, cold start and continuation included, "
@@ -71,7 +87,7 @@ def solve(
             f"case E0={case}: shooting failed: {result.message} "
             f"(residuals {result.residuals}, {result.nit} iterations)"
         )
-    halving = tolerance_halving(result, params, compiled, rtol=rtol, atol=atol)
+    halving = tolerance_halving(result, params, compiled, rtol=rtol, atol=atol, backend=backend)
     if not halving["success"] or halving["tf_delta"] > tol.TF_HALVING_TOL:
         raise SolveError(f"case E0={case}: t_f not stable under halved tolerances: {halving}")
     check = unilateral_constraint(result, compiled, params, at_critical=own_critical)
