@@ -161,6 +161,8 @@ def test_a_machine_without_a_compiler_solves_a_case(
     log = (repo / "results/logs/solve_E0=90.log").read_text().splitlines()
     warnings = [line for line in log if line.startswith("warning:")]
     assert len(warnings) == 1 and "scipy" in warnings[0], log
+    # on the terminal: once, in the run's summary, whatever the number of jobs that shoot
+    assert (proc.stdout + proc.stderr).count("no working C compiler") == 1, proc.stderr[-3000:]
     derive_log = (repo / "results/logs/derive.log").read_text()
     assert "native integrator not built here" in derive_log
     assert not (tmp_path / "cache").exists() or not list((tmp_path / "cache").iterdir())

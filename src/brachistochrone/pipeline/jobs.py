@@ -19,6 +19,7 @@ library there where a compiler works (:func:`.derive.derive`); the jobs that sho
 from __future__ import annotations
 
 import contextlib
+import logging
 import os
 import sys
 import time
@@ -62,11 +63,17 @@ class _Labelled:
 @contextlib.contextmanager
 def logged(path, label: str = "job"):
     """Copy stdout and stderr into the log file ``path`` (and, labelled, to the terminal); on
-    failure, add the error there."""
+    failure, add the error there. What the package logs (logger ``brachistochrone``: the
+    warning that the shooting falls back to scipy) goes to the log file only: the run's
+    summary says it once for all jobs."""
     Path(path).parent.mkdir(parents=True, exist_ok=True)
     with Path(path).open("w") as log:
         out, err = sys.stdout, sys.stderr
         sys.stdout, sys.stderr = _Labelled(out, log, label), _Labelled(err, log, label)
+        logger = logging.getLogger("brachistochrone")
+        handler = logging.StreamHandler(log)
+        logger.addHandler(handler)
+        logger.propagate = False
         try:
             yield
         except BaseException as exc:
@@ -74,6 +81,8 @@ def logged(path, label: str = "job"):
             raise
         finally:
             sys.stdout, sys.stderr = out, err
+            logger.removeHandler(handler)
+            logger.propagate = True
 
 
 def _named(items, what: str) -> dict:

@@ -48,6 +48,21 @@ def _above_critical(tree: Path, model: str) -> list[str]:
     ]
 
 
+def _backend(trees: dict) -> list[str]:
+    """One warning if the shooting of this run fell back to scipy (no working C compiler)."""
+    marker = "no working C compiler"
+    for tree in trees:
+        for log in sorted(Path(tree).glob("logs/*.log")):
+            try:
+                text = log.read_text()
+            except OSError:
+                continue
+            for line in text.splitlines():
+                if marker in line and line.startswith("warning:"):
+                    return [line + " (in every job that shoots; see its log)"]
+    return []
+
+
 def _realization(results: Path) -> list[str]:
     rows = _rows(results / "realization.csv")
     lines = []
@@ -89,6 +104,7 @@ def run_summary(run: str, results, figures, trees: dict, failed: bool = False) -
     """
     results, figures = Path(results), Path(figures)
     lines = [f"Summary of run {run!r} ({'failed' if failed else 'finished'}):"]
+    lines += _backend(trees)
     for tree, model in trees.items():
         lines += _above_critical(Path(tree), model)
     lines += _realization(results)

@@ -13,8 +13,8 @@ so once per process on stderr (:func:`choose_backend`).
 
 from __future__ import annotations
 
+import logging
 import math
-import sys
 from dataclasses import dataclass
 
 import numpy as np
@@ -45,7 +45,9 @@ def choose_backend(backend: str, compiled: CompiledModel) -> str:
 
     ``"auto"`` is native if the compiled integrator of the model is cached or a C compiler
     works (:func:`brachistochrone.numeric.native.available`), otherwise scipy, with one
-    warning line on stderr per process that names the cost.
+    warning per process that names the cost, on the logger ``brachistochrone`` (on stderr
+    where logging is not configured; a workflow job writes it to its log, and the run's summary
+    says it once).
     """
     global _warned
     if backend not in BACKENDS:
@@ -67,11 +69,11 @@ def choose_backend(backend: str, compiled: CompiledModel) -> str:
                 raise
     if not _warned:
         _warned = True
-        print(
-            f"warning: no working C compiler ({problem}): the shooting uses scipy's solve_ivp, "
-            f"about {SCIPY_SLOWDOWN}x slower; install gcc or set $CC for the native integrator",
-            file=sys.stderr,
-            flush=True,
+        logging.getLogger("brachistochrone").warning(
+            "warning: no working C compiler (%s): the shooting uses scipy's solve_ivp, about "
+            "%sx slower; install gcc or set $CC for the native integrator",
+            problem,
+            SCIPY_SLOWDOWN,
         )
     return "scipy"
 
