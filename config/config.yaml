@@ -46,11 +46,9 @@ solver:
   # as rtol
   atol: 1.0e-12
   trajectory_points: 2001  # Points of each stored trajectory, uniform in t [-]
-  # Integrator of the shooting, the critical energy, the sweep and the analysis: native (DOP853 in
-  # C, needs a C compiler), scipy (solve_ivp, no compiler, about 30x slower per solve), auto (native
-  # where a compiler works or the library is cached, else scipy with a warning). native is compiled
-  # at run time ($CC or cc) unless its library is cached; scipy takes the same steps (SCIPY_SLOWDOWN
-  # of brachistochrone.solving.shooting)
+  # Integrator of the shooting: native (DOP853 in C, needs a C compiler), scipy (solve_ivp, no
+  # compiler, about 30x slower per solve), auto (native where a C compiler works or the library is
+  # cached, else scipy with a warning)
   backend: auto
 
 # Search for the critical energy, where min_t F_N first reaches zero: bracketing upward from

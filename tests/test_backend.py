@@ -4,6 +4,7 @@ otherwise scipy with one warning line; and where workflow jobs keep the compiled
 from __future__ import annotations
 
 import json
+import logging
 import os
 from pathlib import Path
 from types import SimpleNamespace
@@ -48,13 +49,14 @@ def test_auto_gives_the_bytes_of_native(compiled, params):
 
 
 def test_auto_without_a_compiler_uses_scipy_and_says_so_once(
-    compiled, params, fresh, monkeypatch, tmp_path, capsys
+    compiled, params, fresh, monkeypatch, tmp_path, caplog
 ):
     no_compiler(monkeypatch, tmp_path)
     assert "not found" in native.compiler_problem()
-    assert ShootingMap(params, compiled).backend == "scipy"
-    assert ShootingMap(params, compiled).backend == "scipy"
-    lines = capsys.readouterr().err.splitlines()
+    with caplog.at_level(logging.WARNING, logger="brachistochrone"):
+        assert ShootingMap(params, compiled).backend == "scipy"
+        assert ShootingMap(params, compiled).backend == "scipy"
+    lines = [r.getMessage() for r in caplog.records if r.name == "brachistochrone"]
     assert len(lines) == 1, lines
     assert lines[0].startswith("warning: no working C compiler (")
     assert "no-such-cc" in lines[0] and "slower" in lines[0] and "$CC" in lines[0]
@@ -133,6 +135,7 @@ def test_jobs_keep_the_library_under_the_working_directory(monkeypatch, tmp_path
     monkeypatch.chdir(tmp_path)
     seen = {}
     job = SimpleNamespace(
+        rule="a_rule",
         input=_Named(),
         output=_Named(),
         params=_Named(),

@@ -88,6 +88,15 @@ def inputs(tmp_path):
             "100.0,0.54,0.9,1.86,2.0,350.0,1.0",
             "203.3,0.35,1.87,1.57,4.19,0.0,inf",
         ),
+        "realization": _csv(
+            tmp_path / "r.csv",
+            "model,case,E0,tf,t_rolled,rolled_minus_tf,max_position_error_m,max_angle_error_rad,"
+            "min_F_N_rolled,detaches",
+            "as_printed,10,10.0,0.87,0.70,-0.17,1e-15,2e-16,15.4,False",
+            "as_printed,201,201.0,0.35,0.32,-0.03,1e-15,3e-16,-33.1,True",
+            "consistent,10,10.0,0.67,0.67,-7.8e-13,8e-16,2e-16,56.5,False",
+            "consistent,201,201.0,0.32,0.32,9.1e-14,2e-16,2e-16,-770.6,True",
+        ),
     }
     assert set(files) == set(INPUTS)
     figure = tmp_path / "fig.png"
