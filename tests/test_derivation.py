@@ -142,3 +142,16 @@ def test_invariants_along_full_canonical_system(model):
 def test_model_rejects_unknown_variant():
     with pytest.raises(ValueError, match="model: 'other' is not one of as_printed, consistent"):
         build("other")
+
+
+def test_cached_generated_code_is_the_derived_code(tmp_path, monkeypatch):
+    """compile_model keeps the generated source on disk; what it loads is what derive makes."""
+    from brachistochrone.symbolic import compile as compiling
+    from brachistochrone.symbolic.codegen import generate_source
+
+    monkeypatch.setenv("BRACHISTOCHRONE_CACHE", str(tmp_path))
+    first = compiling.generated_source("consistent")
+    cached = list((tmp_path / "models").glob("consistent-*.py"))
+    assert len(cached) == 1 and cached[0].read_text() == first
+    assert compiling.generated_source("consistent") == first
+    assert first == generate_source(derive("consistent"))
