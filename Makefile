@@ -54,9 +54,10 @@ lint: venv-dev
 test: venv-dev lint
 	$(BIN)/pytest
 
-# The tests without the ones that run the Snakemake pipeline (marker `workflow`).
+# The unit and property tests: not the ones that run the Snakemake pipeline (marker
+# `workflow`) nor the few unit tests of several seconds (marker `slow`); within a minute.
 test-fast: venv-dev
-	$(BIN)/pytest -m "not workflow"
+	$(BIN)/pytest -m "not workflow and not slow"
 
 # Check the stored results (manifests, records, boundary residuals) without rebuilding.
 verify: venv

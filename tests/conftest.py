@@ -39,10 +39,18 @@ WORKFLOW_FIXTURES = {
 }
 
 
+#: Fixtures that solve many cases (the realization of 7 cases x 2 models): a test using one is
+#: `slow` (`make test`, not `make test-fast`, which must stay within a minute).
+SLOW_FIXTURES = {"solved"}
+
+
 def pytest_collection_modifyitems(config, items):
     for item in items:
-        if WORKFLOW_FIXTURES & set(getattr(item, "fixturenames", ())):
+        names = set(getattr(item, "fixturenames", ()))
+        if WORKFLOW_FIXTURES & names:
             item.add_marker(pytest.mark.workflow)
+        if SLOW_FIXTURES & names:
+            item.add_marker(pytest.mark.slow)
 
 
 @pytest.fixture(scope="session")

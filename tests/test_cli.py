@@ -118,6 +118,7 @@ def test_failed_solve_exits_non_zero_with_its_json():
     assert len(lines) == 1 and lines[0].startswith("python -m brachistochrone: error: no conv")
 
 
+@pytest.mark.slow
 def test_native_without_a_compiler_is_one_line(tmp_path):
     proc = cli(
         "solve",
@@ -134,6 +135,7 @@ def test_native_without_a_compiler_is_one_line(tmp_path):
     ]
 
 
+@pytest.mark.slow
 def test_auto_without_a_compiler_warns_once_and_solves(tmp_path):
     proc = cli(
         "solve", "90", "--points", "3", CC="/nonexistent/cc", BRACHISTOCHRONE_CACHE=str(tmp_path)

@@ -144,6 +144,7 @@ def test_model_rejects_unknown_variant():
         build("other")
 
 
+@pytest.mark.slow
 def test_cached_generated_code_is_the_derived_code(tmp_path, monkeypatch):
     """compile_model keeps the generated source on disk; what it loads is what derive makes."""
     from brachistochrone.symbolic import compile as compiling

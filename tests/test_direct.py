@@ -107,6 +107,7 @@ def test_nonlinear_path_constraint_is_rejected():
         refine(bad, max_levels=1)
 
 
+@pytest.mark.slow
 def test_disk_consistent_agrees_with_indirect():
     """Consistent model: controls conserve E, transversality holds, the methods agree."""
     params = Params(model="consistent")

@@ -175,6 +175,7 @@ def synthetic_realization(model: str, case: str, E0: float, tf: float, lead: flo
     return summary, table
 
 
+@pytest.mark.slow
 def test_realization_figure_is_deterministic(tmp_path):
     """Drawn twice from the same (synthetic) tables: identical bytes; cases must match."""
     cases = {
