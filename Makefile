@@ -7,7 +7,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 REQ := requirements
 
-.PHONY: venv venv-dev venv-direct venv-slurm replicate direct test test-fast lint verify clean
+.PHONY: venv venv-dev venv-direct venv-slurm replicate direct test test-fast lint verify readme clean
 
 # One venv; each stamp in it says which requirements file it holds, so nothing is installed
 # again while its file is unchanged. A changed runtime.txt makes the venv anew (no package
@@ -58,6 +58,10 @@ test: venv-dev lint
 # `workflow`) nor the few unit tests of several seconds (marker `slow`); within a minute.
 test-fast: venv-dev
 	$(BIN)/pytest -m "not workflow and not slow"
+
+# The README's findings, generated from the default run's artifacts (snakemake -j2 first).
+readme: venv
+	$(BIN)/python -m brachistochrone.reporting.readme --write results README.md
 
 # Check the stored results (manifests, records, boundary residuals) without rebuilding.
 verify: venv

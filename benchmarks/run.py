@@ -579,6 +579,68 @@ def bench_realization(state: dict, runs: int) -> list[dict]:
     return rows
 
 
+# -- the README's tables ----------------------------------------------------------------------
+
+#: The lines that enclose the generated tables in README.md.
+README_BEGIN = "<!-- benchmarks: tables from results/benchmarks.csv (benchmarks/run.py) -->"
+README_END = "<!-- end of benchmarks -->"
+
+
+def _ms(text: str) -> str:
+    value = float(text)
+    return f"{1000 * value:.1f} ms" if value < 1 else f"{value:.2f} s"
+
+
+def readme_tables(rows: list[dict]) -> str:
+    """The README's performance tables from the rows of ``results/benchmarks.csv``."""
+    by = {}
+    for r in rows:
+        by.setdefault(r["section"], []).append(r)
+    out = [README_BEGIN]
+    if "targets" in by:
+        out += ["", "| target (issue 9) | measured | result |", "|---|---|---|"]
+        for r in by["targets"]:
+            out.append(
+                f"| {r['item']} | {_ms(r['median_s'])} (median of {r['runs']}) | {r['detail']} |"
+            )
+    solve = {(r["item"], r["case"]): r for r in by.get("solve", [])}
+    cases = [r["case"] for r in by.get("solve", []) if r["item"] == "shooting cold start (native)"]
+    if cases:
+        out += [
+            "",
+            "| E0 [J] | cold start, native | cold start, scipy | warm start | shots |",
+            "|---|---:|---:|---:|---|",
+        ]
+        for case in cases:
+            native = solve[("shooting cold start (native)", case)]
+            scipy_ = solve.get(("shooting cold start (scipy reference backend)", case))
+            warm = solve.get(
+                ("shooting warm start (continuation from the neighbouring case)", case)
+            )
+            out.append(
+                f"| {case} | {_ms(native['median_s'])} | "
+                f"{_ms(scipy_['median_s']) if scipy_ else '-'} | "
+                f"{_ms(warm['median_s']) if warm else '-'} | {native['detail']} |"
+            )
+    for section, title in (("pipeline", "pipeline run"), ("realization", "realization, per case")):
+        if section in by:
+            out += ["", f"| {title} | case | median | detail |", "|---|---|---:|---|"]
+            for r in by[section]:
+                out.append(f"| {r['item']} | {r['case']} | {_ms(r['median_s'])} | {r['detail']} |")
+    out += ["", README_END]
+    return "\n".join(out) + "\n"
+
+
+def update_readme(path: Path = ROOT / "README.md") -> None:
+    """Replace the README's tables (between the markers) by those of results/benchmarks.csv."""
+    with OUT.open() as f:
+        rows = list(csv.DictReader(f))
+    text = path.read_text()
+    start, end = text.index(README_BEGIN), text.index(README_END) + len(README_END) + 1
+    path.write_text(text[:start] + readme_tables(rows) + text[end:])
+    print(f"[benchmarks] wrote the tables of {OUT.relative_to(ROOT)} into {path.name}")
+
+
 # -- driver ----------------------------------------------------------------------------------
 
 
@@ -606,7 +668,13 @@ def main(argv=None) -> None:
     parser.add_argument(
         "--figure-cases", default=",".join(map(str, FIGURE_CASES)), help="case counts"
     )
+    parser.add_argument(
+        "--readme", action="store_true", help="only write results/benchmarks.csv into README.md"
+    )
     args = parser.parse_args(argv)
+    if args.readme:
+        update_readme()
+        return
     sections = args.sections.split(",")
     unknown = set(sections) - set(SECTIONS)
     if unknown:

@@ -51,6 +51,16 @@ def test_table1_columns_and_order(default_run):
     assert 203.3 < energies[6] < 203.4
 
 
+def test_readme_findings_are_the_default_runs(default_run):
+    """The README states the findings of exactly this run (make readme writes them)."""
+    from brachistochrone.reporting.readme import BEGIN, END, findings
+
+    repo, _ = default_run
+    readme = (pipeline.ROOT / "README.md").read_text()
+    committed = readme[readme.index(BEGIN) : readme.index(END) + len(END)] + "\n"
+    assert findings(repo / "results") == committed
+
+
 def test_second_run_does_nothing(default_run):
     repo, _ = default_run
     proc = run(repo, "-n")
