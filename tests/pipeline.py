@@ -13,6 +13,7 @@ import shutil
 import signal
 import subprocess
 import sys
+import tempfile
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -68,8 +69,19 @@ def clone(snapshot: Path, dest: Path) -> Path:
     return dest
 
 
-def env_for(repo: Path) -> dict:
-    return {**os.environ, "PYTHONPATH": str(repo / "src")}
+#: The cache of derivations and compiled integrators that the test runs share (keyed by their
+#: sources, see brachistochrone.symbolic.compile and numeric.native): each run then derives and
+#: compiles only what no earlier run did. A test that must derive and compile afresh (the
+#: second clean run of test_determinism) passes its own empty folder.
+SHARED_CACHE = Path(tempfile.gettempdir()) / f"brachistochrone-tests-{os.getuid()}"
+
+
+def env_for(repo: Path, cache: Path | None = None) -> dict:
+    env = {**os.environ, "PYTHONPATH": str(repo / "src")}
+    env.setdefault("BRACHISTOCHRONE_CACHE", str(cache or SHARED_CACHE))
+    if cache is not None:
+        env["BRACHISTOCHRONE_CACHE"] = str(cache)
+    return env
 
 
 def _default_sigint() -> None:
@@ -77,12 +89,14 @@ def _default_sigint() -> None:
     signal.signal(signal.SIGINT, signal.SIG_DFL)
 
 
-def snakemake(repo: Path, *args: str, timeout: float = 900) -> subprocess.CompletedProcess:
+def snakemake(
+    repo: Path, *args: str, timeout: float = 900, cache: Path | None = None
+) -> subprocess.CompletedProcess:
     """``snakemake -j2 <args>`` in ``repo``; stdout and stderr captured as text."""
     return subprocess.run(
         [str(SNAKEMAKE), "-j2", *args],
         cwd=repo,
-        env=env_for(repo),
+        env=env_for(repo, cache),
         capture_output=True,
         text=True,
         timeout=timeout,

@@ -85,19 +85,21 @@ BAD_OVERRIDES = [
     ),
 ]
 
-#: Checked through settings.check only: each repeats a code path of another case above, and
-#: a run of snakemake costs ~2 s of the CI budget.
-SAME_PATH = {
-    "params: {m0: 0}\n",
-    "params: {R: 0.0}\n",
-    "params: {v_r: .nan}\n",
-    "solver: {atol: 1.0e-6}\n",
-    "energies: [10, '30']\n",
-    "params: null\n",
-    "run: my study\n",
-    "solver: {backend: C}\n",
-}
-THROUGH_WORKFLOW = [case for case in BAD_OVERRIDES if case[0] not in SAME_PATH]
+#: Tried through snakemake too: one of each kind of problem (an unknown key, a bound, text for
+#: a number, YAML's reading of 1e-12, a repeated value, an unknown word, a semantic check, a
+#: non-finite number). Every case goes through settings.check, which the workflow calls; a run
+#: of snakemake costs ~2-3 s of the CI budget.
+THROUGH_WORKFLOW_KEYS = (
+    "energy: [10]\n",
+    "params: {M: -1}\n",
+    "params: {M: twenty}\n",
+    "solver: {rtol: 1e-12}\n",
+    "energies: [10, 10.0]\n",
+    "model: printed\n",
+    "boundary: {q3_final_over_pi: 0}\n",
+    "params: {m0: .inf}\n",
+)
+THROUGH_WORKFLOW = [case for case in BAD_OVERRIDES if case[0] in THROUGH_WORKFLOW_KEYS]
 
 #: (dotted key removed from config/config.yaml, the line the message must contain).
 MISSING = [

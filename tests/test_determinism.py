@@ -26,8 +26,10 @@ pytestmark = pytest.mark.workflow
 
 @pytest.fixture(scope="module")
 def second_run(snapshot, tmp_path_factory):
+    """A clean run in another directory that derives and compiles afresh (its own cache)."""
     repo = clone(snapshot, tmp_path_factory.mktemp("second_run"))
-    proc = snakemake(repo, "--configfile", write_config(repo, SMALL_CONFIG))
+    cache = tmp_path_factory.mktemp("second_run_cache")
+    proc = snakemake(repo, "--configfile", write_config(repo, SMALL_CONFIG), cache=cache)
     assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
     return repo
 

@@ -51,12 +51,11 @@ def outputs(name):
 
 
 @pytest.fixture(scope="module")
-def figure_run(tmp_path_factory):
-    repo = pipeline.copy_repo(tmp_path_factory.mktemp("figures"))
-    (repo / "small.yaml").write_text(SMALL)
-    targets = [f for name in FIGURES for f in outputs(name)] + ["results/claims.csv"]
-    proc = snakemake(repo, *targets)
-    assert proc.returncode == 0, proc.stderr[-3000:]
+def figure_run(small_run, tmp_path_factory):
+    """A copy of the finished small run (its figures drawn by the pipeline), configured as it
+    was (small.yaml is the small run's configuration)."""
+    repo = pipeline.clone(small_run, tmp_path_factory.mktemp("figures"))
+    (repo / "small.yaml").write_text(pipeline.SMALL_CONFIG)
     return repo
 
 

@@ -3,10 +3,11 @@
 The corruption matrix damages each kind of artifact (solution sidecar, trajectory, per-case
 table, generated code, paper table, paper figure) in each way (truncated, a garbage row, one
 changed number, deleted). Each cell needs a rerun of the pipeline, so the 24 cells are laid
-out as a Latin square over four reruns of copies of the finished small run: in round ``r`` kind
-``i`` gets damage ``(i + r) % 4``, so every kind meets every damage once and each round
-damages six artifacts at once. For every cell: the rerun names the artifact with its path and
-the right words, makes it again with the same bytes, and ends with the clean run's manifest.
+out over two reruns of copies of the finished small run, two artifacts of each kind in each:
+in round ``r`` the ``j``-th artifact of a kind gets damage ``(j + 2 r) % 4``, so every kind
+meets every damage once and each round damages twelve artifacts at once. For every cell: the
+rerun names the artifact with its path and the right words, makes it again with the same
+bytes, and ends with the clean run's manifest.
 """
 
 from __future__ import annotations
@@ -21,15 +22,20 @@ from pipeline import SMALL_CONFIG, TEST_CONFIGS, clone, manifest_paths, snakemak
 
 from brachistochrone.core.integrity import CHANGED, MISSING
 
-#: One artifact of each kind in the small run (energies 90 and 150 J).
+#: Two artifacts of each kind in the small run (energies 90 and 150 J, both models).
+VARIANT = "results/variants/consistent"
 KINDS = {
-    "solution sidecar": "results/cases/E0=90/solution.json",
-    "trajectory": "results/cases/E0=150/trajectory.csv",
-    "per-case table": "results/cases/E0=90/reactions.csv",
-    "generated code": "results/derivation/reduced.py",
-    "paper table": "paper_figures/table1.csv",
-    "paper figure": "paper_figures/fig5_kelley.png",
+    "solution sidecar": (
+        "results/cases/E0=90/solution.json",
+        f"{VARIANT}/cases/E0=150/solution.json",
+    ),
+    "trajectory": ("results/cases/E0=150/trajectory.csv", f"{VARIANT}/cases/E0=90/trajectory.csv"),
+    "per-case table": ("results/cases/E0=90/reactions.csv", "results/cases/E0=150/kelley.csv"),
+    "generated code": ("results/derivation/reduced.py", f"{VARIANT}/derivation/reduced.py"),
+    "paper table": ("paper_figures/table1.csv", "paper_figures/table1.tex"),
+    "paper figure": ("paper_figures/fig5_kelley.png", "paper_figures/fig3_reactions.pdf"),
 }
+ROUNDS = 2
 DAMAGES = ("truncated", "garbage row", "changed number", "deleted")
 
 
@@ -54,15 +60,19 @@ def sha(path) -> str:
 
 
 def cells(round_: int) -> dict[str, str]:
-    """Path -> damage of one round of the Latin square."""
-    return {path: DAMAGES[(i + round_) % 4] for i, path in enumerate(KINDS.values())}
+    """Path -> damage of one round of the matrix."""
+    return {
+        path: DAMAGES[(j + 2 * round_) % 4]
+        for paths in KINDS.values()
+        for j, path in enumerate(paths)
+    }
 
 
 @pytest.fixture(scope="module")
 def repaired(small_run, tmp_path_factory):
-    """Four damaged copies of the small run, each rerun once: round -> (repo, process)."""
+    """Damaged copies of the small run, each rerun once: round -> (repo, process)."""
     out = {}
-    for round_ in range(4):
+    for round_ in range(ROUNDS):
         repo = clone(small_run, tmp_path_factory.mktemp(f"round{round_}"))
         for path, how in cells(round_).items():
             damage(repo / path, how)
@@ -71,11 +81,12 @@ def repaired(small_run, tmp_path_factory):
 
 
 def test_the_matrix_covers_every_kind_with_every_damage():
-    seen = {(path, how) for r in range(4) for path, how in cells(r).items()}
-    assert seen == {(p, d) for p in KINDS.values() for d in DAMAGES}
+    seen = {(kind, how) for kind, paths in KINDS.items() for r in range(ROUNDS)
+            for path, how in cells(r).items() if path in paths}  # fmt: skip
+    assert seen == {(kind, d) for kind in KINDS for d in DAMAGES}
 
 
-@pytest.mark.parametrize("round_", range(4))
+@pytest.mark.parametrize("round_", range(ROUNDS))
 def test_damaged_artifacts_are_named_rebuilt_and_the_manifest_is_clean(small_run, repaired, round_):
     repo, proc = repaired[round_]
     out = proc.stdout + proc.stderr
@@ -99,12 +110,13 @@ def test_an_untouched_run_reports_nothing(small_run):
 
 def test_a_dry_run_shows_the_repair_and_changes_nothing(small_run, tmp_path):
     repo = clone(small_run, tmp_path / "dry")
-    damage(repo / KINDS["trajectory"], "changed number")
-    before = sha(repo / KINDS["trajectory"])
+    trajectory = KINDS["trajectory"][0]
+    damage(repo / trajectory, "changed number")
+    before = sha(repo / trajectory)
     proc = snakemake(repo, "-n", "--configfile", "test.yaml")
-    assert f"  {KINDS['trajectory']}: {CHANGED}" in proc.stderr
+    assert f"  {trajectory}: {CHANGED}" in proc.stderr
     assert "reason: Forced execution" in proc.stdout + proc.stderr
-    assert sha(repo / KINDS["trajectory"]) == before
+    assert sha(repo / trajectory) == before
 
 
 # -- runs apart ----------------------------------------------------------------------------------

@@ -6,3 +6,4 @@ run: failing
 params: {m0: 0.2, k: 0.4}
 energies: [10, 90, 150]
 solver: {trajectory_points: 201}
+sweep: {points: 5}

@@ -4,3 +4,4 @@ run: k0.2
 params: {k: 0.2}
 energies: [90, 150]
 solver: {trajectory_points: 201}
+sweep: {points: 5}

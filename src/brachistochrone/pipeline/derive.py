@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import importlib.metadata
 import time
 from pathlib import Path
 
@@ -13,24 +14,21 @@ def derive(*, model: str, code, doc) -> None:
     generated model into the cache of the jobs (see :mod:`.jobs`), so that the jobs that shoot
     load it even where no compiler is (the nodes of a cluster).
     """
-    from ..symbolic.codegen import generate_source
-    from ..symbolic.derivation import derive as derive_model
-    from ..symbolic.document import markdown
+    from ..symbolic.compile import derived
 
     start = time.perf_counter()
-    d = derive_model(model)
-    derived = time.perf_counter()
-    source = generate_source(d)
+    source, document, cached = derived(model)
     Path(code).write_text(source)
-    generated = time.perf_counter()
-    Path(doc).write_text(markdown(d))
-    print(
-        f"model {model}: H^a, {{H^1, H^2}} = {d.bracket_12} (checked), v_a, lambda_a, b, K, "
-        f"u = -K^-1 b, the costate equations and lambda3(t_f) derived by Poisson brackets in "
-        f"{derived - start:.2f} s; code generated (common subexpressions eliminated, Python "
-        f"and C) in {generated - derived:.2f} s; the document in "
-        f"{time.perf_counter() - generated:.2f} s"
+    Path(doc).write_text(document)
+    how = (
+        "taken from the cache of an earlier derivation of the same sources (sympy "
+        f"{importlib.metadata.version('sympy')})"
+        if cached
+        else "derived by Poisson brackets: H^a, {H^1, H^2} = 0 (checked), v_a, lambda_a, b, K, "
+        "u = -K^-1 b, the costate equations and lambda3(t_f); code generated with common "
+        "subexpressions eliminated, in Python and C"
     )
+    print(f"model {model}: {how}, in {time.perf_counter() - start:.2f} s")
     prebuild(source)
 
 

@@ -22,10 +22,17 @@ def normal_reaction_along(result, compiled, params, t):
     return reactions(y, compiled.along("rhs", y, par), compiled.along("control", y, par))
 
 
-def min_normal_reaction(result, compiled, params):
-    """``(t_star, F_N(t_star))``: where and how low the normal reaction gets."""
+def search_grid(result, compiled, params):
+    """``(t, F_T, F_N)`` on the grid where the extrema are first located (both extrema of a
+    solution may share one evaluation)."""
     t = np.linspace(0.0, result.tf, tol.SEARCH_GRID)
-    F_N = normal_reaction_along(result, compiled, params, t)[1]
+    return (t, *normal_reaction_along(result, compiled, params, t))
+
+
+def min_normal_reaction(result, compiled, params, grid=None):
+    """``(t_star, F_N(t_star))``: where and how low the normal reaction gets (``grid``: the
+    :func:`search_grid` of this solution, if already evaluated)."""
+    t, _F_T, F_N = grid if grid is not None else search_grid(result, compiled, params)
     i = int(np.argmin(F_N))
     lo, hi = t[max(i - 1, 0)], t[min(i + 1, t.size - 1)]
     if i in (0, t.size - 1):
@@ -38,10 +45,11 @@ def min_normal_reaction(result, compiled, params):
     return float(opt.x), float(opt.fun)
 
 
-def max_friction(result, compiled, params):
-    """``(t, mu_max)``: where and how large ``|F_T| / F_N`` gets along a solution."""
-    t = np.linspace(0.0, result.tf, tol.SEARCH_GRID)
-    mu = friction_coefficient(*normal_reaction_along(result, compiled, params, t))
+def max_friction(result, compiled, params, grid=None):
+    """``(t, mu_max)``: where and how large ``|F_T| / F_N`` gets along a solution (``grid``:
+    the :func:`search_grid` of this solution, if already evaluated)."""
+    t, F_T, F_N = grid if grid is not None else search_grid(result, compiled, params)
+    mu = friction_coefficient(F_T, F_N)
     i = int(np.argmax(mu))
     if not math.isfinite(mu[i]) or i in (0, t.size - 1):
         return float(t[i]), float(mu[i])

@@ -18,7 +18,7 @@ import numpy as np
 from ..core.artifacts import SWEEP_COLUMNS
 from ..core.params import Params
 from ..numeric.compiled import CompiledModel
-from ..postprocess.extrema import max_friction, min_normal_reaction
+from ..postprocess.extrema import max_friction, min_normal_reaction, search_grid
 from .continuation import anchor, continue_to
 from .result import SolveError
 from .shooting import DEFAULT_BACKEND, ShootingMap
@@ -63,8 +63,9 @@ def sweep(
         if not current.success:
             raise SolveError(f"sweep: no converged extremal at E0 = {E0!r} J: {current.message}")
         shooter.trajectory(current, 2)
-        t_n, f_n = min_normal_reaction(current, compiled, params)
-        t_mu, mu = max_friction(current, compiled, params)
+        grid = search_grid(current, compiled, params)  # one evaluation for both extrema
+        t_n, f_n = min_normal_reaction(current, compiled, params, grid)
+        t_mu, mu = max_friction(current, compiled, params, grid)
         p1, p2, p3 = current.p_final
         rows.append(
             {
