@@ -175,7 +175,7 @@ def dag_rules(small_run) -> set[str]:
         ("symbolic/document.py", {"derive"}, set()),
         ("postprocess/kinematics.py", {"solve"}, {"derive"}),
         ("pipeline/figures.py", {"fig2_controls", "fig6_centrodes"}, {"solve", "analysis"}),
-        ("numeric/dop853.c", {"solve", "analysis"}, {"derive"}),
+        ("numeric/dop853.c", {"derive", "solve", "analysis"}, set()),
     ],
 )
 def test_edited_module_reruns_exactly_its_dependants(finished, dag_rules, module, must, must_not):

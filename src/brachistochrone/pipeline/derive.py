@@ -40,6 +40,6 @@ def prebuild(source: str) -> None:
     compiled = from_source(source)
     problem = native.available(compiled.scalar.C_MODEL)
     if problem is not None:
-        print(f"native integrator not built here: no working C compiler ({problem})")
+        print(f"native integrator not built here: the C compiler does not work ({problem})")
         return
     print(f"native integrator: {compiled.native.path}")
