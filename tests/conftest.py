@@ -6,6 +6,8 @@ import matplotlib
 
 matplotlib.use("Agg")
 
+from types import SimpleNamespace  # noqa: E402
+
 import pytest  # noqa: E402
 
 from brachistochrone.core.params import Params  # noqa: E402
@@ -32,7 +34,6 @@ WORKFLOW_FIXTURES = {
     "default_run",
     "figure_run",
     "failed_run",
-    "interrupted",
     "rejections",
     "repaired",
     "apart",
@@ -119,6 +120,43 @@ def small_run(snapshot, tmp_path_factory):
     proc = snakemake(repo, "--configfile", config)
     assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
     return repo
+
+
+@pytest.fixture(scope="session")
+def second_run(snapshot, tmp_path_factory):
+    """A second clean run of the small config, in another directory, interrupted on its way.
+
+    It starts from an empty cache of its own (it derives and compiles afresh) and is stopped
+    twice: by Ctrl-C (SIGINT to the whole process group, so the running jobs die mid-way)
+    once the first case is solved, and by ``kill -TERM`` of Snakemake alone (it lets the
+    running jobs finish) once more artifacts exist; then a plain rerun completes it. The
+    determinism tests compare its bytes with the small run's (a run that was interrupted and
+    resumed must give the bytes of an uninterrupted one; both differ from the small run in
+    directory and cache), the interruption tests check how it stopped and resumed.
+    """
+    import os
+    import signal
+
+    from pipeline import SMALL_CONFIG, clone, files_under, interrupt, snakemake, write_config
+
+    repo = clone(snapshot, tmp_path_factory.mktemp("second_run"))
+    cache = tmp_path_factory.mktemp("second_run_cache")
+    logs = tmp_path_factory.mktemp("second_run_logs")
+    args = ["--configfile", write_config(repo, SMALL_CONFIG)]
+    first_case = repo / "results" / "cases" / "E0=90" / "solution.json"
+    rc_int = interrupt(
+        repo, args, logs / "int.log", cache=cache,
+        ready=lambda r: first_case.exists(),
+        send=lambda p: os.killpg(p.pid, signal.SIGINT),
+    )  # fmt: skip
+    after_int = files_under(repo)
+    rc_term = interrupt(
+        repo, args, logs / "term.log", cache=cache,
+        ready=lambda r: len(files_under(r) - after_int) >= 2,
+        send=lambda p: p.send_signal(signal.SIGTERM),
+    )  # fmt: skip
+    final = snakemake(repo, *args, cache=cache)
+    return SimpleNamespace(repo=repo, rc_int=rc_int, rc_term=rc_term, final=final, logs=logs)
 
 
 #: Native (C) and scipy DOP853 take the same steps with the same tableau; their end states and

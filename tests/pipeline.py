@@ -14,6 +14,7 @@ import signal
 import subprocess
 import sys
 import tempfile
+import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -103,13 +104,13 @@ def snakemake(
     )
 
 
-def start(repo: Path, *args: str, log: Path) -> subprocess.Popen:
+def start(repo: Path, *args: str, log: Path, cache: Path | None = None) -> subprocess.Popen:
     """Start ``snakemake -j2 <args>`` in its own process group, output to ``log``."""
     with open(log, "w") as out:
         return subprocess.Popen(
             [str(SNAKEMAKE), "-j2", *args],
             cwd=repo,
-            env=env_for(repo),
+            env=env_for(repo, cache),
             stdout=out,
             stderr=subprocess.STDOUT,
             start_new_session=True,
@@ -140,3 +141,33 @@ def planned_jobs(output: str) -> dict[str, list[str]]:
 def manifest_paths(repo: Path, results: str = "results") -> list[str]:
     text = (repo / results / "MANIFEST.sha256").read_text()
     return [line.split("  ", 1)[1] for line in text.splitlines()]
+
+
+#: Longest wait for a run to reach the point where it is interrupted [s]; a loaded CI machine
+#: takes ~20 s to the first solved case (more when it derives and compiles afresh).
+REACH_TIMEOUT = 600
+
+
+def files_under(repo: Path) -> set[str]:
+    """The artifacts of a run so far (logs left out), as paths relative to ``repo``."""
+    return {
+        str(p.relative_to(repo))
+        for top in ("results", "paper_figures")
+        if (repo / top).exists()
+        for p in (repo / top).rglob("*")
+        if p.is_file() and "logs" not in p.parts
+    }
+
+
+def interrupt(repo: Path, args, log: Path, ready, send, cache: Path | None = None) -> int:
+    """Start ``snakemake -j2 <args>``, wait for ``ready(repo)``, then ``send(process)``.
+
+    Returns the run's exit code."""
+    proc = start(repo, *args, log=log, cache=cache)
+    deadline = time.monotonic() + REACH_TIMEOUT
+    while not ready(repo):
+        assert proc.poll() is None, f"run ended before the interrupt:\n{log.read_text()[-3000:]}"
+        assert time.monotonic() < deadline, "run did not reach the interrupt point"
+        time.sleep(0.1)
+    send(proc)
+    return proc.wait(timeout=REACH_TIMEOUT)

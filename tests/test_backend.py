@@ -168,7 +168,7 @@ def test_a_machine_without_a_compiler_solves_a_case(
     assert (proc.stdout + proc.stderr).count("no working C compiler") == 1, proc.stderr[-3000:]
     derive_log = (repo / "results/logs/derive.log").read_text()
     assert "native integrator not built here" in derive_log
-    assert not (tmp_path / "cache").exists() or not list((tmp_path / "cache").iterdir())
+    assert not list((tmp_path / "cache").glob("shoot_*.so"))  # no integrator was built
     record = json.loads((repo / target).read_text())
     reference = solve(90.0, params, compiled=compiled, n_points=3, backend="native")
     assert abs(record["tf"] - reference.tf) <= BACKEND_AGREEMENT_TOL

@@ -1,9 +1,10 @@
 """Two clean runs in two directories give the same bytes; the manifest and provenance say so.
 
-The small run (``small_run`` in conftest) and a second one here are made in different
-temporary directories, each a git copy of the same files (hence the same commit, as two
-clones). ``results/MANIFEST.sha256`` lists the SHA-256 of every artifact; equal manifests
-mean equal bytes for every CSV, JSON, PNG and PDF.
+The small run and the second run (``small_run`` and ``second_run`` in conftest) are made in
+different temporary directories with different caches, each a git copy of the same files
+(hence the same commit, as two clones); the second derives and compiles afresh and is
+interrupted twice on its way. ``results/MANIFEST.sha256`` lists the SHA-256 of every
+artifact; equal manifests mean equal bytes for every CSV, JSON, PNG and PDF.
 """
 
 from __future__ import annotations
@@ -16,7 +17,7 @@ import tomllib
 
 import pytest
 import yaml
-from pipeline import ROOT, SMALL_CONFIG, clone, manifest_paths, snakemake, write_config
+from pipeline import ROOT, SMALL_CONFIG, manifest_paths
 
 from brachistochrone import __version__
 from brachistochrone.reporting.provenance import DEPENDENCIES, config_sha256, versions
@@ -24,19 +25,9 @@ from brachistochrone.reporting.provenance import DEPENDENCIES, config_sha256, ve
 pytestmark = pytest.mark.workflow
 
 
-@pytest.fixture(scope="module")
-def second_run(snapshot, tmp_path_factory):
-    """A clean run in another directory that derives and compiles afresh (its own cache)."""
-    repo = clone(snapshot, tmp_path_factory.mktemp("second_run"))
-    cache = tmp_path_factory.mktemp("second_run_cache")
-    proc = snakemake(repo, "--configfile", write_config(repo, SMALL_CONFIG), cache=cache)
-    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
-    return repo
-
-
 def test_two_clean_runs_give_the_same_manifest(small_run, second_run):
     first = (small_run / "results" / "MANIFEST.sha256").read_bytes()
-    second = (second_run / "results" / "MANIFEST.sha256").read_bytes()
+    second = (second_run.repo / "results" / "MANIFEST.sha256").read_bytes()
     assert first == second
     print("manifest sha256:", hashlib.sha256(first).hexdigest())
 
@@ -78,7 +69,7 @@ def test_artifacts_hold_no_path_of_the_run(small_run, second_run):
     """No absolute path (of either run directory, or of the repository) in any artifact."""
     for path in manifest_paths(small_run):
         data = (small_run / path).read_bytes()
-        for where in (small_run, second_run, ROOT):
+        for where in (small_run, second_run.repo, ROOT):
             assert str(where).encode() not in data, (path, where)
 
 

@@ -1,12 +1,11 @@
 """Nothing changed, deleted or foreign survives a rerun; other configurations run apart.
 
 The corruption matrix damages each kind of artifact (solution sidecar, trajectory, per-case
-table, generated code, paper table, paper figure) in each way (truncated, a garbage row, one
-changed number, deleted). Each cell needs a rerun of the pipeline, so the 24 cells are laid
-out over two reruns of copies of the finished small run, two artifacts of each kind in each:
-in round ``r`` the ``j``-th artifact of a kind gets damage ``(j + 2 r) % 4``, so every kind
-meets every damage once and each round damages twelve artifacts at once. For every cell: the
-rerun names the artifact with its path and the right words, makes it again with the same
+table, derivation, paper table, paper figure) in each way (truncated, a garbage row, one
+changed number, deleted). The 24 cells are laid out over one rerun of a copy of the finished
+small run: four artifacts of each kind, the ``j``-th of a kind getting damage ``j``, so every
+kind meets every damage once and the rerun repairs all 24 artifacts at once. For every cell:
+the rerun names the artifact with its path and the right words, makes it again with the same
 bytes, and ends with the clean run's manifest.
 """
 
@@ -16,26 +15,53 @@ import hashlib
 import os
 import shutil
 import stat
+from pathlib import Path
 
 import pytest
 from pipeline import SMALL_CONFIG, TEST_CONFIGS, clone, manifest_paths, snakemake, write_config
 
 from brachistochrone.core.integrity import CHANGED, MISSING
 
-#: Two artifacts of each kind in the small run (energies 90 and 150 J, both models).
+#: Four artifacts of each kind in the small run (energies 90 and 150 J, both models).
 VARIANT = "results/variants/consistent"
 KINDS = {
     "solution sidecar": (
         "results/cases/E0=90/solution.json",
+        "results/cases/E0=150/solution.json",
+        f"{VARIANT}/cases/E0=90/solution.json",
         f"{VARIANT}/cases/E0=150/solution.json",
     ),
-    "trajectory": ("results/cases/E0=150/trajectory.csv", f"{VARIANT}/cases/E0=90/trajectory.csv"),
-    "per-case table": ("results/cases/E0=90/reactions.csv", "results/cases/E0=150/kelley.csv"),
-    "generated code": ("results/derivation/reduced.py", f"{VARIANT}/derivation/reduced.py"),
-    "paper table": ("paper_figures/table1.csv", "paper_figures/table1.tex"),
-    "paper figure": ("paper_figures/fig5_kelley.png", "paper_figures/fig3_reactions.pdf"),
+    "trajectory": (
+        "results/cases/E0=150/trajectory.csv",
+        "results/cases/E0=90/trajectory.csv",
+        f"{VARIANT}/cases/E0=90/trajectory.csv",
+        f"{VARIANT}/cases/E0=150/trajectory.csv",
+    ),
+    "per-case table": (
+        "results/cases/E0=90/reactions.csv",
+        "results/cases/E0=150/kelley.csv",
+        "results/cases/E0=90/centrodes.csv",
+        f"{VARIANT}/cases/E0=150/realization.csv",
+    ),
+    "derivation": (
+        "results/derivation/reduced.py",
+        f"{VARIANT}/derivation/reduced.py",
+        "results/derivation/derivation.md",
+        f"{VARIANT}/derivation/derivation.md",
+    ),
+    "paper table": (
+        "paper_figures/table1.csv",
+        "paper_figures/table1.tex",
+        "paper_figures/table1.md",
+        "results/table1_vs_paper.csv",
+    ),
+    "paper figure": (
+        "paper_figures/fig5_kelley.png",
+        "paper_figures/fig3_reactions.pdf",
+        "paper_figures/fig6_centrodes.png",
+        "paper_figures/realization.pdf",
+    ),
 }
-ROUNDS = 2
 DAMAGES = ("truncated", "garbage row", "changed number", "deleted")
 
 
@@ -59,39 +85,31 @@ def sha(path) -> str:
     return hashlib.sha256(path.read_bytes()).hexdigest()
 
 
-def cells(round_: int) -> dict[str, str]:
-    """Path -> damage of one round of the matrix."""
-    return {
-        path: DAMAGES[(j + 2 * round_) % 4]
-        for paths in KINDS.values()
-        for j, path in enumerate(paths)
-    }
+def cells() -> dict[str, str]:
+    """Path -> damage: the ``j``-th artifact of each kind gets the ``j``-th damage."""
+    return {path: DAMAGES[j] for paths in KINDS.values() for j, path in enumerate(paths)}
 
 
 @pytest.fixture(scope="module")
 def repaired(small_run, tmp_path_factory):
-    """Damaged copies of the small run, each rerun once: round -> (repo, process)."""
-    out = {}
-    for round_ in range(ROUNDS):
-        repo = clone(small_run, tmp_path_factory.mktemp(f"round{round_}"))
-        for path, how in cells(round_).items():
-            damage(repo / path, how)
-        out[round_] = (repo, snakemake(repo, "--configfile", "test.yaml"))
-    return out
+    """A damaged copy of the small run, rerun once: (repo, process)."""
+    repo = clone(small_run, tmp_path_factory.mktemp("damaged"))
+    for path, how in cells().items():
+        damage(repo / path, how)
+    return repo, snakemake(repo, "--configfile", "test.yaml")
 
 
 def test_the_matrix_covers_every_kind_with_every_damage():
-    seen = {(kind, how) for kind, paths in KINDS.items() for r in range(ROUNDS)
-            for path, how in cells(r).items() if path in paths}  # fmt: skip
+    seen = {(kind, cells()[path]) for kind, paths in KINDS.items() for path in paths}
     assert seen == {(kind, d) for kind in KINDS for d in DAMAGES}
+    assert len(cells()) == len(KINDS) * len(DAMAGES)
 
 
-@pytest.mark.parametrize("round_", range(ROUNDS))
-def test_damaged_artifacts_are_named_rebuilt_and_the_manifest_is_clean(small_run, repaired, round_):
-    repo, proc = repaired[round_]
+def test_damaged_artifacts_are_named_rebuilt_and_the_manifest_is_clean(small_run, repaired):
+    repo, proc = repaired
     out = proc.stdout + proc.stderr
     assert proc.returncode == 0, out[-3000:]
-    for path, how in cells(round_).items():
+    for path, how in cells().items():
         words = MISSING if how == "deleted" else CHANGED
         assert f"  {path}: {words}" in proc.stderr, (path, how, proc.stderr[-2000:])
         assert sha(repo / path) == sha(small_run / path), f"{path} ({how}) not rebuilt"
@@ -169,13 +187,39 @@ def test_other_physics_without_a_run_name_stops_before_any_job(small_run, tmp_pa
     assert not (repo / "results" / "runs").exists()
 
 
+def test_the_manifest_lists_exactly_the_files_it_is_given(tmp_path, monkeypatch):
+    """Files of the run's folder that are not among the job's inputs (stale cases) stay out."""
+    from brachistochrone.core.integrity import manifest_lines
+
+    monkeypatch.chdir(tmp_path)
+    for name in ("results/cases/E0=150/solution.json", "results/cases/E0=90/solution.json"):
+        Path(name).parent.mkdir(parents=True, exist_ok=True)
+        Path(name).write_text(name)
+    text = manifest_lines(["results/cases/E0=150/solution.json"], "results")
+    digest = hashlib.sha256(b"results/cases/E0=150/solution.json").hexdigest()
+    assert text == f"{digest}  results/cases/E0=150/solution.json\n"
+
+
+def planned_inputs(output: str, rule: str) -> list[str]:
+    """The inputs of the one job of ``rule`` in ``snakemake -n`` output."""
+    lines = output.splitlines()
+    at = lines.index(f"rule {rule}:")
+    line = next(ln.strip() for ln in lines[at:] if ln.strip().startswith("input:"))
+    return line[len("input:") :].strip().split(", ")
+
+
 def test_energies_no_longer_configured_stay_out_of_the_manifest(small_run, tmp_path):
+    """The manifest lists its job's inputs (pipeline/manifest.py), which are the artifacts of
+    the configured run: with 90 J no longer configured, none of its files is among them,
+    though they stay on disk. (A dry run shows the job's inputs; building it would redo the
+    figures and tables of the new config, half a minute, to show the same.)"""
     repo = clone(small_run, tmp_path / "fewer")
     fewer = "energies: [150]\nfigures: {centrode_energies: [150]}\n"
     config = write_config(repo, fewer + "solver: {trajectory_points: 201}\n", "fewer.yaml")
-    proc = snakemake(repo, "--configfile", config)
+    proc = snakemake(repo, "-n", "results/MANIFEST.sha256", "--configfile", config)
     assert proc.returncode == 0, (proc.stdout + proc.stderr)[-3000:]
-    listed = manifest_paths(repo)
+    listed = planned_inputs(proc.stdout, "manifest")
+    assert "results/cases/E0=150/solution.json" in listed
     assert not [p for p in listed if "E0=90" in p]
     assert (repo / "results" / "cases" / "E0=90" / "solution.json").is_file()  # kept, unlisted
 

@@ -17,10 +17,28 @@ def run(cwd: Path, *args: str) -> subprocess.CompletedProcess:
     return pipeline.snakemake(cwd, *args)
 
 
+#: What the default run of the tests builds: Table 1 against the paper and what the README's
+#: findings are read from (brachistochrone.reporting.readme). The figures and the report are
+#: left out: the small run (conftest) builds them with every rule; here they would add a third
+#: of the run's time and check nothing more.
+DEFAULT_TARGETS = [
+    f"results/{name}"
+    for name in (
+        "table1_vs_paper.csv",
+        "claims.csv",
+        "variants.csv",
+        "transversality.csv",
+        "sweep_energy.csv",
+        "realization.csv",
+    )
+]
+
+
 @pytest.fixture(scope="module")
 def default_run(tmp_path_factory):
+    """The default config (the paper's seven cases, both models) up to its tables."""
     repo = pipeline.copy_repo(tmp_path_factory.mktemp("default"))
-    proc = run(repo)
+    proc = run(repo, *DEFAULT_TARGETS)
     assert proc.returncode == 0, proc.stderr[-3000:]
     return repo, proc
 
@@ -63,7 +81,7 @@ def test_readme_findings_are_the_default_runs(default_run):
 
 def test_second_run_does_nothing(default_run):
     repo, _ = default_run
-    proc = run(repo, "-n")
+    proc = run(repo, "-n", *DEFAULT_TARGETS)
     assert proc.returncode == 0
     assert "Nothing to be done" in proc.stdout + proc.stderr
 
