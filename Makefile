@@ -51,13 +51,16 @@ lint: venv-dev
 	$(BIN)/snakefmt --check Snakefile workflow/rules
 	$(BIN)/snakemake --lint
 
+# Two pytest-xdist workers: the workflow tests are Snakemake runs with serial stretches, and
+# one process leaves a core idle a third of the time. Each worker takes whole modules, the
+# modules sharing the small runs together (tests/conftest.py, pytest_xdist_make_scheduler).
 test: venv-dev lint
-	$(BIN)/pytest
+	$(BIN)/pytest -n 2
 
 # The unit and property tests: not the ones that run the Snakemake pipeline (marker
 # `workflow`) nor the few unit tests of several seconds (marker `slow`); within a minute.
 test-fast: venv-dev
-	$(BIN)/pytest -m "not workflow and not slow"
+	$(BIN)/pytest -n 2 -m "not workflow and not slow"
 
 # The README's findings, generated from the default run's artifacts (snakemake -j2 first).
 readme: venv

@@ -6,6 +6,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 
+from pathlib import Path  # noqa: E402
 from types import SimpleNamespace  # noqa: E402
 
 import pytest  # noqa: E402
@@ -45,13 +46,54 @@ WORKFLOW_FIXTURES = {
 SLOW_FIXTURES = {"solved"}
 
 
+#: The two runs of the small config that many modules share (session fixtures), and the
+#: modules that use them. ``make test`` runs the tests on two pytest-xdist workers, each
+#: taking whole modules, except that these modules go together to one worker, so that each
+#: run is made once (:func:`pytest_xdist_make_scheduler`; collecting a module that uses a
+#: shared run without being listed here is an error).
+SHARED_RUNS = {"small_run", "second_run"}
+SHARED_MODULES = {
+    "test_determinism",
+    "test_figures",
+    "test_integrity",
+    "test_interrupt",
+    "test_staleness",
+}
+
+
+@pytest.hookimpl(tryfirst=True)
 def pytest_collection_modifyitems(config, items):
+    """Tier markers from the fixtures a test uses; the modules sharing the small runs first
+    (they are the longest work unit: started first, it keeps both workers busy to the end)."""
     for item in items:
         names = set(getattr(item, "fixturenames", ()))
         if WORKFLOW_FIXTURES & names:
             item.add_marker(pytest.mark.workflow)
         if SLOW_FIXTURES & names:
             item.add_marker(pytest.mark.slow)
+        module = item.module.__name__
+        if SHARED_RUNS & names and module not in SHARED_MODULES:
+            raise pytest.UsageError(
+                f"{module} uses {sorted(SHARED_RUNS & names)}: add it to SHARED_MODULES in "
+                "tests/conftest.py (so that one worker runs it with the other users of the run)"
+            )
+    items.sort(key=lambda item: item.module.__name__ not in SHARED_MODULES)  # stable
+
+
+@pytest.hookimpl(optionalhook=True)
+def pytest_xdist_make_scheduler(config, log):
+    """pytest-xdist's ``loadscope`` (whole modules to a worker, in collection order), with the
+    modules of :data:`SHARED_MODULES` as one unit. (Its ``loadgroup`` would say the same with
+    marks, but pytest-xdist 3.8 loses the marks with pytest 9.2: pytest-xdist issue 1386.)"""
+    from xdist.scheduler import LoadScopeScheduling
+
+    class SharedRunsScheduling(LoadScopeScheduling):
+        def _split_scope(self, nodeid: str) -> str:
+            module = nodeid.split("::", 1)[0]
+            return "shared small runs" if Path(module).stem in SHARED_MODULES else module
+
+    config.option.loadscopereorder = False
+    return SharedRunsScheduling(config, log)
 
 
 @pytest.fixture(scope="session")
@@ -126,13 +168,14 @@ def small_run(snapshot, tmp_path_factory):
 def second_run(snapshot, tmp_path_factory):
     """A second clean run of the small config, in another directory, interrupted on its way.
 
-    It starts from an empty cache of its own (it derives and compiles afresh) and is stopped
-    twice: by Ctrl-C (SIGINT to the whole process group, so the running jobs die mid-way)
-    once the first case is solved, and by ``kill -TERM`` of Snakemake alone (it lets the
-    running jobs finish) once more artifacts exist; then a plain rerun completes it. The
+    It is stopped twice: by Ctrl-C (SIGINT to the whole process group, so the running jobs
+    die mid-way) once the first case is solved, and by ``kill -TERM`` of Snakemake alone (it
+    lets the running jobs finish) once more artifacts exist; then a plain rerun completes it.
+    The
     determinism tests compare its bytes with the small run's (a run that was interrupted and
-    resumed must give the bytes of an uninterrupted one; both differ from the small run in
-    directory and cache), the interruption tests check how it stopped and resumed.
+    resumed, in another directory, must give the bytes of an uninterrupted one), the
+    interruption tests check how it stopped and resumed. It shares the cache of derivations
+    and integrators (``test_derivation`` checks that a cached derivation is the derived one).
     """
     import os
     import signal
@@ -140,22 +183,21 @@ def second_run(snapshot, tmp_path_factory):
     from pipeline import SMALL_CONFIG, clone, files_under, interrupt, snakemake, write_config
 
     repo = clone(snapshot, tmp_path_factory.mktemp("second_run"))
-    cache = tmp_path_factory.mktemp("second_run_cache")
     logs = tmp_path_factory.mktemp("second_run_logs")
     args = ["--configfile", write_config(repo, SMALL_CONFIG)]
     first_case = repo / "results" / "cases" / "E0=90" / "solution.json"
     rc_int = interrupt(
-        repo, args, logs / "int.log", cache=cache,
+        repo, args, logs / "int.log",
         ready=lambda r: first_case.exists(),
         send=lambda p: os.killpg(p.pid, signal.SIGINT),
     )  # fmt: skip
     after_int = files_under(repo)
     rc_term = interrupt(
-        repo, args, logs / "term.log", cache=cache,
+        repo, args, logs / "term.log",
         ready=lambda r: len(files_under(r) - after_int) >= 2,
         send=lambda p: p.send_signal(signal.SIGTERM),
     )  # fmt: skip
-    final = snakemake(repo, *args, cache=cache)
+    final = snakemake(repo, *args)
     return SimpleNamespace(repo=repo, rc_int=rc_int, rc_term=rc_term, final=final, logs=logs)
 
 

@@ -72,8 +72,9 @@ def clone(snapshot: Path, dest: Path) -> Path:
 
 #: The cache of derivations and compiled integrators that the test runs share (keyed by their
 #: sources, see brachistochrone.symbolic.compile and numeric.native): each run then derives and
-#: compiles only what no earlier run did. A test that must derive and compile afresh (the
-#: second clean run of test_determinism) passes its own empty folder.
+#: compiles only what no earlier run did (in a fresh session, as on CI, the first run derives
+#: and compiles). A test that must start from an empty cache (a machine without a compiler,
+#: test_backend) passes its own folder.
 SHARED_CACHE = Path(tempfile.gettempdir()) / f"brachistochrone-tests-{os.getuid()}"
 
 

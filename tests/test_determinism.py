@@ -1,10 +1,10 @@
 """Two clean runs in two directories give the same bytes; the manifest and provenance say so.
 
 The small run and the second run (``small_run`` and ``second_run`` in conftest) are made in
-different temporary directories with different caches, each a git copy of the same files
-(hence the same commit, as two clones); the second derives and compiles afresh and is
-interrupted twice on its way. ``results/MANIFEST.sha256`` lists the SHA-256 of every
-artifact; equal manifests mean equal bytes for every CSV, JSON, PNG and PDF.
+different temporary directories, each a git copy of the same files (hence the same commit,
+as two clones); the second is interrupted twice on its way. ``results/MANIFEST.sha256``
+lists the SHA-256 of every artifact; equal manifests mean equal bytes for every CSV, JSON,
+PNG and PDF.
 """
 
 from __future__ import annotations

@@ -121,10 +121,11 @@ if workflow.is_main_process:
             file=sys.stderr,
             flush=True,
         )
-        os.environ["BRACHISTOCHRONE_REPAIR"] = "1"
         forced = ["--forcerun", *(damage.path for damage in DAMAGED)]
-        os.execv(
-            sys.executable, [sys.executable, "-m", "snakemake", *sys.argv[1:], *forced]
+        os.execve(
+            sys.executable,
+            [sys.executable, "-m", "snakemake", *sys.argv[1:], *forced],
+            {**os.environ, "BRACHISTOCHRONE_REPAIR": "1"},
         )
 
 
