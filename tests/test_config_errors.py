@@ -85,17 +85,16 @@ BAD_OVERRIDES = [
     ),
 ]
 
-#: Tried through snakemake too: one of each kind of problem (an unknown key, a bound, text for
-#: a number, YAML's reading of 1e-12, a repeated value, an unknown word, a semantic check, a
-#: non-finite number). Every case goes through settings.check, which the workflow calls; a run
-#: of snakemake costs ~2-3 s of the CI budget.
+#: Tried through snakemake too: one of each kind of problem (an unknown key, text for a
+#: number, YAML's reading of 1e-12, a repeated value, a semantic check, a non-finite number;
+#: a bound and an unknown word are in test_workflow_reports_every_problem_at_once). Every case
+#: goes through settings.check, which the workflow calls; a run of snakemake costs 3-4 s of
+#: CPU, which the CI budget of make test counts.
 THROUGH_WORKFLOW_KEYS = (
     "energy: [10]\n",
-    "params: {M: -1}\n",
     "params: {M: twenty}\n",
     "solver: {rtol: 1e-12}\n",
     "energies: [10, 10.0]\n",
-    "model: printed\n",
     "boundary: {q3_final_over_pi: 0}\n",
     "params: {m0: .inf}\n",
 )
@@ -106,6 +105,8 @@ MISSING = [
     ("params.g", "params.g is missing; required: a number > 0 (Gravitational acceleration"),
     ("solver", "solver is missing; required: a mapping with the keys rtol, atol"),
 ]
+#: A whole section missing goes through snakemake (a missing key of a section is the same path).
+MISSING_THROUGH_WORKFLOW = [case for case in MISSING if case[0] == "solver"]
 
 
 def merged(base: dict, override: dict) -> dict:
@@ -154,7 +155,7 @@ def rejections(repo, tmp_path_factory) -> dict:
             repo,
             ["-n", "--configfile", write_config(repo, override, f"bad{i}.yaml")],
         )
-    for dotted, _ in MISSING:
+    for dotted, _ in MISSING_THROUGH_WORKFLOW:
         other = copy_repo(tmp_path_factory.mktemp("missing"))
         config = yaml.safe_dump(without(DEFAULT, dotted), sort_keys=False)
         (other / "config" / "config.yaml").write_text(config)
@@ -182,7 +183,7 @@ def test_workflow_rejects_bad_override(rejections, override, expected):
     assert_rejected(rejections[override], expected)
 
 
-@pytest.mark.parametrize(("dotted", "expected"), MISSING)
+@pytest.mark.parametrize(("dotted", "expected"), MISSING_THROUGH_WORKFLOW)
 def test_workflow_names_missing_key(rejections, dotted, expected):
     assert_rejected(rejections[dotted], expected)
 

@@ -22,15 +22,18 @@ def run(cwd: Path, *args: str) -> subprocess.CompletedProcess:
 #: left out: the small run (conftest) builds them with every rule; here they would add a third
 #: of the run's time and check nothing more.
 DEFAULT_TARGETS = [
-    f"results/{name}"
-    for name in (
-        "table1_vs_paper.csv",
-        "claims.csv",
-        "variants.csv",
-        "transversality.csv",
-        "sweep_energy.csv",
-        "realization.csv",
-    )
+    "paper_figures/table1.csv",
+    *(
+        f"results/{name}"
+        for name in (
+            "table1_vs_paper.csv",
+            "claims.csv",
+            "variants.csv",
+            "transversality.csv",
+            "sweep_energy.csv",
+            "realization.csv",
+        )
+    ),
 ]
 
 
