@@ -569,7 +569,9 @@ def bench_realization(state: dict, runs: int) -> list[dict]:
                 row(
                     "realization",
                     f"reconstruct + roll on the centrodes ({model})",
-                    case,
+                    # the model's own critical energy (the pipeline's variant case "critical"
+                    # is at the printed model's, see REPLICATION.md)
+                    f"{case} ({E0:.7g} J)" if case == CRITICAL else case,
                     runs,
                     stats,
                     tf=s["tf"],
