@@ -6,6 +6,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 
+import shutil  # noqa: E402
 from pathlib import Path  # noqa: E402
 from types import SimpleNamespace  # noqa: E402
 
@@ -46,25 +47,36 @@ WORKFLOW_FIXTURES = {
 SLOW_FIXTURES = {"solved"}
 
 
-#: The two runs of the small config that many modules share (session fixtures), and the
-#: modules that use them. ``make test`` runs the tests on two pytest-xdist workers, each
-#: taking whole modules, except that these modules go together to one worker, so that each
-#: run is made once (:func:`pytest_xdist_make_scheduler`; collecting a module that uses a
-#: shared run without being listed here is an error).
-SHARED_RUNS = {"small_run", "second_run"}
-SHARED_MODULES = {
-    "test_determinism",
-    "test_figures",
+#: ``make test`` runs the tests on two pytest-xdist workers, each taking whole modules (see
+#: :func:`pytest_xdist_make_scheduler`). The small config's run (``small_run``) is made once
+#: for both workers (under a file lock, by the first that needs it); the second, interrupted
+#: run (``second_run``) keeps the state of its interrupts in memory, so the modules using it
+#: go to one worker together (collecting a module that uses it without being listed here is
+#: an error).
+SHARED_RUNS = {"second_run"}
+SHARED_MODULES = {"test_determinism", "test_interrupt"}
+
+#: The modules that take longest (each a pipeline run or more), longest first: handed out
+#: first, so that the short ones fill the end of both workers' time (the unit sharing the
+#: second run comes first of all; the small run is made while the other worker runs the
+#: default config, so neither waits for it).
+LONG_MODULES = (
+    "test_workflow",
     "test_integrity",
-    "test_interrupt",
+    "test_slurm",
     "test_staleness",
-}
+    "test_config_errors",
+    "test_figures",
+    "test_failures",
+    "test_realization",
+    "test_derivation",
+)
 
 
 @pytest.hookimpl(tryfirst=True)
 def pytest_collection_modifyitems(config, items):
-    """Tier markers from the fixtures a test uses; the modules sharing the small runs first
-    (they are the longest work unit: started first, it keeps both workers busy to the end)."""
+    """Tier markers from the fixtures a test uses; the modules in the order of
+    :data:`LONG_MODULES`."""
     for item in items:
         names = set(getattr(item, "fixturenames", ()))
         if WORKFLOW_FIXTURES & names:
@@ -77,7 +89,14 @@ def pytest_collection_modifyitems(config, items):
                 f"{module} uses {sorted(SHARED_RUNS & names)}: add it to SHARED_MODULES in "
                 "tests/conftest.py (so that one worker runs it with the other users of the run)"
             )
-    items.sort(key=lambda item: item.module.__name__ not in SHARED_MODULES)  # stable
+
+    def order(item) -> int:
+        module = item.module.__name__
+        if module in SHARED_MODULES:
+            return -1
+        return LONG_MODULES.index(module) if module in LONG_MODULES else len(LONG_MODULES)
+
+    items.sort(key=order)  # stable
 
 
 @pytest.hookimpl(optionalhook=True)
@@ -90,7 +109,7 @@ def pytest_xdist_make_scheduler(config, log):
     class SharedRunsScheduling(LoadScopeScheduling):
         def _split_scope(self, nodeid: str) -> str:
             module = nodeid.split("::", 1)[0]
-            return "shared small runs" if Path(module).stem in SHARED_MODULES else module
+            return "second run" if Path(module).stem in SHARED_MODULES else module
 
     config.option.loadscopereorder = False
     return SharedRunsScheduling(config, log)
@@ -152,15 +171,28 @@ def snapshot(tmp_path_factory):
 def small_run(snapshot, tmp_path_factory):
     """The pipeline run once from clean on the small config, in a copy of the snapshot.
 
-    Shared by the determinism, staleness and interruption tests (each compares against it or
-    works on a copy of it); see ``tests/pipeline.py``.
+    Made once per test run, by the first worker that needs it, in the folder the workers
+    share; tests compare against it or work on copies of it (a dry run in it changes
+    nothing); see ``tests/pipeline.py``.
     """
+    import fcntl
+    import os
+
     from pipeline import SMALL_CONFIG, clone, snakemake, write_config
 
-    repo = clone(snapshot, tmp_path_factory.mktemp("small_run"))
-    config = write_config(repo, SMALL_CONFIG)
-    proc = snakemake(repo, "--configfile", config)
-    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    root = tmp_path_factory.getbasetemp()
+    if "PYTEST_XDIST_WORKER" in os.environ:
+        root = root.parent  # the basetemp of the whole run, above each worker's
+    repo, done = root / "small_run", root / "small_run.done"
+    with (root / "small_run.lock").open("w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        if not done.exists():
+            shutil.rmtree(repo, ignore_errors=True)
+            clone(snapshot, repo)
+            config = write_config(repo, SMALL_CONFIG)
+            proc = snakemake(repo, "--configfile", config)
+            assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+            done.touch()
     return repo
 
 

@@ -78,6 +78,20 @@ def clone(snapshot: Path, dest: Path) -> Path:
 SHARED_CACHE = Path(tempfile.gettempdir()) / f"brachistochrone-tests-{os.getuid()}"
 
 
+def seed_derivations(cache: Path) -> Path:
+    """``cache`` with the derivations this session already made (the generated code, never a
+    compiled integrator), for a test of a machine without a compiler: such a machine derives
+    as any other (test_derivation checks that a cached derivation is the derived one), and
+    what the test is about, that no integrator is built and the scipy backend solves, does not
+    depend on sympy running again."""
+    from brachistochrone.numeric.native import cache_dir
+
+    for source in (cache_dir() / "models", SHARED_CACHE / "models"):
+        if source.is_dir():
+            shutil.copytree(source, cache / "models", dirs_exist_ok=True)
+    return cache
+
+
 def env_for(repo: Path, cache: Path | None = None) -> dict:
     env = {**os.environ, "PYTHONPATH": str(repo / "src")}
     env.setdefault("BRACHISTOCHRONE_CACHE", str(cache or SHARED_CACHE))

@@ -12,7 +12,7 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 from conftest import BACKEND_AGREEMENT_TOL
-from pipeline import SMALL_CONFIG, clone, snakemake, write_config
+from pipeline import SMALL_CONFIG, clone, seed_derivations, snakemake, write_config
 
 from brachistochrone import solve
 from brachistochrone.numeric import native
@@ -113,7 +113,11 @@ def test_derive_builds_the_library_for_the_jobs(compiled, fresh, capsys):
 def test_derive_without_a_compiler_says_why(compiled, fresh, monkeypatch, tmp_path, capsys):
     no_compiler(monkeypatch, tmp_path)
     prebuild(compiled.source)
-    assert capsys.readouterr().out.startswith("native integrator not built here: no working C")
+    # the cause, in words other than the run summary's "no working C compiler", which the
+    # summary says once for the whole run (test_a_machine_without_a_compiler_solves_a_case)
+    assert capsys.readouterr().out.startswith(
+        "native integrator not built here: the C compiler does not work ("
+    )
     assert not fresh.exists() or not list(fresh.iterdir())
 
 
@@ -156,7 +160,7 @@ def test_a_machine_without_a_compiler_solves_a_case(
     repo = clone(snapshot, tmp_path / "repo")
     config = write_config(repo, SMALL_CONFIG)
     monkeypatch.setenv("CC", "/nonexistent/cc")
-    monkeypatch.setenv("BRACHISTOCHRONE_CACHE", str(tmp_path / "cache"))
+    monkeypatch.setenv("BRACHISTOCHRONE_CACHE", str(seed_derivations(tmp_path / "cache")))
     target = "results/cases/E0=90/solution.json"
     proc = snakemake(repo, target, "--configfile", config)
     monkeypatch.undo()

@@ -11,7 +11,7 @@ import sys
 import pytest
 import yaml
 from conftest import BACKEND_AGREEMENT_TOL
-from pipeline import ROOT
+from pipeline import ROOT, seed_derivations
 
 from brachistochrone import Params, __version__, solve
 from brachistochrone.__main__ import FIELDS
@@ -119,7 +119,8 @@ def test_failed_solve_exits_non_zero_with_its_json():
 
 
 @pytest.mark.slow
-def test_native_without_a_compiler_is_one_line(tmp_path):
+def test_native_without_a_compiler_is_one_line(compiled, tmp_path):
+    seed_derivations(tmp_path)
     proc = cli(
         "solve",
         "90",
@@ -136,7 +137,8 @@ def test_native_without_a_compiler_is_one_line(tmp_path):
 
 
 @pytest.mark.slow
-def test_auto_without_a_compiler_warns_once_and_solves(tmp_path):
+def test_auto_without_a_compiler_warns_once_and_solves(compiled, tmp_path):
+    seed_derivations(tmp_path)
     proc = cli(
         "solve", "90", "--points", "3", CC="/nonexistent/cc", BRACHISTOCHRONE_CACHE=str(tmp_path)
     )

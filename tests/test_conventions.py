@@ -20,6 +20,10 @@ def test_license_is_bsd_3_clause():
     assert "the brachistochrone replication authors" in text
 
 
+#: The replicated paper's title, as the paper prints it.
+PAPER_TITLE = "Realizing brachistochronic motion of a variable mass body by centrodes"
+
+
 def test_citation_cites_this_version_and_the_paper():
     cff = yaml.safe_load((ROOT / "CITATION.cff").read_text())
     assert cff["cff-version"] == "1.2.0"
@@ -27,9 +31,10 @@ def test_citation_cites_this_version_and_the_paper():
     assert cff["license"] == "BSD-3-Clause"
     (paper,) = cff["references"]
     assert paper["type"] == "article"
-    title = (ROOT.parent / "shared" / "paper.md").read_text().splitlines()[0]
-    if title.startswith("# "):  # the copy of the paper's text, where it is beside the repo
-        assert paper["title"] == title[2:]
+    assert paper["title"] == PAPER_TITLE
+    text = ROOT.parent / "shared" / "paper.md"  # the copy of the paper's text, where it is
+    if text.is_file():  # beside the repository (not on every CI machine)
+        assert text.read_text().splitlines()[0] == f"# {PAPER_TITLE}"
     assert paper["title"] in cff["title"]
 
 

@@ -26,6 +26,8 @@ DEFAULT_TARGETS = [
     *(
         f"results/{name}"
         for name in (
+            "critical_energy.json",
+            "variants/consistent/critical_energy.json",
             "table1_vs_paper.csv",
             "claims.csv",
             "variants.csv",
