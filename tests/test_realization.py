@@ -38,9 +38,10 @@ from brachistochrone.symbolic.compile import compile_model
 #: rtol = atol = 1e-12 over ~1 s, so sigma(t) and the arrival time agree to ~1e-11.
 CLOSED_FORM_TOL = 1e-9
 
-#: Issue 12's promise for the consistent model: arrival at t_f and the rebuilt pose [s, m, rad].
-REALIZED_TF_TOL = 1e-8
-POSE_TOL = 1e-8
+#: Issue 12's promise for the consistent model, arrival at t_f and the rebuilt pose [s, m, rad]:
+#: the tolerances by which the claims and the report call an extremal realized.
+REALIZED_TF_TOL = tol.REALIZATION_TIME_TOL
+POSE_TOL = tol.REALIZATION_POSE_TOL
 
 #: Rolled reaction against the extremal's control (u1, u2) and eq. (44)'s F_N, relative to
 #: max |u| (~770 N): both come from the same states to ~1e-12 relative, but the tangent of a
