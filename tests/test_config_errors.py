@@ -1,8 +1,9 @@
 """Bad configurations are rejected before any job, with a message naming key, value and rule.
 
 Each bad configuration is tried through :func:`brachistochrone.settings.check` directly, and
-18 of them also through ``snakemake -n`` in a copy of the repository (the message the user
-sees on stderr, no traceback, nothing written). Values given with ``--config`` are read as a
+one of each kind also through ``snakemake -n`` in a copy of the repository (the message the
+user sees on stderr, no traceback, nothing written), merged into as few config files as the
+checks allow. Values given with ``--config`` are read as a
 config file would give them (:func:`brachistochrone.settings.validate.read_command_line`).
 """
 
@@ -146,23 +147,65 @@ def repo(tmp_path_factory) -> Path:
     return copy_repo(tmp_path_factory.mktemp("config_errors"))
 
 
+def reports_all(batch: list[tuple[str, str]]) -> bool:
+    """Whether settings.check, on the default config with every override of ``batch`` merged
+    in, reports the expected line of each."""
+    override = {}
+    for text, _ in batch:
+        override = merged(override, yaml.safe_load(text))
+    try:
+        check(merged(DEFAULT, override), SCHEMA)
+    except ConfigError as error:
+        return all(mentions(error.problems, expected) for _, expected in batch)
+    return False
+
+
+def batches(cases: list[tuple[str, str]]) -> list[list[tuple[str, str]]]:
+    """The bad overrides merged into as few config files as settings.check allows: a batch
+    takes an override while the merged file still reports the line of every override in it
+    (check reports every problem of the schema at once, but its later checks, finite numbers
+    and the physics, run only on a config the schema accepts; overrides of one key do not
+    merge). Each run of snakemake costs 3-4 s of CPU, which the time of make test counts."""
+    found: list[list[tuple[str, str]]] = []
+    for case in cases:
+        batch = next((b for b in found if reports_all([*b, case])), None)
+        if batch is None:
+            found.append([case])
+        else:
+            batch.append(case)
+    return found
+
+
 @pytest.fixture(scope="module")
 def rejections(repo, tmp_path_factory) -> dict:
-    """``snakemake -n`` on every bad configuration, two at a time (parsing is serial)."""
-    runs = {}
-    for i, (override, _) in enumerate(THROUGH_WORKFLOW):
-        runs[override] = (
-            repo,
-            ["-n", "--configfile", write_config(repo, override, f"bad{i}.yaml")],
-        )
+    """``snakemake -n`` on the bad configurations (merged into :func:`batches`), two at a time
+    (parsing is serial): override or dotted key -> (repo, the run that had to reject it)."""
+    runs, of = {}, {}
+    for i, batch in enumerate(batches(THROUGH_WORKFLOW)):
+        text = "".join(f"# {override}" for override, _ in batch)
+        override = {}
+        for part, _ in batch:
+            override = merged(override, yaml.safe_load(part))
+        text += yaml.safe_dump(override, sort_keys=False)
+        runs[i] = (repo, ["-n", "--configfile", write_config(repo, text, f"bad{i}.yaml")])
+        of.update({part: i for part, _ in batch})
     for dotted, _ in MISSING_THROUGH_WORKFLOW:
         other = copy_repo(tmp_path_factory.mktemp("missing"))
         config = yaml.safe_dump(without(DEFAULT, dotted), sort_keys=False)
         (other / "config" / "config.yaml").write_text(config)
         runs[dotted] = (other, ["-n"])
+        of[dotted] = dotted
     with ThreadPoolExecutor(max_workers=2) as pool:
         done = {key: pool.submit(snakemake, where, *args) for key, (where, args) in runs.items()}
-        return {key: (runs[key][0], future.result()) for key, future in done.items()}
+        procs = {key: (runs[key][0], future.result()) for key, future in done.items()}
+    return {key: procs[run] for key, run in of.items()}
+
+
+def test_bad_overrides_go_through_the_workflow_in_few_runs():
+    """Two runs of snakemake, not one per override: the schema's problems in one file, the
+    later checks' in another (:func:`batches`)."""
+    assert len(batches(THROUGH_WORKFLOW)) == 2
+    assert sum(len(b) for b in batches(THROUGH_WORKFLOW)) == len(THROUGH_WORKFLOW)
 
 
 def assert_rejected(run, expected: str) -> None:

@@ -149,29 +149,60 @@ def tree_hashes(repo, top: str, skip: str) -> dict[str, str]:
     }  # fmt: skip
 
 
+#: The run with other physics (config: other_physics.yaml) and its folders.
+OTHER_RUN = ("results/runs/k0.2/", "paper_figures/runs/k0.2/")
+#: What that run builds for real: its Table 1 (its derivations, its solve, its table). The
+#: rest of the run is checked on its plan (``snakemake -n``), which names every output, log
+#: and the manifest's inputs of every job: building them would redraw every figure of the
+#: run, about 50 s of CPU on two cores, to write files whose paths the plan already states.
+OTHER_TARGET = "paper_figures/runs/k0.2/table1.csv"
+
+
+def planned_paths(output: str, field: str) -> list[str]:
+    """The paths of every ``field:`` line (``output``, ``log``) of ``snakemake -n`` output."""
+    found = []
+    for line in output.splitlines():
+        if line.strip().startswith(f"{field}:"):
+            found += line.strip()[len(field) + 1 :].strip().split(", ")
+    return found
+
+
 @pytest.fixture(scope="module")
 def apart(small_run, tmp_path_factory):
-    """The small run's copy, then a run with another mass rate (config: other_physics.yaml)."""
+    """The small run's copy; the plan of a whole run with another mass rate, then its Table 1
+    built: (repo, the paper's files before, the plan, the build)."""
     repo = clone(small_run, tmp_path_factory.mktemp("apart"))
     before = {top: tree_hashes(repo, top, f"{top}/runs/") for top in ("results", "paper_figures")}
     shutil.copy(TEST_CONFIGS / "other_physics.yaml", repo / "other.yaml")
-    proc = snakemake(repo, "--configfile", "other.yaml")
-    return repo, before, proc
+    plan = snakemake(repo, "-n", "--configfile", "other.yaml")
+    proc = snakemake(repo, OTHER_TARGET, "--configfile", "other.yaml")
+    return repo, before, plan, proc
 
 
 def test_other_physics_runs_apart(apart):
-    repo, before, proc = apart
+    repo, before, plan, proc = apart
+    assert plan.returncode == 0, (plan.stdout + plan.stderr)[-3000:]
     assert proc.returncode == 0, (proc.stdout + proc.stderr)[-3000:]
-    run = repo / "results" / "runs" / "k0.2"
-    assert (run / "MANIFEST.sha256").is_file()
-    assert (repo / "paper_figures" / "runs" / "k0.2" / "table1.csv").is_file()
-    assert not (run / "table1_vs_paper.csv").exists()  # no diff against the paper: other k
-    listed = manifest_paths(repo, "results/runs/k0.2")
-    assert all(p.startswith(("results/runs/k0.2/", "paper_figures/runs/k0.2/")) for p in listed)
+    outputs = planned_paths(plan.stdout, "output")
+    assert "results/runs/k0.2/MANIFEST.sha256" in outputs
+    assert "paper_figures/runs/k0.2/fig6_centrodes.png" in outputs
+    assert not [p for p in outputs if "table1_vs_paper" in p]  # no diff against the paper: other k
+    for path in outputs + planned_paths(plan.stdout, "log"):
+        assert path.startswith(OTHER_RUN), path
+    listed = [p for p in planned_inputs(plan.stdout, "manifest") if not p.startswith("src/")]
+    assert "results/runs/k0.2/cases/E0=90/solution.json" in listed
+    assert all(p.startswith(OTHER_RUN) for p in listed), listed  # what its manifest lists
+    assert (repo / OTHER_TARGET).is_file()
+    made = {str(p.relative_to(repo)) for top in ("results", "paper_figures")
+            for p in (repo / top).rglob("*") if p.is_file()}  # fmt: skip
+    new = {p for p in made - set(before["results"]) - set(before["paper_figures"])}
+    new = {p for p in new if "/logs/" not in p and "/.records/" not in p}
+    assert "results/runs/k0.2/cases/E0=90/solution.json" in new
+    assert all(p.startswith(OTHER_RUN) for p in new), sorted(new)
 
 
 def test_other_physics_leaves_every_byte_of_the_papers_run(apart):
-    repo, before, _ = apart
+    repo, before, _, _ = apart
     for top in ("results", "paper_figures"):
         assert tree_hashes(repo, top, f"{top}/runs/") == before[top]
 
