@@ -18,7 +18,7 @@ import stat
 from pathlib import Path
 
 import pytest
-from pipeline import SMALL_CONFIG, TEST_CONFIGS, clone, manifest_paths, snakemake, write_config
+from pipeline import SMALL_CONFIG, TEST_CONFIGS, clone, snakemake, write_config
 
 from brachistochrone.core.integrity import CHANGED, MISSING
 
