@@ -18,7 +18,7 @@ import stat
 from pathlib import Path
 
 import pytest
-from pipeline import SMALL_CONFIG, TEST_CONFIGS, clone, snakemake, write_config
+from pipeline import SMALL_CONFIG, TEST_CONFIGS, clone, planned_jobs, snakemake, write_config
 
 from brachistochrone.core.integrity import CHANGED, MISSING
 
@@ -121,9 +121,11 @@ def test_damaged_artifacts_are_named_rebuilt_and_the_manifest_is_clean(small_run
 
 
 def test_an_untouched_run_reports_nothing(small_run):
+    """The finished run: no artifact reported, no job planned (the base of test_staleness)."""
     proc = snakemake(small_run, "-n", "--configfile", "test.yaml")
     assert "Integrity check" not in proc.stderr
     assert "Nothing to be done" in proc.stdout + proc.stderr
+    assert planned_jobs(proc.stdout + proc.stderr) == {}, proc.stdout[-2000:]
 
 
 def test_a_dry_run_shows_the_repair_and_changes_nothing(small_run, tmp_path):

@@ -154,10 +154,8 @@ def assert_rest_is_downstream(jobs: dict, direct: set) -> None:
         assert all("Params have changed" in r for r in jobs.get("provenance", [])), jobs
 
 
-def test_finished_run_is_up_to_date(finished):
-    jobs, out = plan(finished)
-    assert jobs == {}, out[-2000:]
-    assert "Nothing to be done" in out
+# That the finished run itself plans nothing is test_integrity's
+# test_an_untouched_run_reports_nothing (one dry run of the small run for both).
 
 
 @pytest.fixture(scope="module")
