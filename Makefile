@@ -1,7 +1,7 @@
 # Quick start: `make replicate` (venv with the runtime + the full pipeline) and `make test`
-# (venv with the development tools and both extras + lint + tests). requirements/ holds the
-# only pinned versions: runtime.txt, dev.txt (runtime + direct + slurm + tools), direct.txt and
-# slurm.txt (the optional extras of pyproject.toml).
+# (venv with the development tools and the extras + lint + tests). requirements/ holds the
+# only pinned versions: runtime.txt, dev.txt (runtime + direct + tools; make test adds the slurm
+# extra beside the venv), direct.txt and slurm.txt (the optional extras of pyproject.toml).
 PYTHON ?= python3.11
 VENV := .venv
 BIN := $(VENV)/bin
@@ -28,10 +28,23 @@ $(VENV)/.%: $(REQ)/%.txt $(VENV)/.package
 	$(BIN)/pip install --quiet -r $<
 	touch $@
 
-# dev.txt includes both extras: their stamps are set too.
-$(VENV)/.dev: $(REQ)/dev.txt $(REQ)/direct.txt $(REQ)/slurm.txt $(VENV)/.package
+# dev.txt includes the direct extra: its stamp is set too.
+$(VENV)/.dev: $(REQ)/dev.txt $(REQ)/direct.txt $(VENV)/.package
 	$(BIN)/pip install --quiet -r $<
-	touch $(VENV)/.direct $(VENV)/.slurm $@
+	touch $(VENV)/.direct $@
+
+# The slurm extra of the tests, beside the venv's site-packages, not in it: where pandas is
+# importable Snakemake imports it at every start (to hash params that may be data frames), and
+# so does the SLURM plugin, 0.7 s of CPU that each of the ~50 snakemake runs of the tests would
+# pay. tests/test_slurm.py puts this folder on PYTHONPATH (tests/pipeline.py, SLURM_EXTRA).
+# Only slurm.txt's own pins (its -r runtime.txt is the venv), without their dependencies (all
+# in the runtime).
+SLURM_EXTRA := $(VENV)/slurm-extra
+$(VENV)/.slurm-extra: $(REQ)/slurm.txt $(VENV)/.package
+	rm -rf $(SLURM_EXTRA)
+	$(BIN)/pip install --quiet --no-deps --target $(SLURM_EXTRA) \
+		$$(grep -E '^[A-Za-z0-9].*==' $<)
+	touch $@
 
 venv: $(VENV)/.package
 venv-dev: $(VENV)/.dev
@@ -54,7 +67,7 @@ lint: venv-dev
 # Two pytest-xdist workers: the workflow tests are Snakemake runs with serial stretches, and
 # one process leaves a core idle a third of the time. Each worker takes whole modules, the
 # modules sharing the small runs together (tests/conftest.py, pytest_xdist_make_scheduler).
-test: venv-dev lint
+test: venv-dev $(VENV)/.slurm-extra lint
 	$(BIN)/pytest -n 2
 
 # The unit and property tests: not the ones that run the Snakemake pipeline (marker

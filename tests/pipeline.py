@@ -19,6 +19,10 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 SNAKEMAKE = Path(sys.executable).with_name("snakemake")
+#: The slurm extra (SLURM executor plugins and pandas), which ``make test`` installs beside the
+#: venv's site-packages, not in it (Makefile): on ``PYTHONPATH`` of the SLURM tests only, so
+#: that the other snakemake runs of the tests do not import pandas at their start.
+SLURM_EXTRA = Path(sys.prefix) / "slurm-extra"
 
 #: The test configurations, as the Snakemake workflow catalog keeps them.
 TEST_CONFIGS = ROOT / ".test" / "config"

@@ -58,11 +58,18 @@ def test_runtime_holds_no_development_tool_or_extra():
     assert not set(own_pins("slurm")) & set(runtime)
 
 
-def test_development_holds_the_runtime_and_both_extras():
+def test_development_holds_the_runtime_and_the_direct_extra():
+    """dev.txt: the runtime, the direct extra and the tools. The slurm extra is not in it:
+    make test installs slurm.txt's own pins beside the venv (Makefile, .slurm-extra), where
+    the snakemake runs of the tests other than the SLURM ones do not import its pandas."""
     dev = pins("dev")
-    for name in ("runtime", "direct", "slurm"):
+    for name in ("runtime", "direct"):
         assert pins(name).items() <= dev.items(), name
     assert DEV_ONLY <= set(dev)
+    assert not set(own_pins("slurm")) & set(dev)
+    makefile = (ROOT / "Makefile").read_text()
+    assert "test: venv-dev $(VENV)/.slurm-extra lint" in makefile
+    assert "--no-deps --target $(SLURM_EXTRA)" in makefile
 
 
 def test_pyproject_names_only_what_the_files_pin():

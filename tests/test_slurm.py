@@ -7,6 +7,7 @@ starts a single-node one (controller and daemon on localhost). Without one it is
 from __future__ import annotations
 
 import csv
+import importlib.util
 import os
 import re
 import shutil
@@ -16,7 +17,7 @@ from pathlib import Path
 
 import pytest
 import yaml
-from pipeline import ROOT, SNAKEMAKE, copy_repo
+from pipeline import ROOT, SLURM_EXTRA, SNAKEMAKE, copy_repo
 
 from brachistochrone import Params, solve
 
@@ -35,6 +36,18 @@ TEST_CLUSTER = (
     "1",
     "--slurm-keep-successful-logs",
 )
+
+
+def plugin_missing() -> str:
+    """Why the SLURM executor plugin cannot be loaded, or ``""`` if it can."""
+    if (SLURM_EXTRA / "snakemake_executor_plugin_slurm").is_dir():
+        return ""
+    if importlib.util.find_spec("snakemake_executor_plugin_slurm") is not None:
+        return ""  # installed in the venv (make venv-slurm)
+    return f"no SLURM executor plugin: make test installs the slurm extra into {SLURM_EXTRA}"
+
+
+needs_plugin = pytest.mark.skipif(bool(plugin_missing()), reason=plugin_missing() or "plugin")
 
 
 def slurm_missing() -> str:
@@ -56,7 +69,7 @@ def slurm_missing() -> str:
 def run(repo: Path, *args: str, timeout: float = 900) -> subprocess.CompletedProcess:
     env = {
         **os.environ,
-        "PYTHONPATH": str(repo / "src"),
+        "PYTHONPATH": os.pathsep.join((str(repo / "src"), str(SLURM_EXTRA))),
         # Jobs inherit this environment (sbatch --export=ALL): the venv's snakemake and python.
         "PATH": f"{Path(sys.executable).parent}{os.pathsep}{os.environ.get('PATH', '')}",
     }
@@ -65,6 +78,7 @@ def run(repo: Path, *args: str, timeout: float = 900) -> subprocess.CompletedPro
     )
 
 
+@needs_plugin
 def test_profile_dry_run_fans_out_the_study(tmp_path):
     """The cluster-sized study is one job per (k, E0) pair, through the SLURM executor."""
     repo = copy_repo(tmp_path / "repo")
@@ -87,6 +101,7 @@ def test_default_target_excludes_the_study(tmp_path):
     assert "study_solve" not in proc.stdout
 
 
+@needs_plugin
 @pytest.mark.skipif(bool(slurm_missing()), reason=slurm_missing() or "SLURM available")
 def test_small_study_runs_on_slurm(tmp_path):
     repo = copy_repo(tmp_path / "repo")
