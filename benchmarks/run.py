@@ -2,8 +2,9 @@
 
 Run from the repository root (a few minutes; the figure section solves 100 cases)::
 
-    .venv/bin/python benchmarks/run.py                    # every section
+    .venv/bin/python benchmarks/run.py                    # every section but tests
     .venv/bin/python benchmarks/run.py --sections solve,direct
+    .venv/bin/python benchmarks/run.py --sections tests   # make test, make test-fast (~25 min)
 
 Rows are written to ``results/benchmarks.csv`` (a section run alone replaces only its own rows).
 Every time is a wall-clock median over ``runs`` repetitions, measured on the machine as it is.
@@ -41,6 +42,12 @@ figures
 realization
     (f) Reconstruct and roll each case of both models on its centrodes (the work of one
     ``realization`` job, without its start-up).
+tests
+    (g) The test tiers of issue 9 as a developer runs them in the repository (venv present):
+    ``make test`` (lint and every test, as CI runs it; target <= 6 min) and ``make test-fast``
+    (target <= 60 s), each alternating with the trivial 40-rule workflow's full run, so that
+    the times can be read against the machine of the moment. Not among the default sections
+    (``--sections tests``): each ``make test`` takes minutes.
 """
 
 from __future__ import annotations
@@ -91,7 +98,9 @@ COLUMNS = (
     "ratio_to_shooting",
     "detail",
 )
-SECTIONS = ("solve", "direct", "pipeline", "targets", "sweep", "figures", "realization")
+SECTIONS = ("solve", "direct", "pipeline", "targets", "sweep", "figures", "realization", "tests")
+#: The sections run when ``--sections`` is not given (``tests`` runs the test suite: minutes).
+DEFAULT_SECTIONS = SECTIONS[:-1]
 SNAKEMAKE = Path(sys.executable).with_name("snakemake")
 FIGURE_CASES = (1, 10, 100)
 
@@ -430,6 +439,46 @@ def bench_targets(state: dict, runs: int) -> list[dict]:
     return rows
 
 
+# -- (g) the test tiers ----------------------------------------------------------------------
+
+#: make target -> its time limit [s] (issue 9).
+TEST_TIERS = {"test": 360.0, "test-fast": 60.0}
+
+
+def bench_tests(state: dict, runs: int) -> list[dict]:
+    """``make test`` and ``make test-fast`` in the repository, each alternating with the
+    trivial workflow's full run from clean."""
+    rows = []
+    with tempfile.TemporaryDirectory() as tmp:
+        trivial = trivial_workflow(Path(tmp) / "trivial")
+
+        def wipe(name):
+            for sub in ("out", ".snakemake"):
+                shutil.rmtree(trivial / sub, ignore_errors=True)
+
+        for tier, limit in TEST_TIERS.items():
+            times = interleaved(
+                {
+                    "ours": (ROOT, ["make", tier], dict(os.environ)),
+                    "trivial": (trivial, [str(SNAKEMAKE), "-j2"], dict(os.environ)),
+                },
+                runs,
+                prepare=wipe,
+            )
+            ours, base = statistics.median(times["ours"]), statistics.median(times["trivial"])
+            within = sum(t <= limit for t in times["ours"])
+            detail = (
+                f"{ours / base:.0f}x the trivial {TRIVIAL_RULES}-rule workflow's full run "
+                f"({base:.2f} s); target <= {limit:.0f} s: {'met' if ours <= limit else 'missed'}"
+                f" (median), {within} of {runs} runs within; runs "
+                + ", ".join(f"{t:.0f}" for t in times["ours"])
+                + f" s; load average {os.getloadavg()[0]:.1f}"
+            )
+            stats = (ours, min(times["ours"]), max(times["ours"]))
+            rows.append(row("tests", f"make {tier}", "", runs, stats, detail=detail))
+    return rows
+
+
 # -- (d) sweep -------------------------------------------------------------------------------
 
 
@@ -624,6 +673,12 @@ def readme_tables(rows: list[dict]) -> str:
                 f"{_ms(scipy_['median_s']) if scipy_ else '-'} | "
                 f"{_ms(warm['median_s']) if warm else '-'} | {native['detail']} |"
             )
+    if "tests" in by:
+        out += ["", "| test tier (issue 9) | measured | result |", "|---|---|---|"]
+        for r in by["tests"]:
+            out.append(
+                f"| {r['item']} | {_ms(r['median_s'])} (median of {r['runs']}) | {r['detail']} |"
+            )
     for section, title in (("pipeline", "pipeline run"), ("realization", "realization, per case")):
         if section in by:
             out += ["", f"| {title} | case | median | detail |", "|---|---|---:|---|"]
@@ -663,10 +718,11 @@ def write(rows: list[dict], sections) -> None:
 
 def main(argv=None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("--sections", default=",".join(SECTIONS))
+    parser.add_argument("--sections", default=",".join(DEFAULT_SECTIONS))
     parser.add_argument("--runs", type=int, default=7, help="repetitions of fast timings")
     parser.add_argument("--slow-runs", type=int, default=3, help="repetitions of slow timings")
     parser.add_argument("--direct-runs", type=int, default=3, help="repetitions of the baseline")
+    parser.add_argument("--test-runs", type=int, default=3, help="repetitions of make test")
     parser.add_argument(
         "--figure-cases", default=",".join(map(str, FIGURE_CASES)), help="case counts"
     )
@@ -691,6 +747,7 @@ def main(argv=None) -> None:
         "targets": lambda: bench_targets(state, args.slow_runs),
         "realization": lambda: bench_realization(state, args.slow_runs),
         "sweep": lambda: bench_sweep(state, args.slow_runs),
+        "tests": lambda: bench_tests(state, args.test_runs),
         "figures": lambda: bench_figures(
             state, args.slow_runs, [int(n) for n in args.figure_cases.split(",")]
         ),
