@@ -63,7 +63,6 @@ SHARED_MODULES = {"test_determinism", "test_interrupt"}
 LONG_MODULES = (
     "test_workflow",
     "test_integrity",
-    "test_slurm",
     "test_staleness",
     "test_config_errors",
     "test_figures",
@@ -113,6 +112,28 @@ def pytest_xdist_make_scheduler(config, log):
 
     config.option.loadscopereorder = False
     return SharedRunsScheduling(config, log)
+
+
+@pytest.fixture(scope="session", autouse=True)
+def _slurm_study_in_background(request, tmp_path_factory):
+    """The SLURM study of ``tests/test_slurm.py`` started at the first test of the first worker
+    (``gw0``), when that test is selected and SLURM is here: it waits a minute on the cluster,
+    not on the CPU, while the other tests run (its test, among the short modules, waits for
+    what is left). The worker ends after it, so that no run outlives the session."""
+    import os
+
+    first = os.environ.get("PYTEST_XDIST_WORKER", "gw0") == "gw0"
+    if not first or not any(i.module.__name__ == "test_slurm" for i in request.session.items):
+        yield
+        return
+    from test_slurm import STUDY_TEST, finished_study, start_study, study_folder
+
+    folder = study_folder(tmp_path_factory)
+    selected = any(item.nodeid == STUDY_TEST for item in request.session.items)
+    started = selected and start_study(folder)
+    yield
+    if started:
+        finished_study(folder)
 
 
 @pytest.fixture(scope="session")
