@@ -104,19 +104,18 @@ def test_a_figure_builds_alone(figure_run, name="fig3_reactions"):
 
 
 def test_same_data_same_bytes(figure_run, tmp_path):
-    """Drawing a figure twice from the same tables gives identical PDF and PNG bytes."""
+    """Drawing a figure again from the same tables, in another process than the pipeline's
+    job, gives its PDF and PNG bytes."""
     cases = figure_run / "results" / "cases"
     summaries = [cases / f"E0={c}" / "summary.json" for c in ("90", "150")]
     tables = [cases / f"E0={c}" / "reactions.csv" for c in ("90", "150")]
-    produced = []
-    for i in range(2):
-        pdf, png = tmp_path / f"{i}.pdf", tmp_path / f"{i}.png"
-        figures.fig4_friction(
-            [read_json(p) for p in summaries], [read_columns(p) for p in tables], pdf, png
-        )
-        produced.append((pdf.read_bytes(), png.read_bytes()))
-    assert produced[0] == produced[1]
-    assert produced[0][0] == (figure_run / "paper_figures" / "fig4_friction.pdf").read_bytes()
+    pdf, png = tmp_path / "again.pdf", tmp_path / "again.png"
+    figures.fig4_friction(
+        [read_json(p) for p in summaries], [read_columns(p) for p in tables], pdf, png
+    )
+    made = figure_run / "paper_figures"
+    assert pdf.read_bytes() == (made / "fig4_friction.pdf").read_bytes()
+    assert png.read_bytes() == (made / "fig4_friction.png").read_bytes()
 
 
 def test_style_stays_local(figure_run, tmp_path):

@@ -160,9 +160,12 @@ def assert_rest_is_downstream(jobs: dict, direct: set) -> None:
 
 @pytest.fixture(scope="module")
 def dag_rules(small_run) -> set[str]:
-    """Rules with jobs in the small run's DAG (critical_energy, e.g., has none)."""
-    proc = snakemake(small_run, "-n", "--forceall", "--configfile", "test.yaml")
-    return set(planned_jobs(proc.stdout + proc.stderr))
+    """Rules with jobs in the small run's DAG: those its clean run executed, read from its
+    Snakemake log (the first there; a ``--forceall`` dry run would list the same jobs)."""
+    log = min((small_run / ".snakemake" / "log").glob("*.snakemake.log"))
+    found = set(planned_jobs(log.read_text()))
+    assert {"derive", "solve", "table1", "manifest"} <= found, sorted(found)
+    return found
 
 
 @pytest.mark.parametrize(
