@@ -100,7 +100,7 @@ COLUMNS = (
 )
 SECTIONS = ("solve", "direct", "pipeline", "targets", "sweep", "figures", "realization", "tests")
 #: The sections run when ``--sections`` is not given (``tests`` runs the test suite: minutes).
-DEFAULT_SECTIONS = SECTIONS[:-1]
+DEFAULT_SECTIONS = tuple(s for s in SECTIONS if s != "tests")
 SNAKEMAKE = Path(sys.executable).with_name("snakemake")
 FIGURE_CASES = (1, 10, 100)
 

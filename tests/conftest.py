@@ -114,6 +114,10 @@ def pytest_xdist_make_scheduler(config, log):
     return SharedRunsScheduling(config, log)
 
 
+#: (module, test) of the SLURM study that :func:`_slurm_study_in_background` starts early.
+SLURM_STUDY_TEST = ("test_slurm", "test_small_study_runs_on_slurm")
+
+
 @pytest.fixture(scope="session", autouse=True)
 def _slurm_study_in_background(request, tmp_path_factory):
     """The SLURM study of ``tests/test_slurm.py`` started at the first test of the first worker
@@ -123,14 +127,15 @@ def _slurm_study_in_background(request, tmp_path_factory):
     import os
 
     first = os.environ.get("PYTEST_XDIST_WORKER", "gw0") == "gw0"
-    if not first or not any(i.module.__name__ == "test_slurm" for i in request.session.items):
+    if not first or not any(
+        (i.module.__name__, i.name) == SLURM_STUDY_TEST for i in request.session.items
+    ):
         yield
         return
-    from test_slurm import STUDY_TEST, finished_study, start_study, study_folder
+    from test_slurm import finished_study, start_study, study_folder
 
     folder = study_folder(tmp_path_factory)
-    selected = any(item.nodeid == STUDY_TEST for item in request.session.items)
-    started = selected and start_study(folder)
+    started = start_study(folder)
     yield
     if started:
         finished_study(folder)
@@ -197,13 +202,10 @@ def small_run(snapshot, tmp_path_factory):
     nothing); see ``tests/pipeline.py``.
     """
     import fcntl
-    import os
 
-    from pipeline import SMALL_CONFIG, clone, snakemake, write_config
+    from pipeline import SMALL_CONFIG, clone, shared_temp, snakemake, write_config
 
-    root = tmp_path_factory.getbasetemp()
-    if "PYTEST_XDIST_WORKER" in os.environ:
-        root = root.parent  # the basetemp of the whole run, above each worker's
+    root = shared_temp(tmp_path_factory)
     repo, done = root / "small_run", root / "small_run.done"
     with (root / "small_run.lock").open("w") as lock:
         fcntl.flock(lock, fcntl.LOCK_EX)

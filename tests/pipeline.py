@@ -82,6 +82,13 @@ def clone(snapshot: Path, dest: Path) -> Path:
 SHARED_CACHE = Path(tempfile.gettempdir()) / f"brachistochrone-tests-{os.getuid()}"
 
 
+def shared_temp(tmp_path_factory) -> Path:
+    """The temporary folder that every pytest-xdist worker of this run sees (the basetemp of
+    the whole run, above each worker's), for what is made once for all of them."""
+    root = tmp_path_factory.getbasetemp()
+    return root.parent if "PYTEST_XDIST_WORKER" in os.environ else root
+
+
 def seed_derivations(cache: Path) -> Path:
     """``cache`` with the derivations this session already made (the generated code, never a
     compiled integrator), for a test of a machine without a compiler: such a machine derives

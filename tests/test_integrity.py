@@ -197,7 +197,7 @@ def test_other_physics_runs_apart(apart):
     assert (repo / OTHER_TARGET).is_file()
     made = {str(p.relative_to(repo)) for top in ("results", "paper_figures")
             for p in (repo / top).rglob("*") if p.is_file()}  # fmt: skip
-    new = {p for p in made - set(before["results"]) - set(before["paper_figures"])}
+    new = made - set(before["results"]) - set(before["paper_figures"])
     new = {p for p in new if "/logs/" not in p and "/.records/" not in p}
     assert "results/runs/k0.2/cases/E0=90/solution.json" in new
     assert all(p.startswith(OTHER_RUN) for p in new), sorted(new)

@@ -23,7 +23,7 @@ from pathlib import Path
 
 import pytest
 import yaml
-from pipeline import ROOT, SLURM_EXTRA, SNAKEMAKE, copy_repo
+from pipeline import ROOT, SLURM_EXTRA, SNAKEMAKE, copy_repo, shared_temp
 
 from brachistochrone import Params, solve
 
@@ -94,18 +94,14 @@ def run(repo: Path, *args: str, timeout: float = 900) -> subprocess.CompletedPro
 
 # -- the real study, in the background from the start of the session ------------------------
 
-#: The test that needs it (``tests/conftest.py`` starts the study when it is selected).
-STUDY_TEST = "tests/test_slurm.py::test_small_study_runs_on_slurm"
 #: Longest wait for the study [s]: a loaded machine takes about two minutes.
 STUDY_TIMEOUT = 900
 
 
 def study_folder(tmp_path_factory) -> Path:
-    """Where the study runs: in the folder the pytest-xdist workers share."""
-    root = tmp_path_factory.getbasetemp()
-    if "PYTEST_XDIST_WORKER" in os.environ:
-        root = root.parent  # the basetemp of the whole run, above each worker's
-    return root / "slurm_study"
+    """Where the study runs: in the folder the pytest-xdist workers share (the test that
+    waits for it may run on another worker than the one that started it)."""
+    return shared_temp(tmp_path_factory) / "slurm_study"
 
 
 def start_study(folder: Path) -> bool:
