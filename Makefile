@@ -36,7 +36,7 @@ $(VENV)/.dev: $(REQ)/dev.txt $(REQ)/direct.txt $(VENV)/.package
 # The slurm extra of the tests, beside the venv's site-packages, not in it: where pandas is
 # importable Snakemake imports it at every start (to hash params that may be data frames), and
 # so does the SLURM plugin, 0.7 s of CPU that each of the ~50 snakemake runs of the tests would
-# pay. tests/test_slurm.py puts this folder on PYTHONPATH (tests/pipeline.py, SLURM_EXTRA).
+# pay. tests/test_slurm.py puts this folder on PYTHONPATH (tests/sandbox.py, SLURM_EXTRA).
 # Only slurm.txt's own pins (its -r runtime.txt is the venv), without their dependencies (all
 # in the runtime).
 SLURM_EXTRA := $(VENV)/slurm-extra

@@ -19,7 +19,7 @@ include: "workflow/rules/analysis.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/manifest.smk"
 include: "workflow/rules/study.smk"
-include: "workflow/rules/audit.smk"
+include: "workflow/rules/crosschecks.smk"
 include: "workflow/rules/direct.smk"
 
 

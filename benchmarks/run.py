@@ -17,7 +17,7 @@ solve
     and with the scipy reference backend; warm start (``solving.continuation.continue_to`` from
     the previous case's solution, plus the trajectory); the critical-energy search.
 direct
-    (b) The direct-collocation baseline (``brachistochrone.audit.direct.solve_direct``, Radau
+    (b) The direct-collocation baseline (``brachistochrone.audit.direct_method.solve_direct``, Radau
     collocation + IPOPT with mesh refinement until t_f moves by <= 1e-7 s) on the same cases in
     the same run: its total time and that of its final mesh alone, their ratio to the cold-start
     shooting solve, and its t_f difference from the shooting t_f.
@@ -35,7 +35,7 @@ targets
 sweep
     (d) 200 energies in [1, 203.3] J in one process: one cold start, then continuation from
     each solution to the next, with the dense trajectory of each; and the same grid through
-    ``brachistochrone.solving.sweep.sweep`` (adds min F_N and the largest friction
+    ``brachistochrone.solving.sweep.sweep_energies`` (adds min F_N and the largest friction
     coefficient).
 figures
     (e) Each figure rule's job time (snakemake's own start/end record) with 1, 10 and 100 cases.
@@ -76,13 +76,13 @@ from brachistochrone.core.cases import CRITICAL, case_key
 from brachistochrone.core.defaults import DEFAULTS
 from brachistochrone.core.params import MODELS, Params
 from brachistochrone.solving.continuation import anchor, continue_to
-from brachistochrone.solving.critical import critical_energy
+from brachistochrone.solving.critical import locate_critical_energy
 from brachistochrone.solving.shooting import ShootingMap
 from brachistochrone.symbolic.compile import compile_model
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tests"))
-from pipeline import copy_repo as _copy_repo  # noqa: E402  (the tests' clone helper, one copy)
+from sandbox import copy_repo as _copy_repo  # noqa: E402  (the tests' clone helper, one copy)
 
 OUT = ROOT / "results" / "benchmarks.csv"
 COLUMNS = (
@@ -132,7 +132,7 @@ def default_energies() -> list:
 
 def locate_critical(params, compiled):
     search = DEFAULTS["critical"]
-    return critical_energy(params, compiled, search["search_start"], search["growth"])
+    return locate_critical_energy(params, compiled, search["search_start"], search["growth"])
 
 
 # -- (a) shooting ----------------------------------------------------------------------------
@@ -220,7 +220,7 @@ def bench_solve(state: dict, runs: int) -> list[dict]:
 
 def bench_direct(state: dict, runs: int) -> list[dict]:
     try:
-        from brachistochrone.audit.direct import solve_direct
+        from brachistochrone.audit.direct_method import solve_direct
     except ImportError as exc:
         return [row("direct", "direct collocation", detail=f"not available: {exc}")]
     params, rows = state["params"], []
@@ -273,7 +273,7 @@ def bench_direct(state: dict, runs: int) -> list[dict]:
 
 
 def copy_repo(target: Path) -> Path:
-    """A fresh tree of the repository's files (tests/pipeline.py's helper)."""
+    """A fresh tree of the repository's files (tests/sandbox.py's helper)."""
     target.mkdir(parents=True, exist_ok=True)
     return _copy_repo(target)
 
@@ -513,7 +513,7 @@ def bench_sweep(state: dict, runs: int) -> list[dict]:
     from brachistochrone.solving import sweep as sweep_module
 
     grid = sweep_module.energy_grid(1.0, 203.3, 200)
-    stats = timed(lambda: sweep_module.sweep(grid, params, compiled), runs)
+    stats = timed(lambda: sweep_module.sweep_energies(grid, params, compiled), runs)
     rows.append(
         row(
             "sweep",
@@ -597,8 +597,8 @@ def bench_figures(state: dict, runs: int, sizes=FIGURE_CASES) -> list[dict]:
 def bench_realization(state: dict, runs: int) -> list[dict]:
     """Reconstruct + roll each case of both models (the per-case work of rule realization)."""
     from brachistochrone.core.artifacts import solution_record
-    from brachistochrone.postprocess.realization import realize
-    from brachistochrone.solving.solve import reconstruct
+    from brachistochrone.postprocess.realize import realize
+    from brachistochrone.solving.extremal import reconstruct
 
     rows = []
     for model in MODELS:

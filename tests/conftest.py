@@ -188,7 +188,7 @@ def snapshot(tmp_path_factory):
     The workflow runs that are compared are made in copies of this one snapshot, so they run
     the same files and the same commit even while the repository is being edited.
     """
-    from pipeline import copy_repo
+    from sandbox import copy_repo
 
     return copy_repo(tmp_path_factory.mktemp("snapshot"), git=True)
 
@@ -199,11 +199,11 @@ def small_run(snapshot, tmp_path_factory):
 
     Made once per test run, by the first worker that needs it, in the folder the workers
     share; tests compare against it or work on copies of it (a dry run in it changes
-    nothing); see ``tests/pipeline.py``.
+    nothing); see ``tests/sandbox.py``.
     """
     import fcntl
 
-    from pipeline import SMALL_CONFIG, clone, shared_temp, snakemake, write_config
+    from sandbox import SMALL_CONFIG, clone, shared_temp, snakemake, write_config
 
     root = shared_temp(tmp_path_factory)
     repo, done = root / "small_run", root / "small_run.done"
@@ -235,7 +235,7 @@ def second_run(snapshot, tmp_path_factory):
     import os
     import signal
 
-    from pipeline import SMALL_CONFIG, clone, files_under, interrupt, snakemake, write_config
+    from sandbox import SMALL_CONFIG, clone, files_under, interrupt, snakemake, write_config
 
     repo = clone(snapshot, tmp_path_factory.mktemp("second_run"))
     logs = tmp_path_factory.mktemp("second_run_logs")

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from brachistochrone.api import solve
-from brachistochrone.postprocess.analysis import (
+from brachistochrone.postprocess.case_analysis import (
     CENTRODE_COLUMNS,
     KELLEY_COLUMNS,
     REACTION_COLUMNS,

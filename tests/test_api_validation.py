@@ -13,7 +13,7 @@ import math
 
 import pytest
 import yaml
-from pipeline import ROOT
+from sandbox import ROOT
 
 from brachistochrone import Params, solve
 from brachistochrone.core.defaults import DEFAULTS
@@ -179,10 +179,10 @@ def test_solve_rejects_energy_before_deriving(E0, message, monkeypatch):
 
 @pytest.mark.parametrize(("E0", "message"), ENERGY_PROBES)
 def test_solver_layer_rejects_energy(E0, message, compiled, params):
-    from brachistochrone.solving.solve import solve as solve_case
+    from brachistochrone.solving.extremal import solve_tpbvp
 
     with pytest.raises(ParameterError) as info:
-        solve_case(E0, params, compiled)
+        solve_tpbvp(E0, params, compiled)
     assert str(info.value) == message
 
 

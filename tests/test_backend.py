@@ -12,7 +12,7 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 from conftest import BACKEND_AGREEMENT_TOL
-from pipeline import SMALL_CONFIG, clone, seed_derivations, snakemake, write_config
+from sandbox import SMALL_CONFIG, clone, seed_derivations, snakemake, write_config
 
 from brachistochrone import solve
 from brachistochrone.numeric import native

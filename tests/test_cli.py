@@ -11,7 +11,7 @@ import sys
 import pytest
 import yaml
 from conftest import BACKEND_AGREEMENT_TOL
-from pipeline import ROOT, seed_derivations
+from sandbox import ROOT, seed_derivations
 
 from brachistochrone import Params, __version__, solve
 from brachistochrone.__main__ import FIELDS

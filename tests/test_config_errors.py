@@ -15,7 +15,7 @@ from pathlib import Path
 
 import pytest
 import yaml
-from pipeline import ROOT, copy_repo, snakemake, write_config
+from sandbox import ROOT, copy_repo, snakemake, write_config
 
 from brachistochrone.core.cases import case_key
 from brachistochrone.settings.validate import ConfigError, check, read_command_line, report

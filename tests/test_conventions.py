@@ -8,7 +8,7 @@ import subprocess
 
 import pytest
 import yaml
-from pipeline import ROOT
+from sandbox import ROOT
 
 from brachistochrone import __version__
 from brachistochrone.pipeline import direct

@@ -12,7 +12,7 @@ import inspect
 
 import pytest
 import yaml
-from pipeline import ROOT
+from sandbox import ROOT
 
 from brachistochrone.core import tolerances
 from brachistochrone.core.defaults import DEFAULTS
@@ -178,7 +178,7 @@ def test_energy_rule_is_within_the_schemas():
 
 
 def test_params_and_grid_defaults_are_the_defaults():
-    from brachistochrone.postprocess.analysis import GridSettings
+    from brachistochrone.postprocess.case_analysis import GridSettings
 
     assert Params().as_dict() == {
         **DEFAULTS["params"],
@@ -190,10 +190,11 @@ def test_params_and_grid_defaults_are_the_defaults():
 
 def test_solver_keyword_defaults_are_the_defaults():
     from brachistochrone import api
-    from brachistochrone.solving import shooting, solve
+    from brachistochrone.solving import extremal, shooting
 
     solver = DEFAULTS["solver"]
-    for function in (api.solve, solve.solve, solve.tolerance_halving, shooting.ShootingMap):
+    functions = (api.solve, extremal.solve_tpbvp, extremal.tolerance_halving, shooting.ShootingMap)
+    for function in functions:
         parameters = inspect.signature(function).parameters
         assert parameters["rtol"].default == solver["rtol"], function
         assert parameters["atol"].default == solver["atol"], function

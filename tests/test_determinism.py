@@ -17,7 +17,7 @@ import tomllib
 
 import pytest
 import yaml
-from pipeline import ROOT, SMALL_CONFIG, manifest_paths
+from sandbox import ROOT, SMALL_CONFIG, manifest_paths
 
 from brachistochrone import __version__
 from brachistochrone.reporting.provenance import DEPENDENCIES, config_sha256, versions

@@ -11,9 +11,14 @@ import pytest
 from conftest import DIRECT_TF_TOL, DIRECT_VELOCITY_TOL
 
 from brachistochrone import Params, solve
-from brachistochrone.audit.collocation import MinTimeProblem, control_work, radau, refine
-from brachistochrone.audit.direct import disk_problem
-from brachistochrone.core.tolerances import DIRECT_DEGREE as DEGREE
+from brachistochrone.audit.collocation import (
+    DIRECT_DEGREE,
+    MinTimeProblem,
+    control_work,
+    radau,
+    refine,
+)
+from brachistochrone.audit.direct_method import disk_problem
 
 G = 9.80665
 #: Cycloid of the test: radius [m], start and end parameter [rad] (descending all the way).
@@ -60,11 +65,11 @@ def particle_problem() -> MinTimeProblem:
 
 
 def test_radau_differentiates_polynomials_exactly():
-    tau, C = radau(DEGREE)
-    for power in range(DEGREE + 1):
+    tau, C = radau(DIRECT_DEGREE)
+    for power in range(DIRECT_DEGREE + 1):
         values = tau**power
         slopes = values @ C[:, 1:]
-        exact = power * tau[1:] ** (power - 1) if power else np.zeros(DEGREE)
+        exact = power * tau[1:] ** (power - 1) if power else np.zeros(DIRECT_DEGREE)
         assert slopes == pytest.approx(exact, abs=1e-12)
 
 

@@ -12,7 +12,7 @@ from __future__ import annotations
 import json
 
 import pytest
-from pipeline import TEST_CONFIGS, copy_repo, planned_jobs, snakemake, write_config
+from sandbox import TEST_CONFIGS, copy_repo, planned_jobs, snakemake, write_config
 
 pytestmark = pytest.mark.workflow
 

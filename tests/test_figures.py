@@ -9,12 +9,16 @@ from pathlib import Path
 
 import matplotlib
 import numpy as np
-import pipeline
 import pytest
+import sandbox
 
 from brachistochrone.core.artifacts import read_columns, read_json
-from brachistochrone.postprocess.analysis import CENTRODE_COLUMNS, KELLEY_COLUMNS, REACTION_COLUMNS
-from brachistochrone.reporting import figures, plotting
+from brachistochrone.postprocess.case_analysis import (
+    CENTRODE_COLUMNS,
+    KELLEY_COLUMNS,
+    REACTION_COLUMNS,
+)
+from brachistochrone.reporting import draw, plotting
 
 #: Columns of a per-case table of the realization by centrodes (issue 12), as the figure reads.
 REALIZATION_COLUMNS = (
@@ -43,7 +47,7 @@ def snakemake(repo: Path, *args: str) -> subprocess.CompletedProcess:
 
     The jobs import the copy's package (``PYTHONPATH``), not the repository's editable install.
     """
-    return pipeline.snakemake(repo, *args, "--configfile", "small.yaml")
+    return sandbox.snakemake(repo, *args, "--configfile", "small.yaml")
 
 
 def outputs(name):
@@ -54,8 +58,8 @@ def outputs(name):
 def figure_run(small_run, tmp_path_factory):
     """A copy of the finished small run (its figures drawn by the pipeline), configured as it
     was (small.yaml is the small run's configuration)."""
-    repo = pipeline.clone(small_run, tmp_path_factory.mktemp("figures"))
-    (repo / "small.yaml").write_text(pipeline.SMALL_CONFIG)
+    repo = sandbox.clone(small_run, tmp_path_factory.mktemp("figures"))
+    (repo / "small.yaml").write_text(sandbox.SMALL_CONFIG)
     return repo
 
 
@@ -110,7 +114,7 @@ def test_same_data_same_bytes(figure_run, tmp_path):
     summaries = [cases / f"E0={c}" / "summary.json" for c in ("90", "150")]
     tables = [cases / f"E0={c}" / "reactions.csv" for c in ("90", "150")]
     pdf, png = tmp_path / "again.pdf", tmp_path / "again.png"
-    figures.fig4_friction(
+    draw.fig4_friction(
         [read_json(p) for p in summaries], [read_columns(p) for p in tables], pdf, png
     )
     made = figure_run / "paper_figures"
@@ -121,7 +125,7 @@ def test_same_data_same_bytes(figure_run, tmp_path):
 def test_style_stays_local(figure_run, tmp_path):
     before = dict(matplotlib.rcParams)
     cases = figure_run / "results" / "cases"
-    figures.fig5_kelley(
+    draw.fig5_kelley(
         [read_json(cases / "E0=90" / "summary.json")],
         [read_columns(cases / "E0=90" / "kelley.csv")],
         tmp_path / "k.pdf",
@@ -133,7 +137,7 @@ def test_style_stays_local(figure_run, tmp_path):
 
 @pytest.mark.workflow
 def test_centrode_case_outside_energies_is_solved_for_figure_6(tmp_path):
-    repo = pipeline.copy_repo(tmp_path)
+    repo = sandbox.copy_repo(tmp_path)
     small = SMALL.replace("centrode_energies: [90, 150]", "centrode_energies: [95]")
     (repo / "small.yaml").write_text(small)
     proc = snakemake(repo, "-n", "paper_figures/fig6_centrodes.pdf")
@@ -187,14 +191,14 @@ def test_realization_figure_is_deterministic(tmp_path):
     produced = []
     for run in ("a", "b"):
         pdf, png = tmp_path / f"{run}.pdf", tmp_path / f"{run}.png"
-        figures.realization(summaries, tables, pdf, png)
+        draw.realization(summaries, tables, pdf, png)
         produced.append((pdf.read_bytes(), png.read_bytes()))
     assert produced[0][0][:5] == b"%PDF-" and produced[0][1][:8] == b"\x89PNG\r\n\x1a\n"
     assert b"CreationDate" not in produced[0][0]
     assert produced[0] == produced[1]
     summaries["consistent"] = summaries["consistent"][::-1]
     with pytest.raises(ValueError, match="cases differ"):
-        figures.realization(summaries, tables, tmp_path / "c.pdf", tmp_path / "c.png")
+        draw.realization(summaries, tables, tmp_path / "c.pdf", tmp_path / "c.png")
 
 
 def test_case_styles_tell_neighbours_apart():

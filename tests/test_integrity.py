@@ -18,7 +18,7 @@ import stat
 from pathlib import Path
 
 import pytest
-from pipeline import SMALL_CONFIG, TEST_CONFIGS, clone, planned_jobs, snakemake, write_config
+from sandbox import SMALL_CONFIG, TEST_CONFIGS, clone, planned_jobs, snakemake, write_config
 
 from brachistochrone.core.integrity import CHANGED, MISSING
 

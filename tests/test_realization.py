@@ -2,7 +2,7 @@
 
 Closed forms first (a disk rolling down and up an incline, leaving the top of a circular hump,
 hanging under a ceiling), then the numeric 1-DOF equation against its symbolic derivation
-(:mod:`brachistochrone.rolling_derivation`), then the extremals of both models: every case of
+(:mod:`brachistochrone.symbolic.rolling_equation`), then the extremals of both models: every case of
 Table 1 plus each model's own critical energy.
 """
 
@@ -21,15 +21,15 @@ from brachistochrone.api import solve
 from brachistochrone.core import tolerances as tol
 from brachistochrone.core.defaults import DEFAULTS
 from brachistochrone.core.params import MODELS, Params
-from brachistochrone.postprocess import realization as rz
+from brachistochrone.postprocess import realize as rz
 from brachistochrone.postprocess import rolling
 from brachistochrone.postprocess.kinematics import (
     fixed_centrode,
     fixed_centrode_velocity,
     moving_centrode,
 )
-from brachistochrone.solving.critical import critical_energy
-from brachistochrone.symbolic import rolling as rolling_derivation
+from brachistochrone.solving.critical import locate_critical_energy
+from brachistochrone.symbolic import rolling_equation
 from brachistochrone.symbolic.compile import compile_model
 
 # -- tolerances of this file, each with its reason ---------------------------------------------
@@ -150,8 +150,8 @@ def test_disk_under_a_ceiling_detaches_at_once():
 
 
 def curves_of_pose(X, Y, Phi, s, span) -> rolling.CurvePair:
-    """Lambdified :func:`rolling_derivation.centrodes_of_pose` as a :class:`CurvePair`."""
-    pairs = rolling_derivation.centrodes_of_pose(X, Y, Phi, s)
+    """Lambdified :func:`rolling_equation.centrodes_of_pose` as a :class:`CurvePair`."""
+    pairs = rolling_equation.centrodes_of_pose(X, Y, Phi, s)
     functions = [sp.lambdify(s, list(p), "numpy") for p in pairs]
 
     def jets(sigma):
@@ -169,7 +169,7 @@ def test_disk_leaves_the_top_of_a_hump_at_the_closed_form_angle():
 
     With L = Rc + a and kappa = 1 + I/(W a^2) = 2, energy and the normal law
     W g cos(theta) - N = W v^2 / L give N = 0 at cos(theta) = (v0^2/(g L) + 2/kappa)/(1 + 2/kappa).
-    The curves come from the pose by :func:`rolling_derivation.centrodes_of_pose`.
+    The curves come from the pose by :func:`rolling_equation.centrodes_of_pose`.
     """
     Rc, a, g, v0 = 1.5, 0.5, 9.80665, 0.8
     L = Rc + a
@@ -192,7 +192,7 @@ def test_disk_leaves_the_top_of_a_hump_at_the_closed_form_angle():
 
 @pytest.fixture(scope="module")
 def equation():
-    return rolling_derivation.derive()
+    return rolling_equation.derive()
 
 
 def test_derived_kinetic_energy_is_eq4(equation):
@@ -216,7 +216,7 @@ def test_numeric_rolling_equation_matches_lagrange(equation):
     curves = curves_of_pose(X, Y, Phi, s, (0.0, 1.0))
     body = rz.extremal_body(params)
 
-    F_x, F_y, moment, sdd = rolling_derivation.reaction_of_pose(equation, X, Y, Phi)
+    F_x, F_y, moment, sdd = rolling_equation.reaction_of_pose(equation, X, Y, Phi)
     G = sum(sp.diff(e, s) ** 2 for e in (X, Y)) + params.R**2 * sp.diff(Phi, s) ** 2
     u_dot = sp.sqrt(G) * sdd + sp.diff(G, s) * sd**2 / (2 * sp.sqrt(G))
     values = dict(zip(equation.par, params.physical, strict=True))
@@ -267,7 +267,7 @@ def solved():
         params = Params(model=model)
         compiled = compile_model(model)
         energies = {c: float(c) for c in CASES[:-1]}
-        energies["critical"] = critical_energy(
+        energies["critical"] = locate_critical_energy(
             params,
             compiled,
             E_start=DEFAULTS["critical"]["search_start"],
@@ -387,7 +387,7 @@ def test_summary_row_has_the_issue_columns(solved):
     assert row["model"] == "as_printed" and row["case"] == "90" and row["detaches"] is False
     assert tuple(real.table) == rz.TABLE_COLUMNS
     lengths = {len(v) for v in real.table.values()}
-    assert len(lengths) == 1 and lengths.pop() > tol.REALIZATION_TABLE_POINTS - 1
+    assert len(lengths) == 1 and lengths.pop() > rolling.REALIZATION_TABLE_POINTS - 1
     assert np.all(np.diff(real.table["t"]) > 0)
 
 

@@ -6,7 +6,7 @@ from __future__ import annotations
 import re
 import tomllib
 
-from pipeline import ROOT
+from sandbox import ROOT
 
 REQUIREMENTS = ROOT / "requirements"
 #: Installed only by `make test` (dev.txt), never by `make replicate` (runtime.txt).

@@ -14,8 +14,8 @@ from scipy.integrate import solve_ivp
 from brachistochrone import Params, SolveError, api, solve
 from brachistochrone.core import tolerances as tol
 from brachistochrone.solving.continuation import anchor, continue_to
+from brachistochrone.solving.extremal import TF_HALVING_TOL, tolerance_halving
 from brachistochrone.solving.shooting import IntegrationFailure, ShootingMap
-from brachistochrone.solving.solve import tolerance_halving
 
 
 @pytest.fixture(scope="module")
@@ -67,8 +67,8 @@ def test_terminal_conditions(solved, compiled, params):
 def test_tf_stable_under_tolerance_halving(solved, compiled, params, E0):
     check = tolerance_halving(solved[E0], params, compiled)
     assert check["success"]
-    assert check["tf_delta"] <= tol.TF_HALVING_TOL
-    assert check["p_final_delta"] <= 10 * tol.TF_HALVING_TOL
+    assert check["tf_delta"] <= TF_HALVING_TOL
+    assert check["p_final_delta"] <= 10 * TF_HALVING_TOL
 
 
 def test_tf_falls_with_energy(solved):
@@ -126,7 +126,7 @@ def test_tolerance_halving_halves_the_tolerances_the_solve_used(compiled, params
         mp.setattr(ShootingMap, "__init__", spy)
         check = tolerance_halving(res, params, compiled, rtol=1e-13, atol=1e-13)
     assert seen == [(5e-14, 5e-14)]
-    assert check["success"] and check["tf_delta"] <= tol.TF_HALVING_TOL
+    assert check["success"] and check["tf_delta"] <= TF_HALVING_TOL
 
 
 def test_docstring_example_runs():

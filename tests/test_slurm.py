@@ -23,7 +23,7 @@ from pathlib import Path
 
 import pytest
 import yaml
-from pipeline import ROOT, SLURM_EXTRA, SNAKEMAKE, copy_repo, shared_temp
+from sandbox import ROOT, SLURM_EXTRA, SNAKEMAKE, copy_repo, shared_temp
 
 from brachistochrone import Params, solve
 

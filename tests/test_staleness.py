@@ -18,7 +18,7 @@ import sys
 from pathlib import Path
 
 import pytest
-from pipeline import ROOT, SMALL_CONFIG, planned_jobs, snakemake, write_config
+from sandbox import ROOT, SMALL_CONFIG, planned_jobs, snakemake, write_config
 
 from brachistochrone.pipeline.deps import DependencyError, package_sources
 

@@ -7,8 +7,7 @@ import pytest
 from conftest import TRANSVERSALITY_TOL
 
 from brachistochrone import Params, solve
-from brachistochrone.audit.transversality import check_initial
-from brachistochrone.core.tolerances import PARALLEL_TOL
+from brachistochrone.audit.transversality import PARALLEL_TOL, check_initial
 from brachistochrone.solving.impulsive import impulsive_infimum
 from brachistochrone.symbolic.compile import compile_model
 from brachistochrone.symbolic.export import invariant_weight, invariant_weight_value

@@ -10,7 +10,7 @@ import sympy as sp
 
 from brachistochrone import Params, solve
 from brachistochrone.audit.variants import COLUMNS
-from brachistochrone.pipeline.audit import variants as variants_task
+from brachistochrone.pipeline.crosschecks import variants as variants_task
 from brachistochrone.symbolic.compile import compile_model
 from brachistochrone.symbolic.derivation import derive
 
@@ -82,7 +82,7 @@ def test_variants_table_rejects_mismatched_cases(tmp_path):
 def test_consistent_run_writes_its_own_folders(tmp_path):
     """`--config model=consistent` is the run "consistent": results/runs/consistent/ and
     paper_figures/runs/consistent/, beside the paper's run."""
-    from pipeline import copy_repo, snakemake
+    from sandbox import copy_repo, snakemake
 
     repo = copy_repo(tmp_path)
     proc = snakemake(repo, "-n", "--config", "model=consistent")

@@ -7,14 +7,14 @@ import json
 import subprocess
 from pathlib import Path
 
-import pipeline
 import pytest
+import sandbox
 
 pytestmark = pytest.mark.workflow
 
 
 def run(cwd: Path, *args: str) -> subprocess.CompletedProcess:
-    return pipeline.snakemake(cwd, *args)
+    return sandbox.snakemake(cwd, *args)
 
 
 #: What the default run of the tests builds: Table 1 against the paper and what the README's
@@ -42,7 +42,7 @@ DEFAULT_TARGETS = [
 @pytest.fixture(scope="module")
 def default_run(tmp_path_factory):
     """The default config (the paper's seven cases, both models) up to its tables."""
-    repo = pipeline.copy_repo(tmp_path_factory.mktemp("default"))
+    repo = sandbox.copy_repo(tmp_path_factory.mktemp("default"))
     proc = run(repo, *DEFAULT_TARGETS)
     assert proc.returncode == 0, proc.stderr[-3000:]
     return repo, proc
@@ -79,7 +79,7 @@ def test_readme_findings_are_the_default_runs(default_run):
     from brachistochrone.reporting.readme import BEGIN, END, findings
 
     repo, _ = default_run
-    readme = (pipeline.ROOT / "README.md").read_text()
+    readme = (sandbox.ROOT / "README.md").read_text()
     committed = readme[readme.index(BEGIN) : readme.index(END) + len(END)] + "\n"
     assert findings(repo / "results") == committed
 
@@ -92,7 +92,7 @@ def test_second_run_does_nothing(default_run):
 
 
 def test_other_energies_build_the_table_alone(tmp_path):
-    repo = pipeline.copy_repo(tmp_path)
+    repo = sandbox.copy_repo(tmp_path)
     (repo / "my.yaml").write_text("energies: [150, 12.5]\n")
     proc = run(repo, "paper_figures/table1.csv", "--configfile", "my.yaml")
     assert proc.returncode == 0, proc.stderr[-3000:]

@@ -1,4 +1,4 @@
-# The small configuration of the workflow tests (tests/pipeline.py): the two cases of Figure 6
+# The small configuration of the workflow tests (tests/sandbox.py): the two cases of Figure 6
 # (figures.centrode_energies) with short trajectories, and a sweep of 5 energies, so that every
 # rule runs in about half a minute.
 energies: [90, 150]

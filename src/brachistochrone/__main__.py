@@ -146,8 +146,8 @@ def as_json(value):
     return value
 
 
-def solve(args, cli: Parser) -> int:
-    from .api import solve as api_solve
+def solve_command(args, cli: Parser) -> int:
+    from .api import solve
     from .numeric.native import NativeBuildError
     from .solving.result import SolveError
     from .solving.shooting import choose_backend
@@ -157,9 +157,7 @@ def solve(args, cli: Parser) -> int:
     compiled = compile_model(params.model)
     try:
         backend = choose_backend(args.backend, compiled)
-        result = api_solve(
-            args.E0, params, compiled=compiled, n_points=args.points, backend=backend
-        )
+        result = solve(args.E0, params, compiled=compiled, n_points=args.points, backend=backend)
     except (NativeBuildError, SolveError, ValueError) as exc:
         first = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
         print(f"{cli.prog}: error: {first}", file=sys.stderr)
@@ -180,7 +178,7 @@ def solve(args, cli: Parser) -> int:
 def main(argv=None) -> int:
     cli = parser()
     args = cli.parse_args(argv)
-    return solve(args, cli)
+    return solve_command(args, cli)
 
 
 if __name__ == "__main__":

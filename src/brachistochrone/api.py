@@ -5,10 +5,9 @@ from __future__ import annotations
 from .core.defaults import DEFAULTS
 from .core.params import Params, energy
 from .numeric.compiled import CompiledModel
+from .solving.extremal import require_params, solve_tpbvp
 from .solving.result import ShootingResult
 from .solving.shooting import DEFAULT_BACKEND
-from .solving.solve import require_params
-from .solving.solve import solve as _solve
 
 
 def solve(
@@ -23,7 +22,7 @@ def solve(
     backend: str = DEFAULT_BACKEND,
 ) -> ShootingResult:
     """Solve the brachistochrone TPBVP for initial energy ``E0`` (see
-    :func:`brachistochrone.solving.solve.solve`, whose parameters these are).
+    :func:`brachistochrone.solving.extremal.solve_tpbvp`, whose parameters these are).
 
     ``params`` defaults to the paper's (eq. 40, model ``as_printed``); without ``compiled`` the
     model is derived in this process first (about 2 s of sympy, once per process). A value that
@@ -45,7 +44,7 @@ def solve(
         from .symbolic.compile import compile_model
 
         compiled = compile_model(params.model)
-    return _solve(
+    return solve_tpbvp(
         E0,
         params,
         compiled,

@@ -16,6 +16,21 @@ import numpy as np
 from ..core import tolerances as tol
 from ..core.verdicts import NOT_EVALUATED, verdict
 
+#: ``min_t F_N`` counts as zero when below this fraction of the case's largest ``F_N``. The
+#: critical energy is located to 1e-9 J and ``d(min F_N)/dE0`` is ~ -30 N/J there, and the
+#: critical case is re-solved and re-integrated, which moves ``min F_N`` by ~1e-6 N (~1e-9 of
+#: the ~770 N scale); 1e-6 of the scale (< 1 mN) keeps a wide margin and stays five orders
+#: below the next case of Table 1 (64 N at 201 J).
+ZERO_REACTION_REL_TOL = 1e-6
+
+#: "Grows without bound" needs ``|F_T|`` to stay away from zero where ``F_N -> 0``, so that
+#: ``|F_T| / F_N`` diverges like ``1 / F_N``: at least this fraction of the case's largest F_N.
+TANGENTIAL_FRACTION = 0.1
+
+#: Normalised times ``s = t / t_f`` on which the curves F_N of neighbouring energies are
+#: compared (1e-3 of the motion apart: finer than any feature but the near-cusp).
+COMPARISON_POINTS = 1001
+
 CLAIM_COLUMNS = ("claim", "paper", "evidence", "verdict", "where")
 
 
@@ -117,12 +132,12 @@ def reaction_zero_at_critical(summaries) -> Claim:
     if not critical:
         return Claim(claim, paper, "no 'critical' case among the energies", NOT_EVALUATED)
     c = critical[0]
-    zero = abs(c["F_N_min"]) <= tol.ZERO_REACTION_REL_TOL * c["F_N_max"]
+    zero = abs(c["F_N_min"]) <= ZERO_REACTION_REL_TOL * c["F_N_max"]
     below = [r for r in s if r["E0"] < c["E0"]]
     positive = all(r["F_N_min"] > 0 for r in below)
     evidence = (
         f"at E0c = {c['E0']!r} J: min F_N = {c['F_N_min']:.3g} N at t = {_e(c['t_F_N_min'])} s "
-        f"(zero within {tol.ZERO_REACTION_REL_TOL:g} x max F_N = {c['F_N_max']:.4g} N); below E0c: "
+        f"(zero within {ZERO_REACTION_REL_TOL:g} x max F_N = {c['F_N_max']:.4g} N); below E0c: "
         + _series(below, [r["F_N_min"] for r in below])
     )
     return Claim(claim, paper, evidence, verdict(zero and positive))
@@ -130,7 +145,7 @@ def reaction_zero_at_critical(summaries) -> Claim:
 
 def _pointwise_fractions(s, curves) -> list[float]:
     """For each neighbouring pair of energies: fraction of normalised time where F_N falls."""
-    grid = np.linspace(0.0, 1.0, tol.COMPARISON_POINTS)
+    grid = np.linspace(0.0, 1.0, COMPARISON_POINTS)
     sampled = [np.interp(grid, d["t"] / r["tf"], d["F_N"]) for r, d in zip(s, curves, strict=True)]
     return [float(np.mean(b < a)) for a, b in zip(sampled[:-1], sampled[1:], strict=True)]
 
@@ -175,8 +190,8 @@ def friction_unbounded(summaries) -> list[Claim]:
     """|F_T| / F_N grows without bound as F_N -> 0; and is larger where F_N is smaller."""
     s = _ordered(summaries)
     low = min(s, key=lambda r: r["F_N_min"])
-    reaches_zero = abs(low["F_N_min"]) <= tol.ZERO_REACTION_REL_TOL * low["F_N_max"]
-    tangential = abs(low["F_T_at_F_N_min"]) >= tol.TANGENTIAL_FRACTION * low["F_N_max"]
+    reaches_zero = abs(low["F_N_min"]) <= ZERO_REACTION_REL_TOL * low["F_N_max"]
+    tangential = abs(low["F_T_at_F_N_min"]) >= TANGENTIAL_FRACTION * low["F_N_max"]
     mu = low["mu_at_F_N_min"]
     evidence = (
         f"lowest normal reaction: min F_N = {low['F_N_min']:.3g} N at E0 = {_e(low['E0'])} J, "

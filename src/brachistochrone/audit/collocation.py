@@ -19,7 +19,7 @@ pointwise-collocated controls ring on singular arcs. The algebraic controls have
 each node, where the path constraints hold.
 
 The first mesh is solved twice from the generic guess, directly and along a homotopy in a
-small control penalty (``DIRECT_PENALTY_HOMOTOPY`` of :mod:`brachistochrone.core.tolerances`)
+small control penalty (:data:`DIRECT_PENALTY_HOMOTOPY`)
 that ends at zero, and the shorter of the two unpenalised optima is refined: the NLP has
 several local minima, and each start misses the best one on some cases.
 
@@ -41,7 +41,33 @@ from dataclasses import dataclass, field
 import casadi as ca
 import numpy as np
 
-from ..core import tolerances as tol
+#: Collocation degree (Radau IIA, 3 nodes per interval: order 5 on smooth arcs).
+DIRECT_DEGREE = 3
+#: Intervals of the first, uniform mesh: enough for IPOPT to find the basin from the generic
+#: guess on every default case (coarser meshes can converge to spurious stationary points).
+DIRECT_INITIAL_INTERVALS = 40
+#: Mesh refinement stops when t_f changes by at most this between levels [s]: the 1e-6 s
+#: precision of the paper's Table 1 with a margin of ten.
+DIRECT_TF_TOL = 1e-7
+#: Intervals with an estimated local error above this fraction of the largest one are bisected.
+DIRECT_SPLIT_FRACTION = 0.25
+#: Intervals with an estimated local error below this are never bisected (state units).
+DIRECT_DEFECT_TOL = 1e-9
+#: Refinement gives up after this many levels or this many intervals.
+DIRECT_MAX_LEVELS = 24
+DIRECT_MAX_INTERVALS = 2000
+#: Homotopy on the first mesh: solve with the penalty ``eps t_f int |u / u_ref|^2 dt`` for these
+#: eps in turn, each warm-starting the next, the last zero (the true problem). From the generic
+#: guess the penalised problem's basin is wide; without it, or with steps coarser than a
+#: decade, IPOPT ends in poor local minima on some cases (seen at E0 = 30 J).
+DIRECT_PENALTY_HOMOTOPY = (1.0, 1e-1, 1e-2, 1e-3, 1e-4, 0.0)
+#: A refined level whose t_f rises by more than the last change (and this many DIRECT_TF_TOL)
+#: has jumped to another local minimum of the NLP: refinement stops at the level before it.
+DIRECT_JUMP_FACTOR = 10
+#: IPOPT convergence tolerance (scaled NLP error): far below DIRECT_TF_TOL so that the NLP
+#: error does not blur the mesh convergence; and its iteration cap.
+DIRECT_NLP_TOL = 1e-10
+DIRECT_NLP_MAX_ITER = 3000
 
 
 class DirectError(RuntimeError):
@@ -138,7 +164,7 @@ class MeshRefinement:
     message: str
 
 
-def radau(d: int = tol.DIRECT_DEGREE):
+def radau(d: int = DIRECT_DEGREE):
     """Nodes ``tau`` (start 0 and the ``d`` Radau IIA nodes) and the derivative matrix.
 
     ``C[r, j]`` is the derivative at node ``j`` of the Lagrange polynomial of node ``r``, so
@@ -171,8 +197,8 @@ def transcribe(
     problem: MinTimeProblem, mesh, x_guess, u_free_guess, u_alg_guess, tf_guess, penalty=0.0
 ):
     """Build and solve the NLP of ``problem`` on ``mesh``; return a :class:`DirectSolution`."""
-    tau, C = radau(tol.DIRECT_DEGREE)
-    d = tol.DIRECT_DEGREE
+    tau, C = radau(DIRECT_DEGREE)
+    d = DIRECT_DEGREE
     mesh = np.asarray(mesh, dtype=float)
     N = mesh.size - 1
     n_x, n_u, n_f = problem.n_x, problem.n_u, problem.n_free
@@ -219,8 +245,8 @@ def transcribe(
             "print_time": False,
             "ipopt.print_level": 0,
             "ipopt.sb": "yes",
-            "ipopt.tol": tol.DIRECT_NLP_TOL,
-            "ipopt.max_iter": tol.DIRECT_NLP_MAX_ITER,
+            "ipopt.tol": DIRECT_NLP_TOL,
+            "ipopt.max_iter": DIRECT_NLP_MAX_ITER,
         },
     )
     start = time.perf_counter()
@@ -265,8 +291,8 @@ def local_errors(problem: MinTimeProblem, sol: DirectSolution) -> np.ndarray:
     interpolant of its algebraic controls through the nodes; ``s`` runs over the midpoints
     between consecutive nodes (the points collocation does not enforce).
     """
-    tau, _ = radau(tol.DIRECT_DEGREE)
-    d = tol.DIRECT_DEGREE
+    tau, _ = radau(DIRECT_DEGREE)
+    d = DIRECT_DEGREE
     mids = (tau[:-1] + tau[1:]) / 2
     basis = [_lagrange(tau, r) for r in range(d + 1)]
     value = np.array([[b(s) for s in mids] for b in basis])  # (d+1, d)
@@ -289,8 +315,8 @@ def local_errors(problem: MinTimeProblem, sol: DirectSolution) -> np.ndarray:
 
 def _interpolate(sol: DirectSolution, mesh):
     """States and controls of ``sol`` on the nodes of a finer ``mesh`` (nested in sol.mesh)."""
-    tau, _ = radau(tol.DIRECT_DEGREE)
-    d = tol.DIRECT_DEGREE
+    tau, _ = radau(DIRECT_DEGREE)
+    d = DIRECT_DEGREE
     basis = [_lagrange(tau, r) for r in range(d + 1)]
     nodes_only = [_lagrange(tau[1:], r) for r in range(d)]
     tnew = _node_times(mesh, tau)
@@ -308,9 +334,9 @@ def _interpolate(sol: DirectSolution, mesh):
 
 def refine(
     problem: MinTimeProblem,
-    n_initial: int = tol.DIRECT_INITIAL_INTERVALS,
-    tf_tol: float = tol.DIRECT_TF_TOL,
-    max_levels: int = tol.DIRECT_MAX_LEVELS,
+    n_initial: int = DIRECT_INITIAL_INTERVALS,
+    tf_tol: float = DIRECT_TF_TOL,
+    max_levels: int = DIRECT_MAX_LEVELS,
     progress: Callable | None = None,
 ) -> MeshRefinement:
     """Solve ``problem`` on successively refined meshes until ``t_f`` converges.
@@ -322,18 +348,18 @@ def refine(
         ``tf_tol`` and a message. Raises :class:`DirectError` if IPOPT fails on a mesh.
         ``progress``, if given, is called with each level's row as it is solved.
     """
-    tau, _ = radau(tol.DIRECT_DEGREE)
+    tau, _ = radau(DIRECT_DEGREE)
     mesh = np.linspace(0.0, 1.0, n_initial + 1)
     x_guess, tf_guess = problem.guess(_node_times(mesh, tau))
     guess = (
         x_guess,
         np.zeros((problem.n_free, n_initial)),
-        np.zeros((problem.n_u - problem.n_free, n_initial * tol.DIRECT_DEGREE)),
+        np.zeros((problem.n_u - problem.n_free, n_initial * DIRECT_DEGREE)),
         tf_guess,
     )
     starts = [transcribe(problem, mesh, *guess)]
     homotopy = guess
-    for penalty in tol.DIRECT_PENALTY_HOMOTOPY:
+    for penalty in DIRECT_PENALTY_HOMOTOPY:
         step = transcribe(problem, mesh, *homotopy, penalty=penalty)
         if step.success:
             homotopy = (step.x, step.u_free, step.u_alg, step.tf)
@@ -358,7 +384,7 @@ def refine(
             failure = f"IPOPT did not solve level {level} ({sol.n_intervals} intervals): "
             failure += f"{sol.status} after {sol.iterations} iterations"
         elif previous is not None and row["tf_change"] > max(
-            tol.DIRECT_JUMP_FACTOR * tf_tol, last_change
+            DIRECT_JUMP_FACTOR * tf_tol, last_change
         ):
             failure = (
                 f"level {level} ({sol.n_intervals} intervals) jumped to another local minimum: "
@@ -382,10 +408,8 @@ def refine(
             return MeshRefinement(
                 levels, sol, True, f"t_f converged to {tf_tol:g} s in {level + 1} levels"
             )
-        split = sol.errors > max(
-            tol.DIRECT_SPLIT_FRACTION * sol.errors.max(), tol.DIRECT_DEFECT_TOL
-        )
-        if not split.any() or sol.n_intervals + split.sum() > tol.DIRECT_MAX_INTERVALS:
+        split = sol.errors > max(DIRECT_SPLIT_FRACTION * sol.errors.max(), DIRECT_DEFECT_TOL)
+        if not split.any() or sol.n_intervals + split.sum() > DIRECT_MAX_INTERVALS:
             break
         mids = (mesh[:-1] + mesh[1:])[split] / 2
         new_mesh = np.sort(np.concatenate([mesh, mids]))
@@ -406,7 +430,7 @@ def control_work(problem: MinTimeProblem, sol: DirectSolution) -> dict:
     Zero for controls that do no work on ``E``. Returns the total [J], the part done in the
     first interval, and the energy at the end of the first interval [J].
     """
-    d = tol.DIRECT_DEGREE
+    d = DIRECT_DEGREE
     tau, _ = radau(d)
     weights = np.array([_lagrange(tau[1:], r).integ()(1.0) for r in range(d)])
     x = ca.SX.sym("x", problem.n_x)

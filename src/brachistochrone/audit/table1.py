@@ -7,8 +7,12 @@ from dataclasses import dataclass
 from decimal import Decimal
 from pathlib import Path
 
-from ..core import tolerances as tol
 from ..core import verdicts
+
+#: A regenerated Table 1 cell passes when it is within this many units of the paper's last
+#: printed digit. Not half a unit: the paper's solver was accurate to ~1e-6, so a correct value
+#: can sit up to ~0.7 of a last digit away from a printed one.
+MAX_LAST_DIGIT_UNITS = 1.0
 
 COLUMNS = ("E0", "tf", "p1f", "p2f", "p3f")
 HEADERS = {
@@ -77,7 +81,7 @@ class CellComparison:
 
     @property
     def passed(self) -> bool:
-        return abs(self.units) <= tol.MAX_LAST_DIGIT_UNITS
+        return abs(self.units) <= MAX_LAST_DIGIT_UNITS
 
     def row(self) -> list:
         """The row of :data:`COMPARISON_COLUMNS`."""

@@ -15,7 +15,7 @@ parallel to the energy gradient ``grad_p E = a_ij p^i`` (eq. 34 claims it does).
 * the paper's claim (34), ``v_j = (v_d a^{3d} / p^3) a_ij p^i`` with the metric of eq. (4),
   as the ratio of each side's components.
 
-The claim holds when the residual is below :data:`~brachistochrone.core.tolerances.PARALLEL_TOL`;
+The claim holds when the residual is below :data:`PARALLEL_TOL`;
 the ``verdict`` column says so in the words of :mod:`brachistochrone.core.verdicts`.
 """
 
@@ -25,11 +25,14 @@ import math
 
 import numpy as np
 
-from ..core import tolerances as tol
 from ..core.params import Params
 from ..core.verdicts import verdict
 from ..numeric.compiled import CompiledModel
 from ..symbolic.export import energy_gradient
+
+#: v(0) counts as parallel to grad_p E when the sine of their angle is below this: costates of
+#: an extremal integrated at rtol = 1e-12 carry errors ~1e-10 relative.
+PARALLEL_TOL = 1e-8
 
 COLUMNS = (
     "model",
@@ -103,5 +106,5 @@ def check_initial(y0, compiled: CompiledModel, params: Params) -> dict:
         "claim34_ratio_1": float(v[0] / claim[0]),
         "claim34_ratio_2": float(v[1] / claim[1]),
         "claim34_ratio_3": float(v[2] / claim[2]),
-        "verdict": verdict(residual <= tol.PARALLEL_TOL),
+        "verdict": verdict(residual <= PARALLEL_TOL),
     }

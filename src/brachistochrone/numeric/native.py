@@ -19,7 +19,8 @@ times per solve; in Python each integration costs ~15 ms, nearly all of it inter
 
 The integration stops early, with a status, when a component (``|p3|``) crosses a guard value,
 when the right-hand side is not finite, when the step falls below 10 ulp of ``t`` (scipy's
-rule), or after ``MAX_STEPS`` steps (:mod:`brachistochrone.core.tolerances`).
+rule), or after ``max_steps`` steps (the shooting's limit is
+:data:`brachistochrone.solving.shooting.MAX_STEPS`).
 
 The C source is compiled once by the system C compiler (``$CC``, default ``cc``) with ``-O2
 -ffp-contract=off`` (no fused multiply-add, so the arithmetic is the same as Python's) and

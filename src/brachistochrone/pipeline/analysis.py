@@ -18,8 +18,8 @@ def analysis(
     from ..core.params import Params
     from ..core.verdicts import verdict
     from ..numeric.compiled import load_model
-    from ..postprocess.analysis import GridSettings, analyse
-    from ..solving.solve import reconstruct
+    from ..postprocess.case_analysis import GridSettings, analyse
+    from ..solving.extremal import reconstruct
 
     record = read_json(solution)
     if record["case"] != case:

@@ -32,11 +32,11 @@ def direct_solve(*, case, variant, physical, boundary, record, mesh, critical=No
     Each refinement level is printed as it is solved, and the wall time at the end: the rule's
     log holds the run times, the artifacts do not (same configuration, same bytes)."""
     need_casadi()
-    from ..audit import direct
+    from ..audit import direct_method
 
     params = from_sections(variant, physical, boundary)
     E0 = read_json(critical)["E0c"] if case == CRITICAL else float(case)
-    problem = direct.disk_problem(E0, params)
+    problem = direct_method.disk_problem(E0, params)
     start = time.perf_counter()
 
     def progress(row):
@@ -48,13 +48,15 @@ def direct_solve(*, case, variant, physical, boundary, record, mesh, critical=No
         )
 
     print(f"model {variant}, E0 = {E0!r} J: Radau collocation + IPOPT with mesh refinement")
-    run = direct.refine(problem, progress=progress)
+    run = direct_method.refine(problem, progress=progress)
     seconds = time.perf_counter() - start
     print(f"{params.model} E0={case}: {run.message}; wall time {seconds:.1f} s")
     write_table(
-        mesh, direct.MESH_COLUMNS, [[r[c] for c in direct.MESH_COLUMNS] for r in run.levels]
+        mesh,
+        direct_method.MESH_COLUMNS,
+        [[r[c] for c in direct_method.MESH_COLUMNS] for r in run.levels],
     )
-    write_json(direct.record(case, E0, params, problem, run), record)
+    write_json(direct_method.record(case, E0, params, problem, run), record)
 
 
 def _rows(path) -> list[dict]:
@@ -65,7 +67,7 @@ def _rows(path) -> list[dict]:
 def direct_compare(*, records, variants, transversality, codes, comparison) -> None:
     """Direct against indirect per case and model (rows in the order of ``records``)."""
     need_casadi()
-    from ..audit import direct
+    from ..audit import direct_method
     from ..numeric.compiled import load_model
 
     compiled = {}
@@ -78,8 +80,10 @@ def direct_compare(*, records, variants, transversality, codes, comparison) -> N
     for path in records:
         d = read_json(path)
         key = (d["model"], d["case"])
-        rows.append(direct.compare(d, indirect[d["case"]], initial[key], compiled[d["model"]]))
-    write_table(comparison, direct.COMPARE_COLUMNS, rows)
+        rows.append(
+            direct_method.compare(d, indirect[d["case"]], initial[key], compiled[d["model"]])
+        )
+    write_table(comparison, direct_method.COMPARE_COLUMNS, rows)
 
 
 def replication_report(*, figures, captions, report, numbers, **inputs) -> None:

@@ -20,8 +20,8 @@ def realization(*, case, solution, code, table, summary) -> None:
     motion (``table``) and its scalars (``summary``, without wall-clock timings)."""
     from ..core.params import Params
     from ..numeric.compiled import load_model
-    from ..postprocess.realization import realize
-    from ..solving.solve import reconstruct
+    from ..postprocess.realize import realize
+    from ..solving.extremal import reconstruct
 
     record = read_json(solution)
     if record["case"] != case:
@@ -46,7 +46,7 @@ def realization(*, case, solution, code, table, summary) -> None:
 
 def realization_table(*, summaries, realization) -> None:
     """``realization.csv``: one row per model and case, in the order of ``summaries``."""
-    from ..postprocess.realization import ROW_COLUMNS
+    from ..postprocess.realize import ROW_COLUMNS
 
     rows = []
     for path in summaries:
@@ -63,7 +63,7 @@ def realization_table(*, summaries, realization) -> None:
 def realization_figure(*, summaries, tables, pdf, png) -> None:
     """The rolled time laws and normal reactions of every case of both models."""
     from ..core.artifacts import read_columns
-    from ..reporting.figures import realization as draw
+    from ..reporting import draw
 
     by_model: dict = {}
     for summary_path, table_path in zip(summaries, tables, strict=True):
@@ -71,4 +71,6 @@ def realization_figure(*, summaries, tables, pdf, png) -> None:
         by_model.setdefault(s["model"], ([], []))
         by_model[s["model"]][0].append(s)
         by_model[s["model"]][1].append(read_columns(table_path))
-    draw({m: v[0] for m, v in by_model.items()}, {m: v[1] for m, v in by_model.items()}, pdf, png)
+    draw.realization(
+        {m: v[0] for m, v in by_model.items()}, {m: v[1] for m, v in by_model.items()}, pdf, png
+    )

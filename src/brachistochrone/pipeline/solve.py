@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import time
 
-from ..core import tolerances as tol
 from ..core.artifacts import read_json, write_json, write_solution
 from ..core.cases import CRITICAL
 from ..core.params import from_sections
@@ -13,11 +12,11 @@ from ..core.params import from_sections
 def critical_energy(*, code, model, physical, boundary, search, backend, critical) -> None:
     """Locate the critical energy (min_t F_N = 0) and write its record ``critical``."""
     from ..numeric.compiled import load_model
-    from ..solving.critical import critical_energy as locate
+    from ..solving.critical import CRITICAL_ENERGY_XTOL, locate_critical_energy
 
     params = from_sections(model, physical, boundary)
     start = time.perf_counter()
-    c = locate(
+    c = locate_critical_energy(
         params,
         load_model(code),
         E_start=search["search_start"],
@@ -39,7 +38,7 @@ def critical_energy(*, code, model, physical, boundary, search, backend, critica
             "evaluations": c.evaluations,
             "tf": c.solution.tf,
             "p_final": list(c.solution.p_final),
-            "xtol": tol.CRITICAL_ENERGY_XTOL,
+            "xtol": CRITICAL_ENERGY_XTOL,
             "params": params.as_dict(),
         },
         critical,
@@ -52,10 +51,9 @@ def solve(
     """Solve one energy case from a cold start; write trajectory and sidecar, or raise."""
     from ..numeric.compiled import load_model
     from ..postprocess.extrema import unilateral_constraint
+    from ..solving.extremal import TF_HALVING_TOL, solve_tpbvp, tolerance_halving
     from ..solving.result import SolveError
     from ..solving.shooting import DEFAULT_BACKEND
-    from ..solving.solve import solve as shoot
-    from ..solving.solve import tolerance_halving
 
     params = from_sections(model, physical, boundary)
     compiled = load_model(code)
@@ -68,7 +66,7 @@ def solve(
     rtol, atol = solver["rtol"], solver["atol"]
     backend = solver.get("backend", DEFAULT_BACKEND)
     start = time.perf_counter()
-    result = shoot(
+    result = solve_tpbvp(
         E0,
         params,
         compiled,
@@ -88,7 +86,7 @@ def solve(
             f"(residuals {result.residuals}, {result.nit} iterations)"
         )
     halving = tolerance_halving(result, params, compiled, rtol=rtol, atol=atol, backend=backend)
-    if not halving["success"] or halving["tf_delta"] > tol.TF_HALVING_TOL:
+    if not halving["success"] or halving["tf_delta"] > TF_HALVING_TOL:
         raise SolveError(f"case E0={case}: t_f not stable under halved tolerances: {halving}")
     check = unilateral_constraint(result, compiled, params, at_critical=own_critical)
     p1, p2, p3 = result.p_final

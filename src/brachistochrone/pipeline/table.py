@@ -4,7 +4,6 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from ..core import tolerances as tol
 from ..core.artifacts import read_json, write_table
 
 
@@ -31,6 +30,6 @@ def compare_table1(*, solutions, paper, comparison) -> None:
     if failed:
         raise SystemExit(
             f"Table 1 differs from the paper by more than "
-            f"{tol.MAX_LAST_DIGIT_UNITS:g} last-digit unit in {failed} cell(s); "
+            f"{table.MAX_LAST_DIGIT_UNITS:g} last-digit unit in {failed} cell(s); "
             f"see {comparison}"
         )

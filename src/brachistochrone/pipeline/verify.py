@@ -43,8 +43,8 @@ def solutions(root: Path) -> list[tuple[Path, Path]]:
 def verify_solution(solution: Path, code: Path) -> str | None:
     """``None`` if the stored solution meets its boundary conditions, else the problem."""
     from ..numeric.compiled import load_model
+    from ..solving.extremal import reconstruct
     from ..solving.result import SolveError
-    from ..solving.solve import reconstruct
 
     try:
         record = read_json(solution)

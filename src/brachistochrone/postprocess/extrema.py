@@ -10,9 +10,16 @@ import math
 
 import numpy as np
 
-from ..core import tolerances as tol
 from .brent import minimize_bounded
 from .kinematics import friction_coefficient, reactions
+
+#: Minima and maxima over t (of F_N, of |F_T|/F_N) are located to this [s] by bounded Brent.
+T_STAR_XTOL = 1e-12
+
+#: Grid on which the minimum of F_N (and the maximum of |F_T|/F_N) is first located before
+#: Brent refines it: near the critical energy the minimum is ~1e-4 s wide on t_f ~ 0.35 s, so
+#: 20001 points (~2e-5 s apart) put several samples inside it.
+SEARCH_GRID = 20001
 
 
 def normal_reaction_along(result, compiled, params, t):
@@ -25,7 +32,7 @@ def normal_reaction_along(result, compiled, params, t):
 def search_grid(result, compiled, params):
     """``(t, F_T, F_N)`` on the grid where the extrema are first located (both extrema of a
     solution may share one evaluation)."""
-    t = np.linspace(0.0, result.tf, tol.SEARCH_GRID)
+    t = np.linspace(0.0, result.tf, SEARCH_GRID)
     return (t, *normal_reaction_along(result, compiled, params, t))
 
 
@@ -40,7 +47,7 @@ def min_normal_reaction(result, compiled, params, grid=None):
     opt = minimize_bounded(
         lambda s: normal_reaction_along(result, compiled, params, s)[1][0],
         (lo, hi),
-        xatol=tol.T_STAR_XTOL,
+        xatol=T_STAR_XTOL,
     )
     return float(opt.x), float(opt.fun)
 
@@ -58,7 +65,7 @@ def max_friction(result, compiled, params, grid=None):
         F_T, F_N = normal_reaction_along(result, compiled, params, s)
         return -float(friction_coefficient(F_T, F_N)[0])
 
-    opt = minimize_bounded(negative, (t[i - 1], t[i + 1]), xatol=tol.T_STAR_XTOL)
+    opt = minimize_bounded(negative, (t[i - 1], t[i + 1]), xatol=T_STAR_XTOL)
     return float(opt.x), float(-opt.fun)
 
 

@@ -30,7 +30,11 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
-from ..core import tolerances as tol
+#: ``K`` counts as positive definite where its smallest eigenvalue exceeds this fraction of
+#: the largest eigenvalue magnitude along the trajectory: the generated ``K`` carries relative
+#: round-off of ~1e-13 (its measured asymmetry is <= 4e-10 relative), so anything below 1e-9 of
+#: the scale is indistinguishable from zero and does not count as positive.
+EIGENVALUE_FLOOR = 1e-9
 
 
 class KelleyError(RuntimeError):
@@ -57,13 +61,13 @@ def eigenvalues(K) -> tuple[np.ndarray, np.ndarray]:
 class KelleyCheck:
     """Verdict of Kelley's condition on one sampled trajectory."""
 
-    positive_definite: bool  # eig_min > tol.EIGENVALUE_FLOOR * scale at every sample
+    positive_definite: bool  # eig_min > EIGENVALUE_FLOOR * scale at every sample
     eig_min: float  # smallest eigenvalue over the samples [N^-2 s^-2]
     t_eig_min: float  # where it occurs [s]
     eig_max: float  # largest eigenvalue over the samples [N^-2 s^-2]
     eq39_sum_min: float  # min over samples of sum_ab K_ab (eq. 39 needs >= 0)
     max_relative_asymmetry: float  # max |K12 - K21| / max(|K12|, |K21|)
-    floor: float  # tol.EIGENVALUE_FLOOR * scale used for the verdict
+    floor: float  # EIGENVALUE_FLOOR * scale used for the verdict
     samples: int
 
     def as_dict(self) -> dict:
@@ -75,7 +79,7 @@ def check(t, K) -> KelleyCheck:
     t = np.asarray(t, dtype=float)
     lo, hi = eigenvalues(K)
     scale = float(np.max(np.abs(np.concatenate([lo, hi]))))
-    floor = tol.EIGENVALUE_FLOOR * scale
+    floor = EIGENVALUE_FLOOR * scale
     off = np.maximum(np.abs(K[0, 1]), np.abs(K[1, 0]))
     with np.errstate(divide="ignore", invalid="ignore"):
         asym = np.where(off > 0, np.abs(K[0, 1] - K[1, 0]) / off, 0.0)

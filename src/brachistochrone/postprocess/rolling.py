@@ -99,7 +99,7 @@ critical energy is defined by that), below it the body detaches, at the zero of 
 located by Brent's method. A motion that neither arrives nor stalls by the horizon, or an
 integration that fails, gives ``success = False`` with a message.
 
-The tolerances are in :mod:`brachistochrone.core.tolerances` (``REALIZATION_*``).
+The tolerances are defined below (``REALIZATION_*``), each with its reason.
 """
 
 from __future__ import annotations
@@ -110,8 +110,44 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..core import tolerances as tol
 from .brent import minimize_bounded
+
+#: Samples of the rolled motion, uniform in t (the per-case table). Local minima of F_N and of
+#: the base speed between samples are refined by Brent's method to REALIZATION_SHARP_XTOL [s].
+REALIZATION_TABLE_POINTS = 2001
+REALIZATION_SHARP_XTOL = 1e-12
+
+#: Relative and absolute tolerance of the rolled integration (DOP853). The states are of order
+#: one (sigma ~ 0.3-0.9 s, u ~ 2-4 m/s, the work w ~ 10-100 J); at 1e-12 the rolled time is
+#: accurate to ~1e-12 s, far inside the 1e-8 s the realization must meet.
+REALIZATION_RTOL = 1e-12
+REALIZATION_ATOL = 1e-12
+
+#: Grid (points on the curves' span) on which the 2 pi branch of phi is continued from its
+#: start: it needs phi to change by less than pi between neighbours (the extremals turn by
+#: pi/2 in all), and costs one vectorised evaluation of the curves.
+REALIZATION_BRANCH_POINTS = 2001
+
+#: A sampled local minimum is refined only if it lies below both neighbours by this fraction
+#: of the largest sample: far above round-off (~1e-15), far below any real dip (a sharp F_N
+#: dip of the extremals drops by >1e-3 of the scale at the nearest sample).
+REALIZATION_MINIMUM_PROMINENCE = 1e-9
+
+#: A body still rolling at this many times the span of the curves (in time) has neither
+#: arrived, stalled nor detached within any plausible time: reported as a failure. For a
+#: variable mass the horizon is also cut at the depletion time m0 / k.
+REALIZATION_HORIZON_FACTOR = 50.0
+
+#: Root of F_N = 0 (detachment) located to this [s]; scipy's brentq default xtol 2e-12 is
+#: close to the integration accuracy already.
+REALIZATION_ROOT_XTOL = 1e-13
+
+#: Normal reaction [N] within which F_N "touches" zero rather than changes sign. At the critical
+#: energy min F_N = 0 by definition, but it is indeterminate there to ~1e-6 N: the minimum
+#: moves by dF_N/dE0 ~ 100-500 N/J (measured on both models) times the energy accuracy of a
+#: solved extremal (~1e-8 J), and two solves at the same E0 differ by ~7e-7 N. A body detaches
+#: only where F_N < -REALIZATION_CONTACT_TOL; it then leaves at the zero of F_N just before.
+REALIZATION_CONTACT_TOL = 1e-5
 
 #: Arrival, stall and detachment are told apart in words in the summary.
 OUTCOMES = ("arrived", "stalled", "detached")
@@ -225,7 +261,7 @@ def _dot(a, b):
 class _Branch:
     """Continuous 2 pi branch of the rolling angle, fixed on a grid from its start."""
 
-    def __init__(self, curves: CurvePair, points: int = tol.REALIZATION_BRANCH_POINTS):
+    def __init__(self, curves: CurvePair, points: int = REALIZATION_BRANCH_POINTS):
         s = np.linspace(*curves.span, points)
         _b, b1, _b2, _r, r1, _r2 = curves.jets(s)
         raw = np.arctan2(_cross(r1, b1), _dot(r1, b1))
@@ -388,7 +424,7 @@ def _refined_minima(f, x, values, xatol: float) -> list[tuple[float, float]]:
     values = np.asarray(values, dtype=float)
     if values.size < 3:
         return []
-    depth = tol.REALIZATION_MINIMUM_PROMINENCE * float(np.max(np.abs(values)))
+    depth = REALIZATION_MINIMUM_PROMINENCE * float(np.max(np.abs(values)))
     mid = values[1:-1]
     inner = np.flatnonzero((mid < values[:-2] - depth) & (mid < values[2:] - depth)) + 1
     out = []
@@ -404,9 +440,9 @@ def roll(
     sigma_dot0: float,
     t_max: float | None = None,
     *,
-    rtol: float = tol.REALIZATION_RTOL,
-    atol: float = tol.REALIZATION_ATOL,
-    samples: int = tol.REALIZATION_TABLE_POINTS,
+    rtol: float = REALIZATION_RTOL,
+    atol: float = REALIZATION_ATOL,
+    samples: int = REALIZATION_TABLE_POINTS,
 ) -> RolledMotion:
     r"""Roll ``body`` without slipping on ``curves`` from ``sigma_0`` at rate ``sigma_dot0``.
 
@@ -440,7 +476,7 @@ def roll(
     branch = _Branch(curves)
     s0, s1 = (float(v) for v in curves.span)
     if t_max is None:
-        t_max = min(tol.REALIZATION_HORIZON_FACTOR * (s1 - s0), body.depletion_time)
+        t_max = min(REALIZATION_HORIZON_FACTOR * (s1 - s0), body.depletion_time)
     if not sigma_dot0 > 0:
         return _failed(f"sigma_dot0 = {sigma_dot0!r} is not positive", curves, body, branch)
     jet0 = curves.at(s0)
@@ -523,14 +559,14 @@ def _locate_detachment(motion: RolledMotion, samples: int) -> None:
             lambda s, name=name: motion.scalar(name, s),
             t,
             np.asarray(m[name]),
-            tol.REALIZATION_SHARP_XTOL,
+            REALIZATION_SHARP_XTOL,
         )
     motion.sharp = np.unique([x for x, _v in minima])
     grid = np.unique(np.concatenate([t, motion.sharp]))
     F_N = np.asarray(motion.evaluate(grid)["F_N"])
     i_min = int(np.argmin(F_N))
     motion.t_min_F_N, motion.min_F_N = float(grid[i_min]), float(F_N[i_min])
-    below = np.flatnonzero(F_N < -tol.REALIZATION_CONTACT_TOL)
+    below = np.flatnonzero(F_N < -REALIZATION_CONTACT_TOL)
     if below.size:
         positive = np.flatnonzero(F_N[: below[0]] > 0)
         t_detach = 0.0
@@ -542,7 +578,7 @@ def _locate_detachment(motion: RolledMotion, samples: int) -> None:
                 lambda s: motion.scalar("F_N", s),
                 grid[i],
                 grid[i + 1],
-                xtol=tol.REALIZATION_ROOT_XTOL,
+                xtol=REALIZATION_ROOT_XTOL,
             )
         motion.t_detach = float(t_detach)
         motion.sigma_detach = float(motion.sol(t_detach)[0])

@@ -9,9 +9,9 @@ bracketed by stepping up in E0 with warm-started solves, then located by Brent's
 
 from __future__ import annotations
 
+import sys
 from dataclasses import dataclass
 
-from ..core import tolerances as tol
 from ..core.params import Params
 from ..numeric.compiled import CompiledModel
 from ..postprocess.extrema import min_normal_reaction
@@ -19,10 +19,19 @@ from .continuation import anchor, continue_to
 from .result import ShootingResult, SolveError
 from .shooting import DEFAULT_BACKEND, ShootingMap
 
+#: Critical energy: root of min_t F_N(E0) = 0 located to this [J], well below the paper's
+#: printed 1e-3 J (absolute), and to 4 machine epsilons relative (Brent's finest).
+CRITICAL_ENERGY_XTOL = 1e-9
+CRITICAL_ENERGY_RTOL = 4 * sys.float_info.epsilon
+
+#: The upward bracketing of the critical energy gives up above this energy [J]: at 1e4 J the
+#: disk crosses 0.7 m in ~20 ms, far beyond any energy where the constraint still pushes.
+CRITICAL_E_MAX = 1e4
+
 
 @dataclass
 class CriticalEnergy:
-    """Result of :func:`critical_energy`."""
+    """Result of :func:`locate_critical_energy`."""
 
     E0c: float  # [J]
     t_star: float  # time of the zero of F_N [s]
@@ -32,12 +41,12 @@ class CriticalEnergy:
     solution: ShootingResult
 
 
-def critical_energy(
+def locate_critical_energy(
     params: Params,
     compiled: CompiledModel,
     E_start: float,
     growth: float,
-    E_max: float = tol.CRITICAL_E_MAX,
+    E_max: float = CRITICAL_E_MAX,
     backend: str = DEFAULT_BACKEND,
 ) -> CriticalEnergy:
     """Locate the critical energy by bracketing upward from ``E_start`` and Brent's method.
@@ -74,7 +83,7 @@ def critical_energy(
         lo, hi = hi, hi * growth
         if hi > E_max:
             raise SolveError(f"critical energy: min F_N stays positive up to {E_max:g} J")
-    root = brentq(g, lo, hi, xtol=tol.CRITICAL_ENERGY_XTOL, rtol=tol.CRITICAL_ENERGY_RTOL)
+    root = brentq(g, lo, hi, xtol=CRITICAL_ENERGY_XTOL, rtol=CRITICAL_ENERGY_RTOL)
     if root not in cache:
         g(root)
     result, t_star, f_min = cache[root]

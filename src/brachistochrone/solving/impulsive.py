@@ -8,11 +8,18 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..core import tolerances as tol
 from ..core.params import Params
 from ..numeric.compiled import CompiledModel
 from .result import SolveError
 from .shooting import ShootingMap
+
+#: Limit of impulsive initial controls: continuation in the target level K in this many steps
+#: (each a Powell hybrid root solve to IMPULSIVE_XTOL relative, accepted when every residual is
+#: at or below IMPULSIVE_RESIDUAL_TOL, a decade above the shooting's RESIDUAL_TOL since the
+#: scipy backend's forward differences are used).
+IMPULSIVE_STEPS = 8
+IMPULSIVE_XTOL = 1e-13
+IMPULSIVE_RESIDUAL_TOL = 1e-9
 
 
 def impulsive_infimum(
@@ -21,7 +28,7 @@ def impulsive_infimum(
     compiled: CompiledModel,
     z_start,
     weight: float,
-    steps: int = tol.IMPULSIVE_STEPS,
+    steps: int = IMPULSIVE_STEPS,
 ) -> float:
     """``t_f`` when an impulsive control at ``t = 0+`` may first turn ``p`` on its level set of K.
 
@@ -57,8 +64,8 @@ def impulsive_infimum(
             y = start_state(zz)
             return [y[0] / params.a, y[1] / params.a, y[2], (K(y) - target) / target]
 
-        out = root(residual, z, method="hybr", options={"xtol": tol.IMPULSIVE_XTOL})
-        if not out.success or max(abs(v) for v in out.fun) > tol.IMPULSIVE_RESIDUAL_TOL:
+        out = root(residual, z, method="hybr", options={"xtol": IMPULSIVE_XTOL})
+        if not out.success or max(abs(v) for v in out.fun) > IMPULSIVE_RESIDUAL_TOL:
             raise SolveError(f"impulsive infimum at E0 = {E0!r} J: {out.message}")
         z = out.x
     return float(z[3])

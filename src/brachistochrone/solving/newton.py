@@ -2,9 +2,10 @@
 
 Independent of the shooting problem, so that it can be tested on systems with known roots.
 Each iteration solves ``J dx = -r`` (least squares) and backtracks along ``dx`` by halving the
-step until the residual norm decreases sufficiently (Armijo's rule with the constants of
-:mod:`brachistochrone.core.tolerances`). A trial point where the residual cannot be evaluated
-(the evaluation raises ``failure``) counts as a failed step and is halved too.
+step until the residual norm decreases sufficiently (Armijo's rule with the constants
+:data:`NEWTON_SUFFICIENT_DECREASE` and :data:`NEWTON_MIN_STEP` below). A trial point where the
+residual cannot be evaluated (the evaluation raises ``failure``) counts as a failed step and is
+halved too.
 """
 
 from __future__ import annotations
@@ -14,7 +15,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..core import tolerances as tol
+#: Backtracking line search: a step is accepted when it lowers |r| by at least this fraction
+#: of the step length (Armijo's sufficient decrease, the usual 1e-4), and the step is halved at
+#: most down to NEWTON_MIN_STEP (ten halvings; a Newton direction that needs more is useless).
+NEWTON_SUFFICIENT_DECREASE = 1e-4
+NEWTON_MIN_STEP = 1.0 / 1024
 
 #: Status codes of :class:`NewtonResult` (those of :class:`~.result.ShootingResult`).
 CONVERGED, ITERATION_LIMIT, NO_DESCENT, EVALUATION_FAILED = range(4)
@@ -87,7 +92,7 @@ def newton(
         dx = np.linalg.lstsq(J, -r, rcond=None)[0]
         norm = np.linalg.norm(r)
         step = 1.0
-        while step >= tol.NEWTON_MIN_STEP:
+        while step >= NEWTON_MIN_STEP:
             trial = x + step * dx
             try:
                 # An evaluation may return the Jacobian at the trial point from the same work.
@@ -95,7 +100,7 @@ def newton(
             except failure:
                 step /= 2
                 continue
-            if np.linalg.norm(r_trial) < (1 - tol.NEWTON_SUFFICIENT_DECREASE * step) * norm:
+            if np.linalg.norm(r_trial) < (1 - NEWTON_SUFFICIENT_DECREASE * step) * norm:
                 break
             # A forced step from a converged point may not lower round-off-level residuals.
             if it < min_iter and np.max(np.abs(r_trial)) <= tol_residual:

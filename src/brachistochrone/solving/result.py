@@ -24,7 +24,7 @@ class ShootingResult:
     p_final : tuple of float
         ``(p1, p2, p3)`` at ``t_f`` [m/s, m/s, rad/s].
     success : bool
-        Whether every boundary residual is at or below ``tolerances.RESIDUAL_TOL``.
+        Whether every boundary residual is at or below ``core.tolerances.RESIDUAL_TOL``.
     status : int
         0 converged, 1 iteration limit, 2 no descent (line search failed), 3 integration failed.
     message : str

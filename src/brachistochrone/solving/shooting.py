@@ -27,6 +27,26 @@ from ..numeric.compiled import CompiledModel
 from . import newton as _newton
 from .result import ShootingResult
 
+#: The singular-surface formulas divide by p3 (eqs. 15, 17, 30, 31, 38); the integration stops
+#: when |p3| falls below this [rad/s], far below any value on a solved extremal (>0.3 rad/s).
+P3_GUARD = 1e-8
+
+#: Step limit of one compiled backward integration: a converged extremal takes ~35 DOP853 steps
+#: at rtol 1e-12; a Newton trial that needs 30 times more is far off the extremal (and would cost up
+#: to seconds per shot), so it fails fast instead.
+MAX_STEPS = 1_000
+
+#: Newton iteration cap: from a continuation predictor 2-4 iterations suffice; 40 covers a
+#: cold start from the crude physical guess.
+MAX_NEWTON_ITER = 40
+
+#: Relative forward-difference step of the shooting Jacobian (scipy backend): ~sqrt of the
+#: integration noise (1e-12 relative), so truncation and noise errors are balanced at ~1e-6;
+#: unknowns smaller than FD_STEP_FLOOR (in their units: m/s, rad/s, s) are perturbed as if
+#: they were that large, so that a near-zero unknown still gets a step above the noise.
+FD_STEP = 1e-6
+FD_STEP_FLOOR = 0.1
+
 #: Backends of :class:`ShootingMap` (see the module docstring), the default first.
 BACKENDS = ("auto", "native", "scipy")
 DEFAULT_BACKEND = DEFAULTS["solver"]["backend"]
@@ -163,7 +183,7 @@ class ShootingMap:
             raise IntegrationFailure(
                 f"t_f = {tf:.6g} s is outside (0, m0/k = {self.params.mass_depletion_time:.6g} s)"
             )
-        if abs(z[2]) <= tol.P3_GUARD:
+        if abs(z[2]) <= P3_GUARD:
             raise IntegrationFailure(f"p3(t_f) = {z[2]:.3g} is on the p3 = 0 guard")
         self.nfev += 1
         if self._native is not None:
@@ -174,7 +194,7 @@ class ShootingMap:
         from scipy.integrate import solve_ivp  # the reference backend only
 
         def p3_guard(t, y):
-            return abs(y[6]) - tol.P3_GUARD
+            return abs(y[6]) - P3_GUARD
 
         p3_guard.terminal = True
         try:
@@ -209,8 +229,8 @@ class ShootingMap:
             rtol=self.rtol,
             atol=self.atol,
             guard_index=6,
-            guard=tol.P3_GUARD,
-            max_steps=tol.MAX_STEPS,
+            guard=P3_GUARD,
+            max_steps=MAX_STEPS,
             dense=dense,
         )
         if out.status == native.NONFINITE:
@@ -256,7 +276,7 @@ class ShootingMap:
         """Forward-difference Jacobian of the residuals at ``z`` (four more integrations)."""
         J = np.empty((4, 4))
         for j in range(4):
-            h = tol.FD_STEP * max(abs(z[j]), tol.FD_STEP_FLOOR)
+            h = FD_STEP * max(abs(z[j]), FD_STEP_FLOOR)
             for step in (h, -h):
                 zp = z.copy()
                 zp[j] += step
@@ -270,7 +290,7 @@ class ShootingMap:
         return J
 
     def newton(
-        self, z0, E0: float, maxiter: int = tol.MAX_NEWTON_ITER, min_iter: int = 0
+        self, z0, E0: float, maxiter: int = MAX_NEWTON_ITER, min_iter: int = 0
     ) -> ShootingResult:
         """Damped Newton (:func:`~.newton.newton`) on the residuals at ``E0`` from ``z0``.
 

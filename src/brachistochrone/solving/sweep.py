@@ -37,7 +37,7 @@ def energy_grid(E_low: float, E_high: float, n: int) -> np.ndarray:
     return np.linspace(E_low, E_high, n)
 
 
-def sweep(
+def sweep_energies(
     energies,
     params: Params,
     compiled: CompiledModel,

@@ -15,11 +15,18 @@ import math
 import casadi as ca
 import numpy as np
 
-from ..core import tolerances as tol
 from ..core.params import Params
 from ..core.verdicts import verdict
 from ..symbolic.export import state_equations_on
 from .collocation import MeshRefinement, MinTimeProblem, control_work, refine
+
+#: Bounds of t_f in the NLP [s]: from 1 ms to (just below) the depletion time m0/k, where the
+#: mass of the points would vanish.
+DIRECT_TF_MIN = 1e-3
+DIRECT_TF_DEPLETION_FRACTION = 0.999
+#: Direct and indirect t_f agree when they differ by at most this [s]: the mesh-convergence
+#: tolerance DIRECT_TF_TOL with a margin for the discretisation error.
+DIRECT_AGREE_TOL = 1e-6
 
 
 def disk_problem(E0: float, params: Params | None = None) -> MinTimeProblem:
@@ -56,8 +63,8 @@ def disk_problem(E0: float, params: Params | None = None) -> MinTimeProblem:
         n_free=2,
         guess=guess,
         tf_bounds=(
-            tol.DIRECT_TF_MIN,
-            tol.DIRECT_TF_DEPLETION_FRACTION * params.mass_depletion_time,
+            DIRECT_TF_MIN,
+            DIRECT_TF_DEPLETION_FRACTION * params.mass_depletion_time,
         ),
         control_scale=(params.M + 2 * params.m0) * params.g,
         energy=energy_fn,
@@ -69,7 +76,7 @@ def solve_direct(E0: float, params: Params | None = None, **options) -> MeshRefi
 
     Examples
     --------
-    >>> from brachistochrone.audit.direct import solve_direct
+    >>> from brachistochrone.audit.direct_method import solve_direct
     >>> run = solve_direct(10.0, Params(model="consistent"))
     >>> run.converged, round(run.solution.tf, 5)
     (True, 0.67002)
@@ -172,7 +179,7 @@ def compare(direct: dict, indirect: dict, initial: dict, compiled) -> list:
     tf_ind = float(indirect[f"tf_{model}"])
     pf_ind = [float(indirect[f"{q}_{model}"]) for q in ("p1f", "p2f", "p3f")]
     diff = d["tf"] - tf_ind
-    if abs(diff) <= tol.DIRECT_AGREE_TOL:
+    if abs(diff) <= DIRECT_AGREE_TOL:
         outcome, limit = "agrees", math.nan
     elif diff < 0:
         outcome = "direct shorter"

@@ -1,7 +1,7 @@
 """Post-processing of one solved case: the data behind Figures 2-6, on one refined time grid.
 
 From a stored solution (rebuilt with its dense interpolant by
-:func:`brachistochrone.solving.solve.reconstruct`) this evaluates, on a uniform grid refined
+:func:`brachistochrone.solving.extremal.reconstruct`) this evaluates, on a uniform grid refined
 where the reactions change fast (:func:`~.sampling.refine`):
 
 * the controls ``u1, u2`` (eq. 38) and ``u3`` (eq. 15);
@@ -23,12 +23,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..core import tolerances as tol
 from ..core.artifacts import CENTRODE_COLUMNS, KELLEY_COLUMNS, REACTION_COLUMNS
 from ..core.defaults import DEFAULTS
 from ..core.params import Params
 from . import kelley
-from .extrema import locate_maximum, min_normal_reaction
+from .extrema import T_STAR_XTOL, locate_maximum, min_normal_reaction
 from .kinematics import (
     body_to_fixed,
     fixed_centrode,
@@ -163,7 +162,7 @@ def analyse(result, compiled, params: Params, settings: GridSettings, case: str)
         return float(friction_coefficient(F_T_s, F_N_s)[0])
 
     F_T_star = float(_reactions(compiled, par, _state(result, t_star))[1][0])
-    t_mu_max, mu_max = locate_maximum(mu_at, t, mu, tol.T_STAR_XTOL)
+    t_mu_max, mu_max = locate_maximum(mu_at, t, mu, T_STAR_XTOL)
     i_max, i_speed = int(np.argmax(F_N)), int(np.argmin(speed))
     summary = {
         "case": case,

@@ -14,8 +14,11 @@ from .continuation import anchor, continue_to
 from .result import ShootingResult, SolveError
 from .shooting import DEFAULT_BACKEND, ShootingMap
 
+#: t_f must agree to this [s] when rtol and atol are halved (the promise of the replication).
+TF_HALVING_TOL = 1e-9
 
-def solve(
+
+def solve_tpbvp(
     E0: float,
     params: Params,
     compiled: CompiledModel,
@@ -114,13 +117,13 @@ def tolerance_halving(
     """Re-solve from ``result`` with the integration tolerances halved; report the change.
 
     ``rtol`` and ``atol`` are the tolerances ``result`` was solved with; they are halved
-    (``backend`` as in :func:`solve`).
+    (``backend`` as in :func:`solve_tpbvp`).
     At least one Newton step is taken at the halved tolerances, so ``tf_delta`` measures the
     distance between the roots of the two shooting maps, not merely that ``result`` still
     passes the residual test.
 
     Returns ``{"tf_delta": |dt_f| [s], "p_final_delta": max |dp(t_f)|, "success": bool}``;
-    ``tf_delta`` must stay below ``tolerances.TF_HALVING_TOL`` for a trustworthy ``t_f``.
+    ``tf_delta`` must stay below :data:`TF_HALVING_TOL` for a trustworthy ``t_f``.
     """
     half = ShootingMap(params, compiled, rtol=rtol / 2, atol=atol / 2, backend=backend)
     again = half.newton(result.z, result.E0, min_iter=1)
@@ -136,7 +139,7 @@ def reconstruct(
 ) -> ShootingResult:
     """Rebuild a converged result with its dense-output interpolant from a JSON record.
 
-    One backward integration from the stored unknowns (``backend`` as in :func:`solve`): lets
+    One backward integration from the stored unknowns (``backend`` as in :func:`solve_tpbvp`): lets
     post-processing sample the solution anywhere (extrema of sharp features) without storing
     huge grids.
 

@@ -1,4 +1,4 @@
-"""Rules of ``workflow/rules/audit.smk``: both models side by side, transversality at t0, the
+"""Rules of ``workflow/rules/crosschecks.smk``: both models side by side, transversality at t0, the
 energy sweep and its figure."""
 
 from __future__ import annotations
@@ -61,8 +61,7 @@ def sweep(*, code, model, physical, boundary, grid, backend, critical, sweep) ->
     """Sweep ``grid["points"]`` energies from ``grid["low"]`` to the critical energy."""
     from ..core.params import from_sections
     from ..numeric.compiled import load_model
-    from ..solving.sweep import COLUMNS, energy_grid
-    from ..solving.sweep import sweep as follow
+    from ..solving.sweep import COLUMNS, energy_grid, sweep_energies
 
     params = from_sections(model, physical, boundary)
     E_high = read_json(critical)["E0c"]
@@ -80,12 +79,12 @@ def sweep(*, code, model, physical, boundary, grid, backend, critical, sweep) ->
 
     energies = energy_grid(grid["low"], E_high, grid["points"])
     print(f"{len(energies)} energies from {grid['low']:g} J to E0c = {E_high!r} J, downwards")
-    rows = follow(energies, params, load_model(code), backend=backend, progress=progress)
+    rows = sweep_energies(energies, params, load_model(code), backend=backend, progress=progress)
     write_table(sweep, COLUMNS, [[r[c] for c in COLUMNS] for r in rows])
 
 
 def sweep_figure(*, table, solutions, pdf, png) -> None:
     """The sweep against E0, with the solved cases (Table 1 rows) marked."""
-    from ..reporting.figures import sweep_energy
+    from ..reporting.draw import sweep_energy
 
     sweep_energy(read_columns(table), [read_json(p) for p in solutions], pdf, png)

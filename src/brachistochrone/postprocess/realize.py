@@ -36,10 +36,12 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..core import tolerances as tol
 from ..core.artifacts import REALIZATION_COLUMNS
 from .kinematics import friction_coefficient, reactions, rim_points
 from .rolling import (
+    REALIZATION_CONTACT_TOL,
+    REALIZATION_SHARP_XTOL,
+    REALIZATION_TABLE_POINTS,
     Body,
     CurvePair,
     Eq18Thrust,
@@ -48,6 +50,14 @@ from .rolling import (
     _refined_minima,
     roll,
 )
+
+#: Samples of the curves, uniform in sigma, on which the rebuilt pose and the no-slip conditions
+#: are validated (the local minima of F_N and of the base speed refined and inserted).
+REALIZATION_VALIDATION_POINTS = 4001
+
+#: Complex step of the second derivative ``y'' = Im f(y + i h y') / h``: its truncation error
+#: is ~(h |y'|)^2 relative, nil at 1e-20, and there is no subtraction, so no round-off is lost.
+REALIZATION_COMPLEX_STEP = 1e-20
 
 #: Columns of the per-case table of the rolled motion (see core.artifacts).
 TABLE_COLUMNS = REALIZATION_COLUMNS
@@ -133,7 +143,7 @@ def extremal_curves(result, compiled, params) -> CurvePair:
     par = params.physical
     vector_rhs, scalar_rhs = compiled.vector.rhs, compiled.scalar.rhs
     complex_rhs = _complex_scalar(compiled.source).rhs
-    h = tol.REALIZATION_COMPLEX_STEP
+    h = REALIZATION_COMPLEX_STEP
 
     def jets(sigma):
         y = result.sol(np.asarray(sigma, dtype=float))
@@ -196,7 +206,7 @@ def _validation(curves: CurvePair, branch, result, compiled, params):
     On a grid uniform in sigma with the local minima of the base speed and of eq. (44)'s
     ``F_N`` refined and inserted.
     """
-    s = np.linspace(*curves.span, tol.REALIZATION_VALIDATION_POINTS)
+    s = np.linspace(*curves.span, REALIZATION_VALIDATION_POINTS)
 
     def base_speed(x):
         return float(np.hypot(*curves.jets(np.atleast_1d(x))[1])[0])
@@ -205,10 +215,8 @@ def _validation(curves: CurvePair, branch, result, compiled, params):
         return float(_extremal_reactions(result, compiled, params, np.atleast_1d(x))[1][0])
 
     F_N = _extremal_reactions(result, compiled, params, s)[1]
-    minima = _refined_minima(
-        base_speed, s, np.hypot(*curves.jets(s)[1]), tol.REALIZATION_SHARP_XTOL
-    )
-    minima += _refined_minima(normal, s, F_N, tol.REALIZATION_SHARP_XTOL)
+    minima = _refined_minima(base_speed, s, np.hypot(*curves.jets(s)[1]), REALIZATION_SHARP_XTOL)
+    minima += _refined_minima(normal, s, F_N, REALIZATION_SHARP_XTOL)
     s = np.unique(np.concatenate([s, [x for x, _v in minima]]))
     jets = curves.jets(s)
     C, phi, _d, _dphi = _pose(jets, s, branch)
@@ -248,8 +256,8 @@ def realize(result, compiled, params, case: str) -> Realization:
     ----------
     result : ShootingResult
         A converged extremal with its dense interpolant ``result.sol``
-        (:func:`brachistochrone.solving.solve.solve` or
-        :func:`brachistochrone.solving.solve.reconstruct`).
+        (:func:`brachistochrone.solving.extremal.solve_tpbvp` or
+        :func:`brachistochrone.solving.extremal.reconstruct`).
     compiled : CompiledModel
         Generated code of the case's model (``compiled.name == params.model``).
     params : Params
@@ -297,7 +305,7 @@ def realize(result, compiled, params, case: str) -> Realization:
         return Realization(False, motion.message, {}, summary, motion)
     validation = _validation(curves, motion.branch, result, compiled, params)
     t = np.unique(
-        np.concatenate([np.linspace(0.0, motion.t_end, tol.REALIZATION_TABLE_POINTS), motion.sharp])
+        np.concatenate([np.linspace(0.0, motion.t_end, REALIZATION_TABLE_POINTS), motion.sharp])
     )
     m = motion.evaluate(t)
     sigma = m["sigma"]
@@ -338,7 +346,7 @@ def realize(result, compiled, params, case: str) -> Realization:
         reaction_scale=u_scale,
         max_F_N_deviation=float(np.max(np.abs(F_N - F_N_ext))),
         mu_max_attached=float(np.max(mu[attached])) if attached.any() else math.nan,
-        touches_zero=bool(abs(motion.min_F_N) <= tol.REALIZATION_CONTACT_TOL),
+        touches_zero=bool(abs(motion.min_F_N) <= REALIZATION_CONTACT_TOL),
         energy_balance_residual=float(
             np.max(np.abs(energy - energy[0] - m["work"])) / max(scale, abs(result.E0))
         ),
