@@ -68,7 +68,7 @@ lint: venv-dev
 # one process leaves a core idle a third of the time. Each worker takes whole modules, the
 # modules sharing the small runs together (tests/conftest.py, pytest_xdist_make_scheduler).
 test: venv-dev $(VENV)/.slurm-extra lint
-	$(BIN)/pytest -n 2
+	$(BIN)/pytest -n 2 --dist loadfile
 
 # The unit and property tests: not the ones that run the Snakemake pipeline (marker
 # `workflow`) nor the few unit tests of several seconds (marker `slow`); within a minute.

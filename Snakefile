@@ -25,14 +25,7 @@ include: "workflow/rules/direct.smk"
 
 rule all:
     input:
-        TABLE1,
-        PAPER_FIGURES,
-        CLAIMS,
-        AUDIT,
-        REALIZATION,
-        REALIZATION_FIGURE,
-        f"{RESULTS}/table1_vs_paper.csv" if COMPARE else [],
-        MANIFEST,
+        final_output(),
 
 
 # The last lines of a run: warnings by model, where the reports are, Table 1's verdict.

@@ -89,6 +89,25 @@ def shared_temp(tmp_path_factory) -> Path:
     return root.parent if "PYTEST_XDIST_WORKER" in os.environ else root
 
 
+def made_once(folder: Path, build) -> Path:
+    """``folder``, made by ``build(folder)`` once for every pytest-xdist worker of the run.
+
+    The first worker that asks makes it under a file lock (pytest-xdist's way of sharing a
+    session fixture between workers); the others wait for the lock and find it done. A build
+    that failed leaves no mark, so the next one tries again from an empty folder.
+    """
+    import fcntl
+
+    done = folder.with_name(folder.name + ".done")
+    with folder.with_name(folder.name + ".lock").open("w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        if not done.exists():
+            shutil.rmtree(folder, ignore_errors=True)
+            build(folder)
+            done.touch()
+    return folder
+
+
 def seed_derivations(cache: Path) -> Path:
     """``cache`` with the derivations this session already made (the generated code, never a
     compiled integrator), for a test of a machine without a compiler: such a machine derives

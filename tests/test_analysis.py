@@ -6,13 +6,8 @@ import numpy as np
 import pytest
 
 from brachistochrone.api import solve
-from brachistochrone.postprocess.case_analysis import (
-    CENTRODE_COLUMNS,
-    KELLEY_COLUMNS,
-    REACTION_COLUMNS,
-    GridSettings,
-    analyse,
-)
+from brachistochrone.core.catalog import CENTRODES, KELLEY, REACTIONS
+from brachistochrone.postprocess.case_analysis import GridSettings, analyse
 from brachistochrone.postprocess.extrema import locate_maximum
 from brachistochrone.postprocess.kinematics import fixed_centrode_velocity
 from brachistochrone.postprocess.sampling import refine
@@ -63,9 +58,9 @@ def case(request, compiled, params):
 
 def test_tables_share_one_grid_with_the_located_minimum(case):
     result, a, _ = case
-    assert tuple(a.reactions) == REACTION_COLUMNS
-    assert tuple(a.kelley) == KELLEY_COLUMNS
-    assert tuple(a.centrodes) == CENTRODE_COLUMNS
+    assert tuple(a.reactions) == REACTIONS.columns
+    assert tuple(a.kelley) == KELLEY.columns
+    assert tuple(a.centrodes) == CENTRODES.columns
     t = a.reactions["t"]
     assert t[0] == 0.0 and t[-1] == result.tf and np.all(np.diff(t) > 0)
     assert a.kelley["t"] is t and a.centrodes["t"] is t

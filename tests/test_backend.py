@@ -11,8 +11,8 @@ from types import SimpleNamespace
 
 import numpy as np
 import pytest
-from conftest import BACKEND_AGREEMENT_TOL
 from sandbox import SMALL_CONFIG, clone, seed_derivations, snakemake, write_config
+from shared_tolerances import BACKEND_AGREEMENT_TOL
 
 from brachistochrone import solve
 from brachistochrone.numeric import native

@@ -5,7 +5,6 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import sympy as sp
-from conftest import CURVATURE_REL_TOL
 
 from brachistochrone.api import solve
 from brachistochrone.postprocess.kinematics import (
@@ -18,6 +17,10 @@ from brachistochrone.postprocess.kinematics import (
     rim_points,
 )
 from brachistochrone.symbolic.model import build
+
+#: Euler-Savary check of the centrodes: curvatures from second finite differences on a grid
+#: of 20001 points (h ~ 3e-5 s) agree with -p3/|v_b| to ~1e-7 relative (h^2 truncation).
+CURVATURE_REL_TOL = 1e-5
 
 #: Exact-arithmetic identities evaluated in floating point: a few ulps of O(1) values.
 EXACT = 1e-12

@@ -7,6 +7,7 @@ import pytest
 
 from brachistochrone.audit import claims
 from brachistochrone.core import verdicts
+from brachistochrone.core.catalog import CLAIMS
 from brachistochrone.core.verdicts import FAILS, HOLDS, NOT_EVALUATED, VERDICTS
 
 
@@ -89,7 +90,7 @@ def test_check_all_rows_have_a_verdict():
     rows = claims.check_all(s, curves)
     assert len(rows) == 11
     assert all(r.verdict in VERDICTS for r in rows)
-    assert all(len(r.row()) == len(claims.CLAIM_COLUMNS) for r in rows)
+    assert all(len(r.row()) == len(CLAIMS.columns) for r in rows)
 
 
 def test_verdict_words_are_one_closed_set():

@@ -10,8 +10,8 @@ import sys
 
 import pytest
 import yaml
-from conftest import BACKEND_AGREEMENT_TOL
 from sandbox import ROOT, seed_derivations
+from shared_tolerances import BACKEND_AGREEMENT_TOL
 
 from brachistochrone import Params, __version__, solve
 from brachistochrone.__main__ import FIELDS

@@ -221,11 +221,13 @@ def assert_rejected(run, expected: str) -> None:
 # -- through the workflow --------------------------------------------------------------------
 
 
+@pytest.mark.workflow
 @pytest.mark.parametrize(("override", "expected"), THROUGH_WORKFLOW)
 def test_workflow_rejects_bad_override(rejections, override, expected):
     assert_rejected(rejections[override], expected)
 
 
+@pytest.mark.workflow
 @pytest.mark.parametrize(("dotted", "expected"), MISSING_THROUGH_WORKFLOW)
 def test_workflow_names_missing_key(rejections, dotted, expected):
     assert_rejected(rejections[dotted], expected)

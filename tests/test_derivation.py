@@ -5,14 +5,18 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import sympy as sp
-from conftest import FD_REL_TOL, INVARIANT_TOL
 from scipy.integrate import solve_ivp
+from shared_tolerances import FD_REL_TOL
 
 from brachistochrone.api import solve
 from brachistochrone.core.params import MODELS, Params
 from brachistochrone.symbolic.compile import compile_model
 from brachistochrone.symbolic.derivation import derive, poisson
 from brachistochrone.symbolic.model import build
+
+#: Invariants of the singular arc (H^a, {H^a, H0}, H) along an integrated extremal: the
+#: integration runs at rtol = 1e-12, so they may drift to ~1e-9 relative over a trajectory.
+INVARIANT_TOL = 1e-8
 
 #: A generic reduced state (not on any solution) for pointwise identities.
 Y_GENERIC = [0.1, -0.05, 0.4, 0.2, 0.6, 0.9, 1.3, 0.35, 0.02]

@@ -8,7 +8,6 @@ import math
 import casadi as ca
 import numpy as np
 import pytest
-from conftest import DIRECT_TF_TOL, DIRECT_VELOCITY_TOL
 
 from brachistochrone import Params, solve
 from brachistochrone.audit.collocation import (
@@ -19,6 +18,15 @@ from brachistochrone.audit.collocation import (
     refine,
 )
 from brachistochrone.audit.direct_method import disk_problem
+
+#: Direct method on the particle brachistochrone: its mesh refinement stops when t_f changes by
+#: at most direct.TF_TOL = 1e-7 s between levels; the remaining discretisation error is of that
+#: size, so 1e-6 s (ten times) is "matched to mesh accuracy".
+DIRECT_TF_TOL = 1e-6
+
+#: Final velocities of the direct method: the minimum time does not depend on them to first
+#: order (v(t_f) = 0, eq. 36), so the NLP fixes them only weakly; ~1e-3 measured at 1e-7 in t_f.
+DIRECT_VELOCITY_TOL = 5e-3
 
 G = 9.80665
 #: Cycloid of the test: radius [m], start and end parameter [rad] (descending all the way).

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import csv
 import math
 import subprocess
 from pathlib import Path
@@ -12,19 +11,8 @@ import numpy as np
 import pytest
 import sandbox
 
-from brachistochrone.core.artifacts import read_columns, read_json
-from brachistochrone.postprocess.case_analysis import (
-    CENTRODE_COLUMNS,
-    KELLEY_COLUMNS,
-    REACTION_COLUMNS,
-)
+from brachistochrone.core import catalog
 from brachistochrone.reporting import draw, plotting
-
-#: Columns of a per-case table of the realization by centrodes (issue 12), as the figure reads.
-REALIZATION_COLUMNS = (
-    "t", "sigma", "x_C", "y_C", "phi", "speed", "F_T", "F_N", "mu",
-    "x_A", "y_A", "x_B", "y_B", "F_T_extremal", "F_N_extremal",
-)  # fmt: skip
 
 FIGURES = ("fig2_controls", "fig3_reactions", "fig4_friction", "fig5_kelley", "fig6_centrodes")
 
@@ -63,6 +51,7 @@ def figure_run(small_run, tmp_path_factory):
     return repo
 
 
+@pytest.mark.workflow
 @pytest.mark.parametrize("name", FIGURES)
 def test_figure_rule_writes_pdf_and_png(figure_run, name):
     pdf, png = (figure_run / p for p in outputs(name))
@@ -71,19 +60,14 @@ def test_figure_rule_writes_pdf_and_png(figure_run, name):
     assert b"CreationDate" not in pdf.read_bytes()
 
 
+@pytest.mark.workflow
 def test_data_behind_the_figures(figure_run):
     for case in ("90", "150"):
         folder = figure_run / "results" / "cases" / f"E0={case}"
-        for table, columns in (
-            ("reactions.csv", REACTION_COLUMNS),
-            ("kelley.csv", KELLEY_COLUMNS),
-            ("centrodes.csv", CENTRODE_COLUMNS),
-        ):
-            lines = (folder / table).read_text().splitlines()
-            assert lines[0] == ",".join(columns)
-            assert len(lines) > 201  # the uniform grid plus its refinement
-    with (figure_run / "results" / "claims.csv").open() as fh:
-        rows = list(csv.DictReader(fh))
+        for entry in (catalog.REACTIONS, catalog.KELLEY, catalog.CENTRODES):
+            table = entry.read(folder / entry.pattern.rsplit("/", 1)[1])
+            assert len(table["t"]) > 201  # the uniform grid plus its refinement
+    rows = catalog.CLAIMS.read(figure_run / "results" / "claims.csv")
     verdicts = {r["claim"]: r["verdict"] for r in rows}
     assert verdicts["t_f falls as E0 rises"] == "holds"
     assert verdicts["Kelley's condition holds for every case (K positive definite)"] == "holds"
@@ -93,6 +77,7 @@ def test_data_behind_the_figures(figure_run):
     )
 
 
+@pytest.mark.workflow
 def test_a_figure_builds_alone(figure_run, name="fig3_reactions"):
     """Asking for one figure runs its rule only (its inputs are up to date)."""
     others = {n: (figure_run / outputs(n)[0]).stat().st_mtime_ns for n in FIGURES if n != name}
@@ -107,6 +92,7 @@ def test_a_figure_builds_alone(figure_run, name="fig3_reactions"):
     assert others == {n: (figure_run / outputs(n)[0]).stat().st_mtime_ns for n in others}
 
 
+@pytest.mark.workflow
 def test_same_data_same_bytes(figure_run, tmp_path):
     """Drawing a figure again from the same tables, in another process than the pipeline's
     job, gives its PDF and PNG bytes."""
@@ -115,19 +101,23 @@ def test_same_data_same_bytes(figure_run, tmp_path):
     tables = [cases / f"E0={c}" / "reactions.csv" for c in ("90", "150")]
     pdf, png = tmp_path / "again.pdf", tmp_path / "again.png"
     draw.fig4_friction(
-        [read_json(p) for p in summaries], [read_columns(p) for p in tables], pdf, png
+        [catalog.CASE_SUMMARY.read(p) for p in summaries],
+        [catalog.REACTIONS.read(p) for p in tables],
+        pdf,
+        png,
     )
     made = figure_run / "paper_figures"
     assert pdf.read_bytes() == (made / "fig4_friction.pdf").read_bytes()
     assert png.read_bytes() == (made / "fig4_friction.png").read_bytes()
 
 
+@pytest.mark.workflow
 def test_style_stays_local(figure_run, tmp_path):
     before = dict(matplotlib.rcParams)
     cases = figure_run / "results" / "cases"
     draw.fig5_kelley(
-        [read_json(cases / "E0=90" / "summary.json")],
-        [read_columns(cases / "E0=90" / "kelley.csv")],
+        [catalog.CASE_SUMMARY.read(cases / "E0=90" / "summary.json")],
+        [catalog.KELLEY.read(cases / "E0=90" / "kelley.csv")],
         tmp_path / "k.pdf",
         tmp_path / "k.png",
     )
@@ -160,7 +150,7 @@ def synthetic_realization(model: str, case: str, E0: float, tf: float, lead: flo
     bump = np.exp(-(((sigma - tf / 2) / (tf / 5)) ** 2))
     F_N_extremal = 100.0 + 600.0 * bump
     F_N = F_N_extremal * (1.0 + 5.0 * lead) - (5e3 * lead if case == "critical" else 0.0)
-    table = {name: np.zeros_like(t) for name in REALIZATION_COLUMNS}
+    table = {name: np.zeros_like(t) for name in catalog.ROLLED_MOTION.columns}
     table.update(t=t, sigma=sigma, F_N=F_N, F_N_extremal=F_N_extremal)
     detaches = bool(np.any(F_N <= 0.0))
     i = int(np.argmax(F_N <= 0.0))

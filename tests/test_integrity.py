@@ -105,6 +105,7 @@ def test_the_matrix_covers_every_kind_with_every_damage():
     assert len(cells()) == len(KINDS) * len(DAMAGES)
 
 
+@pytest.mark.workflow
 def test_damaged_artifacts_are_named_rebuilt_and_the_manifest_is_clean(small_run, repaired):
     repo, proc = repaired
     out = proc.stdout + proc.stderr
@@ -120,6 +121,7 @@ def test_damaged_artifacts_are_named_rebuilt_and_the_manifest_is_clean(small_run
     assert "Integrity check" not in again.stderr
 
 
+@pytest.mark.workflow
 def test_an_untouched_run_reports_nothing(small_run):
     """The finished run: no artifact reported, no job planned (the base of test_staleness)."""
     proc = snakemake(small_run, "-n", "--configfile", "test.yaml")
@@ -128,6 +130,7 @@ def test_an_untouched_run_reports_nothing(small_run):
     assert planned_jobs(proc.stdout + proc.stderr) == {}, proc.stdout[-2000:]
 
 
+@pytest.mark.workflow
 def test_a_dry_run_shows_the_repair_and_changes_nothing(small_run, tmp_path):
     repo = clone(small_run, tmp_path / "dry")
     trajectory = KINDS["trajectory"][0]
@@ -181,6 +184,7 @@ def apart(small_run, tmp_path_factory):
     return repo, before, plan, proc
 
 
+@pytest.mark.workflow
 def test_other_physics_runs_apart(apart):
     repo, before, plan, proc = apart
     assert plan.returncode == 0, (plan.stdout + plan.stderr)[-3000:]
@@ -203,12 +207,14 @@ def test_other_physics_runs_apart(apart):
     assert all(p.startswith(OTHER_RUN) for p in new), sorted(new)
 
 
+@pytest.mark.workflow
 def test_other_physics_leaves_every_byte_of_the_papers_run(apart):
     repo, before, _, _ = apart
     for top in ("results", "paper_figures"):
         assert tree_hashes(repo, top, f"{top}/runs/") == before[top]
 
 
+@pytest.mark.workflow
 def test_other_physics_without_a_run_name_stops_before_any_job(small_run, tmp_path):
     repo = clone(small_run, tmp_path / "unnamed")
     config = write_config(repo, SMALL_CONFIG + "params: {k: 0.2}\n", "unnamed.yaml")
@@ -241,6 +247,7 @@ def planned_inputs(output: str, rule: str) -> list[str]:
     return line[len("input:") :].strip().split(", ")
 
 
+@pytest.mark.workflow
 def test_energies_no_longer_configured_stay_out_of_the_manifest(small_run, tmp_path):
     """The manifest lists its job's inputs (pipeline/manifest.py), which are the artifacts of
     the configured run: with 90 J no longer configured, none of its files is among them,
@@ -257,6 +264,7 @@ def test_energies_no_longer_configured_stay_out_of_the_manifest(small_run, tmp_p
     assert (repo / "results" / "cases" / "E0=90" / "solution.json").is_file()  # kept, unlisted
 
 
+@pytest.mark.workflow
 def test_read_only_results_is_one_line(small_run, tmp_path):
     repo = clone(small_run, tmp_path / "readonly")
     results = repo / "results"

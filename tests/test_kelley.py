@@ -5,11 +5,20 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import sympy as sp
-from conftest import FD_REL_TOL, KELLEY_SINGULAR_TOL, KELLEY_SYMMETRY_TOL
+from shared_tolerances import FD_REL_TOL
 
 from brachistochrone.api import solve
 from brachistochrone.postprocess import kelley
 from brachistochrone.symbolic.model import build
+
+#: d^2 H^a/dt^2 at the singular control vanishes up to the cancellation of its terms, each of
+#: size ~|K| |u|: relative 1e-9 of that scale leaves room over the ~1e-12 seen.
+KELLEY_SINGULAR_TOL = 1e-9
+
+#: K of eq. (39) is symmetric by the Jacobi identity; the generated entries K12 and K21 are two
+#: different cse'd expressions, equal to round-off amplified by cancellation: measured <= 4e-10
+#: relative along the solved cases.
+KELLEY_SYMMETRY_TOL = 1e-8
 
 
 @pytest.fixture(scope="module")

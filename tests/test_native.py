@@ -4,13 +4,21 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from conftest import BACKEND_AGREEMENT_TOL, JACOBIAN_FD_TOL, NATIVE_SCIPY_TOL
 from scipy.integrate import solve_ivp
+from shared_tolerances import BACKEND_AGREEMENT_TOL
 
 from brachistochrone import Params, solve
 from brachistochrone.numeric import native
 from brachistochrone.solving.continuation import physical_guess
 from brachistochrone.solving.shooting import IntegrationFailure, ShootingMap
+
+#: Variational Jacobian against central differences with h = 1e-5 |z|: truncation ~h^2 |r'''|
+#: and integration noise ~1e-14 / h leave ~1e-8 relative; 1e-6 of the largest entry.
+JACOBIAN_FD_TOL = 1e-6
+
+#: Native (C) and scipy DOP853 take the same steps with the same tableau; their end states and
+#: dense outputs differ only by summation order: measured 2e-14, allowed 1e-12.
+NATIVE_SCIPY_TOL = 1e-12
 
 #: Unknowns near the extremal at E0 = 10 J (not exact: the map is probed, not solved).
 Z_NEAR = np.array([0.1422514, 1.0206967, 0.3081470, 0.8720995])

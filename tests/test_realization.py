@@ -313,6 +313,7 @@ def test_extremal_curves_are_eqs_42_43_with_their_derivatives(model):
     np.testing.assert_allclose(np.hypot(*b1), np.hypot(*r1), rtol=1e-12)  # no slip
 
 
+@pytest.mark.slow
 def test_consistent_model_is_realized_in_every_case(solved):
     """Issue 12: sigma(t) = t, arrival at t_f to 1e-8 s, pose to 1e-8, reaction = (u1, u2)."""
     for case in CASES:
@@ -336,6 +337,7 @@ def test_consistent_model_is_realized_in_every_case(solved):
     assert solved["consistent", "critical"][3].summary["detaches"] is False  # touches only
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("model", MODELS)
 def test_pose_rebuilt_from_the_curves_is_the_extremal(solved, model):
     for case in CASES:
@@ -346,6 +348,7 @@ def test_pose_rebuilt_from_the_curves_is_the_extremal(solved, model):
         assert s["max_speed_mismatch"] <= POSE_TOL, (model, case)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("model", MODELS)
 def test_energy_and_moment_balance_along_every_rolled_path(solved, model):
     for case in CASES:
@@ -354,6 +357,7 @@ def test_energy_and_moment_balance_along_every_rolled_path(solved, model):
         assert s["moment_residual"] <= MOMENT_TOL, (model, case)
 
 
+@pytest.mark.slow
 def test_printed_centrodes_never_beat_the_consistent_optimum(solved):
     """The rolled motion on the printed centrodes is an admissible motion of the real system
     (eq. 4, zero-power reaction, same E0, same end points), so it cannot be faster than the
@@ -367,6 +371,7 @@ def test_printed_centrodes_never_beat_the_consistent_optimum(solved):
         assert real.summary["t_rolled"] >= optimum.tf, (case, real.summary["t_rolled"])
 
 
+@pytest.mark.slow
 def test_printed_centrodes_do_not_realize_the_printed_motion(solved):
     """The finding: the real disk on the paper's own centrodes does not follow its extremal."""
     for case in CASES:
@@ -375,6 +380,7 @@ def test_printed_centrodes_do_not_realize_the_printed_motion(solved):
         assert s["max_time_law_deviation"] > 0.01, case
 
 
+@pytest.mark.slow
 def test_summary_row_has_the_issue_columns(solved):
     expected = (
         "model,case,E0,tf,t_rolled,rolled_minus_tf,max_position_error_m,max_angle_error_rad,"
@@ -391,6 +397,7 @@ def test_summary_row_has_the_issue_columns(solved):
     assert np.all(np.diff(real.table["t"]) > 0)
 
 
+@pytest.mark.slow
 def test_realization_is_deterministic(solved):
     params, compiled, result, real = solved["consistent", "critical"]
     again = rz.realize(result, compiled, params, "critical")
@@ -434,6 +441,7 @@ def test_realization_imports_neither_sympy_nor_matplotlib():
     assert not names & {"sympy", "matplotlib"}
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("case", ["10", "critical"])
 def test_printed_rolled_time_agrees_with_the_pose_form_of_the_equation(solved, case):
     """An independent integration of the same physics: the second-order form

@@ -12,91 +12,155 @@ from pathlib import Path
 
 import pytest
 
+from brachistochrone.core import catalog
+from brachistochrone.core.layouts import ArtifactError
 from brachistochrone.core.verdicts import FAILS, HOLDS, VERDICTS
 from brachistochrone.pipeline.deps import package_sources
-from brachistochrone.reporting import replication
-from brachistochrone.reporting.replication import (
-    INPUTS,
-    TEMPLATE,
-    MissingNumber,
-    collect_numbers,
-    render,
-    write_report,
-)
+from brachistochrone.reporting import formatting
+from brachistochrone.reporting.numbers import INPUTS, MissingNumber, collect
+from brachistochrone.reporting.rendering import TEMPLATE, render, write_report
 
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def _csv(path: Path, header: str, *rows: str) -> str:
-    path.write_text("\n".join([header, *rows]) + "\n")
+def _rows(entry, path: Path, *rows: dict) -> str:
+    """A table of ``entry``'s layout: the given cells, 0.0 in every other number column."""
+    full = [{c: row.get(c, 0.0) for c in entry.columns} for row in rows]
+    entry.write_rows(path, full)
     return str(path)
 
 
-DIRECT_HEADER = (
-    "model,case,tf_direct,tf_indirect,tf_diff,tf_rel_diff,levels,intervals,mesh_verdict,"
-    "verdict,outcome,spin_share_initial,energy_after_first_interval,control_work,"
-    "first_interval,tf_impulsive_limit"
-)
-DIRECT_SHORTER = (
-    "as_printed,10,0.7532,0.8721,-0.1189,-0.1363,7,54,fails,fails,direct shorter,0.99999,"
-    "39.9,29.9,1e-4,0.75310"
-)
-DIRECT_AGREES = (
-    "consistent,10,0.67002426,0.67002424,2.3e-08,3.4e-08,3,75,holds,holds,agrees,0.1,10.0,"
-    "0.0,0.01,nan"
-)
+def _direct(model, case, tf_direct, tf_indirect, tf_diff, rel, levels, intervals, verdict,
+            outcome, spin, energy, work, first, limit) -> dict:  # fmt: skip
+    return dict(
+        model=model, case=case, tf_direct=tf_direct, tf_indirect=tf_indirect, tf_diff=tf_diff,
+        tf_rel_diff=rel, levels=levels, intervals=intervals, mesh_verdict=verdict,
+        verdict=verdict, outcome=outcome, spin_share_initial=spin,
+        energy_after_first_interval=energy, control_work=work, first_interval=first,
+        tf_impulsive_limit=limit,
+    )  # fmt: skip
+
+
+DIRECT_SHORTER = _direct(
+    "as_printed", "10", 0.7532, 0.8721, -0.1189, -0.1363, 7, 54, "fails", "direct shorter",
+    0.99999, 39.9, 29.9, 1e-4, 0.75310,
+)  # fmt: skip
+DIRECT_AGREES = _direct(
+    "consistent", "10", 0.67002426, 0.67002424, 2.3e-08, 3.4e-08, 3, 75, "holds", "agrees",
+    0.1, 10.0, 0.0, 0.01, math.nan,
+)  # fmt: skip
 
 
 @pytest.fixture
 def inputs(tmp_path):
-    """A small, complete and consistent set of report inputs (not real results)."""
+    """A small, complete and consistent set of report inputs (not real results), each written
+    by its catalog entry."""
     params = {"R": 0.5, "k": 0.4}
-    (tmp_path / "c.json").write_text(json.dumps({"E0c": 203.5, "params": params}))
-    (tmp_path / "cv.json").write_text(json.dumps({"E0c": 250.25, "params": params}))
+    critical = dict(t_star=0.18, F_N_min=0.0, tf=0.35, p_final=[1.0, 1.0, 4.0], params=params)
+    catalog.CRITICAL.write(tmp_path / "c.json", {"E0c": 203.5, **critical})
+    catalog.CRITICAL.write(tmp_path / "cv.json", {"E0c": 250.25, **critical})
+    cell = ("case", "cell", "paper", "regenerated", "last_digit_units", "verdict")
     files = {
         "critical": str(tmp_path / "c.json"),
         "critical_variant": str(tmp_path / "cv.json"),
-        "table1_vs_paper": _csv(
+        "table1_vs_paper": _rows(
+            catalog.TABLE1_VS_PAPER,
             tmp_path / "t1.csv",
-            "case,cell,paper,regenerated,last_digit_units,verdict",
-            "10,tf,0.8721,0.87209951,-0.005,holds",
-            "critical,E0,203.322,203.3218828,-0.117,holds",
-            "critical,tf,0.349594,0.3495935853,-0.415,holds",
+            dict(zip(cell, ("10", "tf", "0.8721", 0.87209951, "-0.005", "holds"), strict=True)),
+            dict(
+                zip(
+                    cell, ("critical", "E0", "203.322", 203.3218828, "-0.117", "holds"), strict=True
+                )
+            ),  # fmt: skip
+            dict(
+                zip(
+                    cell,
+                    ("critical", "tf", "0.349594", 0.3495935853, "-0.415", "holds"),
+                    strict=True,
+                )
+            ),  # fmt: skip
         ),
-        "variants": _csv(
+        "variants": _rows(
+            catalog.VARIANTS,
             tmp_path / "v.csv",
-            "case,E0,tf_as_printed,tf_consistent,tf_rel_diff",
-            "10,10.0,0.8721,0.67,-0.2317",
+            dict(case="10", E0=10.0, tf_as_printed=0.8721, tf_consistent=0.67, tf_rel_diff=-0.2317),
         ),
-        "transversality": _csv(
+        "transversality": _rows(
+            catalog.TRANSVERSALITY,
             tmp_path / "tr.csv",
-            "model,case,E0,angle_deg,tf_rate_tangential,claim34_ratio_1,verdict",
-            "as_printed,10,10.0,9.2,0.026,0.25,fails",
-            "consistent,10,10.0,0.0,0.0,1.0,holds",
+            dict(
+                model="as_printed",
+                case="10",
+                E0=10.0,
+                angle_deg=9.2,
+                tf_rate_tangential=0.026,
+                claim34_ratio_1=0.25,
+                verdict="fails",
+            ),
+            dict(
+                model="consistent",
+                case="10",
+                E0=10.0,
+                angle_deg=0.0,
+                tf_rate_tangential=0.0,
+                claim34_ratio_1=1.0,
+                verdict="holds",
+            ),
+        ),  # fmt: skip
+        "direct": _rows(
+            catalog.DIRECT_COMPARISON, tmp_path / "d.csv", DIRECT_SHORTER, DIRECT_AGREES
         ),
-        "direct": _csv(tmp_path / "d.csv", DIRECT_HEADER, DIRECT_SHORTER, DIRECT_AGREES),
-        "claims": _csv(
+        "claims": _rows(
+            catalog.CLAIMS,
             tmp_path / "cl.csv",
-            "claim,paper,evidence,verdict,where",
-            "t_f falls as E0 rises,Table 1,all 7 rows,holds,",
-            "the friction coefficient |F_T|/F_N grows,Fig. 4,a pipe | here,fails,nowhere",
-        ),
-        "sweep": _csv(
+            dict(
+                claim="t_f falls as E0 rises",
+                paper="Table 1",
+                evidence="all 7 rows",
+                verdict="holds",
+                where="",
+            ),
+            dict(
+                claim="the friction coefficient |F_T|/F_N grows",
+                paper="Fig. 4",
+                evidence="a pipe | here",
+                verdict="fails",
+                where="nowhere",
+            ),
+        ),  # fmt: skip
+        "sweep": _rows(
+            catalog.SWEEP,
             tmp_path / "s.csv",
-            "E0,tf,p1f,p2f,p3f,min_F_N,max_friction",
-            "1.0,0.95,0.08,0.80,0.18,4.6,5.0",
-            "100.0,0.54,0.9,1.86,2.0,350.0,1.0",
-            "203.3,0.35,1.87,1.57,4.19,0.0,inf",
-        ),
-        "realization": _csv(
+            dict(E0=1.0, tf=0.95, p1f=0.08, p2f=0.80, p3f=0.18, min_F_N=4.6, max_friction=5.0),
+            dict(E0=100.0, tf=0.54, p1f=0.9, p2f=1.86, p3f=2.0, min_F_N=350.0, max_friction=1.0),
+            dict(
+                E0=203.3, tf=0.35, p1f=1.87, p2f=1.57, p3f=4.19, min_F_N=0.0, max_friction=math.inf
+            ),
+        ),  # fmt: skip
+        "realization": _rows(
+            catalog.REALIZATION,
             tmp_path / "r.csv",
-            "model,case,E0,tf,t_rolled,rolled_minus_tf,max_position_error_m,max_angle_error_rad,"
-            "min_F_N_rolled,detaches",
-            "as_printed,10,10.0,0.87,0.70,-0.17,1e-15,2e-16,15.4,False",
-            "as_printed,201,201.0,0.35,0.32,-0.03,1e-15,3e-16,-33.1,True",
-            "consistent,10,10.0,0.67,0.67,-7.8e-13,8e-16,2e-16,56.5,False",
-            "consistent,201,201.0,0.32,0.32,9.1e-14,2e-16,2e-16,-770.6,True",
-        ),
+            *(
+                dict(
+                    model=m,
+                    case=c,
+                    E0=e,
+                    tf=tf,
+                    t_rolled=tr,
+                    rolled_minus_tf=d,
+                    max_position_error_m=pe,
+                    max_angle_error_rad=ae,
+                    min_F_N_rolled=f,
+                    detaches=det,
+                )
+                for m, c, e, tf, tr, d, pe, ae, f, det in (
+                    ("as_printed", "10", 10.0, 0.87, 0.70, -0.17, 1e-15, 2e-16, 15.4, False),
+                    ("as_printed", "201", 201.0, 0.35, 0.32, -0.03, 1e-15, 3e-16, -33.1, True),
+                    ("consistent", "10", 10.0, 0.67, 0.67, -7.8e-13, 8e-16, 2e-16, 56.5, False),
+                    ("consistent", "201", 201.0, 0.32, 0.32, 9.1e-14, 2e-16, 2e-16, -770.6, True),
+                )
+            ),
+        ),  # fmt: skip
     }
     assert set(files) == set(INPUTS)
     figure = tmp_path / "fig.png"
@@ -154,7 +218,7 @@ def test_table_cells_escape_pipes(inputs, tmp_path):
 def test_numbers_file_holds_what_the_report_states(inputs, tmp_path):
     text, numbers = _write(inputs, tmp_path)
     files, figures, captions = inputs
-    assert numbers == json.loads(json.dumps(collect_numbers(files, figures, captions)))
+    assert numbers == json.loads(json.dumps(collect(files, figures, captions)))
     assert numbers["table1"]["verdicts"] == {HOLDS: 3, FAILS: 0, "not evaluated": 0}
     assert numbers["direct"]["models"][0]["shorter_by_rel"] == {"min": 0.1363, "max": 0.1363}
     assert numbers["units"]["E0_difference"] == pytest.approx(203.322 - 203.5)
@@ -187,7 +251,7 @@ def test_template_renders_every_section(inputs, tmp_path):
 def test_direct_section_without_a_shorter_case(inputs, tmp_path):
     """Only agreeing direct solves: no impulsive-limit table, every section still there."""
     files, _, _ = inputs
-    _csv(Path(files["direct"]), DIRECT_HEADER, DIRECT_AGREES)
+    _rows(catalog.DIRECT_COMPARISON, Path(files["direct"]), DIRECT_AGREES)
     text, numbers = _write(inputs, tmp_path)
     assert numbers["direct"]["shorter"] == [] and numbers["direct"]["max_tf_above_limit"] is None
     assert "impulsive limit" not in text
@@ -231,7 +295,7 @@ def test_no_sentence_with_an_empty_value(inputs, tmp_path):
 def test_template_refuses_an_empty_or_raw_value(inputs, edit, match):
     """Rendering fails, naming the value, rather than write an empty or unformatted one."""
     files, figures, captions = inputs
-    numbers = collect_numbers(files, figures, captions)
+    numbers = collect(files, figures, captions)
     edit(numbers)
     with pytest.raises(Exception, match=match):
         render(numbers)
@@ -249,58 +313,56 @@ def test_template_refuses_an_empty_or_raw_value(inputs, edit, match):
     ],
 )
 def test_filters(name, args, text):
-    assert replication.FILTERS[name](*args) == text
+    assert formatting.FILTERS[name](*args) == text
 
 
 @pytest.mark.parametrize("value", [None, math.nan, math.inf, True, "1.0"])
 def test_number_filters_refuse_what_is_not_a_finite_number(value):
     with pytest.raises(ValueError, match="report template"):
-        replication.fixed(value, 3)
+        formatting.fixed(value, 3)
 
 
 def _bad_verdict(path):
     Path(path).write_text(Path(path).read_text().replace(",holds", ",PASSED", 1))
 
 
+def _replace(old: str, new: str):
+    def edit(path):
+        Path(path).write_text(Path(path).read_text().replace(old, new, 1))
+
+    return edit
+
+
 @pytest.mark.parametrize(
     ("key", "edit", "match"),
     [
-        ("critical", lambda p: Path(p).unlink(), "c.json: file missing"),
+        ("critical", lambda p: Path(p).unlink(), "c.json: cannot be read"),
         (
             "variants",
             lambda p: Path(p).write_text("case,E0,tf_as_printed,tf_consistent\n10,10,0.8,0.6\n"),
-            "v.csv: column 'tf_rel_diff'",
+            "v.csv: has the columns case, E0, tf_as_printed, tf_consistent; expected",
         ),
+        # a shorter case without its impulsive limit: a number the report cannot give
+        ("direct", _replace(",0.7531,", ",nan,"), "d.csv: as_printed 10: no impulsive limit"),
+        ("direct", _replace(",7,", ",,"), "d.csv: line 2: levels is empty"),
         (
-            "direct",
-            lambda p: Path(p).write_text(Path(p).read_text().replace(",0.75310", ",")),
-            "d.csv: column 'tf_impulsive_limit'",
-        ),
-        (
-            "direct",
-            lambda p: Path(p).write_text(Path(p).read_text().replace(",7,", ",,")),
-            "d.csv: column 'levels'",
-        ),
-        ("sweep", lambda p: Path(p).write_text("E0,tf\n"), "s.csv: no rows"),
-        (
-            "critical",
-            lambda p: Path(p).write_text(json.dumps({"params": {"R": 0.5, "k": 0.4}})),
-            "c.json: key 'E0c'",
-        ),
-        ("table1_vs_paper", _bad_verdict, "t1.csv: column 'verdict': 'PASSED' is not a verdict"),
-        ("claims", _bad_verdict, "cl.csv: column 'verdict'"),
-        (
-            "transversality",
-            lambda p: Path(p).write_text(Path(p).read_text().replace("verdict", "holds")),
-            "tr.csv: column 'verdict' missing",
-        ),
+            "sweep",
+            lambda p: Path(p).write_text(",".join(catalog.SWEEP.columns) + "\n"),
+            "s.csv: has no data rows",
+        ),  # fmt: skip
+        ("critical", lambda p: Path(p).write_text('{"params": {"R": 0.5}}'), "c.json: has no key"),
+        ("table1_vs_paper", _bad_verdict, "t1.csv: line 2: verdict: 'PASSED' is not a verdict"),
+        ("claims", _bad_verdict, "cl.csv: line 2: verdict"),
+        ("transversality", _replace("verdict", "holds"), "tr.csv: has the columns"),
     ],
 )
 def test_report_fails_on_missing_number(inputs, tmp_path, key, edit, match):
+    """A damaged input (ArtifactError) or a number it cannot give (MissingNumber, a kind of
+    it): the report fails naming the file and the problem, and writes nothing."""
     files, figures, captions = inputs
     edit(files[key])
     out, numbers = tmp_path / "REPLICATION.md", tmp_path / "numbers.json"
-    with pytest.raises(MissingNumber, match=match):
+    with pytest.raises(ArtifactError, match=match):
         write_report(files, figures, captions, out, numbers)
     assert not out.exists() and not numbers.exists()
 
@@ -309,10 +371,10 @@ def test_report_fails_on_a_missing_figure_or_caption(inputs, tmp_path):
     files, figures, captions = inputs
     Path(captions[0]).unlink()
     with pytest.raises(MissingNumber, match="fig.rst: caption file missing"):
-        collect_numbers(files, figures, captions)
+        collect(files, figures, captions)
     Path(figures[0]).unlink()
     with pytest.raises(MissingNumber, match="fig.png: figure missing"):
-        collect_numbers(files, figures, captions)
+        collect(files, figures, captions)
 
 
 def test_the_template_is_a_source_of_the_report_rule():
@@ -327,7 +389,7 @@ def test_the_template_is_a_source_of_the_report_rule():
 def test_report_rule_fails_on_missing_number(inputs, tmp_path):
     """The workflow's own script, run by Snakemake, fails the job and leaves no report."""
     files, figures, captions = inputs
-    Path(files["direct"]).write_text(Path(files["direct"]).read_text().replace("0.7532", ""))
+    _replace(",0.7532,", ",,")(files["direct"])
     lines = [f"        {k}={v!r}," for k, v in files.items()]
     script = ROOT / "workflow" / "scripts" / "replication_report.py"
     (tmp_path / "Snakefile").write_text(
@@ -346,7 +408,7 @@ def test_report_rule_fails_on_missing_number(inputs, tmp_path):
         env={**os.environ, "PYTHONPATH": str(ROOT / "src")},
     )
     assert proc.returncode != 0
-    assert "MissingNumber" in proc.stderr and "tf_direct" in proc.stderr
+    assert "ArtifactError" in proc.stderr and "tf_direct is empty" in proc.stderr
     assert "tf_direct" in (tmp_path / "report.log").read_text()
     assert not (tmp_path / "REPLICATION.md").exists()
     assert not (tmp_path / "numbers.json").exists()

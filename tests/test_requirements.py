@@ -8,6 +8,8 @@ import tomllib
 
 from sandbox import ROOT
 
+from brachistochrone import __version__
+
 REQUIREMENTS = ROOT / "requirements"
 #: Installed only by `make test` (dev.txt), never by `make replicate` (runtime.txt).
 DEV_ONLY = {"ruff", "black", "snakefmt", "pytest"}
@@ -83,3 +85,9 @@ def test_pyproject_names_only_what_the_files_pin():
             assert canonical(name) in own_pins(group) or canonical(name) in pins("runtime"), name
         if group != "runtime":
             assert {canonical(n) for n in names} == set(own_pins(group)), group
+
+
+def test_package_version_is_stated_once():
+    """pyproject.toml and brachistochrone.__version__ must not drift apart."""
+    project = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
+    assert project["version"] == __version__

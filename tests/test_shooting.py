@@ -8,7 +8,6 @@ import math
 
 import numpy as np
 import pytest
-from conftest import REINTEGRATION_TOL
 from scipy.integrate import solve_ivp
 
 from brachistochrone import Params, SolveError, api, solve
@@ -16,6 +15,10 @@ from brachistochrone.core import tolerances as tol
 from brachistochrone.solving.continuation import anchor, continue_to
 from brachistochrone.solving.extremal import TF_HALVING_TOL, tolerance_halving
 from brachistochrone.solving.shooting import IntegrationFailure, ShootingMap
+
+#: An independent re-integration (LSODA, another method) of a converged extremal must hit the
+#: initial conditions to this: both integrators are run at 1e-12, their difference is ~1e-10.
+REINTEGRATION_TOL = 1e-8
 
 
 @pytest.fixture(scope="module")

@@ -3,27 +3,24 @@
 The real run needs a SLURM cluster that accepts jobs from this machine; ``.ci/slurm.sh``
 starts a single-node one (controller and daemon on localhost). Without one it is skipped. It
 spends most of its minute waiting on the plugin's polling of the cluster (the interval grows by
-10 s while no job finishes), not on the CPU: it is started in the background at the start of
-the session (``tests/conftest.py``, :func:`start_study`), and its test waits for it.
+10 s while no job finishes), not on the CPU, so the other pytest-xdist worker keeps running
+tests meanwhile.
 """
 
 from __future__ import annotations
 
 import csv
-import fcntl
 import importlib.util
 import os
 import re
-import shlex
 import shutil
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 import pytest
 import yaml
-from sandbox import ROOT, SLURM_EXTRA, SNAKEMAKE, copy_repo, shared_temp
+from sandbox import ROOT, SLURM_EXTRA, SNAKEMAKE, copy_repo
 
 from brachistochrone import Params, solve
 
@@ -92,56 +89,20 @@ def run(repo: Path, *args: str, timeout: float = 900) -> subprocess.CompletedPro
     )
 
 
-# -- the real study, in the background from the start of the session ------------------------
+# -- the real study ------------------------------------------------------------------------
 
 #: Longest wait for the study [s]: a loaded machine takes about two minutes.
 STUDY_TIMEOUT = 900
 
 
-def study_folder(tmp_path_factory) -> Path:
-    """Where the study runs: in the folder the pytest-xdist workers share (the test that
-    waits for it may run on another worker than the one that started it)."""
-    return shared_temp(tmp_path_factory) / "slurm_study"
-
-
-def start_study(folder: Path) -> bool:
-    """Start the small study on SLURM in ``folder`` in the background, unless it was started
-    there (under a file lock: one start for all workers) or cannot run here; whether it runs.
-
-    A copy of the repository in ``folder/repo``; snakemake in its own session, its output in
-    ``folder/stdout`` and ``folder/stderr``, its exit status in ``folder/rc`` once it ends.
-    """
-    folder.parent.mkdir(parents=True, exist_ok=True)
-    with (folder.parent / "slurm_study.lock").open("w") as lock:
-        fcntl.flock(lock, fcntl.LOCK_EX)
-        if folder.exists():
-            return True
-        if plugin_missing() or slurm_missing():
-            return False
-        repo = copy_repo(folder / "repo")
-        config = repo / "config" / "small_study.yaml"
-        config.write_text(yaml.safe_dump(SMALL_STUDY))
-        args = ["study", "--configfile", str(config), "--workflow-profile", PROFILE]
-        out, err, rc = (shlex.quote(str(folder / name)) for name in ("stdout", "stderr", "rc"))
-        command = (
-            f"{shlex.join([str(SNAKEMAKE), *args, *TEST_CLUSTER])} > {out} 2> {err}; "
-            f"echo $? > {rc}.part && mv {rc}.part {rc}"
-        )
-        subprocess.Popen(["sh", "-c", command], cwd=repo, env=env_of(repo), start_new_session=True)
-    return True
-
-
-def finished_study(folder: Path, timeout: float = STUDY_TIMEOUT) -> tuple[Path, int, str, str]:
-    """The study of ``folder`` once it has ended (started now if it was not): (repo, exit
-    status, stdout, stderr)."""
-    assert start_study(folder), "the study cannot run here"
-    deadline = time.monotonic() + timeout
-    while not (folder / "rc").exists():
-        assert time.monotonic() < deadline, f"the SLURM study did not end within {timeout} s"
-        time.sleep(0.5)
-    read = (folder / name for name in ("rc", "stdout", "stderr"))
-    rc, stdout, stderr = (path.read_text() for path in read)
-    return folder / "repo", int(rc), stdout, stderr
+@pytest.fixture(scope="module")
+def study(tmp_path_factory):
+    """The small study run on SLURM in a copy of the repository: (repo, the process)."""
+    repo = copy_repo(tmp_path_factory.mktemp("slurm_study"))
+    config = repo / "config" / "small_study.yaml"
+    config.write_text(yaml.safe_dump(SMALL_STUDY))
+    args = ["study", "--configfile", str(config), "--workflow-profile", PROFILE, *TEST_CLUSTER]
+    return repo, run(repo, *args, timeout=STUDY_TIMEOUT)
 
 
 @needs_plugin
@@ -169,9 +130,9 @@ def test_default_target_excludes_the_study(tmp_path):
 
 @needs_plugin
 @pytest.mark.skipif(bool(slurm_missing()), reason=slurm_missing() or "SLURM available")
-def test_small_study_runs_on_slurm(tmp_path_factory):
-    repo, rc, stdout, stderr = finished_study(study_folder(tmp_path_factory))
-    assert rc == 0, stdout[-3000:] + stderr[-3000:]
+def test_small_study_runs_on_slurm(study):
+    repo, proc = study
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
     # Every solve went through sbatch: the plugin keeps one SLURM log per job.
     logs = list((repo / ".snakemake" / "slurm_logs" / "rule_study_solve").rglob("*.log"))
     assert len(logs) == 4, logs

@@ -172,13 +172,14 @@ def dag_rules(small_run) -> set[str]:
     ("module", "must", "must_not"),
     [
         ("audit/table1.py", {"table1", "compare_table1"}, {"derive", "solve"}),
-        ("reporting/provenance.py", {"provenance"}, {"derive", "solve", "table1"}),
+        ("audit/variants.py", {"variants"}, {"derive", "solve", "table1"}),
         ("symbolic/document.py", {"derive"}, set()),
         ("postprocess/kinematics.py", {"solve"}, {"derive"}),
         ("pipeline/figures.py", {"fig2_controls", "fig6_centrodes"}, {"solve", "analysis"}),
         ("numeric/dop853.c", {"derive", "solve", "analysis"}, set()),
     ],
 )
+@pytest.mark.workflow
 def test_edited_module_reruns_exactly_its_dependants(finished, dag_rules, module, must, must_not):
     """Planned: every rule importing the module, what is downstream of them; nothing else."""
     edit(finished, module)
@@ -192,6 +193,7 @@ def test_edited_module_reruns_exactly_its_dependants(finished, dag_rules, module
     assert not (must_not & set(jobs))
 
 
+@pytest.mark.workflow
 def test_module_only_the_workflow_imports_reruns_no_computation(finished):
     """deps.py runs at parse time only (it computes the inputs); no job's output uses it."""
     edit(finished, "pipeline/deps.py")
@@ -200,6 +202,7 @@ def test_module_only_the_workflow_imports_reruns_no_computation(finished):
     assert_rest_is_downstream(jobs, set())
 
 
+@pytest.mark.workflow
 def test_changed_solver_parameter_reruns_the_solves(finished):
     jobs, out = plan(
         finished, SMALL_CONFIG.replace("trajectory_points: 201", "trajectory_points: 101")
@@ -210,6 +213,7 @@ def test_changed_solver_parameter_reruns_the_solves(finished):
     assert_rest_is_downstream(jobs, direct)
 
 
+@pytest.mark.workflow
 def test_changed_unused_parameter_reruns_only_the_provenance(finished):
     """The study grid reaches no job of the default run but the record's hash."""
     jobs, out = plan(finished, SMALL_CONFIG + "study: {energies: [60, 150], k: [0.2, 0.3]}\n")

@@ -7,6 +7,7 @@ from pathlib import Path
 import pytest
 
 from brachistochrone.audit import table1 as table
+from brachistochrone.core.catalog import PAPER_TABLE1, TABLE1_VS_PAPER
 from brachistochrone.core.verdicts import FAILS, HOLDS
 
 PAPER = Path(__file__).resolve().parents[1] / "config" / "paper" / "table1.csv"
@@ -20,9 +21,9 @@ def test_last_digit_unit(printed, unit):
 
 
 def test_paper_table_is_complete():
-    rows = table.read_paper_table(PAPER)
+    rows = PAPER_TABLE1.read(PAPER)
     assert [r["case"] for r in rows] == ["10", "30", "60", "90", "150", "201", "critical"]
-    assert all(set(table.COLUMNS) <= set(r) for r in rows)
+    assert all(set(table.TABLE1_COLUMNS) <= set(r) for r in rows)
 
 
 def _row(case, **cells):
@@ -31,7 +32,7 @@ def _row(case, **cells):
 
 
 def test_compare_passes_within_one_unit_and_fails_beyond():
-    paper = table.read_paper_table(PAPER)
+    paper = PAPER_TABLE1.read(PAPER)
     near = table.compare([_row("10", tf=0.8721 + 0.9e-4)], paper)
     far = table.compare([_row("10", tf=0.8721 + 1.1e-4)], paper)
     assert [c.column for c in near] == ["tf", "p1f", "p2f", "p3f"]  # E0 is an input there
@@ -40,7 +41,7 @@ def test_compare_passes_within_one_unit_and_fails_beyond():
 
 
 def test_compare_skips_cases_the_paper_does_not_list_and_checks_critical_energy():
-    paper = table.read_paper_table(PAPER)
+    paper = PAPER_TABLE1.read(PAPER)
     assert table.compare([_row("12.5")], paper) == []
     crit = table.compare([_row("critical", E0=203.3219)], paper)
     assert crit[0].column == "E0" and crit[0].units == pytest.approx(-0.1, abs=1e-9)
@@ -54,13 +55,13 @@ def test_formats_have_one_line_per_row():
 
 def test_cell_verdicts_are_holds_or_fails():
     """table1_vs_paper.csv and the job log state verdicts in the words of core.verdicts."""
-    paper = table.read_paper_table(PAPER)
+    paper = PAPER_TABLE1.read(PAPER)
     near = table.compare([_row("10", tf=0.8721 + 0.9e-4)], paper)
     far = table.compare([_row("10", tf=0.8721 + 1.1e-4)], paper)
     assert [c.row()[-1] for c in near] == [HOLDS] * 4
     assert far[0].row()[-1] == FAILS
-    assert len(far[0].row()) == len(table.COMPARISON_COLUMNS)
-    assert table.COMPARISON_COLUMNS[-1] == "verdict"
+    assert len(far[0].row()) == len(TABLE1_VS_PAPER.columns)
+    assert TABLE1_VS_PAPER.columns[-1] == "verdict"
     lines = table.verdict_lines(near + far).splitlines()
     assert lines[0].startswith("E0=10: fails  tf=")  # one cell of the case fails
     assert lines[-1] == "Table 1 cells: 7 holds, 1 fails"

@@ -4,13 +4,16 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from conftest import TRANSVERSALITY_TOL
 
 from brachistochrone import Params, solve
 from brachistochrone.audit.transversality import PARALLEL_TOL, check_initial
 from brachistochrone.solving.impulsive import impulsive_infimum
 from brachistochrone.symbolic.compile import compile_model
 from brachistochrone.symbolic.export import invariant_weight, invariant_weight_value
+
+#: Ratios of costate components at t0 that the singular surface fixes exactly (R^2 or 1):
+#: the costates come from an integration at rtol = 1e-12, so ~1e-10 relative; 1e-8 allowed.
+TRANSVERSALITY_TOL = 1e-8
 
 
 @pytest.mark.parametrize("E0", [20.0, 120.0])

@@ -2,14 +2,13 @@
 
 from __future__ import annotations
 
-import json
 import re
 
 import pytest
 import sympy as sp
 
 from brachistochrone import Params, solve
-from brachistochrone.audit.variants import COLUMNS
+from brachistochrone.core.catalog import SOLUTION, VARIANTS
 from brachistochrone.pipeline.crosschecks import variants as variants_task
 from brachistochrone.symbolic.compile import compile_model
 from brachistochrone.symbolic.derivation import derive
@@ -50,9 +49,11 @@ def test_consistent_shooting_and_terminal_condition(consistent):
 
 def _record(tmp_path, name, model, case, E0, tf, p):
     path = tmp_path / name
-    path.write_text(
-        json.dumps({"case": case, "E0": E0, "tf": tf, "p_final": p, "params": {"model": model}})
-    )
+    record = {"case": case, "E0": E0, "tf": tf, "p_final": p, "params": {"model": model}}
+    record.update(success=True, status=0, message="converged", residuals=[0.0] * 4)
+    record.update(residual_norm=0.0, nit=1, nfev=1, F_N_min=1.0, t_F_N_min=0.0)
+    record.update(above_critical=False, warnings=[])
+    SOLUTION.write(path, record)
     return path
 
 
@@ -63,7 +64,7 @@ def test_variants_table(tmp_path):
     variants_task(solutions=[a], variant_solutions=[b], variants=out)
     header, row = out.read_text().splitlines()
     values = dict(zip(header.split(","), row.split(","), strict=True))
-    assert tuple(header.split(",")) == COLUMNS
+    assert tuple(header.split(",")) == VARIANTS.columns
     assert float(values["tf_rel_diff"]) == pytest.approx(-0.25)
     assert float(values["p1f_rel_diff"]) == pytest.approx(0.5)
     assert float(values["p3f_consistent"]) == 5.0

@@ -1,26 +1,18 @@
 # Per-case post-processing (tables behind Figures 2-6, Kelley verdict) and the paper's claims.
 
 
-# The per-case outputs of rule analysis, for every configured case in config order.
-SUMMARIES, REACTION_TABLES, KELLEY_TABLES = (
-    [f"{RESULTS}/cases/E0={case}/{name}" for case in CASES]
-    for name in ("summary.json", "reactions.csv", "kelley.csv")
-)
-CLAIMS = f"{RESULTS}/claims.csv"
-
-
 rule analysis:
     input:
         package=package_sources("analysis.py"),
-        code="{tree}/derivation/reduced.py",
-        solution="{tree}/cases/E0={case}/solution.json",
+        code=path(catalog.DERIVED_CODE),
+        solution=path(catalog.SOLUTION),
     output:
-        reactions="{tree}/cases/E0={case}/reactions.csv",
-        kelley="{tree}/cases/E0={case}/kelley.csv",
-        centrodes="{tree}/cases/E0={case}/centrodes.csv",
-        summary="{tree}/cases/E0={case}/summary.json",
+        reactions=path(catalog.REACTIONS),
+        kelley=path(catalog.KELLEY),
+        centrodes=path(catalog.CENTRODES),
+        summary=path(catalog.CASE_SUMMARY),
     log:
-        "{tree}/logs/analysis_E0={case}.log",
+        log("analysis_E0={case}", "{tree}"),
     conda:
         "../envs/replication.yaml"
     params:
@@ -33,13 +25,15 @@ rule analysis:
 rule claims:
     input:
         package=package_sources("claims.py"),
-        summaries=SUMMARIES,
-        reactions=REACTION_TABLES,
-        realizations=REALIZATION_SUMMARIES,
+        summaries=paths(catalog.CASE_SUMMARY, tree=[RESULTS], case=CASES),
+        reactions=paths(catalog.REACTIONS, tree=[RESULTS], case=CASES),
+        realizations=paths(catalog.ROLLED_SUMMARY, tree=TREES, case=CASES),
     output:
-        claims=report(CLAIMS, caption="../report/claims.rst", category="Audit"),
+        claims=report(
+            path(catalog.CLAIMS), caption="../report/claims.rst", category="Audit"
+        ),
     log:
-        f"{RESULTS}/logs/claims.log",
+        log("claims"),
     conda:
         "../envs/replication.yaml"
     script:

@@ -12,7 +12,8 @@ from pathlib import Path
 import yaml
 
 from brachistochrone.core import integrity
-from brachistochrone.core.cases import cases
+from brachistochrone.core import catalog
+from brachistochrone.core.cases import case_key, cases
 from brachistochrone.core.defaults import DEFAULTS
 from brachistochrone.core.params import MODELS
 from brachistochrone.pipeline.deps import package_sources as _closure
@@ -66,14 +67,15 @@ if RUN == "paper" and DEPARTURES:
         )
 RESULTS = "results" if RUN == "paper" else f"results/runs/{RUN}"
 FIGURES = "paper_figures" if RUN == "paper" else f"paper_figures/runs/{RUN}"
-CASES = cases(config)
-TABLE1 = [f"{FIGURES}/table1.{ext}" for ext in ("csv", "md", "tex")]
-# The diff against the printed Table 1 is meaningful for the paper's physics only.
-COMPARE = not DEPARTURES
 for folder in (RESULTS, FIGURES):
     if Path(folder).exists() and not os.access(folder, os.W_OK | os.X_OK):
         sys.exit(f"{folder}/ is not writable: the run cannot write its results there.")
 PHYSICS = dict(physical=config["params"], boundary=config["boundary"])
+CASES = cases(config)
+# The cases of Figure 6. One that is not among `energies` is solved for the figure alone
+# (rules solve and analysis take any case key), so a configuration for Table 1 with other
+# energies stays valid.
+CENTRODE_CASES = [case_key(e) for e in config["figures"]["centrode_energies"]]
 
 # The results of each model live in a tree of their own: the configured model's in RESULTS,
 # the other one's (solved at the same energies, for the audit) in RESULTS/variants/<model>.
@@ -82,8 +84,34 @@ PHYSICS = dict(physical=config["params"], boundary=config["boundary"])
 OTHER_MODEL = [m for m in MODELS if m != MODEL][0]
 VARIANT = f"{RESULTS}/variants/{OTHER_MODEL}"
 TREES = {RESULTS: MODEL, VARIANT: OTHER_MODEL}
-CODE = f"{RESULTS}/derivation/reduced.py"
-VARIANT_CODE = f"{VARIANT}/derivation/reduced.py"
+
+# What the run makes (brachistochrone.core.catalog): every path of every rule is an entry of
+# the catalog expanded for this run; the default target and the manifest are the catalog's
+# list of the run's artifacts. The diff against the printed Table 1 is meaningful for the
+# paper's physics only.
+PLAN = catalog.RunPlan(
+    results=RESULTS,
+    figures=FIGURES,
+    trees=TREES,
+    cases=tuple(CASES),
+    analysed=tuple(dict.fromkeys(CASES + CENTRODE_CASES)),
+    compare=not DEPARTURES,
+    study_k=tuple(case_key(k) for k in config["study"]["k"]),
+    study_cases=tuple(case_key(e) for e in config["study"]["energies"]),
+    direct_models=tuple(sorted({MODEL, OTHER_MODEL})),
+)
+path, paths = PLAN.path, PLAN.paths
+
+
+def log(name, where=RESULTS):
+    """The log of a job: ``<where>/logs/<name>.log`` (``where``: the run's results, or a model
+    tree ``{tree}``; ``name``: the rule's, with the job's wildcards)."""
+    return f"{where}/logs/{name}.log"
+
+
+def final_output(scopes=catalog.DEFAULT_SCOPES):
+    """Every artifact of the run in ``scopes`` (the default target's), from the catalog."""
+    return catalog.artifacts(PLAN, scopes)
 
 
 wildcard_constraints:
@@ -96,13 +124,7 @@ def model_of(wildcards):
     return TREES[wildcards.tree]
 
 
-# Intermediate artifacts (outputs that are neither targets of rule all nor listed by
-# manifest_artifacts below) that results/MANIFEST.sha256 must cover: a rules file writing
-# such files adds them, e.g. INTERMEDIATE += [f"{RESULTS}/cases/E0={c}/x.csv" for c in CASES].
-# tests/test_determinism.py fails on any artifact the manifest misses.
-INTERMEDIATE = []
-MANIFEST = f"{RESULTS}/MANIFEST.sha256"
-PROVENANCE = f"{RESULTS}/provenance.json"
+MANIFEST = path(catalog.MANIFEST)
 
 # Integrity: every job recorded what it wrote (brachistochrone.core.integrity). An artifact
 # that is missing or differs from its record is named here and made again in this run, with
@@ -149,27 +171,14 @@ def package_sources(script):
 
 
 def manifest_artifacts(wildcards):
-    """What MANIFEST.sha256 lists: the targets of rule all, the per-case results and the
-    derivation they are made of, INTERMEDIATE, and the provenance record; not the logs.
-    """
-    made_of = [
-        f"{RESULTS}/derivation/{name}" for name in ("reduced.py", "derivation.md")
-    ]
-    for case in CASES:
-        made_of += [solution(case), f"{RESULTS}/cases/E0={case}/trajectory.csv"]
-    if "critical" in CASES:
-        made_of.append(f"{RESULTS}/critical_energy.json")
-    targets = [str(f) for f in rules.all.input if str(f) != MANIFEST]
-    return sorted(set(targets + made_of + INTERMEDIATE + [PROVENANCE]))
-
-
-def solution(case, tree=RESULTS):
-    return f"{tree}/cases/E0={case}/solution.json"
+    """What MANIFEST.sha256 lists: every artifact of the default target but itself (the
+    catalog's list of the run, provenance included; not the logs)."""
+    return [p for p in final_output() if p != MANIFEST]
 
 
 def solve_extra_inputs(wildcards):
     """The critical case needs the computed critical energy: that of the configured model, also
     for the other model, which the audit compares at the same energies."""
     if wildcards.case == "critical":
-        return {"critical": f"{RESULTS}/critical_energy.json"}
+        return {"critical": path(catalog.CRITICAL, tree=RESULTS)}
     return {}

@@ -1,40 +1,18 @@
-# Audit of the paper: the other model variant, transversality at t0, the energy sweep, and the
-# generated replication report. Cheap rules: part of the default run.
-VARIANTS = f"{RESULTS}/variants.csv"
-TRANSVERSALITY = f"{RESULTS}/transversality.csv"
-SWEEP = f"{RESULTS}/sweep_energy.csv"
-SWEEP_FIGURE = [f"{FIGURES}/sweep_energy.{ext}" for ext in ("pdf", "png")]
-AUDIT = [
-    VARIANTS,
-    TRANSVERSALITY,
-    SWEEP,
-    *SWEEP_FIGURE,
-    f"{VARIANT}/critical_energy.json",
-]
-
-
-# Per-case files of both models, in config order.
-SOLUTIONS = [f"{RESULTS}/cases/E0={c}/solution.json" for c in CASES]
-TRAJECTORIES = [f"{RESULTS}/cases/E0={c}/trajectory.csv" for c in CASES]
-VARIANT_SOLUTIONS = [f"{VARIANT}/cases/E0={c}/solution.json" for c in CASES]
-VARIANT_TRAJECTORIES = [f"{VARIANT}/cases/E0={c}/trajectory.csv" for c in CASES]
-
-
-INTERMEDIATE += [VARIANT_CODE, f"{VARIANT}/derivation/derivation.md"]
-INTERMEDIATE += [*VARIANT_SOLUTIONS, *VARIANT_TRAJECTORIES]
-# The sweep runs up to the critical energy, which is computed even if no case asks for it.
-INTERMEDIATE += [f"{RESULTS}/critical_energy.json"]
+# Cross-checks of the paper's derivation: the other model variant, transversality at t0, the
+# energy sweep and its figure. Cheap rules: part of the default run.
 
 
 rule variants:
     input:
         package=package_sources("variants.py"),
-        solutions=SOLUTIONS,
-        variant_solutions=VARIANT_SOLUTIONS,
+        solutions=paths(catalog.SOLUTION, tree=[RESULTS], case=CASES),
+        variant_solutions=paths(catalog.SOLUTION, tree=[VARIANT], case=CASES),
     output:
-        variants=report(VARIANTS, caption="../report/variants.rst", category="Audit"),
+        variants=report(
+            path(catalog.VARIANTS), caption="../report/variants.rst", category="Audit"
+        ),
     log:
-        f"{RESULTS}/logs/variants.log",
+        log("variants"),
     conda:
         "../envs/replication.yaml"
     script:
@@ -44,15 +22,17 @@ rule variants:
 rule transversality:
     input:
         package=package_sources("transversality.py"),
-        codes=[CODE, VARIANT_CODE],
-        solutions=[*SOLUTIONS, *VARIANT_SOLUTIONS],
-        trajectories=[*TRAJECTORIES, *VARIANT_TRAJECTORIES],
+        codes=paths(catalog.DERIVED_CODE, tree=TREES),
+        solutions=paths(catalog.SOLUTION, tree=TREES, case=CASES),
+        trajectories=paths(catalog.TRAJECTORY, tree=TREES, case=CASES),
     output:
         transversality=report(
-            TRANSVERSALITY, caption="../report/transversality.rst", category="Audit"
+            path(catalog.TRANSVERSALITY),
+            caption="../report/transversality.rst",
+            category="Audit",
         ),
     log:
-        f"{RESULTS}/logs/transversality.log",
+        log("transversality"),
     conda:
         "../envs/replication.yaml"
     script:
@@ -62,12 +42,12 @@ rule transversality:
 rule sweep:
     input:
         package=package_sources("sweep.py"),
-        code=CODE,
-        critical=f"{RESULTS}/critical_energy.json",
+        code=path(catalog.DERIVED_CODE, tree=RESULTS),
+        critical=path(catalog.CRITICAL, tree=RESULTS),
     output:
-        sweep=SWEEP,
+        sweep=path(catalog.SWEEP),
     log:
-        f"{RESULTS}/logs/sweep.log",
+        log("sweep"),
     conda:
         "../envs/replication.yaml"
     params:
@@ -82,17 +62,17 @@ rule sweep:
 rule sweep_figure:
     input:
         package=package_sources("sweep_figure.py"),
-        table=SWEEP,
-        solutions=SOLUTIONS,
+        table=path(catalog.SWEEP),
+        solutions=paths(catalog.SOLUTION, tree=[RESULTS], case=CASES),
     output:
-        pdf=f"{FIGURES}/sweep_energy.pdf",
+        pdf=path(catalog.SWEEP_FIGURE, ext="pdf"),
         png=report(
-            f"{FIGURES}/sweep_energy.png",
+            path(catalog.SWEEP_FIGURE, ext="png"),
             caption="../report/sweep_energy.rst",
             category="Audit",
         ),
     log:
-        f"{RESULTS}/logs/sweep_figure.log",
+        log("sweep_figure"),
     conda:
         "../envs/replication.yaml"
     script:

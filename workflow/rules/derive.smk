@@ -11,10 +11,10 @@ rule derive:
     input:
         package=package_sources("derive.py"),
     output:
-        code="{tree}/derivation/reduced.py",
-        doc="{tree}/derivation/derivation.md",
+        code=path(catalog.DERIVED_CODE),
+        doc=path(catalog.DERIVATION),
     log:
-        "{tree}/logs/derive.log",
+        log("derive", "{tree}"),
     conda:
         "../envs/replication.yaml"
     params:

@@ -1,53 +1,21 @@
-# Figures 2-6 of the paper: each its own rule and script, drawn from the per-case tables only.
-from brachistochrone.core.cases import case_key
-
-# The cases of Figure 6. One that is not among `energies` is solved for the figure alone
-# (rules solve and analysis take any case key), so a configuration for Table 1 with other
-# energies stays valid.
-CENTRODE_CASES = [case_key(e) for e in config["figures"]["centrode_energies"]]
-
-# Every case the figures analyse; their per-case tables (and the extra Figure 6 solutions)
-# are intermediate artifacts that results/MANIFEST.sha256 must cover.
-ANALYSED_CASES = list(dict.fromkeys(CASES + CENTRODE_CASES))
-INTERMEDIATE += [
-    f"{RESULTS}/cases/E0={case}/{name}"
-    for case in ANALYSED_CASES
-    for name in ("reactions.csv", "kelley.csv", "centrodes.csv", "summary.json")
-]
-INTERMEDIATE += [
-    f"{RESULTS}/cases/E0={case}/{name}"
-    for case in CENTRODE_CASES
-    if case not in CASES
-    for name in ("solution.json", "trajectory.csv")
-]
-
-PAPER_FIGURES = [
-    f"{FIGURES}/{name}.{ext}"
-    for name in (
-        "fig2_controls",
-        "fig3_reactions",
-        "fig4_friction",
-        "fig5_kelley",
-        "fig6_centrodes",
-    )
-    for ext in ("pdf", "png")
-]
+# Figures 2-6 of the paper: each its own rule and script, drawn from the per-case tables only
+# (Figure 6 from the cases of figures.centrode_energies, solved for it if not configured).
 
 
 rule fig2_controls:
     input:
         package=package_sources("fig2_controls.py"),
-        summaries=SUMMARIES,
-        tables=REACTION_TABLES,
+        summaries=paths(catalog.CASE_SUMMARY, tree=[RESULTS], case=CASES),
+        tables=paths(catalog.REACTIONS, tree=[RESULTS], case=CASES),
     output:
-        pdf=f"{FIGURES}/fig2_controls.pdf",
+        pdf=path(catalog.FIG2, ext="pdf"),
         png=report(
-            f"{FIGURES}/fig2_controls.png",
+            path(catalog.FIG2, ext="png"),
             caption="../report/fig2_controls.rst",
             category="Figures 2-6",
         ),
     log:
-        f"{RESULTS}/logs/fig2_controls.log",
+        log("fig2_controls"),
     conda:
         "../envs/replication.yaml"
     script:
@@ -57,17 +25,17 @@ rule fig2_controls:
 rule fig3_reactions:
     input:
         package=package_sources("fig3_reactions.py"),
-        summaries=SUMMARIES,
-        tables=REACTION_TABLES,
+        summaries=paths(catalog.CASE_SUMMARY, tree=[RESULTS], case=CASES),
+        tables=paths(catalog.REACTIONS, tree=[RESULTS], case=CASES),
     output:
-        pdf=f"{FIGURES}/fig3_reactions.pdf",
+        pdf=path(catalog.FIG3, ext="pdf"),
         png=report(
-            f"{FIGURES}/fig3_reactions.png",
+            path(catalog.FIG3, ext="png"),
             caption="../report/fig3_reactions.rst",
             category="Figures 2-6",
         ),
     log:
-        f"{RESULTS}/logs/fig3_reactions.log",
+        log("fig3_reactions"),
     conda:
         "../envs/replication.yaml"
     script:
@@ -77,17 +45,17 @@ rule fig3_reactions:
 rule fig4_friction:
     input:
         package=package_sources("fig4_friction.py"),
-        summaries=SUMMARIES,
-        tables=REACTION_TABLES,
+        summaries=paths(catalog.CASE_SUMMARY, tree=[RESULTS], case=CASES),
+        tables=paths(catalog.REACTIONS, tree=[RESULTS], case=CASES),
     output:
-        pdf=f"{FIGURES}/fig4_friction.pdf",
+        pdf=path(catalog.FIG4, ext="pdf"),
         png=report(
-            f"{FIGURES}/fig4_friction.png",
+            path(catalog.FIG4, ext="png"),
             caption="../report/fig4_friction.rst",
             category="Figures 2-6",
         ),
     log:
-        f"{RESULTS}/logs/fig4_friction.log",
+        log("fig4_friction"),
     conda:
         "../envs/replication.yaml"
     script:
@@ -97,17 +65,17 @@ rule fig4_friction:
 rule fig5_kelley:
     input:
         package=package_sources("fig5_kelley.py"),
-        summaries=SUMMARIES,
-        tables=KELLEY_TABLES,
+        summaries=paths(catalog.CASE_SUMMARY, tree=[RESULTS], case=CASES),
+        tables=paths(catalog.KELLEY, tree=[RESULTS], case=CASES),
     output:
-        pdf=f"{FIGURES}/fig5_kelley.pdf",
+        pdf=path(catalog.FIG5, ext="pdf"),
         png=report(
-            f"{FIGURES}/fig5_kelley.png",
+            path(catalog.FIG5, ext="png"),
             caption="../report/fig5_kelley.rst",
             category="Figures 2-6",
         ),
     log:
-        f"{RESULTS}/logs/fig5_kelley.log",
+        log("fig5_kelley"),
     conda:
         "../envs/replication.yaml"
     script:
@@ -117,17 +85,17 @@ rule fig5_kelley:
 rule fig6_centrodes:
     input:
         package=package_sources("fig6_centrodes.py"),
-        summaries=[f"{RESULTS}/cases/E0={c}/summary.json" for c in CENTRODE_CASES],
-        tables=[f"{RESULTS}/cases/E0={c}/centrodes.csv" for c in CENTRODE_CASES],
+        summaries=paths(catalog.CASE_SUMMARY, tree=[RESULTS], case=CENTRODE_CASES),
+        tables=paths(catalog.CENTRODES, tree=[RESULTS], case=CENTRODE_CASES),
     output:
-        pdf=f"{FIGURES}/fig6_centrodes.pdf",
+        pdf=path(catalog.FIG6, ext="pdf"),
         png=report(
-            f"{FIGURES}/fig6_centrodes.png",
+            path(catalog.FIG6, ext="png"),
             caption="../report/fig6_centrodes.rst",
             category="Figures 2-6",
         ),
     log:
-        f"{RESULTS}/logs/fig6_centrodes.log",
+        log("fig6_centrodes"),
     conda:
         "../envs/replication.yaml"
     params:

@@ -6,9 +6,9 @@ rule provenance:
     input:
         package=package_sources("provenance.py"),
     output:
-        provenance=PROVENANCE,
+        provenance=path(catalog.PROVENANCE),
     log:
-        f"{RESULTS}/logs/provenance.log",
+        log("provenance"),
     conda:
         "../envs/replication.yaml"
     params:
@@ -25,7 +25,7 @@ rule manifest:
     output:
         manifest=MANIFEST,
     log:
-        f"{RESULTS}/logs/manifest.log",
+        log("manifest"),
     conda:
         "../envs/replication.yaml"
     script:

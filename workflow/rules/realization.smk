@@ -1,26 +1,17 @@
 # The paper's title claim: the disk rolled on its own centrodes, driven by gravity and thrust
 # only, for every case of both models; and the table of all of them.
 
-REALIZATION_SUMMARIES = [
-    f"{tree}/cases/E0={case}/realization.json" for tree in TREES for case in CASES
-]
-REALIZATION_TABLES = [p.replace(".json", ".csv") for p in REALIZATION_SUMMARIES]
-REALIZATION = f"{RESULTS}/realization.csv"
-REALIZATION_FIGURE = [f"{FIGURES}/realization.{ext}" for ext in ("pdf", "png")]
-INTERMEDIATE += REALIZATION_SUMMARIES
-INTERMEDIATE += REALIZATION_TABLES
-
 
 rule realization:
     input:
         package=package_sources("realization.py"),
-        code="{tree}/derivation/reduced.py",
-        solution="{tree}/cases/E0={case}/solution.json",
+        code=path(catalog.DERIVED_CODE),
+        solution=path(catalog.SOLUTION),
     output:
-        table="{tree}/cases/E0={case}/realization.csv",
-        summary="{tree}/cases/E0={case}/realization.json",
+        table=path(catalog.ROLLED_MOTION),
+        summary=path(catalog.ROLLED_SUMMARY),
     log:
-        "{tree}/logs/realization_E0={case}.log",
+        log("realization_E0={case}", "{tree}"),
     conda:
         "../envs/replication.yaml"
     script:
@@ -30,15 +21,15 @@ rule realization:
 rule realization_table:
     input:
         package=package_sources("realization_table.py"),
-        summaries=REALIZATION_SUMMARIES,
+        summaries=paths(catalog.ROLLED_SUMMARY, tree=TREES, case=CASES),
     output:
         realization=report(
-            REALIZATION,
+            path(catalog.REALIZATION),
             caption="../report/realization_table.rst",
             category="Realization by centrodes",
         ),
     log:
-        f"{RESULTS}/logs/realization_table.log",
+        log("realization_table"),
     conda:
         "../envs/replication.yaml"
     script:
@@ -48,17 +39,17 @@ rule realization_table:
 rule realization_figure:
     input:
         package=package_sources("realization_figure.py"),
-        summaries=REALIZATION_SUMMARIES,
-        tables=REALIZATION_TABLES,
+        summaries=paths(catalog.ROLLED_SUMMARY, tree=TREES, case=CASES),
+        tables=paths(catalog.ROLLED_MOTION, tree=TREES, case=CASES),
     output:
-        pdf=f"{FIGURES}/realization.pdf",
+        pdf=path(catalog.REALIZATION_FIGURE, ext="pdf"),
         png=report(
-            f"{FIGURES}/realization.png",
+            path(catalog.REALIZATION_FIGURE, ext="png"),
             caption="../report/realization.rst",
             category="Realization by centrodes",
         ),
     log:
-        f"{RESULTS}/logs/realization_figure.log",
+        log("realization_figure"),
     conda:
         "../envs/replication.yaml"
     script:

@@ -4,11 +4,11 @@
 rule critical_energy:
     input:
         package=package_sources("critical_energy.py"),
-        code="{tree}/derivation/reduced.py",
+        code=path(catalog.DERIVED_CODE),
     output:
-        critical="{tree}/critical_energy.json",
+        critical=path(catalog.CRITICAL),
     log:
-        "{tree}/logs/critical_energy.log",
+        log("critical_energy", "{tree}"),
     conda:
         "../envs/replication.yaml"
     params:
@@ -24,12 +24,12 @@ rule solve:
     input:
         unpack(solve_extra_inputs),
         package=package_sources("solve.py"),
-        code="{tree}/derivation/reduced.py",
+        code=path(catalog.DERIVED_CODE),
     output:
-        solution="{tree}/cases/E0={case}/solution.json",
-        trajectory="{tree}/cases/E0={case}/trajectory.csv",
+        solution=path(catalog.SOLUTION),
+        trajectory=path(catalog.TRAJECTORY),
     log:
-        "{tree}/logs/solve_E0={case}.log",
+        log("solve_E0={case}", "{tree}"),
     conda:
         "../envs/replication.yaml"
     params:

@@ -2,27 +2,22 @@
 # Not part of rule all: run `snakemake study --configfile config/study.yaml` (locally or with
 # `--workflow-profile workflow/profiles/slurm` on a cluster). The jobs are independent, so
 # they fan out to as many cores or cluster nodes as are given.
-from brachistochrone.core.cases import case_key
-
-STUDY = f"{RESULTS}/study"
-STUDY_K = [case_key(k) for k in config["study"]["k"]]
-STUDY_E = [case_key(e) for e in config["study"]["energies"]]
 
 
 rule study:
     input:
-        f"{STUDY}/summary.csv",
+        final_output(["study"]),
 
 
 rule study_solve:
     input:
         package=package_sources("study_solve.py"),
-        code=CODE,
+        code=path(catalog.DERIVED_CODE, tree=RESULTS),
     output:
-        solution=f"{STUDY}/k={{k}}/E0={{case}}/solution.json",
-        trajectory=f"{STUDY}/k={{k}}/E0={{case}}/trajectory.csv",
+        solution=path(catalog.STUDY_SOLUTION),
+        trajectory=path(catalog.STUDY_TRAJECTORY),
     log:
-        f"{STUDY}/logs/solve_k={{k}}_E0={{case}}.log",
+        log("solve_k={k}_E0={case}", f"{RESULTS}/study"),
     wildcard_constraints:
         k=r"[0-9.e+-]+",
         case=r"[0-9.e+-]+",
@@ -39,13 +34,11 @@ rule study_solve:
 rule study_summary:
     input:
         package=package_sources("study_summary.py"),
-        solutions=expand(
-            f"{STUDY}/k={{k}}/E0={{case}}/solution.json", k=STUDY_K, case=STUDY_E
-        ),
+        solutions=paths(catalog.STUDY_SOLUTION, k=PLAN.study_k, case=PLAN.study_cases),
     output:
-        summary=f"{STUDY}/summary.csv",
+        summary=path(catalog.STUDY_SUMMARY),
     log:
-        f"{STUDY}/logs/study_summary.log",
+        log("study_summary", f"{RESULTS}/study"),
     conda:
         "../envs/replication.yaml"
     script:

@@ -4,17 +4,15 @@
 rule table1:
     input:
         package=package_sources("table1.py"),
-        solutions=[solution(c) for c in CASES],
+        solutions=paths(catalog.SOLUTION, tree=[RESULTS], case=CASES),
     output:
         csv=report(
-            f"{FIGURES}/table1.csv",
-            caption="../report/table1.rst",
-            category="Table 1",
+            path(catalog.TABLE1), caption="../report/table1.rst", category="Table 1"
         ),
-        md=f"{FIGURES}/table1.md",
-        tex=f"{FIGURES}/table1.tex",
+        md=path(catalog.TABLE1_MD),
+        tex=path(catalog.TABLE1_TEX),
     log:
-        f"{RESULTS}/logs/table1.log",
+        log("table1"),
     conda:
         "../envs/replication.yaml"
     script:
@@ -24,16 +22,16 @@ rule table1:
 rule compare_table1:
     input:
         package=package_sources("compare_table1.py"),
-        solutions=[solution(c) for c in CASES],
-        paper="config/paper/table1.csv",
+        solutions=paths(catalog.SOLUTION, tree=[RESULTS], case=CASES),
+        paper=catalog.PAPER_TABLE1.pattern,
     output:
         comparison=report(
-            f"{RESULTS}/table1_vs_paper.csv",
+            path(catalog.TABLE1_VS_PAPER),
             caption="../report/table1_vs_paper.rst",
             category="Table 1",
         ),
     log:
-        f"{RESULTS}/logs/compare_table1.log",
+        log("compare_table1"),
     conda:
         "../envs/replication.yaml"
     script:

@@ -14,6 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..core import tolerances as tol
+from ..core.trends import ranges_where
 from ..core.verdicts import NOT_EVALUATED, verdict
 
 #: ``min_t F_N`` counts as zero when below this fraction of the case's largest ``F_N``. The
@@ -30,8 +31,6 @@ TANGENTIAL_FRACTION = 0.1
 #: Normalised times ``s = t / t_f`` on which the curves F_N of neighbouring energies are
 #: compared (1e-3 of the motion apart: finer than any feature but the near-cusp).
 COMPARISON_POINTS = 1001
-
-CLAIM_COLUMNS = ("claim", "paper", "evidence", "verdict", "where")
 
 
 @dataclass(frozen=True)
@@ -58,22 +57,6 @@ def _ordered(summaries):
     return sorted(summaries, key=lambda s: s["E0"])
 
 
-def _runs(energies, values, decreasing: bool) -> list[tuple[float, float]]:
-    """Maximal ranges ``(E_lo, E_hi)`` over which ``values`` moves strictly in the direction."""
-    sign = -1.0 if decreasing else 1.0
-    ranges, start = [], None
-    for i in range(len(values) - 1):
-        good = sign * (values[i + 1] - values[i]) > 0
-        if good and start is None:
-            start = i
-        if not good and start is not None:
-            ranges.append((energies[start], energies[i]))
-            start = None
-    if start is not None:
-        ranges.append((energies[start], energies[-1]))
-    return ranges
-
-
 def _where(ranges) -> str:
     return "; ".join(f"E0 from {_e(a)} to {_e(b)} J" for a, b in ranges) or "nowhere"
 
@@ -85,7 +68,7 @@ def monotone(summaries, key: str, decreasing: bool, claim: str, paper: str, labe
         return Claim(claim, paper, "needs at least two energies", NOT_EVALUATED)
     E = [r["E0"] for r in s]
     v = [key(r) for r in s]
-    runs = _runs(E, v, decreasing)
+    runs = ranges_where(E, v, -1 if decreasing else 1)
     holds = len(runs) == 1 and runs[0] == (E[0], E[-1])
     where = _where(runs) if holds else f"only for {_where(runs)}"
     return Claim(claim, paper, f"{label}: {_series(s, v)}", verdict(holds), where)

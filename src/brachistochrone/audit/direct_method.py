@@ -84,20 +84,6 @@ def solve_direct(E0: float, params: Params | None = None, **options) -> MeshRefi
     return refine(disk_problem(E0, params), **options)
 
 
-#: Columns of the mesh-refinement table of one direct solve (one row per level). The wall time
-#: of a level is not among them: it differs between two runs of the same configuration, so it
-#: goes to the job's log (and the benchmarks), never into an artifact.
-MESH_COLUMNS = (
-    "level",
-    "intervals",
-    "tf",
-    "tf_change",
-    "max_error",
-    "status",
-    "iterations",
-)
-
-
 def record(
     case: str, E0: float, params: Params, problem: MinTimeProblem, run: MeshRefinement
 ) -> dict:
@@ -128,44 +114,9 @@ def record(
     }
 
 
-#: Columns of ``direct_vs_indirect.csv``, one row per model and case. ``verdict``
-#: (:mod:`brachistochrone.core.verdicts`): whether the direct t_f equals the indirect one
-#: within ``DIRECT_AGREE_TOL``; ``outcome``: which way it differs (``agrees``,
-#: ``direct shorter``, ``direct longer``); ``mesh_verdict``: whether the direct t_f converged
-#: under mesh refinement.
-COMPARE_COLUMNS = (
-    "model",
-    "case",
-    "E0",
-    "tf_direct",
-    "tf_indirect",
-    "tf_diff",
-    "tf_rel_diff",
-    "p1f_diff",
-    "p2f_diff",
-    "p3f_diff",
-    "p1_0_direct",
-    "p2_0_direct",
-    "p3_0_direct",
-    "p1_0_indirect",
-    "p2_0_indirect",
-    "p3_0_indirect",
-    "spin_share_initial",
-    "control_work",
-    "energy_after_first_interval",
-    "max_abs_control",
-    "first_interval",
-    "tf_impulsive_limit",
-    "mesh_verdict",
-    "levels",
-    "intervals",
-    "verdict",
-    "outcome",
-)
-
-
 def compare(direct: dict, indirect: dict, initial: dict, compiled) -> list:
-    """The :data:`COMPARE_COLUMNS` row of one direct record against the indirect extremal.
+    """The row of ``direct_vs_indirect.csv`` of one direct record against the indirect extremal
+    (columns: :data:`brachistochrone.core.catalog.DIRECT_COMPARISON`).
 
     ``indirect`` is the case's row of ``variants.csv``, ``initial`` the model's and case's row
     of ``transversality.csv``, ``compiled`` the generated code of the model. For a direct t_f

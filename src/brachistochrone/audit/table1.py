@@ -2,19 +2,17 @@
 
 from __future__ import annotations
 
-import csv
 from dataclasses import dataclass
 from decimal import Decimal
-from pathlib import Path
 
 from ..core import verdicts
+from ..core.catalog import TABLE1_COLUMNS
 
 #: A regenerated Table 1 cell passes when it is within this many units of the paper's last
 #: printed digit. Not half a unit: the paper's solver was accurate to ~1e-6, so a correct value
 #: can sit up to ~0.7 of a last digit away from a printed one.
 MAX_LAST_DIGIT_UNITS = 1.0
 
-COLUMNS = ("E0", "tf", "p1f", "p2f", "p3f")
 HEADERS = {
     "E0": "E_0 [J]",
     "tf": "t_f [s]",
@@ -25,7 +23,7 @@ HEADERS = {
 
 
 def row_from_record(record: dict) -> dict:
-    """Table row (``COLUMNS``) from a solution JSON record."""
+    """Table row (``TABLE1_COLUMNS``) from a solution JSON record."""
     p1, p2, p3 = record["p_final"]
     return {
         "case": record["case"],
@@ -38,37 +36,27 @@ def row_from_record(record: dict) -> dict:
 
 
 def format_markdown(rows, digits: int = 6) -> str:
-    head = "| " + " | ".join(f"${HEADERS[c]}$" for c in COLUMNS) + " |"
-    rule = "|" + "---:|" * len(COLUMNS)
-    body = ["| " + " | ".join(f"{r[c]:.{digits}f}" for c in COLUMNS) + " |" for r in rows]
+    head = "| " + " | ".join(f"${HEADERS[c]}$" for c in TABLE1_COLUMNS) + " |"
+    rule = "|" + "---:|" * len(TABLE1_COLUMNS)
+    body = ["| " + " | ".join(f"{r[c]:.{digits}f}" for c in TABLE1_COLUMNS) + " |" for r in rows]
     return "\n".join([head, rule, *body]) + "\n"
 
 
 def format_latex(rows, digits: int = 6) -> str:
     lines = [
-        r"\begin{tabular}{" + "r" * len(COLUMNS) + "}",
+        r"\begin{tabular}{" + "r" * len(TABLE1_COLUMNS) + "}",
         r"\hline",
-        " & ".join(f"${HEADERS[c]}$" for c in COLUMNS) + r" \\",
+        " & ".join(f"${HEADERS[c]}$" for c in TABLE1_COLUMNS) + r" \\",
         r"\hline",
     ]
-    lines += [" & ".join(f"{r[c]:.{digits}f}" for c in COLUMNS) + r" \\" for r in rows]
+    lines += [" & ".join(f"{r[c]:.{digits}f}" for c in TABLE1_COLUMNS) + r" \\" for r in rows]
     lines += [r"\hline", r"\end{tabular}"]
     return "\n".join(lines) + "\n"
-
-
-def read_paper_table(path) -> list[dict]:
-    """The printed Table 1, values kept as the printed strings."""
-    with Path(path).open(newline="") as fh:
-        return list(csv.DictReader(fh))
 
 
 def last_digit_unit(printed: str) -> float:
     """Unit of the last printed digit: ``"0.8721"`` -> 1e-4."""
     return float(Decimal(1).scaleb(Decimal(printed).as_tuple().exponent))
-
-
-#: Columns of the cell-by-cell comparison (``table1_vs_paper.csv``).
-COMPARISON_COLUMNS = ("case", "cell", "paper", "regenerated", "last_digit_units", "verdict")
 
 
 @dataclass(frozen=True)
@@ -84,7 +72,7 @@ class CellComparison:
         return abs(self.units) <= MAX_LAST_DIGIT_UNITS
 
     def row(self) -> list:
-        """The row of :data:`COMPARISON_COLUMNS`."""
+        """Its row of ``table1_vs_paper.csv`` (``core.catalog.TABLE1_VS_PAPER``)."""
         return [
             self.case,
             self.column,
@@ -95,7 +83,7 @@ class CellComparison:
         ]
 
 
-def compare(rows, paper_rows, columns=COLUMNS) -> list[CellComparison]:
+def compare(rows, paper_rows, columns=TABLE1_COLUMNS) -> list[CellComparison]:
     """Compare regenerated rows with the printed ones, matching on ``case``.
 
     Rows the paper does not list are skipped. ``columns`` defaults to every column; E0 of a

@@ -34,28 +34,6 @@ from ..symbolic.export import energy_gradient
 #: an extremal integrated at rtol = 1e-12 carry errors ~1e-10 relative.
 PARALLEL_TOL = 1e-8
 
-COLUMNS = (
-    "model",
-    "case",
-    "E0",
-    "p1_0",
-    "p2_0",
-    "p3_0",
-    "v1_0",
-    "v2_0",
-    "v3_0",
-    "grad1",
-    "grad2",
-    "grad3",
-    "angle_deg",
-    "residual",
-    "tf_rate_tangential",
-    "claim34_ratio_1",
-    "claim34_ratio_2",
-    "claim34_ratio_3",
-    "verdict",
-)
-
 
 def metric_claim(y0, params: Params) -> np.ndarray:
     """Right side of eq. (34) as a covector: ``(v_d a^{3d} / p^3) a_ij p^i`` with eq. (4).
@@ -79,7 +57,8 @@ def check_initial(y0, compiled: CompiledModel, params: Params) -> dict:
     Returns
     -------
     dict
-        The entries of :data:`COLUMNS` except ``model``, ``case`` and ``E0``.
+        The columns of ``transversality.csv`` (:data:`brachistochrone.core.catalog.TRANSVERSALITY`)
+        except ``model``, ``case`` and ``E0``.
     """
     y0 = [float(v) for v in y0]
     par = params.physical

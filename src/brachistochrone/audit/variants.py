@@ -5,9 +5,6 @@ from __future__ import annotations
 from ..core.params import MODELS
 
 QUANTITIES = ("tf", "p1f", "p2f", "p3f")
-COLUMNS = ("case", "E0") + tuple(
-    f"{q}_{suffix}" for q in QUANTITIES for suffix in (*MODELS, "rel_diff")
-)
 
 
 def _values(record: dict) -> dict:
@@ -15,8 +12,9 @@ def _values(record: dict) -> dict:
     return {"tf": record["tf"], "p1f": p1, "p2f": p2, "p3f": p3}
 
 
-def compare(pairs) -> list[list]:
-    """Rows of :data:`COLUMNS` from ``pairs`` of solution records, one of each model per case.
+def compare(pairs) -> list[dict]:
+    """Rows of ``variants.csv`` (:data:`brachistochrone.core.catalog.VARIANTS`) from ``pairs``
+    of solution records, one of each model per case.
 
     Each row holds each quantity under both models and ``(consistent - as_printed) /
     as_printed``.
@@ -34,5 +32,5 @@ def compare(pairs) -> list[list]:
         for q in QUANTITIES:
             row[f"{q}_{MODELS[0]}"], row[f"{q}_{MODELS[1]}"] = a[q], b[q]
             row[f"{q}_rel_diff"] = (b[q] - a[q]) / a[q]
-        rows.append([row[c] for c in COLUMNS])
+        rows.append(row)
     return rows

@@ -2,9 +2,7 @@
 
 from __future__ import annotations
 
-import csv
-
-from ..core.artifacts import read_columns, read_json, write_columns, write_json
+from ..core import catalog
 
 
 def analysis(
@@ -21,17 +19,17 @@ def analysis(
     from ..postprocess.case_analysis import GridSettings, analyse
     from ..solving.extremal import reconstruct
 
-    record = read_json(solution)
+    record = catalog.SOLUTION.read(solution)
     if record["case"] != case:
         raise ValueError(f"{solution}: holds case {record['case']!r}, not {case!r}")
     compiled = load_model(code)
     params = Params(**record["params"])
     result = reconstruct(record, compiled, backend)
     data = analyse(result, compiled, params, GridSettings(**grid), case)
-    write_columns(reactions, data.reactions)
-    write_columns(kelley, data.kelley)
-    write_columns(centrodes, data.centrodes)
-    write_json(data.summary, summary)
+    catalog.REACTIONS.write(reactions, data.reactions)
+    catalog.KELLEY.write(kelley, data.kelley)
+    catalog.CENTRODES.write(centrodes, data.centrodes)
+    catalog.CASE_SUMMARY.write(summary, data.summary)
     s, k = data.summary, data.summary["kelley"]
     print(
         f"case E0={case}: {s['samples']} samples on [0, {s['tf']!r}] s\n"
@@ -44,17 +42,13 @@ def analysis(
 
 def claims(*, summaries, reactions, realizations, claims) -> None:
     """Write ``claims.csv`` (claim, paper, evidence, verdict, where), one row per statement."""
-    from ..audit.claims import CLAIM_COLUMNS, check_all
+    from ..audit.claims import check_all
 
-    records = [read_json(p) for p in summaries]
-    curves = [read_columns(p) for p in reactions]
-    rolled = [read_json(p) for p in realizations]
-    with open(claims, "w", newline="") as handle:
-        writer = csv.writer(handle, lineterminator="\n")
-        writer.writerow(CLAIM_COLUMNS)
-        found = check_all(records, curves, rolled)
-        for claim in found:
-            writer.writerow(claim.row())
+    records = [catalog.CASE_SUMMARY.read(p) for p in summaries]
+    curves = [catalog.REACTIONS.read(p) for p in reactions]
+    rolled = [catalog.ROLLED_SUMMARY.read(p) for p in realizations]
+    found = check_all(records, curves, rolled)
+    catalog.CLAIMS.write_rows(claims, [claim.row() for claim in found])
     verdicts = [c.verdict for c in found]
     print(
         f"{len(found)} statements of the paper checked on {len(records)} cases: "

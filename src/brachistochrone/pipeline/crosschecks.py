@@ -5,19 +5,18 @@ from __future__ import annotations
 
 import time
 
-from ..core.artifacts import read_columns, read_json, read_trajectory, write_table
+from ..core import catalog
 
 
 def variants(*, solutions, variant_solutions, variants) -> None:
     """t_f and final velocities of both model variants per case (both lists in config order)."""
-    from ..audit.variants import COLUMNS, compare
+    from ..audit.variants import compare
 
-    pairs = [
-        (read_json(a), read_json(b)) for a, b in zip(solutions, variant_solutions, strict=True)
-    ]
+    read = catalog.SOLUTION.read
+    pairs = [(read(a), read(b)) for a, b in zip(solutions, variant_solutions, strict=True)]
     rows = compare(pairs)
-    write_table(variants, COLUMNS, rows)
-    rel = [dict(zip(COLUMNS, r, strict=True))["tf_rel_diff"] for r in rows]
+    catalog.VARIANTS.write_rows(variants, rows)
+    rel = [row["tf_rel_diff"] for row in rows]
     print(
         f"{len(rows)} cases under both models: t_f consistent vs as printed changes by "
         f"{min(rel):+.2%} to {max(rel):+.2%}"
@@ -30,7 +29,7 @@ def transversality(*, codes, solutions, trajectories, transversality) -> None:
     ``solutions[i]`` and ``trajectories[i]`` are one case; its model (from the record) picks
     the generated code among ``codes``.
     """
-    from ..audit.transversality import COLUMNS, check_initial
+    from ..audit.transversality import check_initial
     from ..core.params import Params
     from ..core.state import REDUCED
     from ..numeric.compiled import load_model
@@ -41,30 +40,30 @@ def transversality(*, codes, solutions, trajectories, transversality) -> None:
         compiled[model.name] = model
     rows = []
     for sol_path, traj_path in zip(solutions, trajectories, strict=True):
-        record = read_json(sol_path)
+        record = catalog.SOLUTION.read(sol_path)
         params = Params(**record["params"])
-        trajectory = read_trajectory(traj_path)
+        trajectory = catalog.TRAJECTORY.read(traj_path)
         y0 = [trajectory[name][0] for name in REDUCED]
         if trajectory["t"][0] != 0.0:
             raise ValueError(f"{traj_path}: the first row is not t = 0")
         row = {"model": params.model, "case": record["case"], "E0": record["E0"]}
         row.update(check_initial(y0, compiled[params.model], params))
-        rows.append([row[c] for c in COLUMNS])
+        rows.append(row)
         print(
             f"model {params.model}, case {record['case']}: v(0) makes {row['angle_deg']:.3g} "
             f"degrees with grad_p E (claim 34: {row['verdict']})"
         )
-    write_table(transversality, COLUMNS, rows)
+    catalog.TRANSVERSALITY.write_rows(transversality, rows)
 
 
 def sweep(*, code, model, physical, boundary, grid, backend, critical, sweep) -> None:
     """Sweep ``grid["points"]`` energies from ``grid["low"]`` to the critical energy."""
     from ..core.params import from_sections
     from ..numeric.compiled import load_model
-    from ..solving.sweep import COLUMNS, energy_grid, sweep_energies
+    from ..solving.sweep import energy_grid, sweep_energies
 
     params = from_sections(model, physical, boundary)
-    E_high = read_json(critical)["E0c"]
+    E_high = catalog.CRITICAL.read(critical)["E0c"]
     start = time.perf_counter()
 
     def progress(done, total, row):
@@ -80,11 +79,12 @@ def sweep(*, code, model, physical, boundary, grid, backend, critical, sweep) ->
     energies = energy_grid(grid["low"], E_high, grid["points"])
     print(f"{len(energies)} energies from {grid['low']:g} J to E0c = {E_high!r} J, downwards")
     rows = sweep_energies(energies, params, load_model(code), backend=backend, progress=progress)
-    write_table(sweep, COLUMNS, [[r[c] for c in COLUMNS] for r in rows])
+    catalog.SWEEP.write_rows(sweep, [[r[c] for c in catalog.SWEEP.columns] for r in rows])
 
 
 def sweep_figure(*, table, solutions, pdf, png) -> None:
     """The sweep against E0, with the solved cases (Table 1 rows) marked."""
     from ..reporting.draw import sweep_energy
 
-    sweep_energy(read_columns(table), [read_json(p) for p in solutions], pdf, png)
+    solved = [catalog.SOLUTION.read(p) for p in solutions]
+    sweep_energy(catalog.SWEEP.read(table), solved, pdf, png)

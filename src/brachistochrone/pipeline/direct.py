@@ -3,13 +3,11 @@ both models, its comparison with the indirect extremals, and the replication rep
 
 from __future__ import annotations
 
-import csv
 import importlib.util
 import sys
 import time
-from pathlib import Path
 
-from ..core.artifacts import read_json, write_json, write_table
+from ..core import catalog
 from ..core.cases import CRITICAL
 from ..core.params import from_sections
 
@@ -35,7 +33,7 @@ def direct_solve(*, case, variant, physical, boundary, record, mesh, critical=No
     from ..audit import direct_method
 
     params = from_sections(variant, physical, boundary)
-    E0 = read_json(critical)["E0c"] if case == CRITICAL else float(case)
+    E0 = catalog.CRITICAL.read(critical)["E0c"] if case == CRITICAL else float(case)
     problem = direct_method.disk_problem(E0, params)
     start = time.perf_counter()
 
@@ -51,17 +49,8 @@ def direct_solve(*, case, variant, physical, boundary, record, mesh, critical=No
     run = direct_method.refine(problem, progress=progress)
     seconds = time.perf_counter() - start
     print(f"{params.model} E0={case}: {run.message}; wall time {seconds:.1f} s")
-    write_table(
-        mesh,
-        direct_method.MESH_COLUMNS,
-        [[r[c] for c in direct_method.MESH_COLUMNS] for r in run.levels],
-    )
-    write_json(direct_method.record(case, E0, params, problem, run), record)
-
-
-def _rows(path) -> list[dict]:
-    with Path(path).open(newline="") as fh:
-        return list(csv.DictReader(fh))
+    catalog.DIRECT_MESH.write_rows(mesh, run.levels)
+    catalog.DIRECT_RECORD.write(record, direct_method.record(case, E0, params, problem, run))
 
 
 def direct_compare(*, records, variants, transversality, codes, comparison) -> None:
@@ -74,22 +63,22 @@ def direct_compare(*, records, variants, transversality, codes, comparison) -> N
     for path in codes:
         model = load_model(path)
         compiled[model.name] = model
-    indirect = {row["case"]: row for row in _rows(variants)}
-    initial = {(row["model"], row["case"]): row for row in _rows(transversality)}
+    indirect = {row["case"]: row for row in catalog.VARIANTS.read(variants)}
+    initial = {(r["model"], r["case"]): r for r in catalog.TRANSVERSALITY.read(transversality)}
     rows = []
     for path in records:
-        d = read_json(path)
+        d = catalog.DIRECT_RECORD.read(path)
         key = (d["model"], d["case"])
         rows.append(
             direct_method.compare(d, indirect[d["case"]], initial[key], compiled[d["model"]])
         )
-    write_table(comparison, direct_method.COMPARE_COLUMNS, rows)
+    catalog.DIRECT_COMPARISON.write_rows(comparison, rows)
 
 
 def replication_report(*, figures, captions, report, numbers, **inputs) -> None:
     """Write ``REPLICATION.md`` and the numbers it states (``numbers``, JSON); fails on a
     missing number (``MissingNumber``) and then writes neither."""
-    from ..reporting.replication import write_report
+    from ..reporting.rendering import write_report
 
     stated = write_report(inputs, list(figures), list(captions), report, numbers)
     cells, claims = stated["table1"]["verdicts"], stated["claims"]["verdicts"]

@@ -2,19 +2,17 @@
 
 from __future__ import annotations
 
-from pathlib import Path
+from ..core import catalog
 
 
 def provenance(*, record: dict, provenance) -> None:
     """Write the provenance record (made at parse time by ``reporting.provenance.record``)."""
-    from ..reporting.provenance import write_record
-
-    write_record(record, provenance)
+    catalog.PROVENANCE.write(provenance, record)
 
 
 def manifest(*, artifacts, manifest) -> None:
     """Write the SHA-256 manifest of ``artifacts``, each checked against its job's record."""
     from ..core.integrity import manifest_lines, run_root
 
-    Path(manifest).write_text(manifest_lines(artifacts, run_root(manifest)))
+    catalog.MANIFEST.write(manifest, manifest_lines(artifacts, run_root(manifest)))
     print(f"{len(set(artifacts))} artifacts listed, each checked against its job's record")

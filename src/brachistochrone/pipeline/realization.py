@@ -5,14 +5,7 @@ from __future__ import annotations
 
 import math
 
-from ..core.artifacts import read_json, write_columns, write_json, write_table
-
-
-def _finite_or_none(value):
-    """JSON has no NaN or infinity: a time that never comes (nan) is stored as null."""
-    if isinstance(value, float) and not math.isfinite(value):
-        return None
-    return value
+from ..core import catalog
 
 
 def realization(*, case, solution, code, table, summary) -> None:
@@ -23,7 +16,7 @@ def realization(*, case, solution, code, table, summary) -> None:
     from ..postprocess.realize import realize
     from ..solving.extremal import reconstruct
 
-    record = read_json(solution)
+    record = catalog.SOLUTION.read(solution)
     if record["case"] != case:
         raise ValueError(f"{solution}: holds case {record['case']!r}, not {case!r}")
     compiled = load_model(code)
@@ -31,9 +24,10 @@ def realization(*, case, solution, code, table, summary) -> None:
     rolled = realize(reconstruct(record, compiled), compiled, params, case)
     if not rolled.success:
         raise RuntimeError(f"case E0={case} ({params.model}): rolling failed: {rolled.message}")
-    scalars = {k: _finite_or_none(v) for k, v in rolled.summary.items() if k != "timings"}
-    write_columns(table, rolled.table)
-    write_json(scalars, summary)
+    catalog.ROLLED_MOTION.write(table, rolled.table)
+    catalog.ROLLED_SUMMARY.write(
+        summary, {k: v for k, v in rolled.summary.items() if k != "timings"}
+    )
     s = rolled.summary
     print(
         f"case E0={case}, model {params.model}: {rolled.message}\n"
@@ -46,31 +40,29 @@ def realization(*, case, solution, code, table, summary) -> None:
 
 def realization_table(*, summaries, realization) -> None:
     """``realization.csv``: one row per model and case, in the order of ``summaries``."""
-    from ..postprocess.realize import ROW_COLUMNS
-
     rows = []
     for path in summaries:
-        s = read_json(path)
-        rows.append([math.nan if s.get(c) is None else s[c] for c in ROW_COLUMNS])
+        s = catalog.ROLLED_SUMMARY.read(path)
+        rows.append([math.nan if s.get(c) is None else s[c] for c in catalog.REALIZATION.columns])
         gap = s.get("rolled_minus_tf")
         print(
             f"model {s['model']}, case {s['case']}: {s['outcome']}, t_rolled - t_f = "
             f"{'never arrives' if gap is None else f'{gap:+.3g} s'}"
         )
-    write_table(realization, ROW_COLUMNS, rows)
+    catalog.REALIZATION.write_rows(realization, rows)
 
 
 def realization_figure(*, summaries, tables, pdf, png) -> None:
     """The rolled time laws and normal reactions of every case of both models."""
-    from ..core.artifacts import read_columns
     from ..reporting import draw
 
     by_model: dict = {}
     for summary_path, table_path in zip(summaries, tables, strict=True):
-        s = {k: math.nan if v is None else v for k, v in read_json(summary_path).items()}
+        s = catalog.ROLLED_SUMMARY.read(summary_path)
+        s = {k: math.nan if v is None else v for k, v in s.items()}
         by_model.setdefault(s["model"], ([], []))
         by_model[s["model"]][0].append(s)
-        by_model[s["model"]][1].append(read_columns(table_path))
+        by_model[s["model"]][1].append(catalog.ROLLED_MOTION.read(table_path))
     draw.realization(
         {m: v[0] for m, v in by_model.items()}, {m: v[1] for m, v in by_model.items()}, pdf, png
     )

@@ -4,7 +4,9 @@ from __future__ import annotations
 
 import time
 
-from ..core.artifacts import read_json, write_json, write_solution
+import numpy as np
+
+from ..core import catalog
 from ..core.cases import CRITICAL
 from ..core.params import from_sections
 
@@ -29,7 +31,8 @@ def critical_energy(*, code, model, physical, boundary, search, backend, critica
         f"E0c = {c.E0c!r} J ({c.evaluations} solves, {time.perf_counter() - start:.2f} s); "
         f"F_N reaches {c.F_N_min:.3g} N at t* = {c.t_star!r} s"
     )
-    write_json(
+    catalog.CRITICAL.write(
+        critical,
         {
             "E0c": c.E0c,
             "t_star": c.t_star,
@@ -41,7 +44,6 @@ def critical_energy(*, code, model, physical, boundary, search, backend, critica
             "xtol": CRITICAL_ENERGY_XTOL,
             "params": params.as_dict(),
         },
-        critical,
     )
 
 
@@ -60,7 +62,7 @@ def solve(
     # The critical case of a model is solved at the critical energy of the configured model
     # (the audit compares both models at the same energies): it is that model's own critical
     # case only if the record is of the same model.
-    record = read_json(critical) if case == CRITICAL else None
+    record = catalog.CRITICAL.read(critical) if case == CRITICAL else None
     E0 = record["E0c"] if record else float(case)
     own_critical = record is not None and record["params"]["model"] == model
     rtol, atol = solver["rtol"], solver["atol"]
@@ -97,14 +99,29 @@ def solve(
     )
     for warning in check["warnings"]:  # the run's summary repeats it with the model's E0c
         print(f"note (model {model}): {warning}")
-    write_solution(
-        result,
-        params,
-        case,
+    catalog.TRAJECTORY.write_rows(trajectory, np.vstack([result.t, result.y]).T)
+    catalog.SOLUTION.write(
         solution,
-        trajectory,
-        tolerance_halving=halving,
-        rtol=rtol,
-        atol=atol,
-        **check,
+        solution_record(
+            result, params, case, tolerance_halving=halving, rtol=rtol, atol=atol, **check
+        ),
     )
+
+
+def solution_record(result, params, case: str, **extra) -> dict:
+    """The ``solution.json`` of a solved case: its scalars and convergence data."""
+    return {
+        "case": case,
+        "E0": result.E0,
+        "tf": result.tf,
+        "p_final": list(result.p_final),
+        "success": result.success,
+        "status": result.status,
+        "message": result.message,
+        "residuals": list(result.residuals),
+        "residual_norm": result.residual_norm,
+        "nit": result.nit,
+        "nfev": result.nfev,
+        "params": params.as_dict(),
+        **extra,
+    }

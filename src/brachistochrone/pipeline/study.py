@@ -2,21 +2,8 @@
 
 from __future__ import annotations
 
-from ..core.artifacts import read_json, write_table
+from ..core import catalog
 from .solve import solve
-
-#: Columns of the study table, one row per solved case.
-STUDY_COLUMNS = (
-    "k",
-    "E0",
-    "tf",
-    "p1_final",
-    "p2_final",
-    "p3_final",
-    "residual_norm",
-    "tf_halving_delta",
-    "nfev",
-)
 
 
 def study_solve(*, case, k, code, model, physical, boundary, solver, solution, trajectory) -> None:
@@ -37,7 +24,7 @@ def study_summary(*, solutions, summary) -> None:
     """Collect the sidecars of a study into one table sorted by ``(k, E0)``."""
     rows = []
     for path in solutions:
-        record = read_json(path)
+        record = catalog.STUDY_SOLUTION.read(path)
         rows.append(
             (
                 float(record["params"]["k"]),
@@ -49,5 +36,5 @@ def study_summary(*, solutions, summary) -> None:
                 record["nfev"],
             )
         )
-    write_table(summary, STUDY_COLUMNS, sorted(rows))
+    catalog.STUDY_SUMMARY.write_rows(summary, sorted(rows))
     print(f"{len(rows)} solved cases of the study collected")

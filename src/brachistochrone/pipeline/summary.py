@@ -1,45 +1,40 @@
 """The few lines a run ends with: its warnings, where its reports are, and Table 1's verdict.
 
 Printed by the workflow's ``onsuccess`` and ``onerror`` handlers from the artifacts on disk
-(whatever exists: a run of part of the targets says what it has). The verdict comes last, so
-that it is the last thing on the terminal.
+(whatever exists and reads: a run of part of the targets says what it has). The verdict comes
+last, so that it is the last thing on the terminal.
 """
 
 from __future__ import annotations
 
-import csv
-import json
+import math
 from pathlib import Path
 
+from ..core import catalog
+from ..core.layouts import ArtifactError
 from ..core.verdicts import FAILS, HOLDS, count
 
 
-def _json(path: Path):
+def _read(entry, path: Path):
+    """The artifact at ``path`` read by its catalog entry, or ``None`` if absent or damaged
+    (the next run repairs it; the summary says what it can)."""
     try:
-        return json.loads(path.read_text())
-    except (OSError, ValueError):
+        return entry.read(path)
+    except ArtifactError:
         return None
-
-
-def _rows(path: Path) -> list[dict]:
-    try:
-        with path.open(newline="") as fh:
-            return list(csv.DictReader(fh))
-    except OSError:
-        return []
 
 
 def _above_critical(tree: Path, model: str) -> list[str]:
     """One line if cases of this model's tree are above that model's critical energy."""
     above = []
     for path in sorted(tree.glob("cases/E0=*/solution.json")):
-        record = _json(path)
+        record = _read(catalog.SOLUTION, path)
         if record and record.get("above_critical"):
             above.append(record)
     if not above:
         return []
     above.sort(key=lambda r: r["E0"])
-    critical = _json(tree / "critical_energy.json")
+    critical = _read(catalog.CRITICAL, tree / "critical_energy.json")
     own = f"its own critical energy {critical['E0c']:.7g} J" if critical else "its critical energy"
     energies = ", ".join(f"{r['E0']:.6g} J" for r in above)
     return [
@@ -64,12 +59,13 @@ def _backend(trees: dict) -> list[str]:
 
 
 def _realization(results: Path) -> list[str]:
-    rows = _rows(results / "realization.csv")
+    path = results / "realization.csv"
+    rows = _read(catalog.REALIZATION, path) or []
     lines = []
     for model in dict.fromkeys(r["model"] for r in rows):
         mine = [r for r in rows if r["model"] == model]
-        gaps = [float(r["rolled_minus_tf"]) for r in mine if r["rolled_minus_tf"] != "nan"]
-        detached = [r["case"] for r in mine if r["detaches"] == "True"]
+        gaps = [r["rolled_minus_tf"] for r in mine if not math.isnan(r["rolled_minus_tf"])]
+        detached = [r["case"] for r in mine if r["detaches"]]
         text = (
             f"realization by centrodes, model {model}: the rolled disk arrives "
             f"{min(gaps):+.3g} to {max(gaps):+.3g} s from t_f"
@@ -78,22 +74,22 @@ def _realization(results: Path) -> list[str]:
         )
         if detached:
             text += f"; a one-sided track loses it at E0 = {', '.join(detached)}"
-        lines.append(text + f" ({results}/realization.csv)")
+        lines.append(text + f" ({path})")
     return lines
 
 
 def _table1(results: Path) -> list[str]:
-    cells = _rows(results / "table1_vs_paper.csv")
-    if not cells:
+    path = results / "table1_vs_paper.csv"
+    if not path.is_file():
         return []
-    try:
-        counts = count(c.get("verdict") for c in cells)
-    except ValueError:
-        return [f"Table 1: {results}/table1_vs_paper.csv holds no verdicts (an old format)"]
+    cells = _read(catalog.TABLE1_VS_PAPER, path)
+    if cells is None:
+        return [f"Table 1: {path} does not read as a comparison (it is made anew by a rerun)"]
+    counts = count(c["verdict"] for c in cells)
     verdict = "reproduced" if counts[FAILS] == 0 else "NOT reproduced"
     return [
         f"Table 1 {verdict}: {counts[HOLDS]} cells hold, {counts[FAILS]} fail (within one unit "
-        f"of the paper's last printed digit; {results}/table1_vs_paper.csv)"
+        f"of the paper's last printed digit; {path})"
     ]
 
 

@@ -2,28 +2,26 @@
 
 from __future__ import annotations
 
-from pathlib import Path
-
-from ..core.artifacts import read_json, write_table
+from ..core import catalog
 
 
 def table1(*, solutions, csv, md, tex) -> None:
     """Table 1 from the solved cases, in the given (config) order."""
     from ..audit import table1 as table
 
-    rows = [table.row_from_record(read_json(p)) for p in solutions]
-    write_table(csv, table.COLUMNS, [[r[c] for c in table.COLUMNS] for r in rows])
-    Path(md).write_text(table.format_markdown(rows))
-    Path(tex).write_text(table.format_latex(rows))
+    rows = [table.row_from_record(catalog.SOLUTION.read(p)) for p in solutions]
+    catalog.TABLE1.write_rows(csv, [[r[c] for c in catalog.TABLE1.columns] for r in rows])
+    catalog.TABLE1_MD.write(md, table.format_markdown(rows))
+    catalog.TABLE1_TEX.write(tex, table.format_latex(rows))
 
 
 def compare_table1(*, solutions, paper, comparison) -> None:
     """Diff regenerated Table 1 against the printed one; fail if any cell is off."""
     from ..audit import table1 as table
 
-    rows = [table.row_from_record(read_json(p)) for p in solutions]
-    cells = table.compare(rows, table.read_paper_table(paper))
-    write_table(comparison, table.COMPARISON_COLUMNS, [c.row() for c in cells])
+    rows = [table.row_from_record(catalog.SOLUTION.read(p)) for p in solutions]
+    cells = table.compare(rows, catalog.PAPER_TABLE1.read(paper))
+    catalog.TABLE1_VS_PAPER.write_rows(comparison, [c.row() for c in cells])
     text = table.verdict_lines(cells)
     print(text, end="")
     failed = sum(not c.passed for c in cells)

@@ -4,6 +4,8 @@ For every run under ``results/`` (the paper's and each ``results/runs/<run>``):
 
 * every artifact its manifest lists exists and has the listed SHA-256, and every artifact a
   job recorded is still what the job wrote (:mod:`brachistochrone.core.integrity`);
+* every artifact its manifest lists reads by the layout of its kind
+  (:mod:`brachistochrone.core.catalog`: columns, numbers, keys and their types);
 * every stored solution (``solution.json`` with the generated code of its model tree) still
   meets its boundary conditions: one backward integration from the stored unknowns gives
   residuals at or below the shooting's tolerance.
@@ -17,9 +19,9 @@ import argparse
 import sys
 from pathlib import Path
 
-from ..core import integrity
+from ..core import catalog, integrity
 from ..core import tolerances as tol
-from ..core.artifacts import ArtifactError, read_json
+from ..core.layouts import ArtifactError
 
 
 def run_roots(results: Path) -> list[Path]:
@@ -40,6 +42,20 @@ def solutions(root: Path) -> list[tuple[Path, Path]]:
     return found
 
 
+def unreadable(paths) -> list[str]:
+    """The problems of the artifacts in ``paths`` that do not read by their kind's layout."""
+    problems = []
+    for path in paths:
+        entry = catalog.entry_of(path)
+        if entry is None or not Path(path).is_file():
+            continue  # not a kind of the catalog, or missing (the integrity check says so)
+        try:
+            entry.read(path)
+        except ArtifactError as exc:
+            problems.append(str(exc))
+    return problems
+
+
 def verify_solution(solution: Path, code: Path) -> str | None:
     """``None`` if the stored solution meets its boundary conditions, else the problem."""
     from ..numeric.compiled import load_model
@@ -47,7 +63,7 @@ def verify_solution(solution: Path, code: Path) -> str | None:
     from ..solving.result import SolveError
 
     try:
-        record = read_json(solution)
+        record = catalog.SOLUTION.read(solution)
         compiled = load_model(code)
         result = reconstruct(record, compiled)
     except (ArtifactError, OSError, SolveError, ValueError) as exc:
@@ -72,6 +88,7 @@ def main(argv=None) -> int:
         problems += [str(d) for d in damaged]
         listed = manifest.read_text().splitlines() if manifest.is_file() else []
         checked += len(listed)
+        problems += unreadable(line.partition("  ")[2] for line in listed)
         for solution, code in solutions(root):
             problem = verify_solution(solution, code)
             solved += problem is None

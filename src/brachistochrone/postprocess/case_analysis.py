@@ -23,7 +23,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..core.artifacts import CENTRODE_COLUMNS, KELLEY_COLUMNS, REACTION_COLUMNS
+from ..core.catalog import CENTRODES, KELLEY, REACTIONS
 from ..core.defaults import DEFAULTS
 from ..core.params import Params
 from . import kelley
@@ -80,12 +80,6 @@ class CaseAnalysis:
     kelley: dict
     centrodes: dict
     summary: dict
-
-
-def _finite_or_none(value):
-    """JSON has no infinity: an unbounded friction coefficient (F_N <= 0) is stored as null."""
-    value = float(value)
-    return value if np.isfinite(value) else None
 
 
 def _state(result, t):
@@ -174,11 +168,11 @@ def analyse(result, compiled, params: Params, settings: GridSettings, case: str)
         "F_N_min": F_N_star,
         "t_F_N_min": t_star,
         "F_T_at_F_N_min": F_T_star,
-        "mu_at_F_N_min": _finite_or_none(friction_coefficient(F_T_star, F_N_star)),
+        "mu_at_F_N_min": float(friction_coefficient(F_T_star, F_N_star)),
         "F_N_max": float(F_N[i_max]),
         "t_F_N_max": float(t[i_max]),
         "F_N_mean": float(np.trapezoid(F_N, t) / result.tf),
-        "mu_max": _finite_or_none(mu_max),
+        "mu_max": float(mu_max),  # inf where F_N <= 0: null in summary.json
         "mu_unbounded": bool(not np.isfinite(mu_max)),
         "t_mu_max": t_mu_max,
         "base_speed_min": float(speed[i_speed]),
@@ -189,21 +183,21 @@ def analyse(result, compiled, params: Params, settings: GridSettings, case: str)
     return CaseAnalysis(
         reactions=dict(
             zip(
-                REACTION_COLUMNS,
+                REACTIONS.columns,
                 (t, u[0], u[1], u3, F_T, F_N, mu, speed),
                 strict=True,
             )
         ),
         kelley=dict(
             zip(
-                KELLEY_COLUMNS,
+                KELLEY.columns,
                 (t, K[0, 0], K[0, 1], K[1, 0], K[1, 1], eig_min, eig_max, K.sum(axis=(0, 1))),
                 strict=True,
             )
         ),
         centrodes=dict(
             zip(
-                CENTRODE_COLUMNS,
+                CENTRODES.columns,
                 (t, *bodies["C"], *bodies["A"], *bodies["B"], xb, yb, xi, eta)
                 + (x_r0, y_r0, x_rf, y_rf),
                 strict=True,

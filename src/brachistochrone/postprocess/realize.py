@@ -36,7 +36,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..core.artifacts import REALIZATION_COLUMNS
+from ..core.catalog import REALIZATION, ROLLED_MOTION
 from .kinematics import friction_coefficient, reactions, rim_points
 from .rolling import (
     REALIZATION_CONTACT_TOL,
@@ -59,22 +59,10 @@ REALIZATION_VALIDATION_POINTS = 4001
 #: is ~(h |y'|)^2 relative, nil at 1e-20, and there is no subtraction, so no round-off is lost.
 REALIZATION_COMPLEX_STEP = 1e-20
 
-#: Columns of the per-case table of the rolled motion (see core.artifacts).
-TABLE_COLUMNS = REALIZATION_COLUMNS
-
-#: Columns of ``results/realization.csv``: one row per model and case (issue 12).
-ROW_COLUMNS = (
-    "model",
-    "case",
-    "E0",
-    "tf",
-    "t_rolled",
-    "rolled_minus_tf",
-    "max_position_error_m",
-    "max_angle_error_rad",
-    "min_F_N_rolled",
-    "detaches",
-)
+#: Columns of the per-case table of the rolled motion, and of ``results/realization.csv`` (one
+#: row per model and case), from the catalog.
+TABLE_COLUMNS = ROLLED_MOTION.columns
+ROW_COLUMNS = REALIZATION.columns
 
 
 # -- the extremal's centrodes -----------------------------------------------------------------

@@ -68,8 +68,3 @@ def record(config: dict, root) -> dict:
         "python": platform.python_version(),
         "dependencies": versions(),
     }
-
-
-def write_record(data: dict, path) -> None:
-    """JSON with sorted keys and a final newline (same data, same bytes)."""
-    Path(path).write_text(json.dumps(data, indent=2, sort_keys=True, allow_nan=False) + "\n")

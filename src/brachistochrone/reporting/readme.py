@@ -4,10 +4,10 @@ The README states the replication's findings with their numbers; so that they ca
 from the artifacts, that section is rendered here from the artifacts of the default run
 (``results/``: Table 1's comparison, both critical energies, both models side by side,
 transversality, the claims, the sweep, the realization by centrodes) with the filters and the
-strictness of the replication report (:mod:`.replication`), and written between two markers
-of README.md by ``make readme``. ``tests/test_workflow.py`` renders it from the default run it
-makes and compares it with the committed README. The direct method (target ``direct``, minutes
-of CasADi) is left to ``REPLICATION.md``.
+strictness of the replication report (:mod:`.numbers`, :mod:`.rendering`), and written
+between two markers of README.md by ``make readme``. ``tests/test_workflow.py`` renders it
+from the default run it makes and compares it with the committed README. The direct method
+(target ``direct``, minutes of CasADi) is left to ``REPLICATION.md``.
 
 Usage: ``python -m brachistochrone.reporting.readme [--write] [results] [README.md]``; without
 ``--write`` it checks and exits non-zero if the README's section differs.
@@ -19,7 +19,10 @@ import argparse
 import sys
 from pathlib import Path
 
-from . import replication as report
+from ..core import catalog
+from ..core.layouts import ArtifactError
+from . import numbers as report
+from .rendering import environment, unwrap
 
 PACKAGE_DATA = ("templates/README_findings.md.j2",)
 TEMPLATE = Path(__file__).parent / PACKAGE_DATA[0]
@@ -31,22 +34,33 @@ END = "<!-- end of findings -->"
 
 def numbers(results) -> dict:
     """What the findings state, read off the artifacts of a run in ``results``."""
-    results = Path(results)
-    inputs = {
-        "critical": results / "critical_energy.json",
-        "critical_variant": results / "variants" / "consistent" / "critical_energy.json",
-        "variants": results / "variants.csv",
-    }
+    plan = catalog.RunPlan(
+        results=str(results),
+        figures="",
+        trees={str(results): "as_printed", f"{results}/variants/consistent": "consistent"},
+        cases=(),
+        analysed=(),
+        compare=True,
+    )
+    critical = {tree: catalog.CRITICAL.read(plan.path(catalog.CRITICAL, tree=tree))
+                for tree in plan.trees}  # fmt: skip
+    sources = dict(zip(("critical", "critical_variant"), map(str, critical), strict=True))
     found = {
-        "table1": report._table1(report.Table(results / "table1_vs_paper.csv")),
-        "variants": report._variants(inputs),
-        "transversality": report._transversality(report.Table(results / "transversality.csv")),
-        "claims": report._claims(report.Table(results / "claims.csv")),
-        "sweep": report._sweep(report.Table(results / "sweep_energy.csv")),
-        "realization": report._realization(report.Table(results / "realization.csv")),
+        "table1": report.table1(catalog.TABLE1_VS_PAPER.read(plan.path(catalog.TABLE1_VS_PAPER))),
+        "variants": report.variants(
+            catalog.VARIANTS.read(plan.path(catalog.VARIANTS)), *critical.values(), sources
+        ),
+        "transversality": report.transversality(
+            catalog.TRANSVERSALITY.read(plan.path(catalog.TRANSVERSALITY))
+        ),
+        "claims": report.claims(catalog.CLAIMS.read(plan.path(catalog.CLAIMS))),
+        "sweep": report.sweep(
+            catalog.SWEEP.read(plan.path(catalog.SWEEP)), plan.path(catalog.SWEEP)
+        ),
+        "realization": report.realization(catalog.REALIZATION.read(plan.path(catalog.REALIZATION))),
     }
     found["optimum_margin"] = _optimum_margin(found)
-    report._require_finite(found, "findings")
+    report.require_finite(found, "findings")
     return found
 
 
@@ -56,16 +70,15 @@ def _optimum_margin(found: dict) -> dict:
     must never arrive earlier): the span over the cases, in seconds."""
     optimum = {r["case"]: r["tf_consistent"] for r in found["variants"]["rows"]}
     printed = next(m for m in found["realization"]["models"] if m["model"] == "as_printed")
-    margins = [r["t_rolled"] - optimum[r["case"]] for r in printed["rows"]]
     if None in (r["t_rolled"] for r in printed["rows"]):
-        raise report.MissingNumber("realization.csv: the printed model's disk does not arrive")
-    return report._span(margins)
+        raise report.MissingNumber("realization.csv", "the printed model's disk does not arrive")
+    return report.span(r["t_rolled"] - optimum[r["case"]] for r in printed["rows"])
 
 
 def findings(results) -> str:
     """The generated section, markers included."""
-    body = report.environment().get_template(TEMPLATE.name).render(**numbers(results))
-    return f"{BEGIN}\n{report.unwrap(body).strip()}\n{END}\n"
+    body = environment().get_template(TEMPLATE.name).render(**numbers(results))
+    return f"{BEGIN}\n{unwrap(body).strip()}\n{END}\n"
 
 
 def replace_section(readme: str, section: str) -> str:
@@ -85,7 +98,7 @@ def main(argv=None) -> int:
     args = parser.parse_args(argv)
     try:
         section = findings(args.results)
-    except report.MissingNumber as exc:
+    except ArtifactError as exc:
         print(f"make readme: {exc}; run `snakemake -j2` first", file=sys.stderr)
         return 1
     text = Path(args.readme).read_text()

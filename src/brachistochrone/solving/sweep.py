@@ -15,16 +15,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..core.artifacts import SWEEP_COLUMNS
 from ..core.params import Params
 from ..numeric.compiled import CompiledModel
 from ..postprocess.extrema import max_friction, min_normal_reaction, search_grid
 from .continuation import anchor, continue_to
 from .result import SolveError
 from .shooting import DEFAULT_BACKEND, ShootingMap
-
-#: Columns of the sweep's table (see core.artifacts).
-COLUMNS = SWEEP_COLUMNS
 
 
 def energy_grid(E_low: float, E_high: float, n: int) -> np.ndarray:
@@ -44,7 +40,8 @@ def sweep_energies(
     backend: str = DEFAULT_BACKEND,
     progress=None,
 ) -> list[dict]:
-    """Solve at every energy of ``energies`` by continuation; one row (:data:`COLUMNS`) each
+    """Solve at every energy of ``energies`` by continuation; one row each (the columns of
+    ``sweep_energy.csv``, :data:`brachistochrone.core.catalog.SWEEP`)
     (``backend``: the shooting's, :mod:`.shooting`).
 
     ``progress(done, total, row)``, if given, is called after each energy (for the job's log).

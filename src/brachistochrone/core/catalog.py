@@ -1,0 +1,436 @@
+"""The catalog of artifacts: every kind of file the pipeline makes, each written down once.
+
+One :class:`Artifact` per kind holds its path pattern, its layout (:mod:`.layouts`: the
+columns, or the JSON keys and their types, and where a value may be missing or unbounded) and
+so its one checked reader (:meth:`Artifact.read`) and its one writer (:meth:`Artifact.write`),
+and the scope in which a run makes it. Everything that names or reads an artifact takes it from
+here: the rules (their inputs and outputs), the tasks, the manifest, the reports, ``make
+verify`` and the tests. A module of data, hence longer than the others.
+
+Path patterns. The placeholders are those of the workflow's wildcards: ``{results}`` and
+``{figures}``, the two folders of a run (``results`` and ``paper_figures`` for the paper's run,
+``results/runs/<run>`` and ``paper_figures/runs/<run>`` for another, see :class:`RunPlan`);
+``{tree}``, the results of one model inside them (``{results}`` for the configured model,
+``{results}/variants/<model>`` for the other); ``{case}``, the key of an energy case
+(:mod:`.cases`); ``{ext}`` of a figure (``pdf``, ``png``); ``{variant}`` (a model, in the
+direct method's paths) and ``{k}`` (a mass rate, in the parameter study's).
+
+Scopes. Each artifact says in which of a run's sets it exists (:data:`SCOPES`), so that the
+list of a run's artifacts, its rule ``all`` and its manifest, is computed from the catalog
+(:func:`artifacts`), never gathered rule by rule.
+
+To add a kind of artifact: one entry here, one rule naming it, one task writing it.
+"""
+
+from __future__ import annotations
+
+import itertools
+import re
+import string
+from dataclasses import dataclass, field
+
+from .layouts import FLAG, INTEGER, TEXT, VERDICT, Figure, NumericTable, Record, RowTable
+from .layouts import Text as TextFile
+from .params import MODELS
+from .state import REDUCED
+
+#: The sets of a run in which an artifact exists, each with the wildcards it is expanded over:
+#: ``tree`` each model tree; ``solved`` each solved case (the configured energies in both
+#: trees, and Figure 6's extra energies in the configured model's tree); ``analysed`` each
+#: case of the configured model's tree analysed for the figures; ``realized`` each configured
+#: case of both trees; ``run`` once per run; ``compared`` once per run with the paper's physics
+#: (the diff against the printed Table 1); ``direct`` and ``study`` the targets of the same
+#: names; ``input`` and ``benchmark`` no run's.
+SCOPES = ("tree", "solved", "analysed", "realized", "run", "compared", "direct", "study")
+SCOPES += ("input", "benchmark")
+#: The scopes of a run's default target (rule ``all``) and of its manifest.
+DEFAULT_SCOPES = ("tree", "solved", "analysed", "realized", "run", "compared")
+
+
+@dataclass(frozen=True)
+class Artifact:
+    """One kind of artifact: its path pattern, layout, scope and meaning."""
+
+    name: str
+    pattern: str
+    layout: object
+    scope: str
+    about: str
+    exts: tuple = ()  # a figure: one file per extension
+
+    def read(self, path):
+        """The artifact at ``path``, checked whole by its layout (``ArtifactError`` if not)."""
+        return self.layout.read(path)
+
+    def write(self, path, data) -> None:
+        """Write ``data`` (columns, rows, a record or text, by the layout) deterministically."""
+        self.layout.write(path, data)
+
+    def write_rows(self, path, rows) -> None:
+        """Write a table from its rows."""
+        self.layout.write_rows(path, rows)
+
+    @property
+    def columns(self) -> tuple:
+        return self.layout.columns
+
+    @property
+    def wildcards(self) -> tuple:
+        return tuple(n for _t, n, _f, _c in string.Formatter().parse(self.pattern) if n)
+
+
+#: Every artifact by name, in the order of the entries below.
+ENTRIES: dict[str, Artifact] = {}
+
+
+def _entry(name, pattern, layout, scope, about, exts=()) -> Artifact:
+    if scope not in SCOPES:
+        raise ValueError(f"catalog: {name}: unknown scope {scope!r}")
+    ENTRIES[name] = Artifact(name, pattern, layout, scope, about, exts)
+    return ENTRIES[name]
+
+
+_CASE = "{tree}/cases/E0={case}"
+_SOLUTION_KEYS = dict(case="text", E0="number", tf="number", p_final="list", success="flag")
+_SOLUTION_KEYS.update(status="int", message="text", residuals="list", residual_norm="number")
+_SOLUTION_KEYS.update(nit="int", nfev="int", params="object", F_N_min="number")
+_SOLUTION_KEYS.update(t_F_N_min="number", above_critical="flag", warnings="list")
+
+# -- the derivation and the solved cases ----------------------------------------------------------
+
+DERIVED_CODE = _entry(
+    "derived_code", "{tree}/derivation/reduced.py", TextFile(), "tree",
+    "the generated code of the model's singular-arc TPBVP (rule derive)",
+)  # fmt: skip
+DERIVATION = _entry(
+    "derivation", "{tree}/derivation/derivation.md", TextFile(), "tree",
+    "the derivation, eqs. (23)-(39), as a document",
+)  # fmt: skip
+SOLUTION = _entry(
+    "solution", f"{_CASE}/solution.json", Record(_SOLUTION_KEYS), "solved",
+    "one solved case: t_f, p(t_f), convergence and the unilateral-constraint check",
+)  # fmt: skip
+TRAJECTORY = _entry(
+    "trajectory", f"{_CASE}/trajectory.csv", NumericTable(("t",) + REDUCED), "solved",
+    "the case's extremal on a uniform grid of t",
+)  # fmt: skip
+CRITICAL = _entry(
+    "critical", "{tree}/critical_energy.json",
+    Record(dict(E0c="number", t_star="number", F_N_min="number", tf="number",
+                p_final="list", params="object")),
+    "tree", "the critical energy, min_t F_N = 0 (Table 1's row 7)",
+)  # fmt: skip
+
+# -- the per-case tables behind Figures 2-6, and the realization ----------------------------------
+
+REACTIONS = _entry(
+    "reactions", f"{_CASE}/reactions.csv",
+    NumericTable(("t", "u1", "u2", "u3", "F_T", "F_N", "mu", "base_speed"), infinite=("mu",)),
+    "analysed", "controls (eqs. 15, 38), reactions (eq. 44) and the friction coefficient",
+)  # fmt: skip
+KELLEY = _entry(
+    "kelley", f"{_CASE}/kelley.csv",
+    NumericTable(("t", "K11", "K12", "K21", "K22", "eig_min", "eig_max", "eq39_sum")),
+    "analysed", "Kelley's matrix (eq. 39) and its eigenvalues",
+)  # fmt: skip
+CENTRODES = _entry(
+    "centrodes", f"{_CASE}/centrodes.csv",
+    NumericTable(("t", "x_C", "y_C", "x_A", "y_A", "x_B", "y_B", "x_b", "y_b", "xi_r", "eta_r",
+                  "x_r0", "y_r0", "x_rf", "y_rf")),
+    "analysed", "paths of C, A, B; fixed (42) and moving (43) centrodes",
+)  # fmt: skip
+CASE_SUMMARY = _entry(
+    "case_summary", f"{_CASE}/summary.json",
+    Record(dict(case="text", E0="number", tf="number", p_final="list", F_N_min="number",
+                t_F_N_min="number", kelley="object", grid="object"),
+           nullable=("mu_at_F_N_min", "mu_max")),
+    "analysed", "the scalars of one analysed case (an unbounded friction coefficient: null)",
+)  # fmt: skip
+#: ``F_T_extremal``, ``F_N_extremal``: eq. (44) on the extremal at the same rolling parameter.
+ROLLED_MOTION = _entry(
+    "rolled_motion", f"{_CASE}/realization.csv",
+    NumericTable(("t", "sigma", "x_C", "y_C", "phi", "speed", "F_T", "F_N", "mu", "x_A", "y_A",
+                  "x_B", "y_B", "F_T_extremal", "F_N_extremal"), infinite=("mu",)),
+    "realized", "the disk rolled on the case's centrodes, per sample",
+)  # fmt: skip
+ROLLED_SUMMARY = _entry(
+    "rolled_summary", f"{_CASE}/realization.json",
+    Record(dict(model="text", case="text", E0="number", tf="number", outcome="text",
+                detaches="flag"),
+           nullable=("t_rolled", "rolled_minus_tf", "t_detach", "sigma_detach",
+                     "mu_max_attached")),
+    "realized", "the scalars of the rolled motion (a time that never comes: null)",
+)  # fmt: skip
+
+# -- the run's tables -----------------------------------------------------------------------------
+
+TABLE1_COLUMNS = ("E0", "tf", "p1f", "p2f", "p3f")
+TABLE1 = _entry(
+    "table1", "{figures}/table1.csv", NumericTable(TABLE1_COLUMNS, rising=False), "run",
+    "Table 1, regenerated (rows in config order)",
+)  # fmt: skip
+TABLE1_MD = _entry("table1_md", "{figures}/table1.md", TextFile(), "run", "Table 1, Markdown")
+TABLE1_TEX = _entry("table1_tex", "{figures}/table1.tex", TextFile(), "run", "Table 1, LaTeX")
+PAPER_TABLE1 = _entry(
+    "paper_table1", "config/paper/table1.csv",
+    RowTable(("case",) + TABLE1_COLUMNS, kinds=dict.fromkeys(("case",) + TABLE1_COLUMNS, TEXT)),
+    "input", "Table 1 as printed, each value the printed string",
+)  # fmt: skip
+TABLE1_VS_PAPER = _entry(
+    "table1_vs_paper", "{results}/table1_vs_paper.csv",
+    RowTable(("case", "cell", "paper", "regenerated", "last_digit_units", "verdict"),
+             kinds=dict(case=TEXT, cell=TEXT, paper=TEXT, verdict=VERDICT)),
+    "compared", "Table 1 against the printed one, cell by cell",
+)  # fmt: skip
+CLAIMS = _entry(
+    "claims", "{results}/claims.csv",
+    RowTable(("claim", "paper", "evidence", "verdict", "where"),
+             kinds=dict(claim=TEXT, paper=TEXT, evidence=TEXT, verdict=VERDICT, where=TEXT),
+             empty=("where",)),
+    "run", "the paper's textual claims, checked",
+)  # fmt: skip
+_QUANTITIES = ("tf", "p1f", "p2f", "p3f")
+VARIANTS = _entry(
+    "variants", "{results}/variants.csv",
+    RowTable(("case", "E0") + tuple(f"{q}_{s}" for q in _QUANTITIES for s in (*MODELS, "rel_diff")),
+             kinds=dict(case=TEXT)),
+    "run", "t_f and final velocities of both models per case",
+)  # fmt: skip
+TRANSVERSALITY = _entry(
+    "transversality", "{results}/transversality.csv",
+    RowTable(("model", "case", "E0", "p1_0", "p2_0", "p3_0", "v1_0", "v2_0", "v3_0", "grad1",
+              "grad2", "grad3", "angle_deg", "residual", "tf_rate_tangential",
+              "claim34_ratio_1", "claim34_ratio_2", "claim34_ratio_3", "verdict"),
+             kinds=dict(model=TEXT, case=TEXT, verdict=VERDICT)),
+    "run", "transversality (eqs. 28-34) at t0, every case of both models",
+)  # fmt: skip
+SWEEP = _entry(
+    "sweep", "{results}/sweep_energy.csv",
+    NumericTable(("E0", "tf", "p1f", "p2f", "p3f", "min_F_N", "t_min_F_N", "max_friction",
+                  "t_max_friction", "nit"), infinite=("max_friction",)),
+    "run", "the energy sweep up to the critical energy",
+)  # fmt: skip
+REALIZATION = _entry(
+    "realization", "{results}/realization.csv",
+    RowTable(("model", "case", "E0", "tf", "t_rolled", "rolled_minus_tf", "max_position_error_m",
+              "max_angle_error_rad", "min_F_N_rolled", "detaches"),
+             kinds=dict(model=TEXT, case=TEXT, detaches=FLAG), nan=("t_rolled", "rolled_minus_tf")),
+    "run", "the realization by centrodes, one row per model and case",
+)  # fmt: skip
+
+# -- the figures ----------------------------------------------------------------------------------
+
+_FIGURE = dict(layout=Figure(), scope="run", exts=("pdf", "png"))
+FIG2 = _entry("fig2_controls", "{figures}/fig2_controls.{ext}", about="Figure 2", **_FIGURE)
+FIG3 = _entry("fig3_reactions", "{figures}/fig3_reactions.{ext}", about="Figure 3", **_FIGURE)
+FIG4 = _entry("fig4_friction", "{figures}/fig4_friction.{ext}", about="Figure 4", **_FIGURE)
+FIG5 = _entry("fig5_kelley", "{figures}/fig5_kelley.{ext}", about="Figure 5", **_FIGURE)
+FIG6 = _entry("fig6_centrodes", "{figures}/fig6_centrodes.{ext}", about="Figure 6", **_FIGURE)
+#: Figures 2-6, in the paper's order.
+PAPER_FIGURES = (FIG2, FIG3, FIG4, FIG5, FIG6)
+SWEEP_FIGURE = _entry(
+    "sweep_figure", "{figures}/sweep_energy.{ext}", about="the sweep against E0", **_FIGURE
+)
+REALIZATION_FIGURE = _entry(
+    "realization_figure", "{figures}/realization.{ext}", about="the rolled time laws", **_FIGURE
+)
+
+# -- the record of the run ------------------------------------------------------------------------
+
+PROVENANCE = _entry(
+    "provenance", "{results}/provenance.json",
+    Record(dict(config="object", config_sha256="text", package="object", git="object",
+                python="text", dependencies="object")),
+    "run", "what made the run's artifacts: config, versions, commit",
+)  # fmt: skip
+MANIFEST = _entry(
+    "manifest", "{results}/MANIFEST.sha256", TextFile(), "run",
+    "the SHA-256 of every artifact of the run (sha256sum -c)",
+)  # fmt: skip
+
+# -- the direct method (target direct) ------------------------------------------------------------
+
+DIRECT_RECORD = _entry(
+    "direct_record", "{results}/direct/{variant}/E0={case}.json",
+    Record(dict(case="text", model="text", E0="number", tf="number", converged="flag",
+                p_initial="list", p_final="list", params="object")),
+    "direct", "one direct solve (Radau collocation + IPOPT, mesh refinement)",
+)  # fmt: skip
+#: The mesh refinement of one direct solve. The wall time of a level is not among its columns: it
+#: differs between two runs of the same configuration, so it goes to the job's log (and the
+#: benchmarks), never into an artifact. ``max_error`` is nan on a level whose local errors were
+#: not estimated (IPOPT failed on it, or it was rejected), ``tf_change`` inf on the first.
+DIRECT_MESH = _entry(
+    "direct_mesh", "{results}/direct/{variant}/E0={case}_mesh.csv",
+    RowTable(("level", "intervals", "tf", "tf_change", "max_error", "status", "iterations"),
+             kinds=dict(level=INTEGER, intervals=INTEGER, status=TEXT, iterations=INTEGER),
+             nan=("max_error",), infinite=("tf_change",)),
+    "direct", "the mesh refinement of one direct solve, one row per level",
+)  # fmt: skip
+_COMPARE_COLUMNS = ("model", "case", "E0", "tf_direct", "tf_indirect", "tf_diff", "tf_rel_diff",
+                    "p1f_diff", "p2f_diff", "p3f_diff", "p1_0_direct", "p2_0_direct",
+                    "p3_0_direct", "p1_0_indirect", "p2_0_indirect", "p3_0_indirect",
+                    "spin_share_initial", "control_work", "energy_after_first_interval",
+                    "max_abs_control", "first_interval", "tf_impulsive_limit", "mesh_verdict",
+                    "levels", "intervals", "verdict", "outcome")  # fmt: skip
+#: ``verdict``: whether the direct t_f equals the indirect one within the direct method's
+#: ``DIRECT_AGREE_TOL``; ``outcome``: which way it differs (``agrees``, ``direct shorter``,
+#: ``direct longer``); ``mesh_verdict``: whether the direct t_f converged under refinement.
+DIRECT_COMPARISON = _entry(
+    "direct_comparison", "{results}/direct_vs_indirect.csv",
+    RowTable(_COMPARE_COLUMNS,
+             kinds=dict(model=TEXT, case=TEXT, mesh_verdict=VERDICT, levels=INTEGER,
+                        intervals=INTEGER, verdict=VERDICT, outcome=TEXT),
+             nan=("tf_impulsive_limit",)),
+    "direct", "the direct method against the indirect extremals",
+)  # fmt: skip
+REPLICATION = _entry(
+    "replication", "{figures}/REPLICATION.md", TextFile(), "direct",
+    "the replication report, every finding with its number",
+)  # fmt: skip
+REPLICATION_NUMBERS = _entry(
+    "replication_numbers", "{results}/replication_numbers.json", Record({}), "direct",
+    "every number the replication report states",
+)  # fmt: skip
+
+# -- the parameter study (target study) and the benchmarks ----------------------------------------
+
+_STUDY = "{results}/study/k={k}/E0={case}"
+STUDY_SOLUTION = _entry(
+    "study_solution", f"{_STUDY}/solution.json", Record(_SOLUTION_KEYS), "study",
+    "one case of the parameter study",
+)  # fmt: skip
+STUDY_TRAJECTORY = _entry(
+    "study_trajectory", f"{_STUDY}/trajectory.csv", NumericTable(("t",) + REDUCED), "study",
+    "its extremal",
+)  # fmt: skip
+STUDY_SUMMARY = _entry(
+    "study_summary", "{results}/study/summary.csv",
+    NumericTable(("k", "E0", "tf", "p1_final", "p2_final", "p3_final", "residual_norm",
+                  "tf_halving_delta", "nfev"), rising=False),
+    "study", "every solved case of the study, sorted by (k, E0)",
+)  # fmt: skip
+BENCHMARKS = _entry(
+    "benchmarks", "results/benchmarks.csv",
+    RowTable(("section", "item", "case", "runs", "median_s", "min_s", "max_s", "tf",
+              "tf_minus_shooting", "ratio_to_shooting", "detail"),
+             kinds=dict.fromkeys(("section", "item", "case", "runs", "median_s", "min_s", "max_s",
+                                  "tf", "tf_minus_shooting", "ratio_to_shooting", "detail"), TEXT),
+             empty=("case", "tf", "tf_minus_shooting", "ratio_to_shooting", "detail")),
+    "benchmark", "the benchmarks' timings (benchmarks/), read by the README step",
+)  # fmt: skip
+
+
+# -- a run's artifacts ----------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class RunPlan:
+    """What one run makes: its folders, its model trees and its cases.
+
+    ``trees`` maps each model tree to its model, the configured model's first; ``cases`` are
+    the configured energy cases, ``analysed`` those and Figure 6's, in order; ``compare``
+    whether the run has the paper's physics (and so its diff against the printed Table 1).
+    """
+
+    results: str
+    figures: str
+    trees: dict
+    cases: tuple
+    analysed: tuple
+    compare: bool
+    study_k: tuple = ()
+    study_cases: tuple = ()
+    direct_models: tuple = field(default=MODELS)
+
+    @property
+    def main(self) -> str:
+        return next(iter(self.trees))
+
+    def path(self, entry: Artifact, **wildcards) -> str:
+        """``entry``'s pattern with the run's folders and the given wildcards filled in; the
+        other placeholders stay (``{tree}``, ``{case}``: the wildcards of a rule)."""
+        values = {"results": self.results, "figures": self.figures, **wildcards}
+        return _fill(entry.pattern, values)
+
+    def paths(self, entry: Artifact, **lists) -> list[str]:
+        """:meth:`path` for every combination of the values in ``lists`` (in their order)."""
+        names = list(lists)
+        combos = itertools.product(*(lists[n] for n in names))
+        return [self.path(entry, **dict(zip(names, c, strict=True))) for c in combos]
+
+    def expand(self, entry: Artifact) -> list[str]:
+        """Every path of ``entry`` in this run (by its scope); empty where it has none."""
+        exts = {"ext": entry.exts} if entry.exts else {}
+        other = list(self.trees)[1:]
+        by_scope = {
+            "tree": lambda: self.paths(entry, tree=list(self.trees), **exts),
+            "solved": lambda: (
+                self.paths(entry, tree=[self.main], case=self.analysed)
+                + self.paths(entry, tree=other, case=self.cases)
+            ),
+            "analysed": lambda: self.paths(entry, tree=[self.main], case=self.analysed),
+            "realized": lambda: self.paths(entry, tree=list(self.trees), case=self.cases),
+            "run": lambda: self.paths(entry, **exts),
+            "compared": lambda: self.paths(entry) if self.compare else [],
+            "direct": lambda: self._direct(entry),
+            "study": lambda: self._study(entry),
+        }
+        return by_scope[entry.scope]() if entry.scope in by_scope else []
+
+    def _direct(self, entry):
+        if "variant" in entry.wildcards:
+            return self.paths(entry, variant=self.direct_models, case=self.cases)
+        return self.paths(entry)
+
+    def _study(self, entry):
+        if "k" in entry.wildcards:
+            return self.paths(entry, k=self.study_k, case=self.study_cases)
+        return self.paths(entry)
+
+
+def _fill(pattern: str, values: dict) -> str:
+    """``pattern`` with the placeholders in ``values`` replaced, the others kept as they are."""
+    return re.sub(r"\{(\w+)\}", lambda m: str(values.get(m.group(1), m.group(0))), pattern)
+
+
+def artifacts(plan: RunPlan, scopes=DEFAULT_SCOPES) -> list[str]:
+    """Every artifact of the run ``plan`` in ``scopes``, sorted, each once."""
+    found = set()
+    for entry in ENTRIES.values():
+        if entry.scope in scopes:
+            found.update(plan.expand(entry))
+    return sorted(found)
+
+
+# -- which kind a path is -------------------------------------------------------------------------
+
+#: What each placeholder matches in a path on disk.
+_MATCH = {
+    "results": r"results(?:/runs/[^/]+)?",
+    "figures": r"paper_figures(?:/runs/[^/]+)?",
+    "tree": r"results(?:/runs/[^/]+)?(?:/variants/[^/]+)?",
+    "case": r"[^/]+",
+    "variant": r"[^/]+",
+    "k": r"[^/]+",
+    "ext": r"pdf|png",
+}
+
+
+def _regex(pattern: str) -> re.Pattern:
+    parts = re.split(r"\{(\w+)\}", pattern)
+    body = "".join(re.escape(p) if i % 2 == 0 else f"(?:{_MATCH[p]})" for i, p in enumerate(parts))
+    return re.compile(rf"(?:.*/)?{body}")
+
+
+_REGEXES = {name: _regex(entry.pattern) for name, entry in ENTRIES.items()}
+
+
+def entry_of(path) -> Artifact | None:
+    """The kind of the artifact at ``path`` (relative to the working directory, or under
+    another folder), or ``None`` if it is none of the catalog's."""
+    text = str(path).replace("\\", "/")
+    for name, regex in _REGEXES.items():
+        if regex.fullmatch(text):
+            return ENTRIES[name]
+    return None

@@ -1,0 +1,359 @@
+"""The numbers of the reports, read off the artifacts through the catalog.
+
+The first of the report's three parts (numbers, :mod:`.formatting`, :mod:`.rendering`): every
+number ``REPLICATION.md`` and the README's findings state, computed from the input artifacts
+into one JSON-ready dict (written next to the report as ``results/replication_numbers.json``)
+at full precision. Each artifact is read by its catalog entry, which checks its layout whole (a
+damaged input raises :class:`~brachistochrone.core.layouts.ArtifactError`); a number that the
+inputs cannot give (no row of a model, no finite value where one is needed, a figure or a
+caption missing) raises :class:`MissingNumber`, naming the file and what is missing.
+
+Each section has its function (:func:`table1`, :func:`variants`, ...), public so that the
+README's findings (:mod:`.readme`) take the same numbers from the same artifacts.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+from ..core import catalog, verdicts
+from ..core import tolerances as tol
+from ..core.layouts import ArtifactError
+from ..core.params import MODELS
+from ..core.trends import TRENDS, monotone_ranges
+
+#: Inputs of the replication report, by key: the catalog entry of each.
+INPUTS = {
+    "table1_vs_paper": catalog.TABLE1_VS_PAPER,
+    "critical": catalog.CRITICAL,
+    "critical_variant": catalog.CRITICAL,
+    "variants": catalog.VARIANTS,
+    "transversality": catalog.TRANSVERSALITY,
+    "direct": catalog.DIRECT_COMPARISON,
+    "claims": catalog.CLAIMS,
+    "sweep": catalog.SWEEP,
+    "realization": catalog.REALIZATION,
+}
+#: Quantities of the sweep whose monotone ranges the report states: column -> printed name.
+SWEEP_TRENDS = {
+    "tf": "t_f",
+    "p1f": "p1(t_f)",
+    "p2f": "p2(t_f)",
+    "p3f": "p3(t_f)",
+    "min_F_N": "min_t F_N",
+}
+#: Descriptive outcome of a direct solve whose t_f is below the indirect one.
+SHORTER = "direct shorter"
+
+
+class MissingNumber(ArtifactError):
+    """A number the report needs cannot be had from its inputs; names the file and what."""
+
+    def __init__(self, path, problem: str):
+        super().__init__(path, problem, remedy="")
+
+
+def span(values) -> dict:
+    """``{"min": ..., "max": ...}`` of a non-empty sequence of numbers."""
+    values = [float(v) for v in values]
+    return {"min": min(values), "max": max(values)}
+
+
+def require_finite(value, where: str) -> None:
+    """No NaN or infinity among the numbers (JSON has none, and the report prints none)."""
+    if isinstance(value, dict):
+        for key, item in value.items():
+            if item is not None:
+                require_finite(item, f"{where}.{key}")
+    elif isinstance(value, list):
+        for i, item in enumerate(value):
+            require_finite(item, f"{where}[{i}]")
+    elif isinstance(value, float) and not math.isfinite(value):
+        raise MissingNumber("report numbers", f"{where} is {value!r}")
+
+
+def _finite_or_none(value: float):
+    """A time that never comes (nan: the disk does not arrive) is ``None`` in the numbers."""
+    return None if math.isnan(value) else value
+
+
+# -- the sections ----------------------------------------------------------------------------------
+
+
+def table1(rows) -> dict:
+    """Table 1 against the printed one (the rows of ``table1_vs_paper.csv``)."""
+    cells = [
+        {k: r[k] for k in ("case", "cell", "paper", "regenerated", "last_digit_units", "verdict")}
+        for r in rows
+    ]
+    worst = max(cells, key=lambda c: abs(c["last_digit_units"]))
+    return {
+        "source": rows.path,
+        "cells": cells,
+        "count": len(cells),
+        "verdicts": verdicts.count(c["verdict"] for c in cells),
+        "worst": {k: worst[k] for k in ("case", "cell", "last_digit_units")},
+    }
+
+
+def figures(paths, captions) -> list:
+    """The report's figures, each with the bold title of its caption file."""
+    if len(paths) != len(captions):
+        raise MissingNumber("report", "one caption per figure is needed")
+    rows = []
+    for fig, cap in zip(paths, captions, strict=True):
+        if not Path(fig).is_file() or Path(fig).stat().st_size == 0:
+            raise MissingNumber(fig, "figure missing or empty")
+        rows.append({"path": str(fig), "caption": _caption(cap)})
+    return rows
+
+
+def _caption(path) -> str:
+    """First sentence (the bold title) of a report caption file."""
+    if not Path(path).is_file():
+        raise MissingNumber(path, "caption file missing")
+    text = Path(path).read_text().strip()
+    if not text:
+        raise MissingNumber(path, "empty caption")
+    return text.split("**")[1] if text.startswith("**") else text.split(". ")[0]
+
+
+def variants(rows, critical: dict, critical_variant: dict, sources: dict) -> dict:
+    """Both models side by side, and both critical energies."""
+    cases = [
+        {k: r[k] for k in ("case", "E0", "tf_as_printed", "tf_consistent", "tf_rel_diff")}
+        for r in rows
+    ]
+    return {
+        "source": rows.path,
+        "R": critical["params"]["R"],
+        "rows": cases,
+        # the consistent model's t_f is shorter by this fraction of the printed one's
+        "tf_shorter": span([-r["tf_rel_diff"] for r in cases]),
+        "E0c": {"as_printed": critical["E0c"], "consistent": critical_variant["E0c"]},
+        "E0c_source": {
+            "as_printed": str(sources["critical"]),
+            "consistent": str(sources["critical_variant"]),
+        },
+    }
+
+
+def transversality(rows) -> dict:
+    """Transversality (34) at t0, per model."""
+    models = []
+    for model in MODELS:
+        mine = rows.where(model=model)
+        models.append(
+            {
+                "model": model,
+                "cases": len(mine),
+                "verdicts": verdicts.count(r["verdict"] for r in mine),
+                "angle_deg": span(r["angle_deg"] for r in mine),
+                "tf_rate_tangential": span(r["tf_rate_tangential"] for r in mine),
+                "claim34_ratio_1": span(r["claim34_ratio_1"] for r in mine),
+            }
+        )
+    return {"source": rows.path, "models": models}
+
+
+def _direct_row(r) -> dict:
+    keys = ("model", "case", "tf_direct", "tf_indirect", "tf_diff", "tf_rel_diff", "verdict")
+    keys += ("outcome", "levels", "intervals", "mesh_verdict")
+    return {k: r[k] for k in keys}
+
+
+def direct(rows) -> dict:
+    """The direct method against the indirect extremals, per case and per model."""
+    cases, shorter = [_direct_row(r) for r in rows], []
+    for r in rows:
+        if r["outcome"] == SHORTER:
+            limit = r["tf_impulsive_limit"]
+            if math.isnan(limit):
+                raise MissingNumber(rows.path, f"{r['model']} {r['case']}: no impulsive limit")
+            keys = ("spin_share_initial", "energy_after_first_interval", "control_work")
+            shorter.append(
+                {
+                    "model": r["model"],
+                    "case": r["case"],
+                    **{k: r[k] for k in (*keys, "first_interval")},
+                    "tf_impulsive_limit": limit,
+                    "tf_above_limit": r["tf_direct"] - limit,
+                }
+            )
+    by_model = []
+    for model in MODELS:
+        mine = [r for r in cases if r["model"] == model]
+        if not mine:
+            continue
+        short = [r for r in mine if r["outcome"] == SHORTER]
+        work = [s["control_work"] for s in shorter if s["model"] == model]
+        by_model.append(
+            {
+                "model": model,
+                "cases": len(mine),
+                "verdicts": verdicts.count(r["verdict"] for r in mine),
+                "mesh_verdicts": verdicts.count(r["mesh_verdict"] for r in mine),
+                "outcomes": {
+                    o: sum(r["outcome"] == o for r in mine)
+                    for o in dict.fromkeys(r["outcome"] for r in mine)
+                },
+                "max_abs_tf_diff": max(abs(r["tf_diff"]) for r in mine),
+                "shorter": len(short),
+                # by how much the direct t_f is below the indirect one, where it is
+                "shorter_by": span(-r["tf_diff"] for r in short) if short else None,
+                "shorter_by_rel": span(-r["tf_rel_diff"] for r in short) if short else None,
+                "control_work": span(work) if short else None,
+            }
+        )
+    return {
+        "source": rows.path,
+        "mesh_tables": str(Path(rows.path).parent / "direct" / "<model>" / "E0=<case>_mesh.csv"),
+        "rows": cases,
+        "shorter": shorter,
+        "models": by_model,
+        "max_tf_above_limit": max((s["tf_above_limit"] for s in shorter), default=None),
+    }
+
+
+def claims(rows) -> dict:
+    """The paper's textual claims with their verdicts."""
+    found = [{k: r[k] for k in ("claim", "verdict", "where", "evidence")} for r in rows]
+    return {
+        "source": rows.path,
+        "rows": found,
+        "count": len(found),
+        "verdicts": verdicts.count(r["verdict"] for r in found),
+    }
+
+
+def sweep(columns: dict, path) -> dict:
+    """The sweep's trends (monotone ranges of t_f, p(t_f), min_t F_N) and its friction."""
+    E0 = [float(e) for e in columns["E0"]]
+    if len(E0) < 2:
+        raise MissingNumber(path, "fewer than two energies")
+    trends = []
+    for key, name in SWEEP_TRENDS.items():
+        ranges = [
+            {"low": lo, "high": hi, "trend": TRENDS[sign]}
+            for lo, hi, sign in monotone_ranges(E0, columns[key])
+        ]
+        trends.append({"quantity": name, "ranges": ranges})
+    mu = [float(m) for m in columns["max_friction"]]
+    finite = [m for m in mu if math.isfinite(m)]
+    if not finite:
+        raise MissingNumber(path, "no finite max_friction")
+    return {
+        "source": str(path),
+        "points": len(E0),
+        "E0_low": E0[0],
+        "E0_high": E0[-1],
+        "trends": trends,
+        "reaction_falls": [r for r in trends[-1]["ranges"] if r["trend"] == "falls"],
+        "max_friction": span(finite),
+        "unbounded_points": sum(not math.isfinite(m) for m in mu),
+    }
+
+
+def realization(rows) -> dict:
+    """Per model: how the disk rolled on the centrodes follows the extremal (issue 12)."""
+    models = []
+    for model in dict.fromkeys(r["model"] for r in rows):
+        mine = rows.where(model=model)
+        arrived = [r["rolled_minus_tf"] for r in mine if not math.isnan(r["rolled_minus_tf"])]
+        if not arrived:
+            raise MissingNumber(rows.path, f"model {model}: the disk arrives in no case")
+        pose = [max(r["max_position_error_m"], r["max_angle_error_rad"]) for r in mine]
+        worst = max(abs(g) for g in arrived)
+        realized = len(arrived) == len(mine) and worst <= tol.REALIZATION_TIME_TOL
+        realized = realized and max(pose) <= tol.REALIZATION_POSE_TOL
+        models.append(
+            {
+                "model": model,
+                "cases": len(mine),
+                "arrived": len(arrived),
+                "rolled_minus_tf": span(arrived),
+                "max_abs_rolled_minus_tf": worst,
+                "max_pose_error": max(pose),
+                "verdict": verdicts.verdict(realized),
+                "detached": [{"case": r["case"], "E0": r["E0"]} for r in mine if r["detaches"]],
+                "rows": [
+                    {
+                        "case": r["case"],
+                        "E0": r["E0"],
+                        "tf": r["tf"],
+                        "t_rolled": _finite_or_none(r["t_rolled"]),
+                        "rolled_minus_tf": _finite_or_none(r["rolled_minus_tf"]),
+                        "min_F_N_rolled": r["min_F_N_rolled"],
+                        "detaches": r["detaches"],
+                    }
+                    for r in mine
+                ],
+            }
+        )
+    return {"source": rows.path, "models": models, "time_tol": tol.REALIZATION_TIME_TOL}
+
+
+def units(critical: dict, cells, columns: dict) -> dict:
+    """Row 7's energy against the computed critical energy, and what the difference moves."""
+    E0c, k = critical["E0c"], critical["params"]["k"]
+    slope = float((columns["tf"][-1] - columns["tf"][-2]) / (columns["E0"][-1] - columns["E0"][-2]))
+    row7 = cells.where(case="critical")
+    printed = cells.one(case="critical", cell="E0")["paper"]
+    try:
+        difference = float(printed) - E0c
+    except ValueError:
+        raise MissingNumber(cells.path, f"printed E0 of row 7 is {printed!r}") from None
+    return {
+        "k": k,
+        "row7_printed_E0": printed,
+        "E0c": E0c,
+        "row7_worst_units": max(abs(r["last_digit_units"]) for r in row7),
+        "dtf_dE0": slope,
+        "E0_difference": difference,
+        "tf_shift": abs(slope * difference),
+    }
+
+
+def collect(inputs: dict, figure_paths: list, captions: list) -> dict:
+    """Every number (and every text cell) ``REPLICATION.md`` states, JSON-ready.
+
+    Parameters
+    ----------
+    inputs : dict
+        Paths by the keys of :data:`INPUTS`.
+    figure_paths, captions : list
+        The figure PNGs and their caption files, in the same order.
+
+    Returns
+    -------
+    dict
+        One entry per section of the report (``table1``, ``figures``, ``variants``,
+        ``transversality``, ``direct``, ``claims``, ``sweep``, ``realization``, ``units``),
+        plus ``sources`` (the input paths) and ``verdict_words``. Floats are finite and at
+        full precision.
+
+    Raises
+    ------
+    ArtifactError
+        An input does not read by its layout (:class:`MissingNumber`: a number it cannot give).
+    """
+    missing = [k for k in INPUTS if k not in inputs]
+    if missing:
+        raise MissingNumber("report inputs", f"missing: {', '.join(missing)}")
+    read = {key: entry.read(inputs[key]) for key, entry in INPUTS.items()}
+    numbers = {
+        "sources": {key: str(inputs[key]) for key in INPUTS},
+        "verdict_words": list(verdicts.VERDICTS),
+        "table1": table1(read["table1_vs_paper"]),
+        "figures": figures(figure_paths, captions),
+        "variants": variants(read["variants"], read["critical"], read["critical_variant"], inputs),
+        "transversality": transversality(read["transversality"]),
+        "direct": direct(read["direct"]),
+        "claims": claims(read["claims"]),
+        "sweep": sweep(read["sweep"], inputs["sweep"]),
+        "realization": realization(read["realization"]),
+        "units": units(read["critical"], read["table1_vs_paper"], read["sweep"]),
+    }
+    require_finite(numbers, "numbers")
+    return numbers
