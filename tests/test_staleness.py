@@ -2,8 +2,8 @@
 
 Each rule's ``package`` input is the set of package modules its script imports, transitively
 (``package_sources`` in ``workflow/rules/common.smk``, computed by
-:mod:`brachistochrone.deps`). Checked here three ways: every rule declares it for its own
-script; the static closure equals the modules Python actually loads; and on a finished run,
+:mod:`brachistochrone.pipeline.deps`). Checked here three ways: every rule declares it for its
+own script; the static closure equals the modules Python actually loads; and on a finished run,
 ``snakemake -n`` after an edit plans exactly the rules whose closure holds the edited module
 (and what is downstream of them), and after a changed parameter exactly the rules receiving it.
 """

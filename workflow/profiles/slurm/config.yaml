@@ -1,5 +1,5 @@
 # Snakemake workflow profile for a SLURM cluster (snakemake-executor-plugin-slurm, pinned in
-# requirements.lock). Every job becomes one sbatch job; the working directory must be on a
+# requirements/slurm.txt). Every job becomes one sbatch job; the working directory must be on a
 # file system that the compute nodes share (the venv too: jobs run its snakemake and python).
 #
 #   snakemake study --configfile config/study.yaml --workflow-profile workflow/profiles/slurm
