@@ -108,6 +108,33 @@ def made_once(folder: Path, build) -> Path:
     return folder
 
 
+def runtime_python(dest: Path) -> Path:
+    """A Python with only what ``requirements/runtime.txt`` pins importable: what
+    ``make replicate`` installs, without the development tools of this venv.
+
+    A venv without pip (milliseconds), whose site-packages lists a folder of links to the
+    runtime distributions' files in this venv (read off their installed RECORDs): the pinned
+    versions themselves, and no package that only ``requirements/dev.txt`` adds.
+    """
+    import importlib.metadata
+    import venv
+
+    venv.create(dest, with_pip=False)
+    (site,) = dest.glob("lib/python*/site-packages")
+    view = dest / "runtime-view"
+    view.mkdir()
+    lines = (ROOT / "requirements" / "runtime.txt").read_text().splitlines()
+    names = [line.split("==")[0] for line in lines if "==" in line and not line.startswith("#")]
+    for name in names:
+        dist = importlib.metadata.distribution(name)
+        for top in {Path(f).parts[0] for f in dist.files or ()} - {"..", "__pycache__"}:
+            source = Path(dist.locate_file(top))
+            if source.exists() and not (view / top).exists():
+                (view / top).symlink_to(source)
+    (site / "runtime-view.pth").write_text(f"{view}\n")
+    return dest / "bin" / "python"
+
+
 def seed_derivations(cache: Path) -> Path:
     """``cache`` with the derivations this session already made (the generated code, never a
     compiled integrator), for a test of a machine without a compiler: such a machine derives

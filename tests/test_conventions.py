@@ -4,6 +4,7 @@ an optional target says when its extra is not installed."""
 from __future__ import annotations
 
 import importlib.util
+import re
 import subprocess
 
 import pytest
@@ -32,10 +33,34 @@ def test_citation_cites_this_version_and_the_paper():
     (paper,) = cff["references"]
     assert paper["type"] == "article"
     assert paper["title"] == PAPER_TITLE
-    text = ROOT.parent / "shared" / "paper.md"  # the copy of the paper's text, where it is
-    if text.is_file():  # beside the repository (not on every CI machine)
-        assert text.read_text().splitlines()[0] == f"# {PAPER_TITLE}"
     assert paper["title"] in cff["title"]
+    # what is not known of the paper is said plainly, never guessed
+    assert "not known" in paper["authors"][0]["name"]
+
+
+def tracked_text_files():
+    names = subprocess.run(
+        ["git", "ls-files", "-z"], cwd=ROOT, capture_output=True, check=True
+    ).stdout.split(b"\0")
+    for name in filter(None, (n.decode() for n in names)):
+        try:
+            yield name, (ROOT / name).read_text()
+        except (UnicodeDecodeError, FileNotFoundError):
+            continue
+
+
+def test_no_file_names_a_path_outside_the_repository():
+    """A relative path (``../x``) resolves inside the repository from the file that names it,
+    and no file names an absolute path of this machine (the paper is cited by its title)."""
+    outside = []
+    for name, text in tracked_text_files():
+        for match in re.finditer(r"(?<![\w./])((?:\.\./)+[\w][\w.-]*)", text):
+            target = ((ROOT / name).parent / match.group(1)).resolve()
+            if not target.is_relative_to(ROOT):
+                outside.append(f"{name}: {match.group(1)}")
+        for match in re.finditer(r"(?<![\w.])/(?:work|root|home)/[\w.-]+", text):
+            outside.append(f"{name}: {match.group(0)}")
+    assert not outside, "paths outside the repository:\n" + "\n".join(outside)
 
 
 def test_changelog_has_this_version_and_unreleased():

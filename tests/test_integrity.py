@@ -18,7 +18,15 @@ import stat
 from pathlib import Path
 
 import pytest
-from sandbox import SMALL_CONFIG, TEST_CONFIGS, clone, planned_jobs, snakemake, write_config
+from sandbox import (
+    SHARED_CACHE,
+    SMALL_CONFIG,
+    TEST_CONFIGS,
+    clone,
+    planned_jobs,
+    snakemake,
+    write_config,
+)
 
 from brachistochrone.core.integrity import CHANGED, MISSING
 
@@ -279,3 +287,30 @@ def test_read_only_results_is_one_line(small_run, tmp_path):
     assert proc.returncode != 0
     assert "results/ is not writable" in proc.stderr
     assert "Traceback" not in proc.stdout + proc.stderr
+
+
+# -- the caches ----------------------------------------------------------------------------------
+
+
+@pytest.mark.workflow
+def test_a_damaged_derivation_cache_is_repaired_by_a_plain_rerun(small_run, tmp_path, monkeypatch):
+    """Garbage appended to one model's cached code, the other's truncated, both derivations
+    deleted from the results: the rerun names both entries, derives them anew and ends in the
+    clean run's manifest (issue 17; before, derive failed with a SyntaxError at every run)."""
+    from brachistochrone.symbolic.compile import cache_entry
+
+    repo = clone(small_run, tmp_path / "repo")
+    cache = tmp_path / "cache"
+    shutil.copytree(SHARED_CACHE, cache)
+    monkeypatch.setenv("BRACHISTOCHRONE_CACHE", str(cache))
+    for model, how in (("as_printed", "garbage row"), ("consistent", "truncated")):
+        damage(cache_entry(model).with_suffix(".py"), how)
+    for tree in ("results", "results/variants/consistent"):
+        (repo / tree / "derivation" / "reduced.py").unlink()
+    proc = snakemake(repo, "--configfile", "test.yaml", cache=cache)
+    assert proc.returncode == 0, (proc.stdout + proc.stderr)[-3000:]
+    for model in ("as_printed", "consistent"):
+        assert f"model {model}: cached derivation {model}-" in proc.stdout + proc.stderr
+    assert "discarded, derived anew" in (repo / "results" / "logs" / "derive.log").read_text()
+    clean = (small_run / "results" / "MANIFEST.sha256").read_bytes()
+    assert (repo / "results" / "MANIFEST.sha256").read_bytes() == clean

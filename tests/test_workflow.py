@@ -49,7 +49,7 @@ def default_run(tmp_path_factory):
 
 
 def test_table1_matches_paper_on_default_config(default_run):
-    """Regression of Table 1 against the paper (../shared/paper.md, Table 1), 1 last digit."""
+    """Regression of Table 1 against the paper (Table 1, after eq. 41), to one last digit."""
     repo, proc = default_run
     with (repo / "results" / "table1_vs_paper.csv").open() as fh:
         cells = list(csv.DictReader(fh))

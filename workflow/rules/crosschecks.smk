@@ -45,7 +45,9 @@ rule sweep:
         code=path(catalog.DERIVED_CODE, tree=RESULTS),
         critical=path(catalog.CRITICAL, tree=RESULTS),
     output:
-        sweep=path(catalog.SWEEP),
+        sweep=report(
+            path(catalog.SWEEP), caption="../report/sweep_table.rst", category="Audit"
+        ),
     log:
         log("sweep"),
     conda:

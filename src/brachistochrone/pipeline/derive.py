@@ -17,7 +17,9 @@ def derive(*, model: str, code, doc) -> None:
     from ..symbolic.compile import derived
 
     start = time.perf_counter()
-    source, document, cached = derived(model)
+    source, document, cached, discarded = derived(model)
+    if discarded:
+        print(f"model {model}: {discarded}")
     Path(code).write_text(source)
     Path(doc).write_text(document)
     how = (

@@ -4,9 +4,15 @@ The derivation takes seconds of sympy; its result, the generated source, is kept
 folder of the compiled integrator (:func:`brachistochrone.numeric.native.cache_dir`) under a
 key that hashes everything it is made of: the model's name, the sources of the symbolic layer
 and of the core modules it reads, and the version of sympy. So a second process (a test
-session, the command line) loads it in milliseconds, and any change of those sources or of
-sympy derives anew. The workflow does not use this cache: it derives once per run (rule
-``derive``) and every job loads the stored code.
+session, the command line, the ``derive`` job of every later run) loads it in milliseconds,
+and any change of those sources or of sympy derives anew.
+
+A cache entry is checked like an artifact: the generated source and the document are each
+written atomically, then a record of their SHA-256 (written last, so that a recorded entry is
+a complete one). An entry is used only if its record is there, both hashes match and the
+source compiles. A damaged one (garbage appended by an interrupted write, a file truncated or
+deleted) is named (by the ``derive`` job, or on the logger ``brachistochrone``), discarded and
+derived anew, so the same run repairs it.
 """
 
 from __future__ import annotations
@@ -14,9 +20,12 @@ from __future__ import annotations
 import functools
 import hashlib
 import importlib.metadata
+import json
+import logging
 import os
 import tempfile
 from pathlib import Path
+from typing import NamedTuple
 
 from ..numeric.compiled import CompiledModel, from_source
 from ..numeric.native import cache_dir
@@ -51,32 +60,76 @@ def _store(path: Path, text: str) -> None:
         pass  # no writable cache: derive again next time
 
 
-def derived(name: str) -> tuple[str, str, bool]:
-    """``(generated source, document, from the cache)`` of model ``name``.
+def _sha256(text: str) -> str:
+    return hashlib.sha256(text.encode()).hexdigest()
 
-    From the cache when an earlier derivation of the same sources is there, else derived with
-    sympy (seconds) and cached.
-    """
-    base = cache_dir() / "models" / f"{name}-{_key(name)}"
-    code, doc = base.with_suffix(".py"), base.with_suffix(".md")
+
+class Derived(NamedTuple):
+    """A model's generated source and document, and where they came from."""
+
+    source: str
+    document: str
+    cached: bool  # taken from the cache
+    discarded: str | None = None  # why a damaged cache entry was discarded first
+
+
+def _cached(base: Path) -> tuple[str, str] | str | None:
+    """The source and document of the cache entry ``base``, if it is whole; ``None`` if there
+    is none; else why it is damaged (its files are removed)."""
+    files = {suffix: base.with_suffix(suffix) for suffix in (".py", ".md", ".sha256")}
+    if not any(path.exists() for path in files.values()):
+        return None
     try:
-        return code.read_text(), doc.read_text(), True
-    except OSError:
-        pass
+        record = json.loads(files[".sha256"].read_text())
+        source, document = files[".py"].read_text(), files[".md"].read_text()
+        if record != {"py": _sha256(source), "md": _sha256(document)}:
+            raise ValueError("its content differs from its recorded SHA-256")
+        compile(source, str(files[".py"]), "exec")
+    except (OSError, ValueError, SyntaxError) as exc:
+        problem = f"{exc.strerror}: {exc.filename}" if isinstance(exc, OSError) else exc
+        for path in files.values():
+            path.unlink(missing_ok=True)
+        return f"cached derivation {base.name} was damaged ({problem}): discarded, derived anew"
+    return source, document
+
+
+def cache_entry(name: str) -> Path:
+    """Where the cache entry of model ``name`` for the present sources lives (its files are
+    this path with the suffixes ``.py``, ``.md`` and ``.sha256``)."""
+    return cache_dir() / "models" / f"{name}-{_key(name)}"
+
+
+def derived(name: str) -> Derived:
+    """The generated source and document of model ``name``.
+
+    From the cache when a whole entry of an earlier derivation of the same sources is there,
+    else derived with sympy (seconds) and cached.
+    """
+    base = cache_entry(name)
+    cached = _cached(base)
+    if isinstance(cached, tuple):
+        return Derived(*cached, cached=True)
     from .codegen import generate_source  # sympy: only when deriving
     from .derivation import derive
     from .document import markdown
 
     d = derive(name)
     source, document = generate_source(d), markdown(d)
-    _store(doc, document)
-    _store(code, source)  # last: a cached source means a cached document
-    return source, document, False
+    _store(base.with_suffix(".py"), source)
+    _store(base.with_suffix(".md"), document)
+    # last: a recorded entry is a complete one
+    _store(
+        base.with_suffix(".sha256"), json.dumps({"py": _sha256(source), "md": _sha256(document)})
+    )
+    return Derived(source, document, cached=False, discarded=cached)
 
 
 def generated_source(name: str) -> str:
     """The generated module of model ``name``: from the cache, or derived (and cached)."""
-    return derived(name)[0]
+    found = derived(name)
+    if found.discarded:
+        logging.getLogger("brachistochrone").warning("%s", found.discarded)
+    return found.source
 
 
 @functools.cache

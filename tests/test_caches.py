@@ -1,0 +1,85 @@
+"""Caches checked like artifacts: a damaged entry of the derivation cache is named, discarded
+and derived anew in the same call (issue 17), whatever the damage."""
+
+from __future__ import annotations
+
+import types
+
+import pytest
+
+from brachistochrone.symbolic import codegen, derivation, document
+from brachistochrone.symbolic import compile as compiling
+
+#: What the stand-in derivation makes (the cache's logic, not sympy, is under test here).
+SOURCE = "MODEL = 'as_printed'\n\n\ndef rhs(t, y, par):\n    return y\n"
+DOCUMENT = "# the derivation\n"
+
+
+@pytest.fixture
+def cache(tmp_path, monkeypatch):
+    """An empty cache folder and a stand-in for the seconds of sympy, counting its calls."""
+    monkeypatch.setenv("BRACHISTOCHRONE_CACHE", str(tmp_path))
+    calls = []
+    monkeypatch.setattr(
+        derivation, "derive", lambda name: calls.append(name) or types.SimpleNamespace()
+    )
+    monkeypatch.setattr(codegen, "generate_source", lambda d: SOURCE)
+    monkeypatch.setattr(document, "markdown", lambda d: DOCUMENT)
+    return tmp_path / "models", calls
+
+
+def entry(folder, suffix: str):
+    (path,) = folder.glob(f"as_printed-*{suffix}")
+    return path
+
+
+def test_a_whole_entry_is_taken_from_the_cache(cache):
+    folder, calls = cache
+    first = compiling.derived("as_printed")
+    assert (first.source, first.document, first.cached, first.discarded) == (
+        SOURCE, DOCUMENT, False, None)  # fmt: skip
+    again = compiling.derived("as_printed")
+    assert again.cached and again.source == SOURCE and calls == ["as_printed"]
+
+
+def _append(path):
+    path.write_text(path.read_text() + "garbage ((\n")
+
+
+def _truncate(path):
+    path.write_text(path.read_text()[: len(path.read_text()) // 2])
+
+
+DAMAGES = {
+    "garbage appended to the code": (".py", _append),
+    "the code truncated": (".py", _truncate),
+    "the document truncated": (".md", _truncate),
+    "the code deleted": (".py", lambda p: p.unlink()),
+    "the record deleted": (".sha256", lambda p: p.unlink()),
+    "the record garbled": (".sha256", _append),
+}
+
+
+@pytest.mark.parametrize("damage", DAMAGES)
+def test_a_damaged_entry_is_named_discarded_and_derived_anew(cache, damage):
+    folder, calls = cache
+    compiling.derived("as_printed")
+    suffix, how = DAMAGES[damage]
+    how(entry(folder, suffix))
+    repaired = compiling.derived("as_printed")
+    assert not repaired.cached and repaired.source == SOURCE and len(calls) == 2
+    assert repaired.discarded and "as_printed-" in repaired.discarded
+    assert "discarded, derived anew" in repaired.discarded
+    again = compiling.derived("as_printed")  # the cache is whole again
+    assert again.cached and again.discarded is None and len(calls) == 2
+
+
+def test_code_that_does_not_compile_is_never_taken(cache, monkeypatch):
+    """An entry whose hashes match but whose code is not Python (a derivation bug) is refused."""
+    folder, calls = cache
+    monkeypatch.setattr(codegen, "generate_source", lambda d: "def broken(:\n")
+    compiling.derived("as_printed")
+    monkeypatch.setattr(codegen, "generate_source", lambda d: SOURCE)
+    repaired = compiling.derived("as_printed")
+    assert not repaired.cached and repaired.source == SOURCE
+    assert "was damaged (invalid syntax (" in repaired.discarded
