@@ -52,12 +52,10 @@ def built(small_run, tmp_path_factory):
 def reported(repo) -> list[str]:
     """Every table and figure of the run that the report must show: the run's CSV tables and
     PNG figures of the catalog (not the per-case tables behind them)."""
-    plan = catalog.RunPlan(
-        "results", "paper_figures", {"results": "as_printed"}, (), (), compare=True
-    )
+    plan = catalog.RunPlan("results", "paper_figures", {"results": "as_printed"}, cases=())
     return [
         p
-        for p in catalog.artifacts(plan, ("run", "compared"))
+        for p in catalog.artifacts(plan, ("run", "compared", "tree", "figtree"))
         if p.endswith((".csv", ".png")) and (repo / p).is_file()
     ]
 

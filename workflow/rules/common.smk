@@ -13,7 +13,7 @@ import yaml
 
 from brachistochrone.core import integrity
 from brachistochrone.core import catalog
-from brachistochrone.core.cases import case_key, cases
+from brachistochrone.core.cases import CRITICAL, OWN_CRITICAL, case_key, cases
 from brachistochrone.core.defaults import DEFAULTS
 from brachistochrone.core.params import MODELS
 from brachistochrone.pipeline.deps import package_sources as _closure
@@ -94,7 +94,7 @@ PLAN = catalog.RunPlan(
     figures=FIGURES,
     trees=TREES,
     cases=tuple(CASES),
-    analysed=tuple(dict.fromkeys(CASES + CENTRODE_CASES)),
+    centrode_cases=tuple(CENTRODE_CASES),
     compare=not DEPARTURES,
     study_k=tuple(case_key(k) for k in config["study"]["k"]),
     study_cases=tuple(case_key(e) for e in config["study"]["energies"]),
@@ -116,12 +116,51 @@ def final_output(scopes=catalog.DEFAULT_SCOPES):
 
 wildcard_constraints:
     tree="|".join(re.escape(tree) for tree in TREES),
+    figtree="|".join(re.escape(folder) for folder in PLAN.figtrees),
     case=r"[^/]+",
 
 
 def model_of(wildcards):
     """The model whose results live in the tree of a job."""
     return TREES[wildcards.tree]
+
+
+def paper_inputs(entry, cases="paper"):
+    """An input function: ``entry`` for each case of the paper of the job's figure folder
+    (``{figtree}``: the configured model's paper, or the other model's corrected one), or of
+    its Figure 6 (``cases="centrodes"``)."""
+
+    def inputs(wildcards):
+        tree = PLAN.figtrees[wildcards.figtree]
+        chosen = PLAN.paper_cases(tree) if cases == "paper" else CENTRODE_CASES
+        return paths(entry, tree=[tree], case=chosen)
+
+    return inputs
+
+
+def realization_inputs(entry):
+    """An input function: ``entry`` for the cases the realization figure of the job's folder
+    shows: in the configured model's folder, both models' configured cases (side by side); in
+    the other model's, its own paper's cases."""
+
+    def inputs(wildcards):
+        tree = PLAN.figtrees[wildcards.figtree]
+        if tree == RESULTS:
+            return paths(entry, tree=TREES, case=CASES)
+        return paths(entry, tree=[tree], case=PLAN.paper_cases(tree))
+
+    return inputs
+
+
+def paper_category(kind):
+    """The report's category of a figure folder's artifacts: ``kind`` ("Table 1",
+    "Figures 2-6") for the configured model's paper, one category for the other's."""
+
+    def category(wildcards):
+        model = TREES[PLAN.figtrees[wildcards.figtree]]
+        return kind if model == MODEL else f"The paper corrected ({model})"
+
+    return category
 
 
 MANIFEST = path(catalog.MANIFEST)
@@ -177,8 +216,11 @@ def manifest_artifacts(wildcards):
 
 
 def solve_extra_inputs(wildcards):
-    """The critical case needs the computed critical energy: that of the configured model, also
-    for the other model, which the audit compares at the same energies."""
-    if wildcards.case == "critical":
-        return {"critical": path(catalog.CRITICAL, tree=RESULTS)}
+    """A case at a computed critical energy needs it: ``critical`` that of the configured model,
+    also in the other model's tree, which the audit compares at the same energies;
+    ``own_critical`` that of the tree's own model (row 7 of its corrected paper)."""
+    if wildcards.case == CRITICAL:
+        return {"critical": path(catalog.CRITICAL_ENERGY, tree=RESULTS)}
+    if wildcards.case == OWN_CRITICAL:
+        return {"critical": path(catalog.CRITICAL_ENERGY, tree=wildcards.tree)}
     return {}

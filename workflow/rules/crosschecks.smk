@@ -42,19 +42,19 @@ rule transversality:
 rule sweep:
     input:
         package=package_sources("sweep.py"),
-        code=path(catalog.DERIVED_CODE, tree=RESULTS),
-        critical=path(catalog.CRITICAL, tree=RESULTS),
+        code=path(catalog.DERIVED_CODE),
+        critical=path(catalog.CRITICAL_ENERGY),
     output:
         sweep=report(
             path(catalog.SWEEP), caption="../report/sweep_table.rst", category="Audit"
         ),
     log:
-        log("sweep"),
+        log("sweep", "{tree}"),
     conda:
         "../envs/replication.yaml"
     params:
         **PHYSICS,
-        model=MODEL,
+        model=model_of,
         grid=config["sweep"],
         backend=config["solver"]["backend"],
     script:
@@ -64,7 +64,7 @@ rule sweep:
 rule sweep_figure:
     input:
         package=package_sources("sweep_figure.py"),
-        table=path(catalog.SWEEP),
+        table=path(catalog.SWEEP, tree=RESULTS),
         solutions=paths(catalog.SOLUTION, tree=[RESULTS], case=CASES),
     output:
         pdf=path(catalog.SWEEP_FIGURE, ext="pdf"),

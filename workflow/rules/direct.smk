@@ -61,8 +61,8 @@ rule replication_report:
     input:
         package=package_sources("replication_report.py"),
         table1_vs_paper=path(catalog.TABLE1_VS_PAPER),
-        critical=path(catalog.CRITICAL, tree=RESULTS),
-        critical_variant=path(catalog.CRITICAL, tree=VARIANT),
+        critical=path(catalog.CRITICAL_ENERGY, tree=RESULTS),
+        critical_variant=path(catalog.CRITICAL_ENERGY, tree=VARIANT),
         variants=path(catalog.VARIANTS),
         transversality=path(catalog.TRANSVERSALITY),
         direct=path(catalog.DIRECT_COMPARISON),

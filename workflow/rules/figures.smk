@@ -1,21 +1,22 @@
-# Figures 2-6 of the paper: each its own rule and script, drawn from the per-case tables only
-# (Figure 6 from the cases of figures.centrode_energies, solved for it if not configured).
+# Figures 2-6 of each model's paper, in its figure folder ({figtree}: the configured model's,
+# and the other model's corrected paper): each its own rule and script, drawn from the per-case
+# tables only (Figure 6 from the cases of figures.centrode_energies, solved for it if needed).
 
 
 rule fig2_controls:
     input:
         package=package_sources("fig2_controls.py"),
-        summaries=paths(catalog.CASE_SUMMARY, tree=[RESULTS], case=CASES),
-        tables=paths(catalog.REACTIONS, tree=[RESULTS], case=CASES),
+        summaries=paper_inputs(catalog.CASE_SUMMARY),
+        tables=paper_inputs(catalog.REACTIONS),
     output:
         pdf=path(catalog.FIG2, ext="pdf"),
         png=report(
             path(catalog.FIG2, ext="png"),
             caption="../report/fig2_controls.rst",
-            category="Figures 2-6",
+            category=paper_category("Figures 2-6"),
         ),
     log:
-        log("fig2_controls"),
+        log("{figtree}/fig2_controls"),
     conda:
         "../envs/replication.yaml"
     script:
@@ -25,17 +26,17 @@ rule fig2_controls:
 rule fig3_reactions:
     input:
         package=package_sources("fig3_reactions.py"),
-        summaries=paths(catalog.CASE_SUMMARY, tree=[RESULTS], case=CASES),
-        tables=paths(catalog.REACTIONS, tree=[RESULTS], case=CASES),
+        summaries=paper_inputs(catalog.CASE_SUMMARY),
+        tables=paper_inputs(catalog.REACTIONS),
     output:
         pdf=path(catalog.FIG3, ext="pdf"),
         png=report(
             path(catalog.FIG3, ext="png"),
             caption="../report/fig3_reactions.rst",
-            category="Figures 2-6",
+            category=paper_category("Figures 2-6"),
         ),
     log:
-        log("fig3_reactions"),
+        log("{figtree}/fig3_reactions"),
     conda:
         "../envs/replication.yaml"
     script:
@@ -45,17 +46,17 @@ rule fig3_reactions:
 rule fig4_friction:
     input:
         package=package_sources("fig4_friction.py"),
-        summaries=paths(catalog.CASE_SUMMARY, tree=[RESULTS], case=CASES),
-        tables=paths(catalog.REACTIONS, tree=[RESULTS], case=CASES),
+        summaries=paper_inputs(catalog.CASE_SUMMARY),
+        tables=paper_inputs(catalog.REACTIONS),
     output:
         pdf=path(catalog.FIG4, ext="pdf"),
         png=report(
             path(catalog.FIG4, ext="png"),
             caption="../report/fig4_friction.rst",
-            category="Figures 2-6",
+            category=paper_category("Figures 2-6"),
         ),
     log:
-        log("fig4_friction"),
+        log("{figtree}/fig4_friction"),
     conda:
         "../envs/replication.yaml"
     script:
@@ -65,17 +66,17 @@ rule fig4_friction:
 rule fig5_kelley:
     input:
         package=package_sources("fig5_kelley.py"),
-        summaries=paths(catalog.CASE_SUMMARY, tree=[RESULTS], case=CASES),
-        tables=paths(catalog.KELLEY, tree=[RESULTS], case=CASES),
+        summaries=paper_inputs(catalog.CASE_SUMMARY),
+        tables=paper_inputs(catalog.KELLEY),
     output:
         pdf=path(catalog.FIG5, ext="pdf"),
         png=report(
             path(catalog.FIG5, ext="png"),
             caption="../report/fig5_kelley.rst",
-            category="Figures 2-6",
+            category=paper_category("Figures 2-6"),
         ),
     log:
-        log("fig5_kelley"),
+        log("{figtree}/fig5_kelley"),
     conda:
         "../envs/replication.yaml"
     script:
@@ -85,17 +86,17 @@ rule fig5_kelley:
 rule fig6_centrodes:
     input:
         package=package_sources("fig6_centrodes.py"),
-        summaries=paths(catalog.CASE_SUMMARY, tree=[RESULTS], case=CENTRODE_CASES),
-        tables=paths(catalog.CENTRODES, tree=[RESULTS], case=CENTRODE_CASES),
+        summaries=paper_inputs(catalog.CASE_SUMMARY, cases="centrodes"),
+        tables=paper_inputs(catalog.CENTRODES, cases="centrodes"),
     output:
         pdf=path(catalog.FIG6, ext="pdf"),
         png=report(
             path(catalog.FIG6, ext="png"),
             caption="../report/fig6_centrodes.rst",
-            category="Figures 2-6",
+            category=paper_category("Figures 2-6"),
         ),
     log:
-        log("fig6_centrodes"),
+        log("{figtree}/fig6_centrodes"),
     conda:
         "../envs/replication.yaml"
     params:

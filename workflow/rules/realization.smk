@@ -39,17 +39,17 @@ rule realization_table:
 rule realization_figure:
     input:
         package=package_sources("realization_figure.py"),
-        summaries=paths(catalog.ROLLED_SUMMARY, tree=TREES, case=CASES),
-        tables=paths(catalog.ROLLED_MOTION, tree=TREES, case=CASES),
+        summaries=realization_inputs(catalog.ROLLED_SUMMARY),
+        tables=realization_inputs(catalog.ROLLED_MOTION),
     output:
         pdf=path(catalog.REALIZATION_FIGURE, ext="pdf"),
         png=report(
             path(catalog.REALIZATION_FIGURE, ext="png"),
             caption="../report/realization.rst",
-            category="Realization by centrodes",
+            category=paper_category("Realization by centrodes"),
         ),
     log:
-        log("realization_figure"),
+        log("{figtree}/realization_figure"),
     conda:
         "../envs/replication.yaml"
     script:

@@ -6,7 +6,7 @@ rule critical_energy:
         package=package_sources("critical_energy.py"),
         code=path(catalog.DERIVED_CODE),
     output:
-        critical=path(catalog.CRITICAL),
+        critical=path(catalog.CRITICAL_ENERGY),
     log:
         log("critical_energy", "{tree}"),
     conda:

@@ -1,18 +1,20 @@
-# Table 1 and its cell-by-cell diff against the printed one.
+# Table 1 of each model's paper ({figtree}), and the printed one's cell-by-cell diff.
 
 
 rule table1:
     input:
         package=package_sources("table1.py"),
-        solutions=paths(catalog.SOLUTION, tree=[RESULTS], case=CASES),
+        solutions=paper_inputs(catalog.SOLUTION),
     output:
         csv=report(
-            path(catalog.TABLE1), caption="../report/table1.rst", category="Table 1"
+            path(catalog.TABLE1),
+            caption="../report/table1.rst",
+            category=paper_category("Table 1"),
         ),
         md=path(catalog.TABLE1_MD),
         tex=path(catalog.TABLE1_TEX),
     log:
-        log("table1"),
+        log("{figtree}/table1"),
     conda:
         "../envs/replication.yaml"
     script:

@@ -26,6 +26,7 @@ def row_from_record(record: dict) -> dict:
     """Table row (``TABLE1_COLUMNS``) from a solution JSON record."""
     p1, p2, p3 = record["p_final"]
     return {
+        "above_critical": record.get("above_critical", False),
         "case": record["case"],
         "E0": record["E0"],
         "tf": record["tf"],
@@ -35,23 +36,47 @@ def row_from_record(record: dict) -> dict:
     }
 
 
+#: The mark of a row above its model's own critical energy, and the note that explains it.
+ABOVE = {"markdown": " †", "latex": r"$^\dagger$"}
+ABOVE_NOTE = (
+    "above this model's own critical energy (the last row): the normal reaction of the fixed "
+    "centrode would have to pull, so rolling centrodes cannot realize it (toothed ones can)"
+)
+
+
+def _cells(row, digits: int, kind: str) -> list[str]:
+    cells = [f"{row[c]:.{digits}f}" for c in TABLE1_COLUMNS]
+    if row.get("above_critical"):
+        cells[0] += ABOVE[kind]
+    return cells
+
+
 def format_markdown(rows, digits: int = 6) -> str:
+    """Table 1 in Markdown; a row above the model's critical energy is marked and explained."""
     head = "| " + " | ".join(f"${HEADERS[c]}$" for c in TABLE1_COLUMNS) + " |"
     rule = "|" + "---:|" * len(TABLE1_COLUMNS)
-    body = ["| " + " | ".join(f"{r[c]:.{digits}f}" for c in TABLE1_COLUMNS) + " |" for r in rows]
-    return "\n".join([head, rule, *body]) + "\n"
+    body = ["| " + " | ".join(_cells(r, digits, "markdown")) + " |" for r in rows]
+    note = [f"\n{ABOVE['markdown'].strip()} {ABOVE_NOTE}."] if _flagged(rows) else []
+    return "\n".join([head, rule, *body, *note]) + "\n"
 
 
 def format_latex(rows, digits: int = 6) -> str:
+    """Table 1 as a LaTeX tabular; a row above the critical energy is marked and explained."""
     lines = [
         r"\begin{tabular}{" + "r" * len(TABLE1_COLUMNS) + "}",
         r"\hline",
         " & ".join(f"${HEADERS[c]}$" for c in TABLE1_COLUMNS) + r" \\",
         r"\hline",
     ]
-    lines += [" & ".join(f"{r[c]:.{digits}f}" for c in TABLE1_COLUMNS) + r" \\" for r in rows]
+    lines += [" & ".join(_cells(r, digits, "latex")) + r" \\" for r in rows]
     lines += [r"\hline", r"\end{tabular}"]
+    if _flagged(rows):
+        lines += ["", f"{ABOVE['latex']} {ABOVE_NOTE}."]
     return "\n".join(lines) + "\n"
+
+
+def _flagged(rows) -> bool:
+    return any(r.get("above_critical") for r in rows)
 
 
 def last_digit_unit(printed: str) -> float:

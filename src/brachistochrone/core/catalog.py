@@ -11,7 +11,8 @@ Path patterns. The placeholders are those of the workflow's wildcards: ``{result
 ``{figures}``, the two folders of a run (``results`` and ``paper_figures`` for the paper's run,
 ``results/runs/<run>`` and ``paper_figures/runs/<run>`` for another, see :class:`RunPlan`);
 ``{tree}``, the results of one model inside them (``{results}`` for the configured model,
-``{results}/variants/<model>`` for the other); ``{case}``, the key of an energy case
+``{results}/variants/<model>`` for the other); ``{figtree}``, the figures of one model's paper
+(``{figures}``, and ``{figures}/<model>`` for the other); ``{case}``, the key of an energy case
 (:mod:`.cases`); ``{ext}`` of a figure (``pdf``, ``png``); ``{variant}`` (a model, in the
 direct method's paths) and ``{k}`` (a mass rate, in the parameter study's).
 
@@ -29,22 +30,22 @@ import re
 import string
 from dataclasses import dataclass, field
 
-from .layouts import FLAG, INTEGER, TEXT, VERDICT, Figure, NumericTable, Record, RowTable
-from .layouts import Text as TextFile
+from .cases import own_cases
+from .layouts import FLAG, INTEGER, TEXT, VERDICT, Figure, NumericTable, Record, RowTable, TextFile
 from .params import MODELS
 from .state import REDUCED
 
-#: The sets of a run in which an artifact exists, each with the wildcards it is expanded over:
-#: ``tree`` each model tree; ``solved`` each solved case (the configured energies in both
-#: trees, and Figure 6's extra energies in the configured model's tree); ``analysed`` each
-#: case of the configured model's tree analysed for the figures; ``realized`` each configured
-#: case of both trees; ``run`` once per run; ``compared`` once per run with the paper's physics
-#: (the diff against the printed Table 1); ``direct`` and ``study`` the targets of the same
-#: names; ``input`` and ``benchmark`` no run's.
-SCOPES = ("tree", "solved", "analysed", "realized", "run", "compared", "direct", "study")
-SCOPES += ("input", "benchmark")
+#: The sets of a run in which an artifact exists, each with the wildcards it is expanded over
+#: (:class:`RunPlan` says which cases each tree has): ``tree`` each model tree; ``figtree``
+#: each model's figure folder (its paper: Table 1, Figures 2-6); ``solved``, ``analysed``,
+#: ``realized`` each case of each tree solved, analysed for the figures, rolled on its
+#: centrodes; ``run`` once per run; ``compared`` once per run with the paper's physics (the
+#: diff against the printed Table 1); ``direct`` and ``study`` the targets of the same names;
+#: ``input`` and ``benchmark`` no run's.
+SCOPES = ("tree", "figtree", "solved", "analysed", "realized", "run", "compared", "direct")
+SCOPES += ("study", "input", "benchmark")
 #: The scopes of a run's default target (rule ``all``) and of its manifest.
-DEFAULT_SCOPES = ("tree", "solved", "analysed", "realized", "run", "compared")
+DEFAULT_SCOPES = ("tree", "figtree", "solved", "analysed", "realized", "run", "compared")
 
 
 @dataclass(frozen=True)
@@ -114,7 +115,7 @@ TRAJECTORY = _entry(
     "trajectory", f"{_CASE}/trajectory.csv", NumericTable(("t",) + REDUCED), "solved",
     "the case's extremal on a uniform grid of t",
 )  # fmt: skip
-CRITICAL = _entry(
+CRITICAL_ENERGY = _entry(
     "critical", "{tree}/critical_energy.json",
     Record(dict(E0c="number", t_star="number", F_N_min="number", tf="number",
                 p_final="list", params="object")),
@@ -166,11 +167,11 @@ ROLLED_SUMMARY = _entry(
 
 TABLE1_COLUMNS = ("E0", "tf", "p1f", "p2f", "p3f")
 TABLE1 = _entry(
-    "table1", "{figures}/table1.csv", NumericTable(TABLE1_COLUMNS, rising=False), "run",
-    "Table 1, regenerated (rows in config order)",
+    "table1", "{figtree}/table1.csv", NumericTable(TABLE1_COLUMNS, rising=False), "figtree",
+    "Table 1 of each model, regenerated (rows in config order)",
 )  # fmt: skip
-TABLE1_MD = _entry("table1_md", "{figures}/table1.md", TextFile(), "run", "Table 1, Markdown")
-TABLE1_TEX = _entry("table1_tex", "{figures}/table1.tex", TextFile(), "run", "Table 1, LaTeX")
+TABLE1_MD = _entry("table1_md", "{figtree}/table1.md", TextFile(), "figtree", "Table 1, Markdown")
+TABLE1_TEX = _entry("table1_tex", "{figtree}/table1.tex", TextFile(), "figtree", "Table 1, LaTeX")
 PAPER_TABLE1 = _entry(
     "paper_table1", "config/paper/table1.csv",
     RowTable(("case",) + TABLE1_COLUMNS, kinds=dict.fromkeys(("case",) + TABLE1_COLUMNS, TEXT)),
@@ -205,10 +206,10 @@ TRANSVERSALITY = _entry(
     "run", "transversality (eqs. 28-34) at t0, every case of both models",
 )  # fmt: skip
 SWEEP = _entry(
-    "sweep", "{results}/sweep_energy.csv",
+    "sweep", "{tree}/sweep_energy.csv",
     NumericTable(("E0", "tf", "p1f", "p2f", "p3f", "min_F_N", "t_min_F_N", "max_friction",
                   "t_max_friction", "nit"), infinite=("max_friction",)),
-    "run", "the energy sweep up to the critical energy",
+    "tree", "each model's energy sweep up to its own critical energy",
 )  # fmt: skip
 REALIZATION = _entry(
     "realization", "{results}/realization.csv",
@@ -221,19 +222,22 @@ REALIZATION = _entry(
 # -- the figures ----------------------------------------------------------------------------------
 
 _FIGURE = dict(layout=Figure(), scope="run", exts=("pdf", "png"))
-FIG2 = _entry("fig2_controls", "{figures}/fig2_controls.{ext}", about="Figure 2", **_FIGURE)
-FIG3 = _entry("fig3_reactions", "{figures}/fig3_reactions.{ext}", about="Figure 3", **_FIGURE)
-FIG4 = _entry("fig4_friction", "{figures}/fig4_friction.{ext}", about="Figure 4", **_FIGURE)
-FIG5 = _entry("fig5_kelley", "{figures}/fig5_kelley.{ext}", about="Figure 5", **_FIGURE)
-FIG6 = _entry("fig6_centrodes", "{figures}/fig6_centrodes.{ext}", about="Figure 6", **_FIGURE)
+_PAPER_FIGURE = dict(_FIGURE, scope="figtree")
+FIG2 = _entry("fig2_controls", "{figtree}/fig2_controls.{ext}", about="Figure 2", **_PAPER_FIGURE)
+FIG3 = _entry("fig3_reactions", "{figtree}/fig3_reactions.{ext}", about="Figure 3", **_PAPER_FIGURE)
+FIG4 = _entry("fig4_friction", "{figtree}/fig4_friction.{ext}", about="Figure 4", **_PAPER_FIGURE)
+FIG5 = _entry("fig5_kelley", "{figtree}/fig5_kelley.{ext}", about="Figure 5", **_PAPER_FIGURE)
+FIG6 = _entry("fig6_centrodes", "{figtree}/fig6_centrodes.{ext}", about="Figure 6", **_PAPER_FIGURE)
 #: Figures 2-6, in the paper's order.
 PAPER_FIGURES = (FIG2, FIG3, FIG4, FIG5, FIG6)
 SWEEP_FIGURE = _entry(
     "sweep_figure", "{figures}/sweep_energy.{ext}", about="the sweep against E0", **_FIGURE
 )
+#: In the configured model's folder with the other model's cases beside its own, for comparison.
 REALIZATION_FIGURE = _entry(
-    "realization_figure", "{figures}/realization.{ext}", about="the rolled time laws", **_FIGURE
-)
+    "realization_figure", "{figtree}/realization.{ext}", about="the rolled time laws",
+    **_PAPER_FIGURE,
+)  # fmt: skip
 
 # -- the record of the run ------------------------------------------------------------------------
 
@@ -326,19 +330,21 @@ BENCHMARKS = _entry(
 
 @dataclass(frozen=True)
 class RunPlan:
-    """What one run makes: its folders, its model trees and its cases.
+    """What one run makes: its folders, its model trees and the cases of each.
 
     ``trees`` maps each model tree to its model, the configured model's first; ``cases`` are
-    the configured energy cases, ``analysed`` those and Figure 6's, in order; ``compare``
-    whether the run has the paper's physics (and so its diff against the printed Table 1).
+    the configured energy cases (Table 1 of the configured model, and the cases at which both
+    models are compared), ``centrode_cases`` those of Figure 6; ``compare`` whether the run has
+    the paper's physics (and so its diff against the printed Table 1). Each tree's paper (its
+    Table 1 and Figures 2-6) is drawn into its figure folder (:attr:`figtrees`).
     """
 
     results: str
     figures: str
     trees: dict
     cases: tuple
-    analysed: tuple
-    compare: bool
+    centrode_cases: tuple = ()
+    compare: bool = True
     study_k: tuple = ()
     study_cases: tuple = ()
     direct_models: tuple = field(default=MODELS)
@@ -346,6 +352,31 @@ class RunPlan:
     @property
     def main(self) -> str:
         return next(iter(self.trees))
+
+    @property
+    def figtrees(self) -> dict:
+        """Figure folder -> its model tree: the run's figures for the configured model, a
+        folder of the other model's name inside it for the other's paper."""
+        return {
+            (self.figures if tree == self.main else f"{self.figures}/{model}"): tree
+            for tree, model in self.trees.items()
+        }
+
+    def paper_cases(self, tree: str) -> list:
+        """The cases of the tree's own paper: its Table 1 rows and the cases of Figures 2-5
+        (row 7 at the tree's own model's critical energy)."""
+        return list(self.cases) if tree == self.main else own_cases(self.cases)
+
+    def analysed(self, tree: str) -> list:
+        """The cases of the tree analysed for its figures (Figures 2-6)."""
+        return list(dict.fromkeys(self.paper_cases(tree) + list(self.centrode_cases)))
+
+    def realized(self, tree: str) -> list:
+        """The cases of the tree rolled on their centrodes: the compared ones and its paper's."""
+        return list(dict.fromkeys(list(self.cases) + self.paper_cases(tree)))
+
+    def solved(self, tree: str) -> list:
+        return list(dict.fromkeys(self.realized(tree) + self.analysed(tree)))
 
     def path(self, entry: Artifact, **wildcards) -> str:
         """``entry``'s pattern with the run's folders and the given wildcards filled in; the
@@ -359,18 +390,21 @@ class RunPlan:
         combos = itertools.product(*(lists[n] for n in names))
         return [self.path(entry, **dict(zip(names, c, strict=True))) for c in combos]
 
+    def per_tree(self, entry: Artifact, cases_of) -> list[str]:
+        """:meth:`path` of ``entry`` for every tree and each of the tree's ``cases_of(tree)``."""
+        return [
+            p for tree in self.trees for p in self.paths(entry, tree=[tree], case=cases_of(tree))
+        ]
+
     def expand(self, entry: Artifact) -> list[str]:
         """Every path of ``entry`` in this run (by its scope); empty where it has none."""
         exts = {"ext": entry.exts} if entry.exts else {}
-        other = list(self.trees)[1:]
         by_scope = {
             "tree": lambda: self.paths(entry, tree=list(self.trees), **exts),
-            "solved": lambda: (
-                self.paths(entry, tree=[self.main], case=self.analysed)
-                + self.paths(entry, tree=other, case=self.cases)
-            ),
-            "analysed": lambda: self.paths(entry, tree=[self.main], case=self.analysed),
-            "realized": lambda: self.paths(entry, tree=list(self.trees), case=self.cases),
+            "figtree": lambda: self.paths(entry, figtree=list(self.figtrees), **exts),
+            "solved": lambda: self.per_tree(entry, self.solved),
+            "analysed": lambda: self.per_tree(entry, self.analysed),
+            "realized": lambda: self.per_tree(entry, self.realized),
             "run": lambda: self.paths(entry, **exts),
             "compared": lambda: self.paths(entry) if self.compare else [],
             "direct": lambda: self._direct(entry),
@@ -410,6 +444,7 @@ _MATCH = {
     "results": r"results(?:/runs/[^/]+)?",
     "figures": r"paper_figures(?:/runs/[^/]+)?",
     "tree": r"results(?:/runs/[^/]+)?(?:/variants/[^/]+)?",
+    "figtree": r"paper_figures(?:/runs/[^/]+)?(?:/(?:as_printed|consistent))?",
     "case": r"[^/]+",
     "variant": r"[^/]+",
     "k": r"[^/]+",

@@ -6,7 +6,7 @@ its layout):
 * :class:`NumericTable`: a CSV of numbers with a header line, read as ``name -> array``;
 * :class:`RowTable`: a CSV of typed cells (text, numbers, verdict words, flags), read as rows;
 * :class:`Record`: a JSON object with typed keys;
-* :class:`Text` (generated code, Markdown, LaTeX) and :class:`Figure` (PDF, PNG).
+* :class:`TextFile` (generated code, Markdown, LaTeX) and :class:`Figure` (PDF, PNG).
 
 Writing is deterministic, so that the same data gives the same bytes: a float cell is written
 with ``repr`` (its shortest round-trip form, ``nan`` and ``inf`` included), JSON keys are sorted
@@ -339,7 +339,7 @@ class Record:
 
 
 @dataclass(frozen=True)
-class Text:
+class TextFile:
     """A text file (generated code, Markdown, LaTeX, a manifest), written and read whole."""
 
     def write(self, path, text: str) -> None:

@@ -63,7 +63,7 @@ def sweep(*, code, model, physical, boundary, grid, backend, critical, sweep) ->
     from ..solving.sweep import energy_grid, sweep_energies
 
     params = from_sections(model, physical, boundary)
-    E_high = catalog.CRITICAL.read(critical)["E0c"]
+    E_high = catalog.CRITICAL_ENERGY.read(critical)["E0c"]
     start = time.perf_counter()
 
     def progress(done, total, row):

@@ -33,7 +33,7 @@ def direct_solve(*, case, variant, physical, boundary, record, mesh, critical=No
     from ..audit import direct_method
 
     params = from_sections(variant, physical, boundary)
-    E0 = catalog.CRITICAL.read(critical)["E0c"] if case == CRITICAL else float(case)
+    E0 = catalog.CRITICAL_ENERGY.read(critical)["E0c"] if case == CRITICAL else float(case)
     problem = direct_method.disk_problem(E0, params)
     start = time.perf_counter()
 

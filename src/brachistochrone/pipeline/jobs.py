@@ -30,9 +30,9 @@ from ..core.integrity import record_job
 
 #: Inputs that are not passed to the task: the package sources a rule tracks (see .deps).
 TRACKING_INPUTS = ("package",)
-#: Wildcards that are not passed: the folder of a model's results, which only routes the
-#: paths (the task gets the model itself as a param).
-ROUTING_WILDCARDS = ("tree",)
+#: Wildcards that are not passed: the folders of a model's results and of its paper's figures,
+#: which only route the paths (a task that needs the model gets it as a param).
+ROUTING_WILDCARDS = ("tree", "figtree")
 #: The compiled integrator's cache of workflow jobs, relative to the working directory (in
 #: Snakemake's own folder, git-ignored and removed by `make clean`, like its conda envs).
 NATIVE_CACHE = os.path.join(".snakemake", "brachistochrone")

@@ -7,7 +7,7 @@ import time
 import numpy as np
 
 from ..core import catalog
-from ..core.cases import CRITICAL
+from ..core.cases import COMPUTED
 from ..core.params import from_sections
 
 
@@ -31,7 +31,7 @@ def critical_energy(*, code, model, physical, boundary, search, backend, critica
         f"E0c = {c.E0c!r} J ({c.evaluations} solves, {time.perf_counter() - start:.2f} s); "
         f"F_N reaches {c.F_N_min:.3g} N at t* = {c.t_star!r} s"
     )
-    catalog.CRITICAL.write(
+    catalog.CRITICAL_ENERGY.write(
         critical,
         {
             "E0c": c.E0c,
@@ -59,10 +59,10 @@ def solve(
 
     params = from_sections(model, physical, boundary)
     compiled = load_model(code)
-    # The critical case of a model is solved at the critical energy of the configured model
+    # The case "critical" of a model is solved at the critical energy of the configured model
     # (the audit compares both models at the same energies): it is that model's own critical
-    # case only if the record is of the same model.
-    record = catalog.CRITICAL.read(critical) if case == CRITICAL else None
+    # case only if the record is of the same model; "own_critical" is always its own.
+    record = catalog.CRITICAL_ENERGY.read(critical) if case in COMPUTED else None
     E0 = record["E0c"] if record else float(case)
     own_critical = record is not None and record["params"]["model"] == model
     rtol, atol = solver["rtol"], solver["atol"]

@@ -34,7 +34,7 @@ def _above_critical(tree: Path, model: str) -> list[str]:
     if not above:
         return []
     above.sort(key=lambda r: r["E0"])
-    critical = _read(catalog.CRITICAL, tree / "critical_energy.json")
+    critical = _read(catalog.CRITICAL_ENERGY, tree / "critical_energy.json")
     own = f"its own critical energy {critical['E0c']:.7g} J" if critical else "its critical energy"
     energies = ", ".join(f"{r['E0']:.6g} J" for r in above)
     return [

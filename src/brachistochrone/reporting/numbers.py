@@ -26,8 +26,8 @@ from ..core.trends import TRENDS, monotone_ranges
 #: Inputs of the replication report, by key: the catalog entry of each.
 INPUTS = {
     "table1_vs_paper": catalog.TABLE1_VS_PAPER,
-    "critical": catalog.CRITICAL,
-    "critical_variant": catalog.CRITICAL,
+    "critical": catalog.CRITICAL_ENERGY,
+    "critical_variant": catalog.CRITICAL_ENERGY,
     "variants": catalog.VARIANTS,
     "transversality": catalog.TRANSVERSALITY,
     "direct": catalog.DIRECT_COMPARISON,

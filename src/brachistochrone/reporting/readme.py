@@ -39,12 +39,11 @@ def numbers(results) -> dict:
         figures="",
         trees={str(results): "as_printed", f"{results}/variants/consistent": "consistent"},
         cases=(),
-        analysed=(),
-        compare=True,
     )
-    critical = {tree: catalog.CRITICAL.read(plan.path(catalog.CRITICAL, tree=tree))
+    critical = {tree: catalog.CRITICAL_ENERGY.read(plan.path(catalog.CRITICAL_ENERGY, tree=tree))
                 for tree in plan.trees}  # fmt: skip
     sources = dict(zip(("critical", "critical_variant"), map(str, critical), strict=True))
+    sweep = plan.path(catalog.SWEEP, tree=plan.main)
     found = {
         "table1": report.table1(catalog.TABLE1_VS_PAPER.read(plan.path(catalog.TABLE1_VS_PAPER))),
         "variants": report.variants(
@@ -54,9 +53,7 @@ def numbers(results) -> dict:
             catalog.TRANSVERSALITY.read(plan.path(catalog.TRANSVERSALITY))
         ),
         "claims": report.claims(catalog.CLAIMS.read(plan.path(catalog.CLAIMS))),
-        "sweep": report.sweep(
-            catalog.SWEEP.read(plan.path(catalog.SWEEP)), plan.path(catalog.SWEEP)
-        ),
+        "sweep": report.sweep(catalog.SWEEP.read(sweep), sweep),
         "realization": report.realization(catalog.REALIZATION.read(plan.path(catalog.REALIZATION))),
     }
     found["optimum_margin"] = _optimum_margin(found)
