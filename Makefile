@@ -54,9 +54,11 @@ venv-slurm: $(VENV)/.slurm
 replicate: venv
 	$(BIN)/snakemake -j2
 
-# The independent direct method of the audit (needs the `direct` extra, casadi).
+# The independent direct method of the audit (needs the `direct` extra, casadi); then the
+# default run, whose replication report holds the direct method's section once it is made.
 direct: venv-direct
 	$(BIN)/snakemake -j2 direct
+	$(BIN)/snakemake -j2
 
 lint: venv-dev
 	$(BIN)/ruff check src workflow tests $(wildcard benchmarks)

@@ -412,3 +412,15 @@ def test_report_rule_fails_on_missing_number(inputs, tmp_path):
     assert "tf_direct" in (tmp_path / "report.log").read_text()
     assert not (tmp_path / "REPLICATION.md").exists()
     assert not (tmp_path / "numbers.json").exists()
+
+
+def test_without_the_direct_method_its_section_says_not_evaluated(inputs, tmp_path):
+    """The default run has no direct method (an optional extra): the report says so and how to
+    run it, every section is still there, and no number of it is invented."""
+    files, figures, captions = inputs
+    del files["direct"]
+    text, numbers = _write((files, figures, captions), tmp_path)
+    assert numbers["direct"] is None and "direct" not in numbers["sources"]
+    assert "not evaluated in this run" in _flat(text) and "make direct" in text
+    assert "| as_printed | 10 | 0.75320000" not in text
+    assert _sections(text) == _sections(TEMPLATE.read_text())

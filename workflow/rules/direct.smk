@@ -1,8 +1,11 @@
 # Independent direct method (CasADi + IPOPT) for every case and both model variants, and its
-# comparison with the indirect extremals. A separate target group: `snakemake -j2 direct`.
-# The figures of the report (PNG), each with its caption in workflow/report/.
+# comparison with the indirect extremals: a separate target group, `snakemake -j2 direct` (the
+# optional extra casadi). The replication report is part of the default run: it holds the
+# direct method's comparison once that has been made (then `snakemake -j2` refreshes it), and
+# says that it was not evaluated before. The figures of the report (PNG), each with its
+# caption in workflow/report/.
 REPORT_FIGURES = [
-    path(entry, ext="png")
+    path(entry, figtree=FIGURES, ext="png")
     for entry in (
         *catalog.PAPER_FIGURES,
         catalog.SWEEP_FIGURE,
@@ -57,17 +60,25 @@ rule direct_compare:
         "../scripts/direct_compare.py"
 
 
+def direct_inputs(wildcards):
+    """The direct method's comparison, if this run has made the direct solves of its cases."""
+    records = paths(catalog.DIRECT_RECORD, variant=PLAN.direct_models, case=CASES)
+    if all(Path(p).is_file() for p in records):
+        return {"direct": path(catalog.DIRECT_COMPARISON)}
+    return {}
+
+
 rule replication_report:
     input:
+        unpack(direct_inputs),
         package=package_sources("replication_report.py"),
         table1_vs_paper=path(catalog.TABLE1_VS_PAPER),
         critical=path(catalog.CRITICAL_ENERGY, tree=RESULTS),
         critical_variant=path(catalog.CRITICAL_ENERGY, tree=VARIANT),
         variants=path(catalog.VARIANTS),
         transversality=path(catalog.TRANSVERSALITY),
-        direct=path(catalog.DIRECT_COMPARISON),
         claims=path(catalog.CLAIMS),
-        sweep=path(catalog.SWEEP),
+        sweep=path(catalog.SWEEP, tree=RESULTS),
         realization=path(catalog.REALIZATION),
         figures=REPORT_FIGURES,
         captions=REPORT_CAPTIONS,

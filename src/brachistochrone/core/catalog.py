@@ -289,11 +289,11 @@ DIRECT_COMPARISON = _entry(
     "direct", "the direct method against the indirect extremals",
 )  # fmt: skip
 REPLICATION = _entry(
-    "replication", "{figures}/REPLICATION.md", TextFile(), "direct",
-    "the replication report, every finding with its number",
+    "replication", "{figures}/REPLICATION.md", TextFile(), "run",
+    "the replication report, every finding with its number (the direct method's once run)",
 )  # fmt: skip
 REPLICATION_NUMBERS = _entry(
-    "replication_numbers", "{results}/replication_numbers.json", Record({}), "direct",
+    "replication_numbers", "{results}/replication_numbers.json", Record({}), "run",
     "every number the replication report states",
 )  # fmt: skip
 

@@ -105,11 +105,8 @@ def run_summary(run: str, results, figures, trees: dict, failed: bool = False) -
         lines += _above_critical(Path(tree), model)
     lines += _realization(results)
     report = figures / "REPLICATION.md"
-    lines.append(
-        f"replication report: {report}"
-        if report.is_file()
-        else f"replication report: {report} is made by `snakemake -j2 direct`"
-    )
+    if report.is_file():
+        lines.append(f"replication report, every finding with its number: {report}")
     lines.append("Snakemake report with every figure and table: snakemake --report report.html")
     table = _table1(results)
     lines += table or ["Table 1: no comparison with the paper in this run"]

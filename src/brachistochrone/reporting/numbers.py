@@ -35,6 +35,9 @@ INPUTS = {
     "sweep": catalog.SWEEP,
     "realization": catalog.REALIZATION,
 }
+#: Inputs the report can do without: the direct method (an optional extra, target ``direct``);
+#: its section then says that it was not evaluated and how to run it.
+OPTIONAL = ("direct",)
 #: Quantities of the sweep whose monotone ranges the report states: column -> printed name.
 SWEEP_TRENDS = {
     "tf": "t_f",
@@ -321,7 +324,7 @@ def collect(inputs: dict, figure_paths: list, captions: list) -> dict:
     Parameters
     ----------
     inputs : dict
-        Paths by the keys of :data:`INPUTS`.
+        Paths by the keys of :data:`INPUTS` (those of :data:`OPTIONAL` may be missing).
     figure_paths, captions : list
         The figure PNGs and their caption files, in the same order.
 
@@ -329,7 +332,8 @@ def collect(inputs: dict, figure_paths: list, captions: list) -> dict:
     -------
     dict
         One entry per section of the report (``table1``, ``figures``, ``variants``,
-        ``transversality``, ``direct``, ``claims``, ``sweep``, ``realization``, ``units``),
+        ``transversality``, ``direct`` (``None`` where not evaluated), ``claims``, ``sweep``,
+        ``realization``, ``units``),
         plus ``sources`` (the input paths) and ``verdict_words``. Floats are finite and at
         full precision.
 
@@ -338,18 +342,19 @@ def collect(inputs: dict, figure_paths: list, captions: list) -> dict:
     ArtifactError
         An input does not read by its layout (:class:`MissingNumber`: a number it cannot give).
     """
-    missing = [k for k in INPUTS if k not in inputs]
+    missing = [k for k in INPUTS if k not in inputs and k not in OPTIONAL]
     if missing:
         raise MissingNumber("report inputs", f"missing: {', '.join(missing)}")
-    read = {key: entry.read(inputs[key]) for key, entry in INPUTS.items()}
+    given = [key for key in INPUTS if key in inputs]
+    read = {key: INPUTS[key].read(inputs[key]) for key in given}
     numbers = {
-        "sources": {key: str(inputs[key]) for key in INPUTS},
+        "sources": {key: str(inputs[key]) for key in given},
         "verdict_words": list(verdicts.VERDICTS),
         "table1": table1(read["table1_vs_paper"]),
         "figures": figures(figure_paths, captions),
         "variants": variants(read["variants"], read["critical"], read["critical_variant"], inputs),
         "transversality": transversality(read["transversality"]),
-        "direct": direct(read["direct"]),
+        "direct": direct(read["direct"]) if "direct" in read else None,
         "claims": claims(read["claims"]),
         "sweep": sweep(read["sweep"], inputs["sweep"]),
         "realization": realization(read["realization"]),
