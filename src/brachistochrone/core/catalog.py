@@ -292,6 +292,10 @@ REPLICATION = _entry(
     "replication", "{figures}/REPLICATION.md", TextFile(), "run",
     "the replication report, every finding with its number (the direct method's once run)",
 )  # fmt: skip
+ERRATUM = _entry(
+    "erratum", "{figures}/ERRATUM.md", TextFile(), "compared",
+    "every departure of the printed text, with the number that decides it",
+)  # fmt: skip
 REPLICATION_NUMBERS = _entry(
     "replication_numbers", "{results}/replication_numbers.json", Record({}), "run",
     "every number the replication report states",

@@ -73,18 +73,3 @@ def direct_compare(*, records, variants, transversality, codes, comparison) -> N
             direct_method.compare(d, indirect[d["case"]], initial[key], compiled[d["model"]])
         )
     catalog.DIRECT_COMPARISON.write_rows(comparison, rows)
-
-
-def replication_report(*, figures, captions, report, numbers, **inputs) -> None:
-    """Write ``REPLICATION.md`` and the numbers it states (``numbers``, JSON); fails on a
-    missing number (``MissingNumber``) and then writes neither."""
-    from ..reporting.rendering import write_report
-
-    stated = write_report(inputs, list(figures), list(captions), report, numbers)
-    cells, claims = stated["table1"]["verdicts"], stated["claims"]["verdicts"]
-    print(
-        f"{report}: from {len(inputs)} artifacts and {len(figures)} figures\n"
-        f"{numbers}: the numbers it states\n"
-        f"Table 1 cells: {', '.join(f'{n} {word}' for word, n in cells.items())}\n"
-        f"claims: {', '.join(f'{n} {word}' for word, n in claims.items())}"
-    )

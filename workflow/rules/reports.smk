@@ -1,0 +1,76 @@
+# The reports of the default run: REPLICATION.md, every finding with its number (with the
+# direct method's comparison once that has been made: then `snakemake -j2` refreshes it; before,
+# its section says that it was not evaluated), and ERRATUM.md, every departure of the printed
+# text. The figures of the replication report (PNG), each with its caption in workflow/report/.
+REPORT_FIGURES = [
+    path(entry, figtree=FIGURES, ext="png")
+    for entry in (
+        *catalog.PAPER_FIGURES,
+        catalog.SWEEP_FIGURE,
+        catalog.REALIZATION_FIGURE,
+    )
+]
+REPORT_CAPTIONS = [f"workflow/report/{Path(f).stem}.rst" for f in REPORT_FIGURES]
+
+
+def direct_inputs(wildcards):
+    """The direct method's comparison, if this run has made the direct solves of its cases."""
+    records = paths(catalog.DIRECT_RECORD, variant=PLAN.direct_models, case=CASES)
+    if all(Path(p).is_file() for p in records):
+        return {"direct": path(catalog.DIRECT_COMPARISON)}
+    return {}
+
+
+rule replication_report:
+    input:
+        unpack(direct_inputs),
+        package=package_sources("replication_report.py"),
+        table1_vs_paper=path(catalog.TABLE1_VS_PAPER),
+        critical=path(catalog.CRITICAL_ENERGY, tree=RESULTS),
+        critical_variant=path(catalog.CRITICAL_ENERGY, tree=VARIANT),
+        variants=path(catalog.VARIANTS),
+        transversality=path(catalog.TRANSVERSALITY),
+        claims=path(catalog.CLAIMS),
+        sweep=path(catalog.SWEEP, tree=RESULTS),
+        realization=path(catalog.REALIZATION),
+        figures=REPORT_FIGURES,
+        captions=REPORT_CAPTIONS,
+    output:
+        report=path(catalog.REPLICATION),
+        numbers=path(catalog.REPLICATION_NUMBERS),
+    log:
+        log("replication_report"),
+    conda:
+        "../envs/replication.yaml"
+    script:
+        "../scripts/replication_report.py"
+
+
+rule replication:
+    input:
+        path(catalog.REPLICATION),
+
+
+rule erratum:
+    input:
+        unpack(direct_inputs),
+        package=package_sources("erratum.py"),
+        table1_vs_paper=path(catalog.TABLE1_VS_PAPER),
+        critical=path(catalog.CRITICAL_ENERGY, tree=RESULTS),
+        critical_variant=path(catalog.CRITICAL_ENERGY, tree=VARIANT),
+        variants=path(catalog.VARIANTS),
+        transversality=path(catalog.TRANSVERSALITY),
+        claims=path(catalog.CLAIMS),
+        sweep=path(catalog.SWEEP, tree=RESULTS),
+        realization=path(catalog.REALIZATION),
+        corrected_table1=path(catalog.TABLE1, figtree=f"{FIGURES}/{OTHER_MODEL}"),
+    output:
+        erratum=report(
+            path(catalog.ERRATUM), caption="../report/erratum.rst", category="Erratum"
+        ),
+    log:
+        log("erratum"),
+    conda:
+        "../envs/replication.yaml"
+    script:
+        "../scripts/erratum.py"
