@@ -224,3 +224,11 @@ def solve_extra_inputs(wildcards):
     if wildcards.case == OWN_CRITICAL:
         return {"critical": path(catalog.CRITICAL_ENERGY, tree=wildcards.tree)}
     return {}
+
+
+def direct_inputs(wildcards):
+    """The direct method's comparison, if this run has made the direct solves of its cases."""
+    records = paths(catalog.DIRECT_RECORD, variant=PLAN.direct_models, case=CASES)
+    if all(Path(p).is_file() for p in records):
+        return {"direct": path(catalog.DIRECT_COMPARISON)}
+    return {}

@@ -13,14 +13,6 @@ REPORT_FIGURES = [
 REPORT_CAPTIONS = [f"workflow/report/{Path(f).stem}.rst" for f in REPORT_FIGURES]
 
 
-def direct_inputs(wildcards):
-    """The direct method's comparison, if this run has made the direct solves of its cases."""
-    records = paths(catalog.DIRECT_RECORD, variant=PLAN.direct_models, case=CASES)
-    if all(Path(p).is_file() for p in records):
-        return {"direct": path(catalog.DIRECT_COMPARISON)}
-    return {}
-
-
 rule replication_report:
     input:
         unpack(direct_inputs),
