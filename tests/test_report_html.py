@@ -30,7 +30,14 @@ CHROMIUM_FLAGS = (
     "--virtual-time-budget=10000",
 )
 #: The categories of the report (the rules' report() flags).
-CATEGORIES = ("Table 1", "Figures 2-6", "Realization by centrodes", "Audit")
+CATEGORIES = (
+    "Findings",
+    "Table 1",
+    "Figures 2-6",
+    "Realization by centrodes",
+    "Audit",
+    "The paper corrected (consistent)",
+)
 
 
 @pytest.fixture(scope="module")
@@ -51,12 +58,14 @@ def built(small_run, tmp_path_factory):
 
 def reported(repo) -> list[str]:
     """Every table and figure of the run that the report must show: the run's CSV tables and
-    PNG figures of the catalog (not the per-case tables behind them)."""
-    plan = catalog.RunPlan("results", "paper_figures", {"results": "as_printed"}, cases=())
+    PNG figures of the catalog (not the per-case tables behind them), and its two reports."""
+    trees = {"results": "as_printed", "results/variants/consistent": "consistent"}
+    plan = catalog.RunPlan("results", "paper_figures", trees, cases=())
+    reports = {plan.path(catalog.REPLICATION), plan.path(catalog.ERRATUM)}
     return [
         p
         for p in catalog.artifacts(plan, ("run", "compared", "tree", "figtree"))
-        if p.endswith((".csv", ".png")) and (repo / p).is_file()
+        if (p.endswith((".csv", ".png")) or p in reports) and (repo / p).is_file()
     ]
 
 
@@ -78,7 +87,7 @@ def test_the_report_holds_every_table_and_figure(built):
     repo, _python, _proc = built
     html = (repo / "report.html").read_text()
     expected = reported(repo)
-    assert len(expected) >= 12, expected  # Table 1, its diff, 7 figures, the audit's tables
+    assert len(expected) >= 20, expected  # both papers' Table 1 and figures, the audit, reports
     missing = [p for p in expected if p.rsplit("/", 1)[-1] not in html]
     assert not missing, f"not in the report: {missing}"
     for category in CATEGORIES:

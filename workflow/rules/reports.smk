@@ -28,7 +28,11 @@ rule replication_report:
         figures=REPORT_FIGURES,
         captions=REPORT_CAPTIONS,
     output:
-        report=path(catalog.REPLICATION),
+        report=report(
+            path(catalog.REPLICATION),
+            caption="../report/replication.rst",
+            category="Findings",
+        ),
         numbers=path(catalog.REPLICATION_NUMBERS),
     log:
         log("replication_report"),
@@ -58,7 +62,7 @@ rule erratum:
         corrected_table1=path(catalog.TABLE1, figtree=f"{FIGURES}/{OTHER_MODEL}"),
     output:
         erratum=report(
-            path(catalog.ERRATUM), caption="../report/erratum.rst", category="Erratum"
+            path(catalog.ERRATUM), caption="../report/erratum.rst", category="Findings"
         ),
     log:
         log("erratum"),
