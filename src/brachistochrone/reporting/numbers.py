@@ -298,8 +298,11 @@ def realization(rows) -> dict:
 
 
 def units(critical: dict, cells, columns: dict) -> dict:
-    """Row 7's energy against the computed critical energy, and what the difference moves."""
+    """Row 7's energy against the computed critical energy, and what the difference moves
+    (only ``k`` where the configuration has no critical case)."""
     E0c, k = critical["E0c"], critical["params"]["k"]
+    if not [c for c in cells if c["case"] == "critical"]:
+        return {"k": k}  # no critical case configured: row 7 is not evaluated
     slope = float((columns["tf"][-1] - columns["tf"][-2]) / (columns["E0"][-1] - columns["E0"][-2]))
     row7 = cells.where(case="critical")
     printed = cells.one(case="critical", cell="E0")["paper"]
