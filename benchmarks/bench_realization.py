@@ -1,0 +1,53 @@
+"""Section ``realization``: each case of both models reconstructed and rolled on its centrodes.
+
+The per-case work of a ``realization`` job (``solving.extremal.reconstruct`` of the stored
+solution, then ``postprocess.realize.realize``), without the job's start-up; the cases of the
+default run, ``critical`` at each model's own critical energy.
+"""
+
+from __future__ import annotations
+
+from bench_solve import critical_search
+from common import row, timed
+
+from brachistochrone.api import solve
+from brachistochrone.core.cases import CRITICAL, case_key
+from brachistochrone.core.defaults import DEFAULTS
+from brachistochrone.core.params import MODELS, Params
+from brachistochrone.pipeline.solve import solution_record
+from brachistochrone.postprocess.realize import realize
+from brachistochrone.solving.extremal import reconstruct
+from brachistochrone.symbolic.compile import compile_model
+
+SECTION = "realization"
+
+
+def run(context) -> list[dict]:
+    rows = []
+    for model in MODELS:
+        params = Params(model=model)
+        compiled = compile_model(model)
+        E0c = critical_search(params, compiled).E0c
+        for case in map(case_key, DEFAULTS["energies"]):
+            E0 = E0c if case == CRITICAL else float(case)
+            record = solution_record(solve(E0, params, compiled=compiled), params, case)
+
+            def rolled(r=record, c=compiled, p=params, k=case):
+                return realize(reconstruct(r, c), c, p, k)
+
+            stats = timed(rolled, context.slow_runs)
+            s = stats[3].summary
+            rows.append(
+                row(
+                    SECTION,
+                    f"reconstruct + roll on the centrodes ({model})",
+                    # the model's own critical energy (the pipeline's variant case "critical"
+                    # is at the printed model's, see REPLICATION.md)
+                    f"{case} ({E0:.7g} J)" if case == CRITICAL else case,
+                    context.slow_runs,
+                    stats,
+                    tf=s["tf"],
+                    detail=f"t_rolled - t_f = {s['rolled_minus_tf']:.3g} s, {s['outcome']}",
+                )
+            )
+    return rows
