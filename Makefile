@@ -77,9 +77,12 @@ test: venv-dev $(VENV)/.slurm-extra lint
 test-fast: venv-dev
 	$(BIN)/pytest -n 2 -m "not workflow and not slow"
 
-# The README's findings, generated from the default run's artifacts (snakemake -j2 first).
+# The README's generated sections: the findings from the default run's artifacts (snakemake -j2
+# first) and the performance tables from results/benchmarks.csv (benchmarks/run.py; where it is
+# absent the tables stay as they are, and the step says so).
 readme: venv
-	$(BIN)/python -m brachistochrone.reporting.readme --write results README.md
+	$(BIN)/python -m brachistochrone.reporting.readme --write \
+		--benchmarks results/benchmarks.csv results README.md
 
 # Check the stored results (manifests, records, boundary residuals) without rebuilding.
 verify: venv

@@ -48,6 +48,13 @@ def pct(value, digits: int, sign: bool = False) -> str:
     return f"{percent:+.{digits}f} %" if sign else f"{percent:.{digits}f} %"
 
 
+def duration(value) -> str:
+    """Seconds, in ms below one second: ``duration(0.0577) -> "57.7 ms"``,
+    ``duration(3.761) -> "3.76 s"``."""
+    seconds = _number(value, "duration")
+    return f"{1000 * seconds:.1f} ms" if abs(seconds) < 1 else f"{seconds:.2f} s"
+
+
 def cell(value) -> str:
     """Text for a Markdown table cell: ``|`` escaped (claims quote ``|F_T|/F_N``)."""
     if not isinstance(value, str):
@@ -56,7 +63,15 @@ def cell(value) -> str:
 
 
 #: The formatting filters the template uses, by name.
-FILTERS = {"fixed": fixed, "signed": signed, "sig": sig, "sci": sci, "pct": pct, "cell": cell}
+FILTERS = {
+    "fixed": fixed,
+    "signed": signed,
+    "sig": sig,
+    "sci": sci,
+    "pct": pct,
+    "duration": duration,
+    "cell": cell,
+}
 
 
 def finalize(value):
