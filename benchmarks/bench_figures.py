@@ -70,6 +70,7 @@ def run(context) -> list[dict]:
         for rule in rules:
             xs = samples[rule]
             stats = (statistics.median(xs), min(xs), max(xs))
-            cases = f"{len(config['energies'])} cases"
+            count = len(config["energies"])
+            cases = f"{count} case" if count == 1 else f"{count} cases"
             rows.append(row(SECTION, f"rule {rule} (job wall time)", cases, len(xs), stats))
     return rows

@@ -95,12 +95,13 @@ def run_section(section: str, context: Context) -> list[dict]:
     """The rows of ``section``, and one more that says when, at which load and on which
     commit it ran."""
     module = importlib.import_module(SECTIONS[section])
+    tree = commit()  # before the section copies the tree
     started, before, start = datetime.datetime.now(datetime.UTC), load(), time.perf_counter()
     rows = module.run(context)
     seconds, ended = time.perf_counter() - start, datetime.datetime.now(datetime.UTC)
     detail = (
         f"{started:%Y-%m-%d %H:%M} to {ended:%H:%M} UTC; load average {before:.1f} before, "
-        f"{load():.1f} after; {os.cpu_count()} cores; commit {commit()}"
+        f"{load():.1f} after; {os.cpu_count()} cores; commit {tree}"
     )
     return [*rows, row(section, RUN_ITEM, "", 1, (seconds,) * 3, detail=detail)]
 
