@@ -17,11 +17,17 @@ import numpy as np
 import yaml
 from common import ROOT, SNAKEMAKE, clean, copy_repo, measure, repo_env, row
 
+from brachistochrone.core import catalog
+
 SECTION = "figures"
 #: The workflow's rules file of the paper's figures.
 FIGURE_RULES = ROOT / "workflow" / "rules" / "figures.smk"
 #: The energies a configuration of ``n`` cases spreads over [J].
 LOW, HIGH = 10, 201
+#: The figures timed: the configured model's paper (its figure folder ``{figtree}``).
+TARGETS = tuple(
+    e.pattern.format(figtree="paper_figures", ext=x) for e in catalog.PAPER_FIGURES for x in e.exts
+)
 
 
 def figure_rules() -> list[str]:
@@ -35,12 +41,14 @@ def energies_for(n: int, centrodes) -> list:
     return sorted({int(round(e)) for e in np.linspace(LOW, HIGH, n)} | set(centrodes))
 
 
-def job_times(repo, rules) -> dict:
-    """The latest job duration of each of ``rules`` from Snakemake's records [s]."""
+def job_times(repo) -> dict:
+    """The latest job duration of the rule of each PDF of :data:`TARGETS`, by rule, from
+    Snakemake's records [s]."""
     out = {}
-    for record in (repo / ".snakemake" / "metadata").iterdir():
-        data = json.loads(record.read_text())
-        if data.get("rule") in rules and base64.b64decode(record.name).decode().endswith(".pdf"):
+    for target in TARGETS:
+        if target.endswith(".pdf"):
+            name = base64.b64encode(target.encode()).decode()
+            data = json.loads((repo / ".snakemake" / "metadata" / name).read_text())
             out[data["rule"]] = data["endtime"] - data["starttime"]
     return out
 
@@ -60,12 +68,12 @@ def run(context) -> list[dict]:
             config["figures"] = dict(config["figures"], centrode_energies=shown)
         path = repo / "config" / f"bench_{n}.yaml"
         path.write_text(yaml.safe_dump(config, sort_keys=False))
-        measure([SNAKEMAKE, *rules, "-j2", "--configfile", path], repo, env)
+        measure([SNAKEMAKE, *TARGETS, "-j2", "--configfile", path], repo, env)
         samples = {rule: [] for rule in rules}
         for _ in range(context.slow_runs):
-            forced = ("--configfile", path, "--forcerun", *rules, "--", *rules)
+            forced = ("--configfile", path, "--forcerun", *rules, "--", *TARGETS)
             measure([SNAKEMAKE, "-j1", *forced], repo, env)
-            for rule, seconds in job_times(repo, rules).items():
+            for rule, seconds in job_times(repo).items():
                 samples[rule].append(seconds)
         for rule in rules:
             xs = samples[rule]

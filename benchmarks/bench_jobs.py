@@ -2,11 +2,12 @@
 
 Every job log ends with ``done in X s`` (``brachistochrone.pipeline.jobs.run``): the time of
 the task itself, from the job runner's start to its last write, lazy imports included, the
-interpreter's start and the script's own imports not. Snakemake's record of each job
-(``.snakemake/metadata``: its rule, log, outputs, start and end) gives the job's wall time and
-its rule. Per rule: the number of jobs, the median, least and largest in-job time, their sum,
-what the jobs cost besides the task (wall minus in-job), and issue 18's goal where it has one
-(:data:`GOALS`, by the artifact the rule writes, so that a renamed rule keeps its goal).
+interpreter's start and the script's own imports not. Snakemake's records of a run from clean
+(``.snakemake/metadata``: each job's rule, log, outputs, start and end) name every job, its
+log and its rule, and give its wall time. Per rule: the number of jobs, the median, least and
+largest in-job time, their sum, what the jobs cost besides the task (wall minus in-job), and
+issue 18's goal where it has one (:data:`GOALS`, by the artifact the rule writes, so that a
+renamed rule keeps its goal).
 
 The default run is the last run from clean of section ``targets`` when it ran before in the
 same driver run (``context.shared["jobs"]``), else one ``snakemake -j2`` in a fresh copy.
@@ -27,15 +28,13 @@ from brachistochrone.core import catalog
 SECTION = "jobs"
 #: The last line of every job log (``brachistochrone.pipeline.jobs.run``).
 DONE = re.compile(r"^done in (\d+(?:\.\d+)?) s$")
-#: Where a run's job logs are, relative to the repository (the paper's run: both trees).
-LOG_GLOBS = ("results/logs/*.log", "results/variants/*/logs/*.log")
 #: Issue 18's goals of in-job work, by the catalog entry a rule writes: seconds per job, per
 #: model (one job per model tree) or per energy of the sweep. Every figure rule (an entry with
 #: file extensions): :data:`FIGURE_GOAL`.
 GOALS = {
     catalog.ROLLED_SUMMARY.name: (0.3, "job"),
     catalog.DERIVED_CODE.name: (3.0, "model"),
-    catalog.CRITICAL.name: (1.0, "model"),
+    catalog.CRITICAL_ENERGY.name: (1.0, "model"),
     catalog.SWEEP.name: (0.015, "energy"),
 }
 FIGURE_GOAL = (1.2, "job")
@@ -43,21 +42,22 @@ FIGURE_GOAL = (1.2, "job")
 
 @dataclass(frozen=True)
 class Job:
-    """One job of a run: its rule, its log, its in-job and wall seconds, its outputs."""
+    """One job of a run: its rule, its log, its in-job and wall seconds, its outputs and, for
+    a sweep job, the energies it solved (the rows of its table)."""
 
     rule: str
     log: str
     work: float
     wall: float
     outputs: tuple
+    energies: int = 0
 
 
 @dataclass(frozen=True)
 class RunLogs:
-    """The jobs of a run, the number of energies its sweep solved, and which run it was."""
+    """The jobs of a run and which run it was."""
 
     jobs: list
-    sweep_energies: int
     source: str
 
 
@@ -83,21 +83,17 @@ def in_job_seconds(path) -> float:
 
 
 def read_jobs(repo, source: str) -> RunLogs:
-    """Every job of the run in ``repo`` with its in-job time, rule and wall time; ``source``
-    says which run it is."""
-    known = records(repo)
+    """Every job Snakemake recorded in ``repo`` (a run from clean: that run's jobs) with its
+    rule, in-job and wall time, outputs and energies; ``source`` says which run it is."""
     jobs = []
-    for pattern in LOG_GLOBS:
-        for path in sorted(repo.glob(pattern)):
-            log = str(path.relative_to(repo))
-            if log not in known:
-                raise RuntimeError(f"{log}: Snakemake has no record of its job")
-            rule, wall, outputs = known[log]
-            jobs.append(Job(rule, log, in_job_seconds(path), wall, tuple(sorted(outputs))))
+    for log, (rule, wall, outputs) in sorted(records(repo).items()):
+        tables = [out for out in outputs if catalog.entry_of(out) is catalog.SWEEP]
+        energies = sum(len(catalog.SWEEP.read(repo / t)["E0"]) for t in tables)
+        work = in_job_seconds(repo / log)
+        jobs.append(Job(rule, log, work, wall, tuple(sorted(outputs)), energies))
     if not jobs:
-        raise RuntimeError(f"no job logs in {repo} ({', '.join(LOG_GLOBS)})")
-    sweep = repo / catalog.SWEEP.pattern.format(results="results")
-    return RunLogs(jobs, len(catalog.SWEEP.read(sweep)["E0"]), source)
+        raise RuntimeError(f"{repo}: Snakemake recorded no jobs")
+    return RunLogs(jobs, source)
 
 
 def goal(jobs) -> tuple | None:
@@ -110,13 +106,14 @@ def goal(jobs) -> tuple | None:
     return FIGURE_GOAL if any(entry.exts for entry in entries) else None
 
 
-def judged(jobs, energies: int) -> str:
+def judged(jobs) -> str:
     """What the goal of the rule of ``jobs`` asks and whether the run meets it."""
     aim = goal(jobs)
     if aim is None:
         return ""
     limit, per = aim
     if per == "energy":
+        energies = sum(j.energies for j in jobs)
         value = sum(j.work for j in jobs) / energies
         said = f"{1000 * value:.1f} ms per energy ({energies} energies)"
         wanted = f"{1000 * limit:.0f} ms per energy"
@@ -148,7 +145,7 @@ def rows_of(logs: RunLogs) -> list[dict]:
         if rule == "every job":
             detail += f"; {logs.source}"
         else:
-            detail += judged(jobs, logs.sweep_energies)
+            detail += judged(jobs)
         item = rule if rule == "every job" else f"rule {rule}"
         stats = (statistics.median(work), min(work), max(work))
         out.append(row(SECTION, item, jobs_count(len(jobs)), len(jobs), stats, detail=detail))

@@ -15,8 +15,9 @@ from common import SNAKEMAKE, clean, copy_repo, interleaved, loads, repo_env, ro
 from brachistochrone.core import catalog
 
 SECTION = "pipeline"
-#: The paper's run's folders (the catalog's placeholders ``{results}``, ``{figures}``).
-PAPER_RUN = {"results": "results", "figures": "paper_figures"}
+#: The paper's run's folders (the catalog's placeholders ``{results}``, ``{figures}`` and,
+#: for the configured model's paper, ``{figtree}``).
+PAPER_RUN = {"results": "results", "figures": "paper_figures", "figtree": "paper_figures"}
 #: The paper's artifacts alone: Table 1 with its diff and Figures 2-6.
 PAPER_TARGETS = (
     catalog.TABLE1.pattern.format(**PAPER_RUN),
