@@ -40,7 +40,7 @@ from .state import REDUCED
 #: each model's figure folder (its paper: Table 1, Figures 2-6); ``solved``, ``analysed``,
 #: ``realized`` each case of each tree solved, analysed for the figures, rolled on its
 #: centrodes; ``run`` once per run; ``compared`` once per run with the paper's physics (the
-#: diff against the printed Table 1); ``direct`` and ``study`` the targets of the same names;
+#: diff against the printed Table 1 and the reports built on it); ``direct`` and ``study`` the targets of the same names;
 #: ``input`` and ``benchmark`` no run's.
 SCOPES = ("tree", "figtree", "solved", "analysed", "realized", "run", "compared", "direct")
 SCOPES += ("study", "input", "benchmark")
@@ -289,7 +289,7 @@ DIRECT_COMPARISON = _entry(
     "direct", "the direct method against the indirect extremals",
 )  # fmt: skip
 REPLICATION = _entry(
-    "replication", "{figures}/REPLICATION.md", TextFile(), "run",
+    "replication", "{figures}/REPLICATION.md", TextFile(), "compared",
     "the replication report, every finding with its number (the direct method's once run)",
 )  # fmt: skip
 ERRATUM = _entry(
@@ -297,7 +297,7 @@ ERRATUM = _entry(
     "every departure of the printed text, with the number that decides it",
 )  # fmt: skip
 REPLICATION_NUMBERS = _entry(
-    "replication_numbers", "{results}/replication_numbers.json", Record({}), "run",
+    "replication_numbers", "{results}/replication_numbers.json", Record({}), "compared",
     "every number the replication report states",
 )  # fmt: skip
 
