@@ -149,7 +149,7 @@ def test_shipped_tableau_is_scipys():
     from scipy.integrate import DOP853
 
     text = native.INTEGRATOR.read_text()
-    for name in ("A", "B", "C", "E3", "E5", "A_EXTRA", "D"):
+    for name in ("A", "B", "C", "E3", "E5", "A_EXTRA", "C_EXTRA", "D"):
         match = re.search(rf"static const double {name}\[[^=]*= (\{{.*?\}});\n", text, re.S)
         assert match, name
         values = [float(v) for v in re.findall(r"-?[\d.]+(?:e[-+]?\d+)?", match.group(1))]

@@ -12,14 +12,16 @@ from types import ModuleType
 import numpy as np
 
 from .native import NativeBuildError, NativeIntegrator
+from .native_rolling import NativeRolling
 
 
 @dataclass(frozen=True)
 class CompiledModel:
     """The generated functions of one model variant (see :mod:`.codegen`).
 
-    ``scalar`` runs on Python floats, ``vector`` on numpy arrays, and :attr:`native` is the
-    compiled backward integrator of the shooting method (built on first use).
+    ``scalar`` runs on Python floats, ``vector`` on numpy arrays, :attr:`native` is the
+    compiled backward integrator of the shooting method and :attr:`rolling` the compiled
+    rolling on the extremal's centrodes (one library, built on first use).
     """
 
     name: str
@@ -41,12 +43,22 @@ class CompiledModel:
     @functools.cached_property
     def native(self) -> NativeIntegrator:
         """DOP853 with variational equations in C around ``C_MODEL`` (see :mod:`.native`)."""
-        if not hasattr(self.scalar, "C_MODEL"):
+        return NativeIntegrator(self._c_model())
+
+    @functools.cached_property
+    def rolling(self) -> NativeRolling:
+        """The rolling of the real disk on the centrodes in C (see :mod:`.native_rolling`)."""
+        return NativeRolling(self._c_model())
+
+    def _c_model(self) -> str:
+        """``C_MODEL`` of the generated code, if it is of this version of the native code."""
+        model = getattr(self.scalar, "C_MODEL", None)
+        if model is None or "#define MODEL_NSTATE" not in model:
             raise NativeBuildError(
-                f"generated code of model {self.name!r} has no C_MODEL: it predates this "
-                "version of the native backend; re-run the derive rule"
+                f"generated code of model {self.name!r} has no C_MODEL of this version of the "
+                "native backend; re-run the derive rule"
             )
-        return NativeIntegrator(self.scalar.C_MODEL)
+        return model
 
 
 def load(source: str, name: str = "generated") -> tuple[ModuleType, ModuleType]:

@@ -1,4 +1,4 @@
-/* DOP853 backward integration with variational equations and dense output, in C.
+/* DOP853 integration with variational equations and dense output, in C, for any system.
  *
  * The explicit Runge-Kutta pair of Dormand and Prince of order 8(5,3) with the step-size control
  * of scipy.integrate.DOP853: same Butcher tableau (below, the digits of scipy's, checked equal
@@ -6,20 +6,32 @@
  * so the step sequence and the end state agree with solve_ivp(method="DOP853") to round-off.
  * See brachistochrone/numeric/native.py for the Python side (build, cache, ctypes).
  *
- * The model is compiled in: "model.h" is the generated code of one derivation (C_MODEL of the
- * generated module, written next to this file by the build), defining
- *     static void rhs(const double *y, const double *par, double *dy);
- *     static void rhs_tangent(const double *y, const double *par, const double *S,
- *                             double *dy, double *dS);
- * for NSTATE = 9 states and NDIR = 4 tangent directions.
+ * This file is not compiled alone: a translation unit of one system (shooting.c, rolling.c,
+ * sensitivity.c) includes it after defining
+ *     NSTATE        the dimension of the state y,
+ *     NSENS         the number of sensitivity directions (columns of S; 0 for none),
+ *     SYSTEM(name)  the prefix of the exported names (integrate -> shooting_integrate, ...),
+ *     static void system_rhs(double t, const double *y, const double *par, const double *S,
+ *                            double *f, double *fS);
+ *         f = y'(t, y) and, when S is given, fS = S' for an (NSTATE, NSENS) row-major S;
+ *     static int system_stop(const double *y_old, const double *y_new, int index, double value);
+ *         nonzero to stop after the step from y_old to y_new (the shooting's guard on |p3|,
+ *         the rolling's arrival and stall), given the index and value passed to integrate.
+ * Each unit thus has its own copy of the integrator around its own system, with the state
+ * dimension known to the compiler.
  */
 #include <math.h>
 #include <string.h>
 
-#define NSTATE 9
-#define NDIR 4
+#if NSENS > 0
+#define SENS_SIZE (NSTATE * NSENS)
+#else
+#define SENS_SIZE 1 /* no sensitivities: arrays of one element, never used */
+#endif
 
-#include "model.h"
+/* The dimensions of the system, for the Python side. */
+const int SYSTEM(nstate) = NSTATE;
+const int SYSTEM(nsens) = NSENS;
 
 /* The DOP853 tableau (scipy.integrate._ivp.dop853_coefficients). */
 static const double A[12][12] = {
@@ -37,6 +49,7 @@ static const double A[12][12] = {
     {2.273310147516538, 0.0, 0.0, -10.53449546673725, -2.0008720582248625, -17.9589318631188, 27.94888452941996, -2.8589982771350235, -8.87285693353063, 12.360567175794303, 0.6433927460157636, 0.0}};
 static const double B[12] = {0.054293734116568765, 0.0, 0.0, 0.0, 0.0, 4.450312892752409, 1.8915178993145003, -5.801203960010585, 0.3111643669578199, -0.1521609496625161, 0.20136540080403034, 0.04471061572777259};
 static const double C[12] = {0.0, 0.05260015195876773, 0.0789002279381516, 0.1183503419072274, 0.2816496580927726, 0.3333333333333333, 0.25, 0.3076923076923077, 0.6512820512820513, 0.6, 0.8571428571428571, 1.0};
+static const double C_EXTRA[3] = {0.1, 0.2, 0.7777777777777778};
 static const double E3[13] = {-0.18980075407240762, 0.0, 0.0, 0.0, 0.0, 4.450312892752409, 1.8915178993145003, -5.801203960010585, -0.4226823213237919, -0.1521609496625161, 0.20136540080403034, 0.02265179219836082, 0.0};
 static const double E5[13] = {0.01312004499419488, 0.0, 0.0, 0.0, 0.0, -1.2251564463762044, -0.4957589496572502, 1.6643771824549864, -0.35032884874997366, 0.3341791187130175, 0.08192320648511571, -0.022355307863886294, 0.0};
 static const double A_EXTRA[3][16] = {
@@ -60,31 +73,33 @@ static double rms(const double *x, int n)
     return sqrt(s) / sqrt((double)n);
 }
 
-/* f(y) and, when S is given, (df/dy) S; 0 if any value is not finite. */
-static int evaluate(const double *y, const double *par, const double *S, double *f, double *fS)
+/* f(t, y) and, when S is given, the sensitivities' rates; 0 if any value is not finite. */
+static int evaluate(double t, const double *y, const double *par, const double *S, double *f,
+                    double *fS)
 {
-    if (S) rhs_tangent(y, par, S, f, fS); else rhs(y, par, f);
+    system_rhs(t, y, par, S, f, fS);
     for (int i = 0; i < NSTATE; i++) if (!isfinite(f[i])) return 0;
-    if (S) for (int i = 0; i < NSTATE * NDIR; i++) if (!isfinite(fS[i])) return 0;
+    if (S) for (int i = 0; i < NSTATE * NSENS; i++) if (!isfinite(fS[i])) return 0;
     return 1;
 }
 
-/* Integrate y' = f(y) (and S' = (df/dy) S if S_init) from t0 to t_end.
+/* Integrate y' = f(t, y) (and the sensitivities if S_init) from t0 to t_end, or until
+ * system_stop(y_old, y_new, stop_index, stop_value) says so after a step (status 1).
  * stats = (t reached, rhs evaluations, accepted steps, rejected steps).
  * If dense is given, each accepted step appends a record (t_old, t, y_old, F[NPOWER][NSTATE])
  * of scipy's Dop853DenseOutput, at most capacity records. */
-int integrate(const double *par, double t0, double t_end, const double *y_init,
-              const double *S_init, double rtol, double atol, int guard_index, double guard,
-              long max_steps, double *y_out, double *S_out, double *stats,
-              double *dense, long capacity)
+int SYSTEM(integrate)(const double *par, double t0, double t_end, const double *y_init,
+                      const double *S_init, double rtol, double atol, int stop_index,
+                      double stop_value, long max_steps, double *y_out, double *S_out,
+                      double *stats, double *dense, long capacity)
 {
     static const double SAFETY = 0.9, MIN_FACTOR = 0.2, MAX_FACTOR = 10.0;
     const double exponent = -1.0 / 8.0;  /* -1 / (error estimator order 7 + 1) */
     const int sens = S_init != NULL;
     double y[NSTATE], f[NSTATE], y_new[NSTATE], ys[NSTATE], scale[NSTATE], tmp[NSTATE];
     double K[NEXTENDED][NSTATE];
-    double S[NSTATE * NDIR], S_new[NSTATE * NDIR], Ss[NSTATE * NDIR];
-    double KS[NSTAGES + 1][NSTATE * NDIR];
+    double S[SENS_SIZE], S_new[SENS_SIZE], Ss[SENS_SIZE];
+    double KS[NSTAGES + 1][SENS_SIZE];
     long nfev = 0, nstep = 0, nreject = 0;
     int status = 0;
     double t = t0;
@@ -92,7 +107,7 @@ int integrate(const double *par, double t0, double t_end, const double *y_init,
     memcpy(y, y_init, sizeof y);
     if (sens) memcpy(S, S_init, sizeof S);
     nfev++;
-    if (!evaluate(y, par, sens ? S : NULL, K[0], KS[0])) { status = 2; goto done; }
+    if (!evaluate(t, y, par, sens ? S : NULL, K[0], KS[0])) { status = 2; goto done; }
     memcpy(f, K[0], sizeof f);
 
     const double direction = t_end > t0 ? 1.0 : -1.0;
@@ -108,7 +123,7 @@ int integrate(const double *par, double t0, double t_end, const double *y_init,
         if (h0 > interval) h0 = interval;
         for (int i = 0; i < NSTATE; i++) ys[i] = y[i] + h0 * direction * f[i];
         nfev++;
-        if (!evaluate(ys, par, NULL, K[1], NULL)) { status = 2; goto done; }
+        if (!evaluate(t0 + h0 * direction, ys, par, NULL, K[1], NULL)) { status = 2; goto done; }
         for (int i = 0; i < NSTATE; i++) tmp[i] = (K[1][i] - f[i]) / scale[i];
         const double d2 = rms(tmp, NSTATE) / h0;
         const double dmax = d1 > d2 ? d1 : d2;
@@ -137,26 +152,29 @@ int integrate(const double *par, double t0, double t_end, const double *y_init,
                     for (int j = 0; j < s; j++) dy += K[j][i] * A[s][j];
                     ys[i] = y[i] + dy * h;
                 }
-                if (sens) for (int i = 0; i < NSTATE * NDIR; i++) {
+                if (sens) for (int i = 0; i < NSTATE * NSENS; i++) {
                     double dy = 0.0;
                     for (int j = 0; j < s; j++) dy += KS[j][i] * A[s][j];
                     Ss[i] = S[i] + dy * h;
                 }
                 nfev++;
-                if (!evaluate(ys, par, sens ? Ss : NULL, K[s], KS[s])) { status = 2; goto done; }
+                if (!evaluate(t + C[s] * h, ys, par, sens ? Ss : NULL, K[s], KS[s])) {
+                    status = 2;
+                    goto done;
+                }
             }
             for (int i = 0; i < NSTATE; i++) {
                 double dy = 0.0;
                 for (int j = 0; j < NSTAGES; j++) dy += K[j][i] * B[j];
                 y_new[i] = y[i] + h * dy;
             }
-            if (sens) for (int i = 0; i < NSTATE * NDIR; i++) {
+            if (sens) for (int i = 0; i < NSTATE * NSENS; i++) {
                 double dy = 0.0;
                 for (int j = 0; j < NSTAGES; j++) dy += KS[j][i] * B[j];
                 S_new[i] = S[i] + h * dy;
             }
             nfev++;
-            if (!evaluate(y_new, par, sens ? S_new : NULL, K[NSTAGES], KS[NSTAGES])) {
+            if (!evaluate(t + h, y_new, par, sens ? S_new : NULL, K[NSTAGES], KS[NSTAGES])) {
                 status = 2;
                 goto done;
             }
@@ -202,7 +220,10 @@ int integrate(const double *par, double t0, double t_end, const double *y_init,
                     ys[i] = y[i] + dy * h;
                 }
                 nfev++;
-                if (!evaluate(ys, par, NULL, K[s], NULL)) { status = 2; goto done; }
+                if (!evaluate(t + C_EXTRA[e] * h, ys, par, NULL, K[s], NULL)) {
+                    status = 2;
+                    goto done;
+                }
             }
             double *rec = dense + (nstep - 1) * RECORD;
             double *F = rec + 2 + NSTATE;
@@ -221,16 +242,13 @@ int integrate(const double *par, double t0, double t_end, const double *y_init,
                 }
             }
         }
-        const double g_old = fabs(y[guard_index]) - guard;
-        const double g_new = fabs(y_new[guard_index]) - guard;
-        const int crossed = (g_old <= 0.0 && g_new >= 0.0) || (g_old >= 0.0 && g_new <= 0.0)
-                            || y[guard_index] * y_new[guard_index] < 0.0;
+        const int stop = system_stop(y, y_new, stop_index, stop_value);
         t = t_new;
         memcpy(y, y_new, sizeof y);
         memcpy(f, K[NSTAGES], sizeof f);
         if (sens) memcpy(S, S_new, sizeof S);
         if (sens) memcpy(KS[0], KS[NSTAGES], sizeof KS[0]);
-        if (crossed) { status = 1; goto done; }
+        if (stop) { status = 1; goto done; }
         if (nstep >= max_steps && direction * (t - t_end) < 0.0) { status = 4; goto done; }
     }
 done:
