@@ -1,4 +1,5 @@
-"""Realization by centrodes (:mod:`brachistochrone.realization`) on answers known in advance.
+"""Realization by centrodes (:mod:`brachistochrone.postprocess.realize`) on answers known in
+advance.
 
 Closed forms first (a disk rolling down and up an incline, leaving the top of a circular hump,
 hanging under a ceiling), then the numeric 1-DOF equation against its symbolic derivation
@@ -21,8 +22,10 @@ from brachistochrone.api import solve
 from brachistochrone.core import tolerances as tol
 from brachistochrone.core.defaults import DEFAULTS
 from brachistochrone.core.params import MODELS, Params
+from brachistochrone.postprocess import curve_rolling, rolled_motion, rolling
+from brachistochrone.postprocess import extremal_centrodes as ec
+from brachistochrone.postprocess import extremal_rolling as er
 from brachistochrone.postprocess import realize as rz
-from brachistochrone.postprocess import rolling
 from brachistochrone.postprocess.kinematics import (
     fixed_centrode,
     fixed_centrode_velocity,
@@ -106,7 +109,7 @@ def test_disk_rolls_down_an_incline_with_the_closed_form_acceleration(gyration):
     curves = line_and_rim((-math.cos(alpha), -math.sin(alpha)), a, length)
     rho = gyration * a
     body = rolling.Body(mass0=W, mass_rate=0.0, gyration_radius=rho, g=g)
-    motion = rolling.roll(curves, body, sigma_dot0=v0)
+    motion = curve_rolling.roll(curves, body, sigma_dot0=v0)
     assert motion.success and motion.outcome == "arrived", motion.message
     accel = g * math.sin(alpha) / (1 + rho**2 / a**2)
     t_arrive = (-v0 + math.sqrt(v0**2 + 2 * accel * length)) / accel
@@ -127,7 +130,7 @@ def test_disk_rolling_up_an_incline_stalls_where_its_energy_runs_out():
     alpha, a, g, v0 = 0.3, 0.5, 9.80665, 1.2
     curves = line_and_rim((-math.cos(alpha), math.sin(alpha)), a, 5.0)
     body = rolling.Body(mass0=30.0, mass_rate=0.0, gyration_radius=a, g=g)
-    motion = rolling.roll(curves, body, sigma_dot0=v0)
+    motion = curve_rolling.roll(curves, body, sigma_dot0=v0)
     decel = g * math.sin(alpha) / 2
     assert motion.success and motion.outcome == "stalled", motion.message
     assert abs(motion.t_end - v0 / decel) <= CLOSED_FORM_TOL
@@ -139,7 +142,7 @@ def test_disk_under_a_ceiling_detaches_at_once():
     """Gravity pulls a disk hanging under a line away from it: F_N = -W g from the start."""
     curves = line_and_rim((1.0, 0.0), 0.5, 1.0)
     body = rolling.Body(mass0=30.0, mass_rate=0.0, gyration_radius=0.5, g=9.80665)
-    motion = rolling.roll(curves, body, sigma_dot0=1.0)
+    motion = curve_rolling.roll(curves, body, sigma_dot0=1.0)
     assert motion.success and motion.outcome == "detached" and motion.status == 2
     assert motion.t_detach == 0.0 and motion.sigma_detach == 0.0
     assert abs(motion.min_F_N + 30.0 * 9.80665) <= CLOSED_FORM_TOL * 300
@@ -180,7 +183,7 @@ def test_disk_leaves_the_top_of_a_hump_at_the_closed_form_angle():
     np.testing.assert_allclose(np.hypot(*b[0]), Rc, rtol=1e-14)  # the base is the circle
     np.testing.assert_allclose(np.hypot(*b[3]), a, rtol=1e-14)  # the roulette is the rim
     body = rolling.Body(mass0=30.0, mass_rate=0.0, gyration_radius=a, g=g)
-    motion = rolling.roll(curves, body, sigma_dot0=v0 * Rc / L)
+    motion = curve_rolling.roll(curves, body, sigma_dot0=v0 * Rc / L)
     kappa = 2.0
     cos_theta = (v0**2 / (g * L) + 2 / kappa) / (1 + 2 / kappa)
     assert motion.success and motion.outcome == "detached", motion.message
@@ -214,7 +217,7 @@ def test_numeric_rolling_equation_matches_lagrange(equation):
     Y = -0.8 * s + 0.5 * s**2
     Phi = 0.1 + 1.7 * s + 0.4 * s**2
     curves = curves_of_pose(X, Y, Phi, s, (0.0, 1.0))
-    body = rz.extremal_body(params)
+    body = ec.extremal_body(params)
 
     F_x, F_y, moment, sdd = rolling_equation.reaction_of_pose(equation, X, Y, Phi)
     G = sum(sp.diff(e, s) ** 2 for e in (X, Y)) + params.R**2 * sp.diff(Phi, s) ** 2
@@ -248,7 +251,7 @@ def test_energy_balance_on_a_generic_pose():
     s = sp.Symbol("s", real=True)
     X, Y, Phi = 0.6 * s + 0.3 * s**2, -0.8 * s + 0.5 * s**2, 1.7 * s + 0.4 * s**2
     curves = curves_of_pose(X, Y, Phi, s, (0.0, 1.0))
-    motion = rolling.roll(curves, rz.extremal_body(Params()), sigma_dot0=1.0)
+    motion = curve_rolling.roll(curves, ec.extremal_body(Params()), sigma_dot0=1.0)
     assert motion.success, motion.message
     m = motion.evaluate(np.linspace(0.0, motion.t_end, 201))
     scale = np.max(np.abs(m["energy"]))
@@ -261,7 +264,8 @@ def test_energy_balance_on_a_generic_pose():
 
 @pytest.fixture(scope="module")
 def solved():
-    """Every case of both models: (params, compiled, result, realization) by (model, case)."""
+    """Every case of both models: (params, compiled, result, realization, record) by (model,
+    case)."""
     out = {}
     for model in MODELS:
         params = Params(model=model)
@@ -276,12 +280,8 @@ def solved():
         for case, E0 in energies.items():
             result = solve(E0, params, compiled=compiled)
             assert result.success, result.message
-            out[model, case] = (
-                params,
-                compiled,
-                result,
-                rz.realize(result, compiled, params, case),
-            )
+            real = rz.realize(result, compiled, params, case)
+            out[model, case] = (params, compiled, result, real, real.record())
     return out
 
 
@@ -290,7 +290,7 @@ def test_extremal_curves_are_eqs_42_43_with_their_derivatives(model):
     params = Params(model=model)
     compiled = compile_model(model)
     result = solve(150.0, params, compiled=compiled)
-    curves = rz.extremal_curves(result, compiled, params)
+    curves = ec.extremal_curves(result, compiled, params)
     sigma = np.linspace(0.0, result.tf, 41)
     b, b1, b2, r, r1, r2 = curves.jets(sigma)
     y = result.sol(sigma)
@@ -316,8 +316,7 @@ def test_extremal_curves_are_eqs_42_43_with_their_derivatives(model):
 def test_consistent_model_is_realized_in_every_case(solved):
     """Issue 12: sigma(t) = t, arrival at t_f to 1e-8 s, pose to 1e-8, reaction = (u1, u2)."""
     for case in CASES:
-        _p, _c, result, real = solved["consistent", case]
-        s = real.summary
+        _p, _c, result, real, s = solved["consistent", case]
         assert real.success and s["arrived_two_sided"], real.message
         assert abs(s["t_rolled"] - result.tf) <= REALIZED_TF_TOL, case
         assert s["max_time_law_deviation"] <= REALIZED_TF_TOL, case
@@ -331,15 +330,15 @@ def test_consistent_model_is_realized_in_every_case(solved):
             real.table["F_N"], real.table["F_N_extremal"], atol=REACTION_REL_TOL * 1e3
         )
     # above its own critical energy (~132.8 J) the consistent extremal needs a pulling track
-    assert solved["consistent", "90"][3].summary["detaches"] is False
-    assert solved["consistent", "150"][3].summary["detaches"] is True
-    assert solved["consistent", "critical"][3].summary["detaches"] is False  # touches only
+    assert solved["consistent", "90"][4]["detaches"] is False
+    assert solved["consistent", "150"][4]["detaches"] is True
+    assert solved["consistent", "critical"][4]["detaches"] is False  # touches only
 
 
 @pytest.mark.parametrize("model", MODELS)
 def test_pose_rebuilt_from_the_curves_is_the_extremal(solved, model):
     for case in CASES:
-        s = solved[model, case][3].summary
+        s = solved[model, case][4]
         assert s["max_position_error_m"] <= POSE_TOL, (model, case)
         assert s["max_angle_error_rad"] <= POSE_TOL, (model, case)
         assert s["arc_length_slip_m"] <= POSE_TOL * s["arc_length_fixed_m"], (model, case)
@@ -349,7 +348,7 @@ def test_pose_rebuilt_from_the_curves_is_the_extremal(solved, model):
 @pytest.mark.parametrize("model", MODELS)
 def test_energy_and_moment_balance_along_every_rolled_path(solved, model):
     for case in CASES:
-        s = solved[model, case][3].summary
+        s = solved[model, case][4]
         assert s["energy_balance_residual"] <= ENERGY_BALANCE_TOL, (model, case)
         assert s["moment_residual"] <= MOMENT_TOL, (model, case)
 
@@ -361,16 +360,16 @@ def test_printed_centrodes_never_beat_the_consistent_optimum(solved):
     consistent = Params(model="consistent")
     compiled = compile_model("consistent")
     for case in CASES:
-        _p, _c, result, real = solved["as_printed", case]
+        _p, _c, result, _real, s = solved["as_printed", case]
         optimum = solve(result.E0, consistent, compiled=compiled)
         assert optimum.success, optimum.message
-        assert real.summary["t_rolled"] >= optimum.tf, (case, real.summary["t_rolled"])
+        assert s["t_rolled"] >= optimum.tf, (case, s["t_rolled"])
 
 
 def test_printed_centrodes_do_not_realize_the_printed_motion(solved):
     """The finding: the real disk on the paper's own centrodes does not follow its extremal."""
     for case in CASES:
-        s = solved["as_printed", case][3].summary
+        s = solved["as_printed", case][4]
         assert s["rolled_minus_tf"] < -0.01, case  # it arrives earlier than t_f
         assert s["max_time_law_deviation"] > 0.01, case
 
@@ -381,26 +380,27 @@ def test_summary_row_has_the_issue_columns(solved):
         "min_F_N_rolled,detaches"
     )
     assert ",".join(rz.ROW_COLUMNS) == expected
-    real = solved["as_printed", "90"][3]
-    row = rz.row(real.summary)
+    real, record = solved["as_printed", "90"][3:]
+    row = rz.row(record)
     assert tuple(row) == rz.ROW_COLUMNS
     assert row["model"] == "as_printed" and row["case"] == "90" and row["detaches"] is False
     assert tuple(real.table) == rz.TABLE_COLUMNS
     lengths = {len(v) for v in real.table.values()}
-    assert len(lengths) == 1 and lengths.pop() > rolling.REALIZATION_TABLE_POINTS - 1
+    assert len(lengths) == 1 and lengths.pop() > rolled_motion.REALIZATION_TABLE_POINTS - 1
     assert np.all(np.diff(real.table["t"]) > 0)
 
 
 def test_realization_is_deterministic(solved):
-    params, compiled, result, real = solved["consistent", "critical"]
+    params, compiled, result, real, record = solved["consistent", "critical"]
     again = rz.realize(result, compiled, params, "critical")
     for name in rz.TABLE_COLUMNS:
         np.testing.assert_array_equal(again.table[name], real.table[name])
-    for key, value in real.summary.items():
-        if key != "timings":  # wall-clock times, the only thing allowed to differ
-            other = again.summary[key]
-            same_nan = isinstance(value, float) and math.isnan(value) and math.isnan(other)
-            assert other == value or same_nan, key
+    again_record = again.record()  # wall-clock times (timings) are not in it
+    assert tuple(again_record) == tuple(record)
+    for key, value in record.items():
+        other = again_record[key]
+        same_nan = isinstance(value, float) and math.isnan(value) and math.isnan(other)
+        assert other == value or same_nan, key
 
 
 # -- failure paths and the import rule ----------------------------------------------------------
@@ -409,10 +409,10 @@ def test_realization_is_deterministic(solved):
 def test_failures_are_reported_not_raised():
     curves = line_and_rim((-1.0, 0.0), 0.5, 10.0)  # level: the disk rolls on at constant speed
     body = rolling.Body(mass0=30.0, mass_rate=0.0, gyration_radius=0.5, g=9.80665)
-    motion = rolling.roll(curves, body, sigma_dot0=1.0, t_max=2.0)
+    motion = curve_rolling.roll(curves, body, sigma_dot0=1.0, t_max=2.0)
     assert not motion.success and motion.status == -1 and motion.outcome == "failed"
     assert "horizon" in motion.message
-    motion = rolling.roll(curves, body, sigma_dot0=0.0)
+    motion = curve_rolling.roll(curves, body, sigma_dot0=0.0)
     assert not motion.success and "not positive" in motion.message
 
 
@@ -423,15 +423,17 @@ def test_realize_refuses_code_of_another_model():
         rz.realize(result, compile_model("as_printed"), params, "90")
 
 
-def test_realization_imports_neither_sympy_nor_matplotlib():
-    tree = ast.parse(inspect.getsource(rz))
+@pytest.mark.parametrize("module", [rz, er, ec])
+def test_realization_imports_neither_sympy_nor_matplotlib_nor_scipy(module):
+    """scipy only where the rolling of any curves is integrated (curve_rolling.roll)."""
+    tree = ast.parse(inspect.getsource(module))
     names = {
         a.name.split(".")[0] for n in ast.walk(tree) if isinstance(n, ast.Import) for a in n.names
     }
     names |= {
         (n.module or "").split(".")[0] for n in ast.walk(tree) if isinstance(n, ast.ImportFrom)
     }
-    assert not names & {"sympy", "matplotlib"}
+    assert not names & {"sympy", "matplotlib", "scipy"}
 
 
 @pytest.mark.parametrize("case", ["10", "critical"])
@@ -439,9 +441,9 @@ def test_printed_rolled_time_agrees_with_the_pose_form_of_the_equation(solved, c
     """An independent integration of the same physics: the second-order form
     W (G sigma'' + Q'^T A Q'' sigma_dot^2) = Q'^T F with the pose taken from the extremal
     itself (Q' = p(sigma), Q'' = p'(sigma) from eq. 18), not from the centrodes."""
-    params, compiled, result, real = solved["as_printed", case]
+    params, compiled, result, _real, record = solved["as_printed", case]
     par, R2 = params.physical, params.R**2
-    body = rz.extremal_body(params)
+    body = ec.extremal_body(params)
 
     def rhs(t, state):
         sigma, rate = state
@@ -461,4 +463,4 @@ def test_printed_rolled_time_agrees_with_the_pose_form_of_the_equation(solved, c
     arrive.terminal = True
     sol = solve_ivp(rhs, (0, 2.0), [0.0, 1.0], method="DOP853", rtol=1e-12, atol=1e-12,
                     events=arrive)  # fmt: skip
-    assert abs(sol.t_events[0][0] - real.summary["t_rolled"]) <= CLOSED_FORM_TOL
+    assert abs(sol.t_events[0][0] - record["t_rolled"]) <= CLOSED_FORM_TOL

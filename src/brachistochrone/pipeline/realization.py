@@ -31,16 +31,15 @@ def realization(*, case, solution, code, table, summary) -> None:
     rolled = realize(reconstruct(record, compiled), compiled, params, case)
     if not rolled.success:
         raise RuntimeError(f"case E0={case} ({params.model}): rolling failed: {rolled.message}")
-    scalars = {k: _finite_or_none(v) for k, v in rolled.summary.items() if k != "timings"}
+    s = rolled.record()
     write_columns(table, rolled.table)
-    write_json(scalars, summary)
-    s = rolled.summary
+    write_json({k: _finite_or_none(v) for k, v in s.items()}, summary)
     print(
         f"case E0={case}, model {params.model}: {rolled.message}\n"
         f"t_rolled - t_f = {s['rolled_minus_tf']!r} s; pose rebuilt from the centrodes within "
         f"{s['max_position_error_m']:.3g} m, {s['max_angle_error_rad']:.3g} rad\n"
         f"min F_N rolled = {s['min_F_N_rolled']!r} N at t = {s['t_min_F_N_rolled']!r} s; "
-        f"{len(rolled.table['t'])} samples in {s['timings']['total_s']:.2f} s"
+        f"{len(rolled.table['t'])} samples in {rolled.timings['total_s']:.2f} s"
     )
 
 

@@ -1,10 +1,16 @@
-"""Brent's bounded minimisation of a function of one variable (golden section + parabolas).
+"""Brent's methods for a function of one variable: a bounded minimum, a bracketed zero, and
+the sharp minima of a sampled function refined by the first.
 
-The algorithm and its arithmetic are those of :func:`scipy.optimize.minimize_scalar` with
-``method="bounded"`` (``scipy.optimize._optimize._minimize_scalar_bounded``, BSD-3-Clause,
-Copyright (c) 2001-2002 Enthought, Inc. 2003, SciPy Developers), statement for statement, so
-the results are the same to the last bit (``tests/test_extrema.py`` checks it against scipy).
-It is kept here because it is all the solve and analysis jobs need of ``scipy.optimize``,
+:func:`minimize_bounded` (golden section + parabolas) has the algorithm and the arithmetic of
+:func:`scipy.optimize.minimize_scalar` with ``method="bounded"``
+(``scipy.optimize._optimize._minimize_scalar_bounded``, BSD-3-Clause, Copyright (c) 2001-2002
+Enthought, Inc. 2003, SciPy Developers), statement for statement, so the results are the same
+to the last bit (``tests/test_extrema.py`` checks it against scipy). :func:`find_zero` is
+Brent's zero finder (bisection, secant and inverse quadratic interpolation, R. P. Brent,
+*Algorithms for Minimization without Derivatives*, 1973, ch. 4) with the tolerance of
+:func:`scipy.optimize.brentq` (``xtol + rtol |x|``); ``tests/test_brent_zero.py`` checks that
+it finds scipy's zeros within that tolerance (nearly always to the last bit). They are kept
+here because they are all the solve, analysis and realization jobs need of ``scipy.optimize``,
 whose import costs those short jobs a large part of their run time.
 """
 
@@ -124,3 +130,89 @@ def minimize_bounded(func, bounds, xatol: float = 1e-5, maxiter: int = 500) -> B
     if np.isnan(xf) or np.isnan(fx) or np.isnan(fu):
         flag = 2
     return BoundedMinimum(x=xf, fun=fx, status=flag, nfev=num)
+
+
+#: Relative tolerance of :func:`find_zero`: scipy's brentq default and least value, 4 ulp.
+ZERO_RTOL = 4 * float(np.finfo(float).eps)
+
+
+def find_zero(
+    func, a: float, b: float, xtol: float = 2e-12, rtol: float = ZERO_RTOL, maxiter: int = 100
+) -> float:
+    """A zero of ``func`` in ``[a, b]``, where ``func(a)`` and ``func(b)`` differ in sign.
+
+    Brent's method: the bracket ``[b, c]`` around the zero shrinks by secant or inverse
+    quadratic steps where they fall well inside it and converge fast enough, otherwise by
+    bisection; it stops when the bracket is within ``xtol + rtol |b|`` (``b`` the best point).
+
+    Raises
+    ------
+    ValueError
+        If ``func(a)`` and ``func(b)`` have the same sign.
+    RuntimeError
+        If ``maxiter`` iterations do not reach the tolerance.
+    """
+    fa, fb = float(func(a)), float(func(b))
+    if fa == 0.0:
+        return float(a)
+    if fb == 0.0:
+        return float(b)
+    if (fa > 0.0) == (fb > 0.0):
+        raise ValueError(f"f(a) = {fa!r} and f(b) = {fb!r} must differ in sign")
+    a, b = float(a), float(b)
+    c, fc = a, fa
+    step = last = b - a
+    for _ in range(maxiter):
+        if (fb > 0.0) == (fc > 0.0):  # keep the zero between b and c
+            c, fc = a, fa
+            step = last = b - a
+        if abs(fc) < abs(fb):  # b is the best point
+            a, b, c = b, c, b
+            fa, fb, fc = fb, fc, fb
+        tol = 0.5 * (xtol + rtol * abs(b))
+        half = 0.5 * (c - b)
+        if abs(half) <= tol or fb == 0.0:
+            return b
+        if abs(last) >= tol and abs(fa) > abs(fb):
+            s = fb / fa
+            if a == c:  # secant
+                p, q = 2.0 * half * s, 1.0 - s
+            else:  # inverse quadratic interpolation through a, b, c
+                q, r = fa / fc, fb / fc
+                p = s * (2.0 * half * q * (q - r) - (b - a) * (r - 1.0))
+                q = (q - 1.0) * (r - 1.0) * (s - 1.0)
+            if p > 0.0:
+                q = -q
+            p = abs(p)
+            if 2.0 * p < min(3.0 * half * q - abs(tol * q), abs(last * q)):
+                last, step = step, p / q  # accept the interpolation
+            else:
+                step = last = half  # bisect
+        else:
+            step = last = half  # bisect
+        a, fa = b, fb
+        b += step if abs(step) > tol else (tol if half > 0.0 else -tol)
+        fb = float(func(b))
+    raise RuntimeError(f"no zero within {xtol} + {rtol} |x| after {maxiter} iterations")
+
+
+def refined_minima(func, x, values, xatol: float, prominence: float) -> list[tuple[float, float]]:
+    """Local minima of samples ``values = func(x)``, each refined by bounded Brent search.
+
+    Only minima deeper than ``prominence`` (relative to ``max |values|``) than both neighbours
+    count: a constant quantity evaluated in floating point has round-off minima everywhere, a
+    sharp feature between samples shows as a clear dip at the nearest sample. Each is refined
+    on the interval of its two neighbours to ``xatol``; returns ``(x, func(x))`` per minimum
+    (the sample itself where the search finds nothing lower).
+    """
+    values = np.asarray(values, dtype=float)
+    if values.size < 3:
+        return []
+    depth = prominence * float(np.max(np.abs(values)))
+    mid = values[1:-1]
+    inner = np.flatnonzero((mid < values[:-2] - depth) & (mid < values[2:] - depth)) + 1
+    out = []
+    for i in inner:
+        opt = minimize_bounded(func, (x[i - 1], x[i + 1]), xatol=xatol)
+        out.append((float(opt.x), float(opt.fun)) if opt.fun < values[i] else (x[i], values[i]))
+    return out
