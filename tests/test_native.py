@@ -9,6 +9,7 @@ from scipy.integrate import solve_ivp
 
 from brachistochrone import Params, solve
 from brachistochrone.numeric import native
+from brachistochrone.numeric.dense import DenseSolution
 from brachistochrone.solving.continuation import physical_guess
 from brachistochrone.solving.shooting import IntegrationFailure, ShootingMap
 
@@ -37,6 +38,17 @@ def test_dense_output_matches_solve_ivp(shooters):
     assert a.shape == b.shape == (9, t.size)
     assert np.max(np.abs(a - b)) <= NATIVE_SCIPY_TOL
     assert fast.integrate(Z_NEAR, dense=True).sol(0.5).shape == (9,)
+
+
+def test_compiled_dense_output_is_the_numpy_one(shooters):
+    """The interpolant evaluated by the library is numpy's evaluation of the same records, bit
+    for bit, at times in any order, outside the span too, and for one time."""
+    fast, _ = shooters
+    sol = fast.integrate(Z_NEAR, dense=True).sol
+    reference = DenseSolution(sol.records)  # no compiled evaluation: numpy
+    t = np.random.default_rng(7).uniform(-0.01, Z_NEAR[3] + 0.01, 999)
+    assert np.array_equal(sol(t), reference(t))
+    assert np.array_equal(sol(0.3), reference(0.3)) and sol(0.3).shape == (9,)
 
 
 def test_end_state_matches_an_independent_integrator(compiled, params, shooters):

@@ -260,3 +260,32 @@ done:
     stats[3] = (double)nreject;
     return status;
 }
+
+/* The dense output at n times t (any order) from nrec step records (RECORD doubles each, as
+ * integrate writes them) sorted ascending in t_old, into out (NSTATE, n) row-major. Step j
+ * holds the times from min(t_old, t) of record j (included; -inf for j = 0) to that of record
+ * j + 1 (excluded; +inf for the last); on it, with x = (s - t_old) / (t - t_old), the state is
+ * y_old + x (F0 + (1 - x) (F1 + x (F2 + ...))), evaluated in the order of numeric/dense.py. */
+void SYSTEM(dense)(const double *records, long nrec, const double *t, long n, double *out)
+{
+    for (long k = 0; k < n; k++) {
+        long lo = 0, hi = nrec - 1; /* the last record whose start is at or before t[k] */
+        while (lo < hi) {
+            const long mid = (lo + hi + 1) / 2;
+            const double *r = records + mid * RECORD;
+            if (fmin(r[0], r[1]) <= t[k]) lo = mid; else hi = mid - 1;
+        }
+        const double *rec = records + lo * RECORD;
+        const double *y_old = rec + 2, *F = rec + 2 + NSTATE;
+        const double x = (t[k] - rec[0]) / (rec[1] - rec[0]);
+        const double one_minus_x = 1.0 - x;
+        for (int i = 0; i < NSTATE; i++) {
+            double value = 0.0;
+            for (int p = NPOWER - 1; p >= 0; p--) {
+                value += F[p * NSTATE + i];
+                value *= (NPOWER - 1 - p) % 2 == 0 ? x : one_minus_x;
+            }
+            out[i * n + k] = value + y_old[i];
+        }
+    }
+}

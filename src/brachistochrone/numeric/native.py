@@ -268,6 +268,9 @@ class NativeIntegrator:
         fn.argtypes = _INTEGRATE_ARGS
         fn.restype = ctypes.c_int
         self._fn = fn
+        self._dense = getattr(self._lib, f"{system}_dense")
+        self._dense.argtypes = [POINTER, LONG, POINTER, LONG, POINTER]
+        self._dense.restype = None
 
     def integrate(
         self,
@@ -329,5 +332,7 @@ class NativeIntegrator:
                 break
             capacity *= 4
         nstep = int(stats[2])
-        sol = DenseSolution(records[:nstep]) if dense and status in (OK, GUARD) else None
+        sol = None
+        if dense and status in (OK, GUARD):
+            sol = DenseSolution(records[:nstep], self._dense)
         return NativeShot(status, float(stats[0]), y, S, int(stats[1]), nstep, int(stats[3]), sol)
