@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import cmath
 import functools
 import math
 import types
@@ -20,8 +21,9 @@ class CompiledModel:
     """The generated functions of one model variant (see :mod:`.codegen`).
 
     ``scalar`` runs on Python floats, ``vector`` on numpy arrays, :attr:`native` is the
-    compiled backward integrator of the shooting method and :attr:`rolling` the compiled
-    rolling on the extremal's centrodes (one library, built on first use).
+    compiled backward integrator of the shooting method, :attr:`sensitivity` the same with the
+    parameters' directions and :attr:`rolling` the compiled rolling on the extremal's centrodes
+    (one library, built on first use).
     """
 
     name: str
@@ -41,9 +43,22 @@ class CompiledModel:
         return np.array(np.broadcast_arrays(*fn(*args), y[0]))[:-1]
 
     @functools.cached_property
+    def complex(self) -> ModuleType:
+        """The generated functions on Python complex numbers (:mod:`cmath`), for complex steps
+        ``Im f(x + i h v) / h = f'(x) v``: the generated code is arithmetic, integer powers and
+        ``sin, cos, sqrt``, without ``abs`` or comparisons, so that is exact to round-off."""
+        return _execute(self.source, f"{self.name}_cmath", cmath)
+
+    @functools.cached_property
     def native(self) -> NativeIntegrator:
         """DOP853 with variational equations in C around ``C_MODEL`` (see :mod:`.native`)."""
         return NativeIntegrator(self._c_model())
+
+    @functools.cached_property
+    def sensitivity(self) -> NativeIntegrator:
+        """The shooting with the parameters' directions in C (``sensitivity.c``, see
+        :mod:`brachistochrone.solving.sensitivity`)."""
+        return NativeIntegrator(self._c_model(), "sensitivity")
 
     @functools.cached_property
     def rolling(self) -> NativeRolling:
@@ -72,13 +87,15 @@ def load(source: str, name: str = "generated") -> tuple[ModuleType, ModuleType]:
     scalar, vector : module
         Two modules with the same functions; ``vector`` accepts arrays of shape ``(9, n)``.
     """
-    modules = []
-    for lib in (math, np):
-        module = types.ModuleType(f"{name}_{lib.__name__}")
-        module.__dict__.update(sin=lib.sin, cos=lib.cos, sqrt=lib.sqrt, pi=math.pi)
-        exec(compile(source, f"<{module.__name__}>", "exec"), module.__dict__)
-        modules.append(module)
-    return modules[0], modules[1]
+    return _execute(source, f"{name}_math", math), _execute(source, f"{name}_numpy", np)
+
+
+def _execute(source: str, name: str, lib) -> ModuleType:
+    """The generated ``source`` run as module ``name`` with ``lib``'s ``sin, cos, sqrt``."""
+    module = types.ModuleType(name)
+    module.__dict__.update(sin=lib.sin, cos=lib.cos, sqrt=lib.sqrt, pi=math.pi)
+    exec(compile(source, f"<{name}>", "exec"), module.__dict__)
+    return module
 
 
 def from_source(source: str) -> CompiledModel:

@@ -19,9 +19,11 @@ times per solve; in Python each integration costs ~15 ms, nearly all of it inter
 ``dop853.c`` is the integrator of any system; each *system* is one translation unit that
 defines the state dimension, the right-hand side and a stop condition, and includes it
 (:data:`SYSTEMS`): ``shooting.c`` (the reduced ODEs backward from ``t_f``, with the four
-directions ``dy/dz`` and a guard on ``|p3|``) and ``rolling.c`` (the real disk rolled on an
-extremal's centrodes, :mod:`.native_rolling`). All of them go into one shared library per
-model, so that one build (the derive job's) serves every job.
+directions ``dy/dz`` and a guard on ``|p3|``), ``rolling.c`` (the real disk rolled on an
+extremal's centrodes, :mod:`.native_rolling`) and ``sensitivity.c`` (the shooting with the
+derivatives with respect to the parameters too, :mod:`brachistochrone.solving.sensitivity`).
+All of them go into one shared library per model, compiled side by side and linked, so that one
+build (the derive job's) serves every job.
 
 The integration stops early, with a status, when the system's stop condition holds after a
 step (the shooting's ``|p3|`` guard, the rolling's arrival or stall), when the right-hand side
@@ -76,7 +78,7 @@ class NativeBuildError(RuntimeError):
 #: Files next to this module that it reads (read off by ``pipeline.deps``, so that a rule
 #: using this module re-runs when they change; a literal tuple): the integrator, then one
 #: translation unit per system around it.
-PACKAGE_DATA = ("dop853.c", "shooting.c", "rolling.c")
+PACKAGE_DATA = ("dop853.c", "shooting.c", "rolling.c", "sensitivity.c")
 #: The systems of the library, one translation unit ``<system>.c`` each.
 SYSTEMS = tuple(name.removesuffix(".c") for name in PACKAGE_DATA[1:])
 #: The integrator's C source, shipped with the package (its system comes from the unit).
@@ -176,24 +178,37 @@ def available(model: str) -> str | None:
     return compiler_problem()
 
 
+def _run(commands: list[list[str]]) -> None:
+    """Run compiler ``commands`` side by side (the translation units are independent); raise
+    :class:`NativeBuildError` with the compiler's words if one fails."""
+    cc = commands[0][0]
+    try:
+        jobs = [subprocess.Popen(c, stderr=subprocess.PIPE, text=True) for c in commands]
+    except FileNotFoundError as exc:
+        raise NativeBuildError(
+            f"C compiler {cc!r} not found (set $CC, or install one: "
+            f"apt-get install gcc); the backend 'native' needs it"
+        ) from exc
+    failures = [(c, job.communicate()[1]) for c, job in zip(commands, jobs, strict=True)]
+    failures = [(c, err) for (c, err), job in zip(failures, jobs, strict=True) if job.returncode]
+    if failures:
+        command, stderr = failures[0]
+        raise NativeBuildError(f"{' '.join(command)} failed:\n{stderr}")
+
+
 def _compile(model: str, target: Path) -> None:
     cc = compiler()
     with tempfile.TemporaryDirectory(dir=target.parent) as tmp:
         (Path(tmp) / "model.h").write_text(model)
         for name, text in zip(PACKAGE_DATA, _shipped_sources(), strict=True):
             (Path(tmp) / name).write_text(text)
+        objects = [str(Path(tmp) / f"{system}.o") for system in SYSTEMS]
         units = [str(Path(tmp) / f"{system}.c") for system in SYSTEMS]
+        _run(
+            [[cc, *FLAGS, "-I", tmp, "-c", "-o", o, u] for o, u in zip(objects, units, strict=True)]
+        )
         so_file = Path(tmp) / target.name
-        command = [cc, *FLAGS, "-I", tmp, "-o", str(so_file), *units, "-lm"]
-        try:
-            subprocess.run(command, check=True, capture_output=True, text=True)
-        except FileNotFoundError as exc:
-            raise NativeBuildError(
-                f"C compiler {cc!r} not found (set $CC, or install one: "
-                f"apt-get install gcc); the backend 'native' needs it"
-            ) from exc
-        except subprocess.CalledProcessError as exc:
-            raise NativeBuildError(f"{' '.join(command)} failed:\n{exc.stderr}") from exc
+        _run([[cc, *FLAGS, "-o", str(so_file), *objects, "-lm"]])
         os.replace(so_file, target)  # atomic: concurrent builders race harmlessly
 
 

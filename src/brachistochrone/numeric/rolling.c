@@ -14,7 +14,11 @@
  * y'' = (df/dy) f, the generated forward-mode tangent with one direction (NDIR = 1).
  * The system is not autonomous: W = M + 2 (m0 - k t) in the rolling time t.
  */
+#include <math.h>
+#include <string.h>
+
 #define NDIR 1
+#define MODEL_TANGENT
 #include "model.h"
 
 #define NSTATE (MODEL_NSTATE + 2)

@@ -6,7 +6,11 @@
  * rhs_tangent(y, par, S, dy, dS), dS = (df/dy) S, for MODEL_NSTATE = 9 states and NDIR columns.
  * The system is autonomous (q4 is the time).
  */
+#include <math.h>
+#include <string.h>
+
 #define NDIR 4
+#define MODEL_TANGENT
 #include "model.h"
 
 #define NSTATE MODEL_NSTATE

@@ -14,9 +14,7 @@ How the body is rolled on these curves: :mod:`.extremal_rolling`.
 
 from __future__ import annotations
 
-import cmath
 import math
-import types
 
 import numpy as np
 
@@ -66,19 +64,6 @@ def centrode_jets(y, y1, y2, sin, cos):
     return b, b1, b2, r, r1, r2
 
 
-def _complex_scalar(source: str) -> types.ModuleType:
-    """The generated code on Python complex numbers (``cmath``), for the scalar complex step.
-
-    The generated module uses only the bare names ``sin, cos, sqrt, pi`` (see
-    :func:`brachistochrone.numeric.compiled.load`), so it runs on any number type given those
-    functions.
-    """
-    module = types.ModuleType("generated_cmath")
-    module.__dict__.update(sin=cmath.sin, cos=cmath.cos, sqrt=cmath.sqrt, pi=math.pi)
-    exec(compile(source, "<generated_cmath>", "exec"), module.__dict__)
-    return module
-
-
 def broadcast_rows(values, like) -> np.ndarray:
     """Outputs of a generated vector function as one array (constants such as ``q4' = 1``)."""
     return np.array(np.broadcast_arrays(*values, like))[:-1]
@@ -108,7 +93,7 @@ def extremal_curves(result, compiled: CompiledModel, params, rolling: NativeRoll
 
         return CurvePair(span, jets_native, jet_native, result.sol)
     vector_rhs, scalar_rhs = compiled.vector.rhs, compiled.scalar.rhs
-    complex_rhs = _complex_scalar(compiled.source).rhs
+    complex_rhs = compiled.complex.rhs
     h = REALIZATION_COMPLEX_STEP
 
     def jets(sigma):

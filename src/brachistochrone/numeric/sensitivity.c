@@ -1,0 +1,54 @@
+/* The sensitivity system: the shooting's backward integration with the derivatives of the flow
+ * with respect to the unknowns and the parameters, for the implicit-function theorem on the
+ * shooting residual (brachistochrone/solving/sensitivity.py).
+ *
+ * The NDIR = 11 columns of S are dy/d(p1, p2, p3, t_f) (as the shooting's), dy/da and
+ * dy/d(M, m0, k, v_r, R, g). A parameter is a constant of the flow, so its column obeys
+ * S' = (df/dy) S + df/dpar: the generated rhs_tangent_par with the constant seeds P (the unit
+ * vectors of the parameters in their columns, zero in the others). The steps are the shooting's
+ * (the sensitivities take no part in the error control), so S is the derivative of the discrete
+ * flow map of the very shot whose end the residual measures.
+ */
+#include <math.h>
+#include <string.h>
+
+#define NDIR 11
+#define MODEL_PARAMETER_TANGENT
+#include "model.h"
+
+#define NSTATE MODEL_NSTATE
+#define NSENS NDIR
+#define SYSTEM(name) sensitivity_##name
+#define FIRST_PARAMETER 5 /* columns 0-3: the unknowns z, 4: a, 5-10: the model's parameters */
+
+#if MODEL_NPAR != 6
+#error "the seeds below are those of six parameters (M, m0, k, v_r, R, g)"
+#endif
+/* The seeds of the parameters: P[i][FIRST_PARAMETER + i] = 1, (MODEL_NPAR, NDIR) row-major. */
+static const double P_SEEDS[MODEL_NPAR * NDIR] = {
+    [0 * NDIR + FIRST_PARAMETER + 0] = 1.0, [1 * NDIR + FIRST_PARAMETER + 1] = 1.0,
+    [2 * NDIR + FIRST_PARAMETER + 2] = 1.0, [3 * NDIR + FIRST_PARAMETER + 3] = 1.0,
+    [4 * NDIR + FIRST_PARAMETER + 4] = 1.0, [5 * NDIR + FIRST_PARAMETER + 5] = 1.0,
+};
+
+static void system_rhs(double t, const double *y, const double *par, const double *S, double *f,
+                       double *fS)
+{
+    (void)t;
+    if (!S) {
+        rhs(y, par, f);
+        return;
+    }
+    rhs_tangent_par(y, par, S, P_SEEDS, f, fS);
+}
+
+/* The shooting's guard: stop when |y[index]| crosses value, or y[index] changes sign. */
+static int system_stop(const double *y_old, const double *y_new, int index, double value)
+{
+    const double g_old = fabs(y_old[index]) - value;
+    const double g_new = fabs(y_new[index]) - value;
+    return (g_old <= 0.0 && g_new >= 0.0) || (g_old >= 0.0 && g_new <= 0.0)
+           || y_old[index] * y_new[index] < 0.0;
+}
+
+#include "dop853.c"

@@ -1,0 +1,231 @@
+r"""Sensitivities of a solved case to the parameters, by the implicit-function theorem.
+
+A solved case is a root of the shooting residual, ``r(z; theta) = 0``, with the unknowns
+``z = (p1, p2, p3, t_f)`` at ``t_f`` and the parameters ``theta = (M, m0, k, v_r, R, g, a, E0)``
+(:mod:`.shooting`). Along the roots ``r(z(theta); theta) = 0``, so
+
+.. math:: \frac{dz}{d\theta} = -\Bigl(\frac{\partial r}{\partial z}\Bigr)^{-1}
+          \frac{\partial r}{\partial \theta}.
+
+Both partial derivatives are exact (no finite differences): one backward integration from
+``t_f`` carries, besides the state, the 11 columns of ``S = dy/d(p1, p2, p3, t_f, a, M, m0, k,
+v_r, R, g)`` (``numeric/sensitivity.c``). The final state
+``y_f = (q_final(a), t_f, p, lambda3_final(p, t_f; par), 0)`` (eqs. 13, 36, 37) gives the
+initial ``S(t_f)``: the unit vectors of ``p`` and ``q4 = t_f``, ``-f(y_f)`` in the ``t_f`` column
+(the flow starts at ``t_f``), ``q1_final_over_a`` for ``a`` and ``d lambda3_final / d par``
+(the generated ``lambda3_final_grad``, ``lambda3_final_par_grad``). A parameter is a constant of
+the flow, so its column obeys ``S' = f_y S + f_par`` (the generated ``rhs_tangent_par``); the
+unknowns' and ``a``'s obey ``S' = f_y S``. The steps are those of the shot itself (the
+sensitivities take no part in the error control), so ``S(0)`` is the derivative of the discrete
+flow map whose end the residual measures. With the residual of :meth:`.ShootingMap.residual`,
+``r = (q1(0)/a, q2(0)/a, q3(0), (E(y(0); par) - E0)/E0)``,
+
+* ``dr/dz``: ``(S_q1/a, S_q2/a, S_q3, grad_y E . S / E0)`` in the columns of ``z`` (the
+  shooting's own Jacobian);
+* ``dr/da``: the same in the column of ``a``, less ``q1(0)/a^2`` and ``q2(0)/a^2``;
+* ``dr/dpar_j``: the same in the column of ``par_j``, plus ``dE/dpar_j / E0`` in the energy
+  (the generated ``energy_par_grad``);
+* ``dr/dE0 = (0, 0, 0, -E(y(0))/E0^2)``.
+
+The result is reordered as ``d(t_f, p1f, p2f, p3f)/d theta`` in SI units (s, m/s, rad/s per
+unit of each parameter, ``k`` in kg/s). One call costs one backward integration with 11
+directions and a 4x4 solve (~0.5-1.5 ms).
+
+Where no C compiler works (backend ``"scipy"``, or ``"auto"`` without a library, as the
+shooting's), the same 9 + 99 equations are integrated by :func:`scipy.integrate.solve_ivp`,
+their tangent ``f_y S + f_par P`` by one complex step of the generated code on all 11 columns
+at once (exact to round-off); the steps are then the augmented system's own, so ``S`` is the
+derivative of the flow to the integration's accuracy rather than of the discrete map (the
+two agree to ~1e-9 relative; ~0.5 s per case).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..core.defaults import DEFAULTS
+from ..core.params import PARAM_NAMES, Params
+from ..numeric import native
+from ..numeric.compiled import CompiledModel
+from .result import ShootingResult
+from .shooting import DEFAULT_BACKEND, MAX_STEPS, P3_GUARD, ShootingMap, choose_backend
+
+#: The parameters, named as the configuration's keys (params.* and the energy E0), in the
+#: columns of :attr:`Sensitivities.matrix`; the first six are the model's (PARAM_NAMES).
+PARAMETERS = (*PARAM_NAMES, "a", "E0")
+#: The outputs, in its rows: the final time and the final momenta (Table 1's columns).
+OUTPUTS = ("tf", "p1f", "p2f", "p3f")
+#: Rows of the outputs among the shooting's unknowns z = (p1, p2, p3, t_f).
+_OUTPUT_ROWS = (3, 0, 1, 2)
+
+#: dr/dz must be solved against: beyond this condition number the ~1e-12 relative accuracy of
+#: the shot would leave fewer than 2 significant digits in dz/dtheta (the solved cases of both
+#: models have 6-50).
+MAX_CONDITION = 1e10
+
+#: Complex step of the scipy backend's tangent ``Im f(y + i h S, par + i h P) / h``: truncation
+#: ~(h |S|)^2 relative, nil at 1e-20 for |S| up to ~1e3, and no subtraction (no round-off lost).
+COMPLEX_STEP = 1e-20
+
+#: Columns of S: the unknowns z, then a, then the model's parameters (sensitivity.c).
+_COLUMNS = 5 + len(PARAM_NAMES)
+
+
+@dataclass(frozen=True)
+class Sensitivities:
+    """Derivatives of a solved case's outputs with respect to the parameters.
+
+    Attributes
+    ----------
+    success : bool
+        Whether ``matrix`` holds the derivatives (the shot reached ``t = 0`` and ``dr/dz`` is
+        invertible within :data:`MAX_CONDITION`).
+    status : int
+        0 computed, 1 the case is not a converged solution, 2 the integration failed,
+        3 ``dr/dz`` is singular.
+    message : str
+        What happened, in words.
+    matrix : ndarray
+        Shape ``(4, 8)``: ``matrix[i, j] = d outputs[i] / d params[j]`` (nan if failed).
+    residuals : tuple of float
+        The boundary residuals of the shot at the solution (as the solve's).
+    condition : float
+        Condition number of ``dr/dz`` (nan if the shot failed).
+    params, outputs : tuple of str
+        Names of the columns (:data:`PARAMETERS`) and rows (:data:`OUTPUTS`).
+    """
+
+    success: bool
+    status: int
+    message: str
+    matrix: np.ndarray = field(repr=False)
+    residuals: tuple
+    condition: float
+    params: tuple = PARAMETERS
+    outputs: tuple = OUTPUTS
+
+    def of(self, param: str) -> dict:
+        """``{"d_tf": ..., "d_p1f": ..., "d_p2f": ..., "d_p3f": ...}`` for one parameter."""
+        column = self.matrix[:, self.params.index(param)]
+        return {f"d_{name}": float(v) for name, v in zip(self.outputs, column, strict=True)}
+
+
+def _failed(status: int, message: str, residuals=(np.nan,) * 4) -> Sensitivities:
+    nan = np.full((len(OUTPUTS), len(PARAMETERS)), np.nan)
+    return Sensitivities(False, status, message, nan, tuple(residuals), np.nan)
+
+
+def sensitivities(
+    result: ShootingResult,
+    params: Params,
+    compiled: CompiledModel,
+    rtol: float = DEFAULTS["solver"]["rtol"],
+    atol: float = DEFAULTS["solver"]["atol"],
+    backend: str = DEFAULT_BACKEND,
+) -> Sensitivities:
+    """``d(t_f, p1f, p2f, p3f) / d(M, m0, k, v_r, R, g, a, E0)`` of the solved ``result``.
+
+    Parameters
+    ----------
+    result : ShootingResult
+        A converged solve of ``params`` (its unknowns ``result.z`` and energy ``result.E0``).
+    params : Params
+        The parameters and the model it was solved with.
+    compiled : CompiledModel
+        Generated code of ``params.model``; its compiled library (a C compiler, or the library
+        cached by the derive job) integrates the sensitivities.
+    rtol, atol : float
+        The integration tolerances the case was solved with.
+    backend : {"auto", "native", "scipy"}
+        The integrator (see the module docstring); ``"auto"`` as the shooting's.
+
+    Returns
+    -------
+    Sensitivities
+        The 4 x 8 matrix with ``success``, ``status``, ``message``, the residuals and the
+        condition of ``dr/dz`` (see the module docstring).
+
+    Raises
+    ------
+    NativeBuildError
+        If the compiled library can be neither loaded nor built.
+    """
+    if not result.success:
+        return _failed(1, f"not a converged solution: {result.message}")
+    backend = choose_backend(backend, compiled)
+    shooting = ShootingMap(params, compiled, rtol=rtol, atol=atol, backend=backend)
+    z, E0, a = result.z, float(result.E0), params.a
+    y_final = shooting.final_state(z)
+    S0 = np.zeros((9, _COLUMNS))
+    S0[:, :4] = shooting.final_sensitivity(z, y_final)
+    S0[0, 4] = params.q1_final_over_a  # q1(t_f) = q1_final_over_a * a
+    p1, p2, p3, tf = (float(v) for v in z)
+    S0[7, 5:] = compiled.scalar.lambda3_final_par_grad(p1, p2, p3, tf, params.physical)
+    shoot = _shoot_native if backend == "native" else _shoot_scipy
+    try:
+        y0, S = shoot(compiled, params, tf, y_final, S0, rtol, atol)
+    except ArithmeticError as exc:
+        return _failed(2, str(exc))
+    energy = compiled.scalar.energy(y0.tolist(), params.physical)
+    residuals = (y0[0] / a, y0[1] / a, y0[2], (energy - E0) / E0)
+    grad = np.array(compiled.scalar.energy_grad(y0.tolist(), params.physical))
+    dr = np.vstack([S[0] / a, S[1] / a, S[2], grad @ S / E0])  # (4, 11)
+    dr_dz = dr[:, :4]
+    dr_dtheta = np.zeros((4, len(PARAMETERS)))
+    dr_dtheta[:, : len(PARAM_NAMES)] = dr[:, 5:]
+    dr_dtheta[3, : len(PARAM_NAMES)] += (
+        np.array(compiled.scalar.energy_par_grad(y0.tolist(), params.physical)) / E0
+    )
+    dr_dtheta[:, PARAMETERS.index("a")] = dr[:, 4] - [y0[0] / a**2, y0[1] / a**2, 0.0, 0.0]
+    dr_dtheta[3, PARAMETERS.index("E0")] = -energy / E0**2
+    condition = float(np.linalg.cond(dr_dz))
+    if not condition <= MAX_CONDITION:
+        return Sensitivities(
+            False, 3, f"dr/dz is singular (condition {condition:.3g} > {MAX_CONDITION:.0e})",
+            np.full((len(OUTPUTS), len(PARAMETERS)), np.nan), residuals, condition,
+        )  # fmt: skip
+    dz = -np.linalg.solve(dr_dz, dr_dtheta)
+    return Sensitivities(
+        True, 0, "success", dz[list(_OUTPUT_ROWS)], tuple(float(v) for v in residuals), condition
+    )
+
+
+def _shoot_native(compiled, params, tf, y_final, S0, rtol, atol):
+    """``(y(0), S(0))`` by the compiled sensitivity system (``sensitivity.c``)."""
+    par = np.array(params.physical, dtype=float)
+    shot = compiled.sensitivity.integrate(
+        par, tf, 0.0, y_final, S0, rtol=rtol, atol=atol, guard_index=6, guard=P3_GUARD,
+        max_steps=MAX_STEPS,
+    )  # fmt: skip
+    if shot.status != native.OK:
+        raise ArithmeticError(f"integration stopped at t = {shot.t:.6g} s: {shot.message}")
+    return shot.y, shot.S
+
+
+def _shoot_scipy(compiled, params, tf, y_final, S0, rtol, atol):
+    """``(y(0), S(0))`` by solve_ivp on the state and its 11 columns (complex-step tangent)."""
+    from scipy.integrate import solve_ivp  # the reference backend only
+
+    par, h, n = params.physical, COMPLEX_STEP, len(y_final)
+    seeds = np.zeros((len(PARAM_NAMES), _COLUMNS))
+    seeds[:, 5:] = np.eye(len(PARAM_NAMES))
+    par_c = tuple(value + 1j * h * row for value, row in zip(par, seeds, strict=True))
+
+    def rhs(t, X):
+        y, S = X[:n], X[n:].reshape(n, _COLUMNS)
+        f = compiled.scalar.rhs(t, y.tolist(), par)
+        Y = y[:, None] + 1j * h * S
+        dS = np.array(np.broadcast_arrays(*compiled.vector.rhs(t, Y, par_c), Y[0]))[:-1]
+        return np.concatenate([f, (dS.imag / h).ravel()])
+
+    X0 = np.concatenate([y_final, S0.ravel()])
+    with np.errstate(all="raise"):
+        try:
+            sol = solve_ivp(rhs, (tf, 0.0), X0, method="DOP853", rtol=rtol, atol=atol)
+        except (FloatingPointError, ZeroDivisionError, OverflowError) as exc:
+            raise ArithmeticError(f"arithmetic failure in the sensitivities ({exc})") from exc
+    if sol.status != 0:
+        raise ArithmeticError(f"integration stopped at t = {sol.t[-1]:.6g} s: {sol.message}")
+    return sol.y[:n, -1], sol.y[n:, -1].reshape(n, _COLUMNS)
