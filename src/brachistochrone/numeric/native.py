@@ -30,8 +30,8 @@ step (the shooting's ``|p3|`` guard, the rolling's arrival or stall), when the r
 is not finite, when the step falls below 10 ulp of ``t`` (scipy's rule), or after
 ``max_steps`` steps (the shooting's limit is :data:`brachistochrone.solving.shooting.MAX_STEPS`).
 
-The library is compiled once by the system C compiler (``$CC``, default ``cc``) with ``-O2
--ffp-contract=off`` (no fused multiply-add, so the arithmetic is the same as Python's) and
+The library is compiled once by the system C compiler (``$CC``, default ``cc``) with
+``-ffp-contract=off`` (no fused multiply-add, so the arithmetic is the same as Python's) and
 cached under ``$BRACHISTOCHRONE_CACHE`` (default ``$XDG_CACHE_HOME/brachistochrone`` or
 ``~/.cache/brachistochrone``; workflow jobs use one under the working directory, see
 :mod:`brachistochrone.pipeline.jobs`), named by the SHA-256 of the model, the C sources, the
@@ -58,7 +58,12 @@ import numpy as np
 
 from .dense import DenseSolution, record_width
 
-FLAGS = ("-O2", "-shared", "-fPIC", "-ffp-contract=off")
+FLAGS = ("-shared", "-fPIC", "-ffp-contract=off")
+#: Optimization of each system's unit: the shooting's runs thousands of times per run, so -O2;
+#: the rolling and the sensitivities run once per case (~2 ms, ~0.5 ms), where -O1 halves the
+#: compile time of the derive job (~0.5 s per unit) and the arithmetic is the same (IEEE
+#: semantics at every level without -ffast-math, and -ffp-contract=off).
+OPTIMIZATION = {"shooting": "-O2", "rolling": "-O1", "sensitivity": "-O1"}
 
 #: Status codes of the C routines ``<system>_integrate``.
 OK, GUARD, NONFINITE, TOO_SMALL_STEP, TOO_MANY_STEPS, DENSE_FULL = range(6)
@@ -116,7 +121,7 @@ def _probe(cc: str) -> str | None:
     with tempfile.TemporaryDirectory() as tmp:
         source = Path(tmp) / "probe.c"
         source.write_text(PROBE_SOURCE)
-        command = [cc, *FLAGS, "-o", str(Path(tmp) / "probe.so"), str(source), "-lm"]
+        command = [cc, "-O2", *FLAGS, "-o", str(Path(tmp) / "probe.so"), str(source), "-lm"]
         try:
             subprocess.run(command, check=True, capture_output=True, text=True, timeout=120)
         except FileNotFoundError:
@@ -141,7 +146,8 @@ def _shipped_sources() -> tuple[str, ...]:
 @functools.lru_cache(maxsize=16)
 def _source_key(model: str) -> str:
     """SHA-256 of everything a library of ``model`` is built from (once per model text)."""
-    parts = [model, *_shipped_sources(), *FLAGS, platform.machine()]
+    optimization = [f"{system}: {level}" for system, level in OPTIMIZATION.items()]
+    parts = [model, *_shipped_sources(), *FLAGS, *optimization, platform.machine()]
     return hashlib.sha256("\0".join(parts).encode()).hexdigest()[:24]
 
 
