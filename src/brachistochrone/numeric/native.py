@@ -208,11 +208,14 @@ def _compile(model: str, target: Path) -> None:
         (Path(tmp) / "model.h").write_text(model)
         for name, text in zip(PACKAGE_DATA, _shipped_sources(), strict=True):
             (Path(tmp) / name).write_text(text)
-        objects = [str(Path(tmp) / f"{system}.o") for system in SYSTEMS]
-        units = [str(Path(tmp) / f"{system}.c") for system in SYSTEMS]
-        _run(
-            [[cc, *FLAGS, "-I", tmp, "-c", "-o", o, u] for o, u in zip(objects, units, strict=True)]
-        )
+        commands, objects = [], []
+        for system in SYSTEMS:
+            unit, obj = Path(tmp) / f"{system}.c", Path(tmp) / f"{system}.o"
+            commands.append(
+                [cc, OPTIMIZATION[system], *FLAGS, "-I", tmp, "-c", "-o", str(obj), str(unit)]
+            )
+            objects.append(str(obj))
+        _run(commands)
         so_file = Path(tmp) / target.name
         _run([[cc, *FLAGS, "-o", str(so_file), *objects, "-lm"]])
         os.replace(so_file, target)  # atomic: concurrent builders race harmlessly
