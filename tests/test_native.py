@@ -166,3 +166,17 @@ def test_shipped_tableau_is_scipys():
         assert match, name
         values = [float(v) for v in re.findall(r"-?[\d.]+(?:e[-+]?\d+)?", match.group(1))]
         assert values == np.asarray(getattr(DOP853, name), float).ravel().tolist(), name
+
+
+def test_each_unit_is_compiled_at_its_optimization_level(compiled, monkeypatch, tmp_path):
+    """The shooting at -O2, the others as OPTIMIZATION says (a build without the level once went
+    unnoticed: the results only move at round-off)."""
+    monkeypatch.setenv("BRACHISTOCHRONE_CACHE", str(tmp_path))
+    seen, run = [], native._run
+    monkeypatch.setattr(native, "_run", lambda commands: (seen.extend(commands), run(commands)))
+    native.build(compiled.scalar.C_MODEL)
+    units = {c[-1].rsplit("/", 1)[-1]: c for c in seen if "-c" in c}
+    assert sorted(units) == sorted(f"{system}.c" for system in native.SYSTEMS)
+    assert native.OPTIMIZATION["shooting"] == "-O2"
+    for system in native.SYSTEMS:
+        assert units[f"{system}.c"][1] == native.OPTIMIZATION[system]
