@@ -317,44 +317,52 @@ class NativeIntegrator:
         With ``dense`` the result carries the interpolant ``sol`` of the whole integration
         (also when it stopped at the stop condition).
         """
-        n = self.nstate
-        par = np.ascontiguousarray(par, dtype=float)
-        y0 = np.ascontiguousarray(y0, dtype=float)
+        n, m = self.nstate, self.nsens
+        par, y0 = np.asarray(par, dtype=float), np.asarray(y0, dtype=float)
         if y0.shape != (n,):
             raise ValueError(f"y0: shape {y0.shape}, expected ({n},)")
-        y = np.empty(n)
-        stats = np.empty(4)
-        if S0 is not None:
-            S0 = np.ascontiguousarray(S0, dtype=float)
-            if self.nsens == 0 or S0.shape != (n, self.nsens):
-                raise ValueError(f"S0: shape {S0.shape}, expected ({n}, {self.nsens})")
-            S = np.empty((n, self.nsens))
-            s0_ptr, s_ptr = S0.ctypes.data, S.ctypes.data
-        else:
-            S, s0_ptr, s_ptr = None, None, None
+        sens = S0 is not None
+        if sens:
+            S0 = np.asarray(S0, dtype=float)
+            if m == 0 or S0.shape != (n, m):
+                raise ValueError(f"S0: shape {S0.shape}, expected ({n}, {m})")
+        # One buffer per call for the inputs and outputs [par | y0 | y | stats | S0 | S], passed
+        # by offsets from one pointer (each .ctypes.data costs ~1.5 us, seven of them ~10 us of
+        # a ~120 us shot); the results are views of it, their own for every call.
+        k = par.size
+        o_y, o_stats, o_s0 = k + n, k + 2 * n, k + 2 * n + 4
+        o_s = o_s0 + n * m
+        buffer = np.empty(o_s + n * m if sens else o_s0)
+        base = buffer.ctypes.data
+        buffer[:k] = par.ravel()
+        buffer[k:o_y] = y0
+        if sens:
+            buffer[o_s0:o_s] = S0.ravel()
         capacity = DENSE_CAPACITY if dense else 0
         while True:
             records = np.empty((capacity, record_width(n))) if dense else None
             status = self._fn(
-                par.ctypes.data,
+                base,
                 float(t0),
                 float(t_end),
-                y0.ctypes.data,
-                s0_ptr,
+                base + 8 * k,
+                base + 8 * o_s0 if sens else None,
                 float(rtol),
                 float(atol),
                 int(guard_index),
                 float(guard),
                 int(max_steps),
-                y.ctypes.data,
-                s_ptr,
-                stats.ctypes.data,
+                base + 8 * o_y,
+                base + 8 * o_s if sens else None,
+                base + 8 * o_stats,
                 records.ctypes.data if dense else None,
                 capacity,
             )
             if status != DENSE_FULL or capacity >= max_steps:
                 break
             capacity *= 4
+        y, stats = buffer[o_y:o_stats], buffer[o_stats:o_s0]
+        S = buffer[o_s:].reshape(n, m) if sens else None
         nstep = int(stats[2])
         sol = None
         if dense and status in (OK, GUARD):
