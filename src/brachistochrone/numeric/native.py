@@ -193,7 +193,7 @@ def _run(commands: list[list[str]]) -> None:
     except FileNotFoundError as exc:
         raise NativeBuildError(
             f"C compiler {cc!r} not found (set $CC, or install one: "
-            f"apt-get install gcc); the backend 'native' needs it"
+            f"apt-get install gcc); the shooting backend 'native' needs it"
         ) from exc
     failures = [(c, job.communicate()[1]) for c, job in zip(commands, jobs, strict=True)]
     failures = [(c, err) for (c, err), job in zip(failures, jobs, strict=True) if job.returncode]
