@@ -40,6 +40,10 @@ library needs no compiler: where none works (:func:`compiler_problem`, probed on
 a library of the same source built by another compiler is used too, so that cluster nodes
 without one load what was built where one is. Without either, :func:`available` says why, and
 the ``"auto"`` backends (the shooting's, the rolling's) use scipy instead.
+
+This module is the Python side of the C integrator, one concept from the sources to the calls
+(how a model's library is named, built, cached, loaded and called), hence its ~370 lines; the
+dense output is :mod:`.dense`, the rolling's extra calls :mod:`.native_rolling`.
 """
 
 from __future__ import annotations
