@@ -36,7 +36,7 @@ def run(context) -> list[dict]:
                 return realize(reconstruct(r, c), c, p, k)
 
             stats = timed(rolled, context.slow_runs)
-            s = stats[3].summary
+            s = stats[3].record()
             rows.append(
                 row(
                     SECTION,

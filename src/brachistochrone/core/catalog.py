@@ -40,8 +40,8 @@ from .state import REDUCED
 #: each model's figure folder (its paper: Table 1, Figures 2-6); ``solved``, ``analysed``,
 #: ``realized`` each case of each tree solved, analysed for the figures, rolled on its
 #: centrodes; ``run`` once per run; ``compared`` once per run with the paper's physics (the
-#: diff against the printed Table 1 and the reports built on it); ``direct`` and ``study`` the targets of the same names;
-#: ``input`` and ``benchmark`` no run's.
+#: diff against the printed Table 1 and the reports built on it); ``direct`` and ``study`` the
+#: targets of the same names; ``input`` and ``benchmark`` no run's.
 SCOPES = ("tree", "figtree", "solved", "analysed", "realized", "run", "compared", "direct")
 SCOPES += ("study", "input", "benchmark")
 #: The scopes of a run's default target (rule ``all``) and of its manifest.
