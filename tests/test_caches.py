@@ -83,3 +83,53 @@ def test_code_that_does_not_compile_is_never_taken(cache, monkeypatch):
     repaired = compiling.derived("as_printed")
     assert not repaired.cached and repaired.source == SOURCE
     assert "was damaged (invalid syntax (" in repaired.discarded
+
+
+# -- the native integrator's library --------------------------------------------------------------
+
+
+@pytest.fixture
+def library(tmp_path, monkeypatch, compiled):
+    """The native library of the printed model built afresh into an empty cache folder."""
+    from brachistochrone.numeric import native
+
+    monkeypatch.setenv("BRACHISTOCHRONE_CACHE", str(tmp_path))
+    monkeypatch.setattr(native, "_loaded", {})
+    model = compiled.scalar.C_MODEL
+    native.build(model)
+    return native, model, native.library_path(model)
+
+
+LIBRARY_DAMAGES = {
+    "truncated": lambda p: p.write_bytes(p.read_bytes()[: p.stat().st_size // 2]),
+    "garbage appended": lambda p: p.write_bytes(p.read_bytes() + b"garbage"),
+    "its record deleted": lambda p: p.with_name(p.name + ".sha256").unlink(),
+}
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("damage", LIBRARY_DAMAGES)
+def test_a_damaged_library_is_named_discarded_and_built_anew(library, damage, caplog, monkeypatch):
+    native, model, path = library
+    whole = path.read_bytes()
+    LIBRARY_DAMAGES[damage](path)
+    monkeypatch.setattr(native, "_loaded", {})
+    with caplog.at_level("WARNING", logger="brachistochrone"):
+        native.build(model)
+    assert f"cached integrator {path} is damaged" in caplog.text
+    assert "discarded, built anew" in caplog.text
+    assert path.read_bytes() == whole  # the same sources build the same bytes
+    caplog.clear()
+    monkeypatch.setattr(native, "_loaded", {})
+    native.build(model)  # whole again: taken as it is
+    assert "damaged" not in caplog.text
+
+
+@pytest.mark.slow
+def test_a_damaged_library_without_a_compiler_is_named(library, monkeypatch):
+    native, model, path = library
+    LIBRARY_DAMAGES["garbage appended"](path)
+    monkeypatch.setattr(native, "_loaded", {})
+    monkeypatch.setattr(native, "compiler_problem", lambda: "'cc' not found")
+    with pytest.raises(native.NativeBuildError, match="is damaged and no C compiler works here"):
+        native.build(model)

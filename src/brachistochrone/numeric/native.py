@@ -51,6 +51,7 @@ from __future__ import annotations
 import ctypes
 import functools
 import hashlib
+import logging
 import os
 import platform
 import subprocess
@@ -222,23 +223,63 @@ def _compile(model: str, target: Path) -> None:
         _run(commands)
         so_file = Path(tmp) / target.name
         _run([[cc, *FLAGS, "-o", str(so_file), *objects, "-lm"]])
-        os.replace(so_file, target)  # atomic: concurrent builders race harmlessly
+        # The record first, then the library, each atomically: a record always describes the
+        # bytes that are (or are about to be) at its path, and concurrent builders of the same
+        # sources write the same bytes.
+        _write_atomic(_record(target), _sha256(so_file) + "\n")
+        os.replace(so_file, target)
 
 
 #: Libraries loaded in this process, by path (a library is named by its content).
 _loaded: dict[Path, ctypes.CDLL] = {}
 
 
+def _record(library: Path) -> Path:
+    """The SHA-256 record of a cached library, next to it (written after the library)."""
+    return library.with_name(library.name + ".sha256")
+
+
+def _sha256(path: Path) -> str:
+    return hashlib.sha256(path.read_bytes()).hexdigest()
+
+
+def _whole(library: Path) -> bool:
+    """Whether a cached library is what its build wrote: its record is there and matches.
+    One that is not (an interrupted or damaged write, a file of an older version) is named on
+    the logger ``brachistochrone`` and removed, so that it is built anew."""
+    try:
+        if _record(library).read_text().strip() == _sha256(library):
+            return True
+        problem = "its content differs from its recorded SHA-256"
+    except OSError as exc:
+        problem = f"{exc.strerror}: {exc.filename}"
+    logging.getLogger("brachistochrone").warning(
+        "cached integrator %s is damaged (%s): discarded, built anew", library, problem
+    )
+    library.unlink(missing_ok=True)
+    _record(library).unlink(missing_ok=True)
+    return False
+
+
 def build(model: str) -> ctypes.CDLL:
     """Compile the library around the C ``model`` (or reuse the cached one), load it.
 
-    A library loaded before in this process is returned as it is (no stat of the cache).
+    A cached library is checked like an artifact against the SHA-256 recorded when it was built
+    (:func:`_whole`); a damaged one is discarded and built again. A library loaded before in
+    this process is returned as it is (no stat of the cache).
     """
     try:
         cache_dir().mkdir(parents=True, exist_ok=True)
         target = cached_library(model) or library_path(model)
         if target in _loaded:
             return _loaded[target]
+        if target.exists() and not _whole(target):
+            if compiler_problem() is not None:
+                raise NativeBuildError(
+                    f"the cached integrator {target} is damaged and no C compiler works here "
+                    f"({compiler_problem()}): build it where one works (the derive job does)"
+                )
+            target = library_path(model)
         if not target.exists():
             _compile(model, target)
         _loaded[target] = ctypes.CDLL(str(target))
@@ -248,6 +289,12 @@ def build(model: str) -> ctypes.CDLL:
             target = Path(tmp) / library_path(model).name
             _compile(model, target)
             return ctypes.CDLL(str(target))
+
+
+def _write_atomic(path: Path, text: str) -> None:
+    with tempfile.NamedTemporaryFile("w", dir=path.parent, delete=False, suffix=".tmp") as fh:
+        fh.write(text)
+    os.replace(fh.name, path)
 
 
 @dataclass
