@@ -21,6 +21,7 @@ include: "workflow/rules/manifest.smk"
 include: "workflow/rules/study.smk"
 include: "workflow/rules/crosschecks.smk"
 include: "workflow/rules/direct.smk"
+include: "workflow/rules/parameters.smk"
 include: "workflow/rules/reports.smk"
 
 

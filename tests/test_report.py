@@ -161,6 +161,32 @@ def inputs(tmp_path):
                 )
             ),
         ),  # fmt: skip
+        "parameter_fit": _rows(
+            catalog.PARAMETER_FIT,
+            tmp_path / "fit.csv",
+            *(
+                dict(param=n, paper=v, estimate=e, std=s, identifiable=i)
+                for n, v, e, s, i in (
+                    ("M", 20.0, 19.9999, math.inf, False),
+                    ("m0", 10.0, 10.00005, math.inf, False),
+                    ("g", 9.80665, 9.806647, 2.6e-06, True),
+                    ("M + 2 m0", 40.0, 39.9998, 6.7e-05, True),
+                )
+            ),
+        ),  # fmt: skip
+        "parameter_directions": _rows(
+            catalog.PARAMETER_DIRECTIONS,
+            tmp_path / "dirs.csv",
+            dict(rank=1, singular_value=1.6e7, separable=True, combination="+1.000 dg/g", g=1.0),
+            dict(
+                rank=2,
+                singular_value=4e-9,
+                separable=False,
+                combination="+0.707 dM/M -0.707 dm0/m0",
+                M=0.707,
+                m0=-0.707,
+            ),
+        ),  # fmt: skip
     }
     assert set(files) == set(INPUTS)
     figure = tmp_path / "fig.png"
@@ -196,6 +222,8 @@ def test_report_states_the_numbers(inputs, tmp_path):
     flat = _flat(text)
     assert "shorter in 1 of 1, by 0.119 to 0.119 s (13.6 % to 13.6 % of the indirect t_f)" in flat
     assert "- fails: the friction coefficient |F_T|/F_N grows; nowhere." in text
+    # the fit: which g the table was computed with, read off the estimate and its error
+    assert "computed with g = 9.80665, not 9.81 (1290 standard errors away)" in flat
 
 
 def test_verdicts_are_the_words_of_core_verdicts(inputs, tmp_path):

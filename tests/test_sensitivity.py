@@ -10,7 +10,7 @@ import pytest
 
 from brachistochrone.api import solve
 from brachistochrone.core.params import MODELS, Params
-from brachistochrone.solving.sensitivity import OUTPUTS, PARAMETERS, sensitivities
+from brachistochrone.solving.sensitivity import OUTPUTS, PARAMETERS, solution_sensitivities
 from brachistochrone.solving.shooting import ShootingMap
 from brachistochrone.symbolic.compile import compile_model
 
@@ -67,7 +67,7 @@ def central_differences(result, params, compiled) -> np.ndarray:
 def test_sensitivities_agree_with_central_differences(model, E0):
     params, compiled = Params(model=model), compile_model(model)
     result = solve(E0, params, compiled=compiled)
-    s = sensitivities(result, params, compiled)
+    s = solution_sensitivities(result, params, compiled)
     assert s.success and s.status == 0, s.message
     assert s.matrix.shape == (4, 8) and s.params == PARAMETERS and s.outputs == OUTPUTS
     assert max(abs(r) for r in s.residuals) <= 1e-10  # the shot is the solution's
@@ -84,7 +84,7 @@ def test_sensitivities_agree_with_central_differences(model, E0):
 @pytest.mark.parametrize("model", MODELS)
 def test_M_and_m0_enter_only_as_M_plus_2_m0(model):
     params, compiled = Params(model=model), compile_model(model)
-    s = sensitivities(solve(150.0, params, compiled=compiled), params, compiled)
+    s = solution_sensitivities(solve(150.0, params, compiled=compiled), params, compiled)
     dM, dm0 = s.matrix[:, PARAMETERS.index("M")], s.matrix[:, PARAMETERS.index("m0")]
     np.testing.assert_allclose(dm0, 2 * dM, rtol=MASS_RATIO_TOL)
 
@@ -92,8 +92,8 @@ def test_M_and_m0_enter_only_as_M_plus_2_m0(model):
 def test_scipy_backend_agrees_with_the_compiled_one():
     params, compiled = Params(), compile_model("as_printed")
     result = solve(90.0, params, compiled=compiled)
-    fast = sensitivities(result, params, compiled, backend="native")
-    reference = sensitivities(result, params, compiled, backend="scipy")
+    fast = solution_sensitivities(result, params, compiled, backend="native")
+    reference = solution_sensitivities(result, params, compiled, backend="scipy")
     assert fast.success and reference.success, reference.message
     np.testing.assert_allclose(reference.matrix, fast.matrix, rtol=BACKEND_REL_TOL)
 
@@ -102,6 +102,6 @@ def test_an_unconverged_case_is_refused_with_its_reason():
     params, compiled = Params(), compile_model("as_printed")
     result = solve(90.0, params, compiled=compiled)
     failed = replace(result, success=False, message="iteration limit reached")
-    s = sensitivities(failed, params, compiled)
+    s = solution_sensitivities(failed, params, compiled)
     assert not s.success and s.status == 1 and "iteration limit reached" in s.message
     assert np.all(np.isnan(s.matrix))

@@ -25,6 +25,8 @@ rule replication_report:
         claims=path(catalog.CLAIMS),
         sweep=path(catalog.SWEEP, tree=RESULTS),
         realization=path(catalog.REALIZATION),
+        parameter_fit=path(catalog.PARAMETER_FIT),
+        parameter_directions=path(catalog.PARAMETER_DIRECTIONS),
         figures=REPORT_FIGURES,
         captions=REPORT_CAPTIONS,
     output:
@@ -60,6 +62,8 @@ rule erratum:
         sweep=path(catalog.SWEEP, tree=RESULTS),
         realization=path(catalog.REALIZATION),
         corrected_table1=path(catalog.TABLE1, figtree=f"{FIGURES}/{OTHER_MODEL}"),
+        parameter_fit=path(catalog.PARAMETER_FIT),
+        parameter_directions=path(catalog.PARAMETER_DIRECTIONS),
     output:
         erratum=report(
             path(catalog.ERRATUM), caption="../report/erratum.rst", category="Findings"

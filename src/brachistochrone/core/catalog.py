@@ -219,6 +219,31 @@ REALIZATION = _entry(
     "run", "the realization by centrodes, one row per model and case",
 )  # fmt: skip
 
+# -- what the digits of Table 1 pin down ------------------------------------------------------
+
+SENSITIVITIES = _entry(
+    "sensitivities", "{results}/sensitivities.csv",
+    RowTable(("model", "case", "E0", "param", "d_tf", "d_p1f", "d_p2f", "d_p3f"),
+             kinds=dict(model=TEXT, case=TEXT, param=TEXT)),
+    "run", "d(t_f, p(t_f))/d(parameter) of every case of both models (SI units)",
+)  # fmt: skip
+#: One row per fitted parameter (``std`` inf where it enters a combination the table cannot
+#: separate), then the combinations it pins down better than their parts (``M + 2 m0``).
+PARAMETER_FIT = _entry(
+    "parameter_fit", "{results}/parameter_fit.csv",
+    RowTable(("param", "paper", "estimate", "std", "identifiable"),
+             kinds=dict(param=TEXT, identifiable=FLAG), infinite=("std",)),
+    "compared", "the parameters fitted to the printed Table 1, with their standard errors",
+)  # fmt: skip
+#: The singular directions of the fit's weighted Jacobian (relative changes of the parameters),
+#: largest first: ``separable`` False for the combinations the table cannot tell apart.
+PARAMETER_DIRECTIONS = _entry(
+    "parameter_directions", "{results}/parameter_directions.csv",
+    RowTable(("rank", "singular_value", "separable", "combination", "M", "m0", "k", "v_r", "R",
+              "g", "a"), kinds=dict(rank=INTEGER, separable=FLAG, combination=TEXT)),
+    "compared", "the combinations of the parameters Table 1 pins down, and those it does not",
+)  # fmt: skip
+
 # -- the figures ----------------------------------------------------------------------------------
 
 _FIGURE = dict(layout=Figure(), scope="run", exts=("pdf", "png"))

@@ -10,7 +10,7 @@ The departures: the R^2 missing in eq. (18); the unit of k; transversality (34) 
 printed model's missing minimum (the direct method, where it was run, and the first-order
 rate at which the printed extremals' t_f could still drop); realization by centrodes; the
 claims about F_N and the friction coefficient; the energy of row 7; and what the fit of the
-parameters to the printed Table 1 finds.
+parameters to the printed Table 1 finds (:func:`.numbers.parameter_fit`).
 """
 
 from __future__ import annotations
@@ -39,6 +39,8 @@ INPUTS = {
     "sweep": catalog.SWEEP,
     "realization": catalog.REALIZATION,
     "corrected_table1": catalog.TABLE1,
+    "parameter_fit": catalog.PARAMETER_FIT,
+    "parameter_directions": catalog.PARAMETER_DIRECTIONS,
     "direct": catalog.DIRECT_COMPARISON,
 }
 #: The claims of the text about the normal reaction and the friction coefficient (their
@@ -68,6 +70,7 @@ def collect(inputs: dict) -> dict:
         "units": report.units(read["critical"], cells, read["sweep"]),
         "reaction_claims": _reaction_claims(read["claims"]),
         "corrected_row7": _corrected_row7(read["corrected_table1"], read["critical_variant"]),
+        "parameter_fit": report.parameter_fit(read["parameter_fit"], read["parameter_directions"]),
     }
     report.require_finite(found, "erratum")
     return found

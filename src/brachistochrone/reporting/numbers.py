@@ -34,10 +34,18 @@ INPUTS = {
     "claims": catalog.CLAIMS,
     "sweep": catalog.SWEEP,
     "realization": catalog.REALIZATION,
+    "parameter_fit": catalog.PARAMETER_FIT,
+    "parameter_directions": catalog.PARAMETER_DIRECTIONS,
 }
 #: Inputs the report can do without: the direct method (an optional extra, target ``direct``);
 #: its section then says that it was not evaluated and how to run it.
 OPTIONAL = ("direct",)
+#: The other value of g the fit is asked about [m/s^2]: 9.81, the rounding of standard gravity
+#: (9.80665, eq. 40) that tables are often computed with; the printed digits decide between them.
+G_ROUNDED = 9.81
+#: An inseparable direction involves the two masses alone where every other parameter's
+#: coefficient (of a unit vector) is below this (round-off of the decomposition: ~1e-12).
+MASSES_ONLY = 1e-6
 #: Quantities of the sweep whose monotone ranges the report states: column -> printed name.
 SWEEP_TRENDS = {
     "tf": "t_f",
@@ -297,6 +305,44 @@ def realization(rows) -> dict:
     return {"source": rows.path, "models": models, "time_tol": tol.REALIZATION_TIME_TOL}
 
 
+def parameter_fit(rows, directions) -> dict:
+    """What the printed digits pin down: each parameter's estimate and standard error, the
+    combinations they cannot separate, and the value of g they were computed with."""
+    params = {
+        r["param"]: {k: r[k] for k in ("paper", "estimate", "std", "identifiable")} for r in rows
+    }
+    for name, p in params.items():
+        p["name"] = name
+        if not p["identifiable"]:  # no finite standard error on its own (JSON: null)
+            p["std"] = None
+        p["within"] = abs(p["estimate"] - p["paper"]) / p["std"] if p["identifiable"] else None
+    g = params["g"]
+    flat = [d for d in directions if not d["separable"]]
+    separable = [d for d in directions if d["separable"]]
+    return {
+        "source": rows.path,
+        "directions_source": directions.path,
+        "rows": list(params.values()),
+        "g": g,
+        "g_rounded": G_ROUNDED,
+        "g_rounded_stds": abs(G_ROUNDED - g["estimate"]) / g["std"],
+        "inseparable": [
+            {
+                "combination": d["combination"],
+                "singular_value": d["singular_value"],
+                # M against m0 alone: the direction along which M + 2 m0 stays what it is
+                "masses_only": all(abs(d[p]) < MASSES_ONLY for p in ("k", "v_r", "R", "g", "a")),
+            }
+            for d in flat
+        ],
+        "largest_singular_value": directions[0]["singular_value"],
+        "weakest_separable": {
+            "combination": separable[-1]["combination"],
+            "singular_value": separable[-1]["singular_value"],
+        },
+    }
+
+
 def units(critical: dict, cells, columns: dict) -> dict:
     """Row 7's energy against the computed critical energy, and what the difference moves
     (only ``k`` where the configuration has no critical case)."""
@@ -362,6 +408,7 @@ def collect(inputs: dict, figure_paths: list, captions: list) -> dict:
         "sweep": sweep(read["sweep"], inputs["sweep"]),
         "realization": realization(read["realization"]),
         "units": units(read["critical"], read["table1_vs_paper"], read["sweep"]),
+        "parameter_fit": parameter_fit(read["parameter_fit"], read["parameter_directions"]),
     }
     require_finite(numbers, "numbers")
     return numbers

@@ -91,6 +91,10 @@ def numbers(results) -> dict:
         "claims": report.claims(catalog.CLAIMS.read(plan.path(catalog.CLAIMS))),
         "sweep": report.sweep(catalog.SWEEP.read(sweep), sweep),
         "realization": report.realization(catalog.REALIZATION.read(plan.path(catalog.REALIZATION))),
+        "parameter_fit": report.parameter_fit(
+            catalog.PARAMETER_FIT.read(plan.path(catalog.PARAMETER_FIT)),
+            catalog.PARAMETER_DIRECTIONS.read(plan.path(catalog.PARAMETER_DIRECTIONS)),
+        ),
     }
     found["optimum_margin"] = _optimum_margin(found)
     report.require_finite(found, "findings")

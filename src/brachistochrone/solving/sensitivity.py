@@ -117,7 +117,7 @@ def _failed(status: int, message: str, residuals=(np.nan,) * 4) -> Sensitivities
     return Sensitivities(False, status, message, nan, tuple(residuals), np.nan)
 
 
-def sensitivities(
+def solution_sensitivities(
     result: ShootingResult,
     params: Params,
     compiled: CompiledModel,

@@ -1,0 +1,80 @@
+"""Rules of ``workflow/rules/parameters.smk``: the sensitivities of every case, and the fit of the
+parameters to the printed Table 1."""
+
+from __future__ import annotations
+
+from ..core import catalog
+
+
+def sensitivities(*, codes, solutions, sensitivities) -> None:
+    """``sensitivities.csv``: d(t_f, p(t_f))/d theta of each solution (rows in their order, one
+    per parameter), each from the generated code of its model among ``codes``."""
+    from ..core.params import Params
+    from ..numeric.compiled import load_model
+    from ..solving.extremal import reconstruct
+    from ..solving.sensitivity import PARAMETERS, solution_sensitivities
+
+    compiled = {}
+    for path in codes:
+        model = load_model(path)
+        compiled[model.name] = model
+    rows = []
+    for path in solutions:
+        record = catalog.SOLUTION.read(path)
+        params = Params(**record["params"])
+        model = compiled[params.model]
+        found = solution_sensitivities(reconstruct(record, model), params, model)
+        if not found.success:
+            raise RuntimeError(f"{path}: no sensitivities: {found.message}")
+        for param in PARAMETERS:
+            rows.append(
+                {"model": params.model, "case": record["case"], "E0": record["E0"],
+                 "param": param, **found.of(param)}
+            )  # fmt: skip
+        print(
+            f"model {params.model}, case {record['case']}: dt_f/dE0 = "
+            f"{found.of('E0')['d_tf']:.4g} s/J, dt_f/dg = {found.of('g')['d_tf']:.4g} s per m/s^2 "
+            f"(condition of dr/dz {found.condition:.3g})"
+        )
+    catalog.SENSITIVITIES.write_rows(sensitivities, rows)
+
+
+def parameter_fit(*, code, paper, model, physical, boundary, fit, directions) -> None:
+    """Fit the parameters to the printed Table 1 (``paper``) from the configured ones; write the
+    estimates (``fit``) and the singular directions of the fit (``directions``)."""
+    from ..audit import parameter_fit as fitting
+    from ..core.params import from_sections
+    from ..numeric.compiled import load_model
+    from ..solving.extremal import solve_tpbvp
+
+    start = from_sections(model, physical, boundary)
+    compiled = load_model(code)
+    table = fitting.PrintedTable.from_rows(catalog.PAPER_TABLE1.read(paper))
+    guesses = [solve_tpbvp(E0, start, compiled, n_points=2) for E0 in table.energies]
+    failed = [g for g in guesses if not g.success]
+    if failed:
+        raise RuntimeError(f"the printed rows did not solve: {failed[0].message}")
+    found = fitting.fit(table, start, compiled, guesses)
+    if not found.success:
+        raise RuntimeError(f"parameter fit: {found.message}")
+    rows = [
+        [p, getattr(start, p), getattr(found.estimate, p), found.std[p], found.identifiable[p]]
+        for p in fitting.FITTED
+    ]
+    for name, (value, std) in found.combined.items():
+        paper_value, _ = fitting.COMBINATIONS[name](start)
+        rows.append([name, paper_value, value, std, True])
+    catalog.PARAMETER_FIT.write_rows(fit, rows)
+    separable = found.separable()
+    catalog.PARAMETER_DIRECTIONS.write_rows(
+        directions,
+        [
+            [rank, s, bool(ok), fitting.combination(v), *v]
+            for rank, (s, ok, v) in enumerate(
+                zip(found.singular_values, separable, found.directions, strict=True), start=1
+            )
+        ],
+    )
+    print(f"{found.message}; chi^2 = {found.chi2:.4g} over {table.values.size} printed cells")
+    for row in rows:
+        print(f"  {row[0]}: {row[2]!r} +- {row[3]:.3g} (configured {row[1]!r})")
