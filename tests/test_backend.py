@@ -105,7 +105,7 @@ def test_choose_backend_rejects_unknown_names(compiled):
 
 def test_derive_builds_the_library_for_the_jobs(compiled, fresh, capsys):
     prebuild(compiled.source)
-    (library,) = fresh.iterdir()
+    (library,) = fresh.glob("*.so")  # beside its SHA-256 record
     assert capsys.readouterr().out == f"native integrator: {library}\n"
     assert native.cached_library(compiled.scalar.C_MODEL) == library
 

@@ -138,7 +138,8 @@ def test_library_is_cached_by_content(compiled, monkeypatch, tmp_path):
     built = sorted(p.name for p in tmp_path.iterdir())
     native.NativeIntegrator(compiled.scalar.C_MODEL)
     assert sorted(p.name for p in tmp_path.iterdir()) == built
-    assert len(built) == 1 and built[0].endswith(".so")
+    # the library and its SHA-256 record (checked at every load: tests/test_caches.py)
+    assert len(built) == 2 and built[0].endswith(".so") and built[1] == built[0] + ".sha256"
 
 
 def test_other_parameters_use_the_same_library(compiled):

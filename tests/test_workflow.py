@@ -34,6 +34,8 @@ DEFAULT_TARGETS = [
             "transversality.csv",
             "sweep_energy.csv",
             "realization.csv",
+            "parameter_fit.csv",
+            "parameter_directions.csv",
         )
     ),
 ]
