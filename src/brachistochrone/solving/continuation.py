@@ -1,9 +1,17 @@
-"""The cold start: a crude guess at an anchor energy, then continuation in E0.
+"""The cold start: a crude guess at an anchor energy, then continuation in E0 to the wanted one.
 
 No number of the paper enters: the straight-line guess (:func:`physical_guess`) uses only E0
-and the boundary conditions. It converges where kinetic energy dominates gravity and thrust,
-so :func:`anchor` climbs in energy until Newton converges and :func:`continue_to` follows the
-extremal back to the wanted energy with a secant predictor in log E0.
+and the boundary conditions. It converges where kinetic energy dominates gravity and thrust
+(from ~40 J at the paper's parameters), so :func:`anchor` climbs in energy from E0 until Newton
+converges, and :func:`continue_to` follows the extremal from there to the wanted energy, down
+or up, with the shooting tangent as predictor in log E0 (:func:`cold_start` does both).
+
+Why this is robust down to the smallest energies: as E0 falls the extremal tends to the one
+that starts from rest (t_f stays finite, ~0.97 s at the paper's parameters), so in log E0 the
+family flattens and the tangent predictor only gets better; the continuation needs ~10 steps
+from the anchor to 1e-3 J. Below ~1e-4 J (paper's parameters) the energy residual
+``(E(0) - E0)/E0`` reaches the integration's round-off (an absolute ~1e-14 J on E(0)) and the
+continuation stalls with Newton's diagnostic, a numerical limit, not a physical one.
 """
 
 from __future__ import annotations
@@ -16,29 +24,52 @@ from ..core.params import Params
 from .result import ShootingResult, SolveError
 from .shooting import ShootingMap
 
-#: The straight-line guess is tried at E0 * 2**j for j = 0..ANCHOR_DOUBLINGS (256 E0 at most:
-#: from 1 J the ladder reaches the energies where kinetic energy dominates), each with at most
-#: ANCHOR_NEWTON_ITER Newton iterations (a guess that needs more is in the wrong basin).
-ANCHOR_DOUBLINGS = 8
+#: The straight-line guess is tried at E0 * 2**j for j = 0..ANCHOR_DOUBLINGS (2**40 ~ 1e12:
+#: from the smallest energy tested, 1e-3 J, the ladder reaches 1e9 J, far above where kinetic
+#: energy dominates gravity and thrust for every parameter set of the property test; a rung
+#: below that fails in one integration), each with at most ANCHOR_NEWTON_ITER Newton
+#: iterations (a guess that needs more is in the wrong basin).
+ANCHOR_DOUBLINGS = 40
 ANCHOR_NEWTON_ITER = 25
 
 #: Continuation steps in log E0: at most log(CONTINUATION_MAX_RATIO) (a factor 1.5 keeps the
-#: secant predictor within Newton's basin on every default case), lengthened by the factor
+#: predictor within Newton's basin on every default case), lengthened by the factor
 #: CONTINUATION_GROWTH after an easy step, halved after a failed one, and given up below
 #: log(CONTINUATION_MIN_RATIO) (a step of 1e-6 relative in E0 that still fails means the
-#: extremal ends there).
+#: extremal ends there, or the residual cannot be resolved).
 CONTINUATION_MAX_RATIO = 1.5
 CONTINUATION_MIN_RATIO = 1.0 + 1e-6
 CONTINUATION_GROWTH = 1.5
 
-#: Continuation in E0: a Newton solve from the secant predictor that has not converged after
-#: this many iterations is abandoned and the step halved (converging ones take 3-8 on the
-#: default and k = 0 ... 1 kg/s cases; a failing one used to spend 15 iterations with ~100
-#: line-search shots before the step was halved). The step grows only after solves that took
-#: at most CONTINUATION_EASY_ITER iterations, so it does not oscillate across the boundary
-#: of the predictor's basin.
+#: Continuation in E0: a Newton solve from the predictor that has not converged after this
+#: many iterations is abandoned and the step halved (converging ones take 2-8 on the default
+#: and k = 0 ... 1 kg/s cases; a failing one used to spend 15 iterations with ~100 line-search
+#: shots before the step was halved). The step grows only after solves that took at most
+#: CONTINUATION_EASY_ITER iterations, so it does not oscillate across the boundary of the
+#: predictor's basin.
 CONTINUATION_NEWTON_ITER = 10
 CONTINUATION_EASY_ITER = 4
+
+#: A continuation gives up after this many failed solves: those that reach their energy fail
+#: at most twice (100 random parameter sets as in tests/test_cold_start.py), those that stop
+#: at the end of the extremal family fail 19-37 times when left to halve their step to
+#: CONTINUATION_MIN_RATIO, approaching the end ever more slowly and expensively (near a stop
+#: of the rotation each shot takes up to MAX_STEPS steps).
+CONTINUATION_MAX_FAILURES = 16
+
+
+class ContinuationStall(SolveError):
+    """The continuation could not take another step: ``path`` holds the converged extremals
+    from the start (``last`` is the last of them), ``target`` the energy it was heading for
+    [J], ``failed`` the last failed solve."""
+
+    def __init__(self, message: str, path: list, target: float, failed):
+        super().__init__(message)
+        self.path, self.target, self.failed = path, target, failed
+
+    @property
+    def last(self) -> ShootingResult:
+        return self.path[-1]
 
 
 def physical_guess(params: Params, E0: float) -> np.ndarray:
@@ -71,6 +102,35 @@ def anchor(
     )
 
 
+def cold_start(shooting: ShootingMap, E0: float) -> ShootingResult:
+    """Solve at ``E0`` without a guess: :func:`anchor`, then :func:`continue_to` ``E0``.
+
+    Raises
+    ------
+    SolveError
+        If no anchor converges; :class:`ContinuationStall` if the continuation stalls.
+    """
+    return continue_to(shooting, anchor(shooting, E0), E0)
+
+
+def predict(shooting: ShootingMap, path: list, log_e: float) -> np.ndarray:
+    """Unknowns predicted at ``exp(log_e)`` from the solved ``path`` (last entry nearest).
+
+    The tangent ``dz/d log E0 = E0 dz/dE0`` (:meth:`ShootingMap.energy_tangent`) where the
+    last solve has its Jacobian (native backend, no extra integration); else the secant of
+    the last two solves; else the last unknowns.
+    """
+    current = path[-1]
+    step = log_e - math.log(current.E0)
+    if current.jacobian is not None:
+        return current.z + current.E0 * shooting.energy_tangent(current) * step
+    if len(path) >= 2:
+        prev = path[-2]
+        slope = (current.z - prev.z) / (math.log(current.E0) - math.log(prev.E0))
+        return current.z + slope * step
+    return current.z
+
+
 def continue_to(
     shooting: ShootingMap,
     start: ShootingResult,
@@ -78,20 +138,22 @@ def continue_to(
     max_ratio: float = CONTINUATION_MAX_RATIO,
     min_ratio: float = CONTINUATION_MIN_RATIO,
 ) -> ShootingResult:
-    """Follow the extremal from ``start`` to ``E0`` with a secant predictor in log E0.
+    """Follow the extremal from ``start`` to ``E0`` in log E0 (predictor: :func:`predict`).
 
     The step in log E0 (at most ``log(max_ratio)``) is halved when Newton fails and
-    lengthened by :data:`CONTINUATION_GROWTH` after a step
-    that converged in a few iterations.
+    lengthened by :data:`CONTINUATION_GROWTH` after a step that converged in a few iterations.
 
     Raises
     ------
-    SolveError
-        If the step falls below ``log(min_ratio)``: the message names the last energy reached
-        and why its successor failed.
+    ContinuationStall
+        If the step falls below ``log(min_ratio)`` or more than
+        :data:`CONTINUATION_MAX_FAILURES` solves failed: the message names the last energy
+        reached and why its successor failed (:mod:`.diagnosis` tells whether the family of
+        extremals ends there).
     """
     path = [start]
     current = start
+    failures = 0
     target = math.log(E0)
     step = min(math.log(max_ratio), abs(target - math.log(current.E0)))
     while current.E0 != E0:
@@ -99,11 +161,7 @@ def continue_to(
         direction = math.copysign(1.0, target - log_e)
         step = min(step, abs(target - log_e))
         e_next = E0 if step == abs(target - log_e) else math.exp(log_e + direction * step)
-        guess = current.z
-        if len(path) >= 2:
-            prev = path[-2]
-            slope = (current.z - prev.z) / (log_e - math.log(prev.E0))
-            guess = current.z + slope * (math.log(e_next) - log_e)
+        guess = predict(shooting, path, math.log(e_next))
         result = shooting.newton(guess, e_next, maxiter=CONTINUATION_NEWTON_ITER)
         if result.success:
             path.append(result)
@@ -112,10 +170,14 @@ def continue_to(
                 step = min(step * CONTINUATION_GROWTH, math.log(max_ratio))
         else:
             step /= 2
-            if step < math.log(min_ratio):
-                raise SolveError(
+            failures += 1
+            if step < math.log(min_ratio) or failures > CONTINUATION_MAX_FAILURES:
+                raise ContinuationStall(
                     f"continuation stalled at E0 = {current.E0:.9g} J towards {E0:g} J: "
-                    f"{result.message} (residuals {_show(result.residuals)})"
+                    f"{result.message} (residuals {_show(result.residuals)})",
+                    path,
+                    E0,
+                    result,
                 )
     return current
 

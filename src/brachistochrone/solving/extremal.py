@@ -8,10 +8,12 @@ import math
 import numpy as np
 
 from ..core.defaults import DEFAULTS
+from ..core.feasibility import feasibility_problems
 from ..core.params import ParameterError, Params, energy, not_allowed
 from ..numeric.compiled import CompiledModel
-from .continuation import anchor, continue_to
-from .result import ShootingResult, SolveError
+from .continuation import ContinuationStall, cold_start
+from .diagnosis import physical_end
+from .result import PHYSICALLY_INFEASIBLE, ShootingResult, SolveError
 from .shooting import DEFAULT_BACKEND, ShootingMap
 
 #: t_f must agree to this [s] when rtol and atol are halved (the promise of the replication).
@@ -51,9 +53,11 @@ def solve_tpbvp(
         :func:`brachistochrone.symbolic.compile.compile_model`).
     guess : array_like of 4 floats, optional
         Starting unknowns. Without one, a cold start is made: a crude straight-line guess
-        (:func:`~.continuation.physical_guess`) at an anchor energy, then continuation in E0.
+        (:func:`~.continuation.physical_guess`) at an anchor energy, then continuation in E0
+        (:func:`~.continuation.cold_start`).
     n_points : int
-        Points of the returned dense trajectory, uniform in t.
+        Points of the returned dense trajectory, uniform in t (integrated when the trajectory
+        is first read: a caller that needs only ``tf`` and ``p_final`` never pays for it).
     rtol, atol : float
         Integration tolerances.
     backend : {"auto", "native", "scipy"}
@@ -64,7 +68,12 @@ def solve_tpbvp(
     -------
     ShootingResult
         ``tf``, ``p_final``, ``success``, ``message``, residuals, iteration counts and the
-        trajectory ``t``, ``y``. A failed solve has ``success = False`` and no trajectory.
+        trajectory ``t``, ``y``. A failed solve has ``success = False`` and no trajectory. A
+        parameter set and energy that break a necessary physical condition
+        (:func:`brachistochrone.core.feasibility.feasibility_problems`), or whose extremal
+        family ends before ``E0`` (:func:`.diagnosis.physical_end`), give status
+        ``PHYSICALLY_INFEASIBLE`` (4) with the reason as the message: which parameter breaks
+        which bound. A numerical failure keeps the solver's diagnostic (status 1-3).
 
     Raises
     ------
@@ -74,29 +83,32 @@ def solve_tpbvp(
     """
     E0 = energy(E0)
     require_params(params)
+    problems = feasibility_problems(params, [("E0", E0)])
+    if problems:
+        return failed(E0, PHYSICALLY_INFEASIBLE, "; ".join(problems), 0)
     shooting = ShootingMap(params, compiled, rtol=rtol, atol=atol, backend=backend)
     if guess is not None:
         result = shooting.newton(np.asarray(guess, dtype=float), E0)
     else:
         try:
-            result = continue_to(shooting, anchor(shooting, E0), E0)
+            result = cold_start(shooting, E0)
+        except ContinuationStall as stall:
+            why = physical_end(shooting, stall)
+            if why is None:
+                return failed(E0, 3, str(stall), shooting.nfev)
+            return failed(E0, PHYSICALLY_INFEASIBLE, why, shooting.nfev)
         except SolveError as exc:
-            return ShootingResult(
-                E0,
-                math.nan,
-                (math.nan,) * 3,
-                False,
-                3,
-                str(exc),
-                (math.nan,) * 4,
-                math.nan,
-                0,
-                shooting.nfev,
-            )
+            return failed(E0, 3, str(exc), shooting.nfev)
         result.nfev = shooting.nfev
     if result.success:
-        shooting.trajectory(result, n_points)
+        shooting.defer_trajectory(result, n_points)
     return result
+
+
+def failed(E0: float, status: int, message: str, nfev: int) -> ShootingResult:
+    """A failed solve at ``E0``: no unknowns, no residuals, no trajectory."""
+    nan = math.nan
+    return ShootingResult(E0, nan, (nan,) * 3, False, status, message, (nan,) * 4, nan, 0, nfev)
 
 
 def require_params(params) -> None:

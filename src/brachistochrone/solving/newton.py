@@ -27,13 +27,15 @@ CONVERGED, ITERATION_LIMIT, NO_DESCENT, EVALUATION_FAILED = range(4)
 
 @dataclass
 class NewtonResult:
-    """Outcome of :func:`newton`: the last iterate, its residual, status and message."""
+    """Outcome of :func:`newton`: the last iterate, its residual, status and message, and the
+    Jacobian at the last iterate where the evaluations returned it (``None`` otherwise)."""
 
     x: np.ndarray
     r: np.ndarray | None  # None when the residual could not be evaluated at x0
     status: int
     message: str
     nit: int
+    J: np.ndarray | None = None
 
     @property
     def success(self) -> bool:
@@ -84,7 +86,7 @@ def newton(
         return NewtonResult(x, None, EVALUATION_FAILED, f"initial guess: {exc}", 0)
     for it in range(maxiter):
         if it >= min_iter and np.max(np.abs(r)) <= tol_residual:
-            return NewtonResult(x, r, CONVERGED, "converged", it)
+            return NewtonResult(x, r, CONVERGED, "converged", it, J)
         try:
             J = J if J is not None else jacobian(x, r)
         except failure as exc:
@@ -117,7 +119,7 @@ def newton(
             )
         x, r = trial, r_trial
     if np.max(np.abs(r)) <= tol_residual:
-        return NewtonResult(x, r, CONVERGED, "converged", maxiter)
+        return NewtonResult(x, r, CONVERGED, "converged", maxiter, J)
     return NewtonResult(
         x,
         r,

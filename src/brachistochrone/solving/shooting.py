@@ -77,6 +77,8 @@ def choose_backend(backend: str, compiled: CompiledModel) -> str:
         )
     if backend != "auto":
         return backend
+    if "native" in vars(compiled):  # loaded in this process already: no probe, no hashing
+        return "native"
     model = getattr(compiled.scalar, "C_MODEL", None)
     problem = native.available(model) if model is not None else None
     if problem is None:
@@ -313,11 +315,12 @@ class ShootingMap:
             min_iter=min_iter,
             failure=IntegrationFailure,
         )
-        residuals = tuple(float(v) for v in out.r) if out.r is not None else (math.nan,) * 4
+        residuals = tuple(out.r.tolist()) if out.r is not None else (math.nan,) * 4
+        x = out.x.tolist()
         return ShootingResult(
             E0=float(E0),
-            tf=float(out.x[3]),
-            p_final=tuple(float(v) for v in out.x[:3]),
+            tf=x[3],
+            p_final=tuple(x[:3]),
             success=out.success,
             status=out.status,
             message=out.message,
@@ -325,12 +328,85 @@ class ShootingMap:
             residual_norm=float(np.max(np.abs(residuals))),
             nit=out.nit,
             nfev=self.nfev - start,
+            jacobian=out.J if out.success else None,
         )
 
     def trajectory(self, result: ShootingResult, n: int) -> ShootingResult:
         """Attach the dense trajectory on ``n`` points uniform in t to a converged result."""
-        sol = self.integrate(result.z, dense=True)
-        t = np.linspace(0.0, result.tf, n)
-        y = sol.sol(t)
-        result.t, result.y, result.sol = t, y, sol.sol
+        result.t, result.y, result.sol = self._dense(result.z, result.tf, n)
         return result
+
+    def defer_trajectory(self, result: ShootingResult, n: int) -> ShootingResult:
+        """Attach the dense trajectory of :meth:`trajectory`, integrated only when first read
+        (``result.t``, ``result.y`` or ``result.sol``): a solve whose caller needs only
+        ``t_f`` and ``p(t_f)`` costs no dense integration."""
+        z, tf = result.z, result.tf
+        result.defer_trajectory(lambda: self._dense(z, tf, n))
+        return result
+
+    def _dense(self, z, tf: float, n: int) -> tuple:
+        sol = self.integrate(z, dense=True)
+        t = np.linspace(0.0, tf, n)
+        return t, sol.sol(t), sol.sol
+
+    def energy_tangent(self, result: ShootingResult) -> np.ndarray:
+        """``dz/dE0`` along the extremal family at a converged ``result`` (the shooting tangent).
+
+        The residuals ``r(z, E0)`` vanish along the family, so ``J dz/dE0 = -dr/dE0``; only the
+        energy residual ``(E(0) - E0)/E0`` depends on ``E0``, with ``d/dE0 = -E(0)/E0^2 =
+        -(1 + r4)/E0``. ``J`` is the solve's own (exact with the native backend) or, where the
+        solve has none, forward differences (:meth:`jacobian`, four integrations).
+        """
+        r = np.array(result.residuals)
+        J = result.jacobian
+        if J is None:
+            J = self.jacobian(result.z, r, result.E0)
+        rhs = np.zeros(4)
+        rhs[3] = (1.0 + r[3]) / result.E0
+        return np.linalg.solve(J, rhs)
+
+    def state_sensitivity(self, z, t: float) -> tuple[np.ndarray, np.ndarray]:
+        """``(y(t), dy(t)/dz)``: the state at time ``t`` of the shot ``z`` and its derivative
+        with respect to the unknowns at fixed ``t`` (shape ``(9, 4)``).
+
+        Native backend: the variational equations integrated backward from ``t_f`` to ``t``
+        (exact for the discrete flow); scipy: forward differences of the state at ``t``
+        (:data:`FD_STEP`, four more integrations).
+        """
+        z = np.asarray(z, dtype=float)
+        tf = float(z[3])
+        if not (0.0 <= t <= tf):
+            raise ValueError(f"t = {t!r} s is outside [0, t_f = {tf!r} s]")
+        if self._native is None:
+            y = self._state_scipy(z, t)
+            S = np.empty((9, 4))
+            for j in range(4):
+                h = FD_STEP * max(abs(z[j]), FD_STEP_FLOOR)
+                zp = z.copy()
+                zp[j] += h
+                S[:, j] = (self._state_scipy(zp, t) - y) / h
+            return y, S
+        y_final = self.final_state(z)
+        S0 = self.final_sensitivity(z, y_final)
+        if t == tf:
+            return np.array(y_final), S0
+        self.nfev += 1
+        out = self._native.integrate(
+            self._par_array,
+            tf,
+            float(t),
+            y_final,
+            S0,
+            rtol=self.rtol,
+            atol=self.atol,
+            guard_index=6,
+            guard=P3_GUARD,
+            max_steps=MAX_STEPS,
+        )
+        if out.status != native.OK:
+            raise IntegrationFailure(f"integration to t = {t:.6g} s stopped: {out.message}")
+        return out.y, out.S
+
+    def _state_scipy(self, z, t: float) -> np.ndarray:
+        """The state at ``t`` of the shot ``z`` by the scipy backend (its dense output)."""
+        return self.integrate(z, dense=True).sol(t)

@@ -1,0 +1,183 @@
+r"""Necessary physical conditions of a motion, checked from the configuration alone.
+
+The shooting finds the extremal of a parameter set, if there is one; where a necessary
+condition of *any* motion fails there is nothing to find, and the refusal should say which
+parameter breaks which bound, not "the solver did not converge". The conditions here need only
+the parameters and the initial energy, so the workflow's validation of the configuration
+(:mod:`brachistochrone.settings.validate`) can give the same line before any job runs as
+:func:`brachistochrone.solve` and the command line do (:func:`feasibility_problems`). The lines
+are worded as the rejections of :mod:`.params` (:func:`~.params.not_allowed`).
+
+The speed the controls conserve
+-------------------------------
+The controls do no work on ``K = W w^2 / 2`` with ``w^2 = p1^2 + p2^2 + c p3^2`` (``c = 1``
+for eq. (18) as printed, ``c = R^2`` for the consistent model, where ``K`` is the kinetic
+energy (4); :data:`INVARIANT_WEIGHT`). From eq. (18) with ``m' = -k`` and ``W = M + 2m``,
+
+.. math:: \tfrac12 \tfrac{d}{dt} w^2 = \frac{k v_r}{W}\, b \cdot (p_1, p_2, \sqrt c\, p_3)
+          - g\, p_2, \qquad |b|^2 = (\sin q_3 - \cos q_3)^2 + (\sin q_3 + \cos q_3)^2
+          + c / R^2 = 2 + c/R^2 .
+
+While the points have mass (``m >= 0``, so ``W >= M``) Cauchy-Schwarz gives
+``dw/dt <= A = g + k v_r sqrt(2 + c/R^2) / M``: gravity and thrust in their most favourable
+direction, however the unbounded controls turn the velocity, so ``w(t) <= w0 + A t``. At the
+start ``q2 = 0`` and eq. (12) gives ``w0^2 <= kappa 2 E0 / W0`` with ``kappa = max(1, c/R^2)``
+and ``W0 = M + 2 m0``.
+
+1. The points' mass must last the motion
+   Each point's mass ``m(t) = m0 - k t`` (eq. 1) must stay positive until the arrival:
+   ``t_f <= m0/k``. The arrival needs ``int_0^tf w dt >= L = sqrt(D^2 + c dq3^2)`` (the chord
+   ``D`` of the centre's displacement and the turn ``dq3`` of eq. 13; the integral of a
+   vector's norm bounds the norm of its integral), and ``int_0^tf w dt <= w0 t_f + A t_f^2/2``.
+   So ``t_f >= T = 2L / (w0 + sqrt(w0^2 + 2 A L))`` (:func:`fastest_arrival`), a lower bound
+   of every admissible arrival time (the extremal's is 1-3 times longer). If ``T > m0/k`` the
+   mass runs out before any motion can arrive: ``E0`` is below :func:`lowest_energy`.
+2. The energy must lift the disk to the final height
+   Integrating the identity above, ``w_f^2/2 = w0^2/2 + int (k v_r/W) b.P dt - g q2_final``
+   (``int p2 dt = q2_final``), and ``w_f^2 >= 0``; the thrust term is at most
+   ``(k v_r sqrt(2 + c/R^2) / M) (w0 tau + A tau^2/2)`` over ``t_f <= tau = m0/k``. So a final
+   position above the start, ``q2_final > 0``, needs
+   ``w0^2/2 + (k v_r sqrt(2 + c/R^2) / M)(w0 tau + A tau^2/2) >= g q2_final``: ``E0`` at
+   least :func:`climbing_energy` (``W0 g q2_final`` for the consistent model without thrust).
+
+When these hold the motion may still be impossible (the extremal's own ``t_f`` may exceed
+``m0/k``, or the family of extremals may end); the solver then says so where its continuation
+stops (:mod:`brachistochrone.solving.diagnosis`).
+
+What is not checked here: the length scale ``a`` has no necessary bound of its own (for any
+``a`` a motion exists that turns the disk with its centre held at rest by ``u2 = W g``, which
+does no work); an ``a`` too small for the final position to be resolved against the round-off
+of the positions along the motion is recognised after the shooting
+(:mod:`brachistochrone.solving.diagnosis`), since the excursion is known only then.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable
+
+from .params import Params, not_allowed
+
+#: Weight ``c`` of ``p3^2`` in the form the controls conserve, per model, as a function of R
+#: (``symbolic.export.invariant_weight``, which numpy-only code cannot call;
+#: ``tests/test_feasibility.py`` checks that they agree).
+INVARIANT_WEIGHT = {"as_printed": lambda R: 1.0, "consistent": lambda R: R**2}
+
+
+def _bounds(params: Params) -> tuple[float, float, float, float]:
+    """``(L, A, kappa, thrust)``: the path to cover [m], the bound of dw/dt [m/s^2], the
+    factor of ``w0^2 <= kappa 2 E0 / W0``, and the thrust's bound per unit of ``w`` [1/s]
+    (see the module docstring)."""
+    c = INVARIANT_WEIGHT[params.model](params.R)
+    q1, q2, q3 = params.q_final
+    thrust = params.k * params.v_r * math.sqrt(2 + c / params.R**2) / params.M
+    L = math.sqrt(q1**2 + q2**2 + c * q3**2)
+    return L, params.g + thrust, max(1.0, c / params.R**2), thrust
+
+
+def _energy(params: Params, w0: float, kappa: float) -> float:
+    """The largest ``E0`` whose ``w0`` bound is ``w0``: ``E0 = W0 w0^2 / (2 kappa)``."""
+    return (params.M + 2 * params.m0) * w0**2 / (2 * kappa)
+
+
+def fastest_arrival(params: Params, E0: float) -> float:
+    """Lower bound [s] of the arrival time of every admissible motion from ``E0`` [J] (the
+    bound ``T`` of condition 1; it assumes ``m >= 0``, i.e. ``t <= m0/k``)."""
+    L, A, kappa, _ = _bounds(params)
+    w0 = math.sqrt(kappa * 2 * E0 / (params.M + 2 * params.m0))
+    return 2 * L / (w0 + math.sqrt(w0**2 + 2 * A * L))
+
+
+def lowest_energy(params: Params) -> float:
+    """The smallest ``E0`` [J] with :func:`fastest_arrival` ``<= m0/k`` (0 if every energy
+    passes): below it the points' mass runs out before any motion can arrive."""
+    tau = params.mass_depletion_time
+    L, A, kappa, _ = _bounds(params)
+    if math.isinf(tau) or L <= A * tau**2 / 2:
+        return 0.0
+    return _energy(params, (L - A * tau**2 / 2) / tau, kappa)
+
+
+def climbing_energy(params: Params) -> float:
+    """The smallest ``E0`` [J] that condition 2 allows (0 if the final position is not above
+    the start): below it no motion reaches ``q2_final``."""
+    lift = params.g * params.q2_final
+    if lift <= 0:
+        return 0.0
+    _, A, kappa, thrust = _bounds(params)
+    tau = params.mass_depletion_time
+    if thrust == 0:
+        return _energy(params, math.sqrt(2 * lift), kappa)
+    # w0^2/2 + B w0 + C >= lift with B = thrust tau, C = thrust A tau^2 / 2 (tau finite: k > 0)
+    B, C = thrust * tau, thrust * A * tau**2 / 2
+    if C >= lift:
+        return 0.0
+    return _energy(params, -B + math.sqrt(B**2 + 2 * (lift - C)), kappa)
+
+
+def mass_problem(params: Params, E0: float, key: str = "E0") -> str | None:
+    """The line refusing ``E0`` (named ``key``) because the points' mass runs out first."""
+    tau = params.mass_depletion_time
+    fastest = fastest_arrival(params, E0)
+    if not fastest > tau:
+        return None
+    why = (
+        f"no motion: the points' mass m0 - k t runs out at t = m0/k = {tau:.3g} s, before "
+        f"the fastest possible arrival (>= {fastest:.3g} s at E0 = {E0:g} J)"
+    )
+    allowed = (
+        f"a number >= {lowest_energy(params):.3g} with params.m0 = {params.m0:g} and "
+        f"params.k = {params.k:g}"
+    )
+    return not_allowed(key, E0, allowed, why)
+
+
+def height_problem(params: Params, E0: float, key: str = "E0") -> str | None:
+    """The line refusing ``E0`` (named ``key``) as too low to lift the disk to ``q2_final``."""
+    needed = climbing_energy(params)
+    if not E0 < needed:
+        return None
+    why = (
+        f"no motion: the final position, boundary.q2_final = {params.q2_final:g} m above the "
+        f"start, is higher than E0 = {E0:g} J can lift the disk against gravity "
+        f"(params.g = {params.g:g}), counting the thrust's work and the spin the controls can "
+        f"turn into speed"
+    )
+    return not_allowed(key, E0, f"a number >= {needed:.3g}", why)
+
+
+def feasibility_problems(params: Params, energies: Iterable[tuple[str, object]]) -> list[str]:
+    """Every necessary condition that ``params`` and the energies break, one line each.
+
+    Parameters
+    ----------
+    params : Params
+        The parameter set (its values already allowed one by one).
+    energies : iterable of (key, E0)
+        Each initial energy [J] to be solved, with the key that names it in messages
+        (``"E0"``, ``"energies[2]"``, ``"sweep.low"``); a value that is not a positive number
+        (the word ``critical``, known only after solving) is skipped.
+
+    Returns
+    -------
+    list of str
+        Empty if every condition holds.
+
+    Examples
+    --------
+    >>> import textwrap
+    >>> from brachistochrone.core.params import Params
+    >>> [line] = feasibility_problems(Params(m0=0.1, k=5.0), [("E0", 10.0)])
+    >>> print(textwrap.fill(line, 88))
+    E0 = 10.0 is not allowed; allowed: a number >= 1.86e+04 with params.m0 = 0.1 and
+    params.k = 5 (no motion: the points' mass m0 - k t runs out at t = m0/k = 0.02 s, before
+    the fastest possible arrival (>= 0.356 s at E0 = 10 J))
+    """
+    problems = []
+    for key, E0 in energies:
+        if isinstance(E0, (int, float)) and not isinstance(E0, bool) and E0 > 0:
+            for check in (mass_problem, height_problem):
+                problem = check(params, float(E0), key)
+                if problem:
+                    problems.append(problem)
+    return problems
