@@ -109,13 +109,31 @@ def test_bad_input_is_one_line(args, message):
 
 
 def test_failed_solve_exits_non_zero_with_its_json():
-    """Points that run out of mass (m0/k = 0.5 s) before the disk can arrive at 10 J."""
+    """Points that run out of mass (m0/k = 0.5 s) before the extremal arrives at 10 J: the
+    physical reason is the one line, found where the continuation stops."""
     proc = cli("solve", "10", "--m0", "0.2", "--points", "3")
     assert proc.returncode == 1
     out = json.loads(proc.stdout)
-    assert out["success"] is False and out["tf"] is None
+    assert out["success"] is False and out["tf"] is None and out["status"] == 4
     lines = proc.stderr.splitlines()
-    assert len(lines) == 1 and lines[0].startswith("python -m brachistochrone: error: no conv")
+    assert len(lines) == 1, proc.stderr
+    assert lines[0].startswith("python -m brachistochrone: error: no motion at E0 = 10 J: ")
+    assert "its t_f grows to m0/k = 0.5 s, when the points' mass m0 - k t runs out" in lines[0]
+    assert lines[0].endswith(out["message"])
+
+
+def test_no_motion_is_refused_with_the_bound_it_breaks():
+    """The issue's example (m0 = 0.1 kg, k = 5 kg/s): refused before any model is derived,
+    naming the parameters and the bound."""
+    proc = cli("solve", "10", "--m0", "0.1", "--k", "5")
+    assert proc.returncode == 1
+    assert json.loads(proc.stdout)["status"] == 4
+    assert proc.stderr.splitlines() == [
+        "python -m brachistochrone: error: E0 = 10.0 is not allowed; allowed: a number >= "
+        "1.86e+04 with params.m0 = 0.1 and params.k = 5 (no motion: the points' mass m0 - k t "
+        "runs out at t = m0/k = 0.02 s, before the fastest possible arrival (>= 0.356 s at "
+        "E0 = 10 J))"
+    ]
 
 
 @pytest.mark.slow

@@ -7,7 +7,10 @@
 Every field of :class:`~brachistochrone.core.params.Params` is an option of ``solve`` (the
 names of the configuration's ``params`` and ``boundary`` keys). The exit status is 0 for a
 converged solve, 1 for a failed one (its JSON is printed all the same, with ``success: false``),
-and 2 for input that is not allowed; a failure is one line on stderr, never a traceback.
+and 2 for input that is not allowed; a failure is one line on stderr, never a traceback. A
+parameter set with no motion at E0 fails (status 1) with the physical reason as that line,
+naming the parameter and the bound it breaks (before the model is derived where the
+parameters alone show it).
 """
 
 from __future__ import annotations
@@ -149,15 +152,21 @@ def as_json(value):
 def solve_command(args, cli: Parser) -> int:
     from .api import solve
     from .numeric.native import NativeBuildError
-    from .solving.result import SolveError
+    from .solving.extremal import refusal
+    from .solving.result import PHYSICALLY_INFEASIBLE, SolveError
     from .solving.shooting import choose_backend
     from .symbolic.compile import compile_model
 
     params = check(args, cli)
-    compiled = compile_model(params.model)
+    result, backend = refusal(args.E0, params), args.backend
     try:
-        backend = choose_backend(args.backend, compiled)
-        result = solve(args.E0, params, compiled=compiled, n_points=args.points, backend=backend)
+        if result is None:
+            compiled = compile_model(params.model)
+            backend = choose_backend(args.backend, compiled)
+            result = solve(
+                args.E0, params, compiled=compiled, n_points=args.points, backend=backend
+            )
+            result.y  # noqa: B018  (the trajectory is integrated, as --points promises)
     except (NativeBuildError, SolveError, ValueError) as exc:
         first = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
         print(f"{cli.prog}: error: {first}", file=sys.stderr)
@@ -166,6 +175,9 @@ def solve_command(args, cli: Parser) -> int:
     record = {name: getattr(result, name) for name in fields}
     record.update(params=dataclasses.asdict(params), backend=backend)
     print(json.dumps(as_json(record), indent=2, allow_nan=False))
+    if result.status == PHYSICALLY_INFEASIBLE:
+        print(f"{cli.prog}: error: {result.message}", file=sys.stderr)
+        return 1
     if not result.success:
         print(
             f"{cli.prog}: error: no converged solution at E0 = {args.E0!r} J: {result.message}",

@@ -5,7 +5,7 @@ from __future__ import annotations
 from .core.defaults import DEFAULTS
 from .core.params import Params, energy
 from .numeric.compiled import CompiledModel
-from .solving.extremal import require_params, solve_tpbvp
+from .solving.extremal import refusal, require_params, solve_tpbvp
 from .solving.result import ShootingResult
 from .solving.shooting import DEFAULT_BACKEND
 
@@ -28,7 +28,12 @@ def solve(
     model is derived in this process first (about 2 s of sympy, once per process). A value that
     is not allowed (``E0`` not a positive finite number, or a ``Params`` value, checked when
     the ``Params`` is made) raises :class:`~brachistochrone.core.params.ParameterError`, a
-    ``ValueError`` whose message names the key, the value and what is allowed.
+    ``ValueError`` whose message names the key, the value and what is allowed. A parameter set
+    with no motion at ``E0`` (a necessary physical condition fails,
+    :mod:`brachistochrone.core.feasibility`, or the extremals end before ``E0``) returns a
+    failed result with status 4 whose message names the parameter and the bound, before any
+    model is derived where the configuration alone shows it. The dense trajectory (``t``,
+    ``y``, ``sol``) is integrated when first read.
 
     Examples
     --------
@@ -40,6 +45,9 @@ def solve(
     E0 = energy(E0)  # before the derivation of the model, which takes seconds
     params = Params() if params is None else params
     require_params(params)
+    refused = refusal(E0, params)
+    if refused is not None:
+        return refused
     if compiled is None:
         from .symbolic.compile import compile_model
 

@@ -115,10 +115,11 @@ def climbing_energy(params: Params) -> float:
     return _energy(params, -B + math.sqrt(B**2 + 2 * (lift - C)), kappa)
 
 
-def mass_problem(params: Params, E0: float, key: str = "E0") -> str | None:
-    """The line refusing ``E0`` (named ``key``) because the points' mass runs out first."""
+def mass_problem(params: Params, E0, key: str = "E0") -> str | None:
+    """The line refusing ``E0`` (named ``key``, shown as given) because the points' mass runs
+    out first."""
     tau = params.mass_depletion_time
-    fastest = fastest_arrival(params, E0)
+    fastest = fastest_arrival(params, float(E0))
     if not fastest > tau:
         return None
     why = (
@@ -132,8 +133,9 @@ def mass_problem(params: Params, E0: float, key: str = "E0") -> str | None:
     return not_allowed(key, E0, allowed, why)
 
 
-def height_problem(params: Params, E0: float, key: str = "E0") -> str | None:
-    """The line refusing ``E0`` (named ``key``) as too low to lift the disk to ``q2_final``."""
+def height_problem(params: Params, E0, key: str = "E0") -> str | None:
+    """The line refusing ``E0`` (named ``key``, shown as given) as too low to lift the disk to
+    ``q2_final``."""
     needed = climbing_energy(params)
     if not E0 < needed:
         return None
@@ -177,7 +179,7 @@ def feasibility_problems(params: Params, energies: Iterable[tuple[str, object]])
     for key, E0 in energies:
         if isinstance(E0, (int, float)) and not isinstance(E0, bool) and E0 > 0:
             for check in (mass_problem, height_problem):
-                problem = check(params, float(E0), key)
+                problem = check(params, E0, key)
                 if problem:
                     problems.append(problem)
     return problems

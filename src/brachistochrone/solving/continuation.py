@@ -76,12 +76,17 @@ def physical_guess(params: Params, E0: float) -> np.ndarray:
     """Crude unknowns ``(p(t_f), t_f)`` from E0 alone: straight-line uniform motion.
 
     All of ``E0`` is taken as translational kinetic energy, ``t_f`` is the chord of the
-    displacement over that speed, and the final velocities are the average ones.
+    displacement over that speed, and the final velocities are the average ones. Without a
+    displacement (the centre returns to its start) all of ``E0`` is taken as rotation instead:
+    ``t_f`` is the turn over the angular speed ``sqrt(2 E0 / (W0 R^2))``.
     """
     W0 = params.M + 2 * params.m0
-    speed = math.sqrt(2 * E0 / W0)
     dq = np.array(params.q_final)
-    tf = math.hypot(dq[0], dq[1]) / speed
+    chord = math.hypot(dq[0], dq[1])
+    if chord > 0:
+        tf = chord / math.sqrt(2 * E0 / W0)
+    else:
+        tf = abs(dq[2]) / math.sqrt(2 * E0 / (W0 * params.R**2))
     return np.array([*(dq / tf), tf])
 
 

@@ -12,7 +12,7 @@ from ..core.feasibility import feasibility_problems
 from ..core.params import ParameterError, Params, energy, not_allowed
 from ..numeric.compiled import CompiledModel
 from .continuation import ContinuationStall, cold_start
-from .diagnosis import physical_end
+from .diagnosis import diagnose
 from .result import PHYSICALLY_INFEASIBLE, ShootingResult, SolveError
 from .shooting import DEFAULT_BACKEND, ShootingMap
 
@@ -71,7 +71,7 @@ def solve_tpbvp(
         trajectory ``t``, ``y``. A failed solve has ``success = False`` and no trajectory. A
         parameter set and energy that break a necessary physical condition
         (:func:`brachistochrone.core.feasibility.feasibility_problems`), or whose extremal
-        family ends before ``E0`` (:func:`.diagnosis.physical_end`), give status
+        family ends before ``E0`` (:func:`.diagnosis.diagnose`), give status
         ``PHYSICALLY_INFEASIBLE`` (4) with the reason as the message: which parameter breaks
         which bound. A numerical failure keeps the solver's diagnostic (status 1-3).
 
@@ -83,9 +83,9 @@ def solve_tpbvp(
     """
     E0 = energy(E0)
     require_params(params)
-    problems = feasibility_problems(params, [("E0", E0)])
-    if problems:
-        return failed(E0, PHYSICALLY_INFEASIBLE, "; ".join(problems), 0)
+    refused = refusal(E0, params)
+    if refused is not None:
+        return refused
     shooting = ShootingMap(params, compiled, rtol=rtol, atol=atol, backend=backend)
     if guess is not None:
         result = shooting.newton(np.asarray(guess, dtype=float), E0)
@@ -93,16 +93,24 @@ def solve_tpbvp(
         try:
             result = cold_start(shooting, E0)
         except ContinuationStall as stall:
-            why = physical_end(shooting, stall)
-            if why is None:
-                return failed(E0, 3, str(stall), shooting.nfev)
-            return failed(E0, PHYSICALLY_INFEASIBLE, why, shooting.nfev)
+            status, message = diagnose(shooting, stall)
+            return failed(E0, status, message, shooting.nfev)
         except SolveError as exc:
             return failed(E0, 3, str(exc), shooting.nfev)
         result.nfev = shooting.nfev
     if result.success:
         shooting.defer_trajectory(result, n_points)
     return result
+
+
+def refusal(E0: float, params: Params) -> ShootingResult | None:
+    """The failed result (status ``PHYSICALLY_INFEASIBLE``) of an energy and parameter set that
+    break a necessary physical condition (:mod:`brachistochrone.core.feasibility`; the lines
+    joined by "; "), or ``None``: needs no model, so it can refuse before one is derived."""
+    problems = feasibility_problems(params, [("E0", E0)])
+    if not problems:
+        return None
+    return failed(E0, PHYSICALLY_INFEASIBLE, "; ".join(problems), 0)
 
 
 def failed(E0: float, status: int, message: str, nfev: int) -> ShootingResult:
