@@ -24,10 +24,11 @@ def critical_energy(*, code, model, physical, boundary, search, backend, critica
         backend=backend,
     )
     print(
-        f"model {model}: min_t F_N(E0) = 0 bracketed in [{c.bracket[0]:.9g}, {c.bracket[1]:.9g}] J"
-        f" from {search['search_start']:g} J by factors {search['growth']:g}, then Brent: "
-        f"E0c = {c.E0c!r} J ({c.evaluations} solves, {time.perf_counter() - start:.2f} s); "
-        f"F_N reaches {c.F_N_min:.3g} N at t* = {c.t_star!r} s"
+        f"model {model}: min_t F_N(E0) = 0 by Newton on min_t F_N |v_b| from "
+        f"{search['search_start']:g} J: E0c = {c.E0c!r} J, bracketed in "
+        f"[{c.bracket[0]:.12g}, {c.bracket[1]:.12g}] J ({c.evaluations} solves, "
+        f"{time.perf_counter() - start:.2f} s); F_N reaches {c.F_N_min:.3g} N at "
+        f"t* = {c.t_star!r} s"
     )
     write_json(
         {

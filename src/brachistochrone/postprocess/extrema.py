@@ -2,6 +2,13 @@
 
 Both are sharp features near the critical energy (~1e-4 s wide): located on a fine grid of
 the dense-output interpolant, then refined by bounded Brent minimisation (:mod:`.brent`).
+
+The critical energy is also the zero of ``min_t N`` with ``N = F_N |v_b| = u1 y_b' - u2 x_b'``
+(eq. 44 without the division by the base speed): where ``|v_b| > 0``, ``N`` and ``F_N`` have
+the same sign at every instant, so ``min_t F_N = 0`` exactly where ``min_t N = 0``, at the same
+``t``. ``N`` has no ``1/|v_b|`` (the near-cusp of the fixed centrode that makes ``F_N``
+sharp), so its minimum is broad and varies smoothly, nearly linearly, with E0: what a
+root-finder in E0 needs (:func:`min_normal_numerator`, :func:`normal_numerator_gradient`).
 """
 
 from __future__ import annotations
@@ -11,7 +18,7 @@ import math
 import numpy as np
 
 from .brent import minimize_bounded
-from .kinematics import friction_coefficient, reactions
+from .kinematics import fixed_centrode_velocity, friction_coefficient, reactions
 
 #: Minima and maxima over t (of F_N, of |F_T|/F_N) are located to this [s] by bounded Brent.
 T_STAR_XTOL = 1e-12
@@ -20,6 +27,15 @@ T_STAR_XTOL = 1e-12
 #: Brent refines it: near the critical energy the minimum is ~1e-4 s wide on t_f ~ 0.35 s, so
 #: 20001 points (~2e-5 s apart) put several samples inside it.
 SEARCH_GRID = 20001
+
+#: Grid on which the minimum of N = F_N |v_b| is first located: N is smooth (its minimum is
+#: ~0.01 s wide on t_f ~ 0.35 s at the critical energy), so 2001 points put ~50 in it.
+NUMERATOR_GRID = 2001
+
+#: Central differences of N in the state: step NUMERATOR_FD_STEP * max(|y_i|, 1), the cube
+#: root of the double-precision epsilon (truncation h^2 against round-off eps/h: ~1e-11
+#: relative to N's scale), ample for the derivative of a Newton iteration.
+NUMERATOR_FD_STEP = 6e-6
 
 
 def normal_reaction_along(result, compiled, params, t):
@@ -115,3 +131,39 @@ def unilateral_constraint(result, compiled, params, at_critical: bool) -> dict:
         "above_critical": above,
         "warnings": warnings,
     }
+
+
+def normal_numerator(y, compiled, params) -> np.ndarray:
+    """``N = F_N |v_b| = u1 y_b' - u2 x_b'`` [N m/s] on states ``y`` of shape ``(9, n)``."""
+    par = params.physical
+    xb_dot, yb_dot = fixed_centrode_velocity(y, compiled.along("rhs", y, par))
+    u1, u2 = compiled.along("control", y, par)
+    return u1 * yb_dot - u2 * xb_dot
+
+
+def min_normal_numerator(result, compiled, params) -> tuple[float, float]:
+    """``(t_N, N(t_N))``: where ``N = F_N |v_b|`` is least along a converged solution (on
+    :data:`NUMERATOR_GRID` points of its dense output, refined by bounded Brent)."""
+    t = np.linspace(0.0, result.tf, NUMERATOR_GRID)
+    values = normal_numerator(result.sol(t), compiled, params)
+    i = int(np.argmin(values))
+    if i in (0, t.size - 1):
+        return float(t[i]), float(values[i])
+    opt = minimize_bounded(
+        lambda s: float(normal_numerator(result.sol(np.array([s])), compiled, params)[0]),
+        (t[i - 1], t[i + 1]),
+        xatol=T_STAR_XTOL,
+    )
+    return float(opt.x), float(opt.fun)
+
+
+def normal_numerator_gradient(y, compiled, params) -> np.ndarray:
+    """``dN/dy`` at one state ``y`` (9 values) by central differences
+    (:data:`NUMERATOR_FD_STEP`)."""
+    y = np.asarray(y, dtype=float)
+    steps = NUMERATOR_FD_STEP * np.maximum(np.abs(y), 1.0)
+    probes = np.repeat(y[:, None], 18, axis=1)
+    probes[np.arange(9), np.arange(9)] += steps
+    probes[np.arange(9), 9 + np.arange(9)] -= steps
+    values = normal_numerator(probes, compiled, params)
+    return (values[:9] - values[9:]) / (2 * steps)
