@@ -28,6 +28,15 @@ T_STAR_XTOL = 1e-12
 #: 20001 points (~2e-5 s apart) put several samples inside it.
 SEARCH_GRID = 20001
 
+#: First grid of a sweep's later energies (:func:`tracked_extrema`): the features it locates
+#: are at least ~2e-3 s wide below the critical energy (the dip of F_N within 1 N of its
+#: minimum: 6.6e-3 s at E0c, 1e-2 s at E0c - 0.3 J, wider below), so 2001 points (~2e-4 s
+#: apart) put ten or more in them, and the previous energy's extrema are sampled as well; the
+#: fine grid's samples within TRACKED_WINDOW of its best one then decide (the spacings differ
+#: by a factor 10, so a window of 15 fine steps either way holds the coarse bracket).
+TRACKED_GRID = 2001
+TRACKED_WINDOW = 15
+
 #: Grid on which the minimum of N = F_N |v_b| is first located: N is smooth (its minimum is
 #: ~0.01 s wide on t_f ~ 0.35 s at the critical energy), so 2001 points put ~50 in it.
 NUMERATOR_GRID = 2001
@@ -50,6 +59,44 @@ def search_grid(result, compiled, params):
     solution may share one evaluation)."""
     t = np.linspace(0.0, result.tf, SEARCH_GRID)
     return (t, *normal_reaction_along(result, compiled, params, t))
+
+
+def tracked_extrema(result, compiled, params, near=()):
+    """``((t_star, F_N_min), (t_mu, mu_max))`` as :func:`min_normal_reaction` and
+    :func:`max_friction` find them on the fine grid of :func:`search_grid`, for a solution
+    whose extrema are known to be near the times ``near`` (the previous energy's, in a sweep),
+    at a tenth of the cost.
+
+    Each extremum is first located on :data:`TRACKED_GRID` uniform points with ``near``
+    inserted (so a tracked feature is sampled whatever its width); then the fine grid's own
+    samples within :data:`TRACKED_WINDOW` fine steps of it are evaluated, and the search of
+    the fine grid runs on them: the same best sample, the same Brent bracket, the same result
+    to the last bit. Where the best sample of that window lies on its edge (the extremum is
+    elsewhere) the whole fine grid is evaluated instead.
+    """
+    t = np.linspace(0.0, result.tf, TRACKED_GRID)
+    inside = [s for s in near if 0.0 < s < result.tf]
+    if inside:
+        t = np.union1d(t, inside)
+    _F_T, F_N = normal_reaction_along(result, compiled, params, t)
+    mu = friction_coefficient(_F_T, F_N)
+    fine = np.linspace(0.0, result.tf, SEARCH_GRID)
+    out = []
+    for centre, finder, best in (
+        (t[int(np.argmin(F_N))], min_normal_reaction, np.argmin),
+        (t[int(np.argmax(mu))], max_friction, lambda v: np.argmax(friction_coefficient(*v))),
+    ):
+        j = int(np.searchsorted(fine, centre))
+        lo, hi = max(j - TRACKED_WINDOW, 0), min(j + TRACKED_WINDOW, fine.size - 1)
+        window = (
+            fine[lo : hi + 1],
+            *normal_reaction_along(result, compiled, params, fine[lo : hi + 1]),
+        )
+        k = int(best(window[2] if finder is min_normal_reaction else window[1:]))
+        on_edge = (k == 0 and lo > 0) or (k == window[0].size - 1 and hi < fine.size - 1)
+        grid = search_grid(result, compiled, params) if on_edge else window
+        out.append(finder(result, compiled, params, grid))
+    return tuple(out)
 
 
 def min_normal_reaction(result, compiled, params, grid=None):
@@ -81,7 +128,8 @@ def max_friction(result, compiled, params, grid=None):
         F_T, F_N = normal_reaction_along(result, compiled, params, s)
         return -float(friction_coefficient(F_T, F_N)[0])
 
-    opt = minimize_bounded(negative, (t[i - 1], t[i + 1]), xatol=T_STAR_XTOL)
+    with np.errstate(invalid="ignore"):  # where F_N reaches 0 inside the bracket, mu = inf
+        opt = minimize_bounded(negative, (t[i - 1], t[i + 1]), xatol=T_STAR_XTOL)
     return float(opt.x), float(-opt.fun)
 
 
