@@ -58,6 +58,8 @@ DEFAULT_BACKEND = DEFAULTS["solver"]["backend"]
 SCIPY_SLOWDOWN = 30
 #: Whether this process has said that "auto" falls back to scipy (it says so once).
 _warned = False
+#: (model source, compiler, cache directory) for which "auto" chose the native backend.
+_chose_native: set = set()
 
 
 def choose_backend(backend: str, compiled: CompiledModel) -> str:
@@ -77,13 +79,17 @@ def choose_backend(backend: str, compiled: CompiledModel) -> str:
         )
     if backend != "auto":
         return backend
-    if "native" in vars(compiled):  # loaded in this process already: no probe, no hashing
-        return "native"
     model = getattr(compiled.scalar, "C_MODEL", None)
+    # Chosen before in this process, for this model, compiler and cache, and loaded: no probe
+    # and no hashing of the model's source on every solve.
+    key = (model, native.compiler(), str(native.cache_dir()))
+    if key in _chose_native and "native" in vars(compiled):
+        return "native"
     problem = native.available(model) if model is not None else None
     if problem is None:
         try:
             _ = compiled.native  # build or load it now: a library that does not load counts too
+            _chose_native.add(key)
             return "native"
         except native.NativeBuildError:
             problem = native.compiler_problem()
@@ -268,11 +274,16 @@ class ShootingMap:
         if self._native is None:
             return self.residual(z, E0), None
         sol = self.integrate(z, sensitivity=True)
-        r = self.residual(z, E0, sol)
+        y0 = sol.y[:, -1].tolist()
+        scalar, a = self.compiled.scalar, self.params.a
+        energy = scalar.energy(y0, self._par)
+        r = np.array([y0[0] / a, y0[1] / a, y0[2], (energy - E0) / E0])
         S = sol.sensitivity
-        a = self.params.a
-        grad = np.array(self.compiled.scalar.energy_grad(sol.y[:, -1].tolist(), self._par))
-        return r, np.vstack([S[0] / a, S[1] / a, S[2], grad @ S / E0])
+        J = np.empty((4, 4))
+        J[:2] = S[:2] / a
+        J[2] = S[2]
+        J[3] = np.dot(scalar.energy_grad(y0, self._par), S) / E0
+        return r, J
 
     def jacobian(self, z, r, E0: float) -> np.ndarray:
         """Forward-difference Jacobian of the residuals at ``z`` (four more integrations)."""
