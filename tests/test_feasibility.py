@@ -5,6 +5,8 @@ solver's diagnostic (issue 17)."""
 
 from __future__ import annotations
 
+import re
+
 import pytest
 
 from brachistochrone import Params, solve
@@ -133,7 +135,10 @@ def test_the_disk_stopping_to_turn_is_named(models):
     """A long way (7 m) for a quarter turn: below ~32 J the extremal would stop turning."""
     result = solve(10.0, Params(a=10.0), compiled=models["as_printed"])
     assert result.status == PHYSICALLY_INFEASIBLE
-    assert "the disk stops turning at E0 = 32.19" in result.message
+    # Where the continuation gives up depends on its path (the end is approached ever more
+    # slowly): within 0.1 J of the end.
+    stop = re.search(r"the disk stops turning at E0 = ([0-9.]+) J", result.message)
+    assert stop and 32.1 < float(stop.group(1)) < 32.3, result.message
     assert "the extremals need dq3/dt != 0" in result.message
 
 
@@ -153,7 +158,8 @@ def test_a_fold_of_the_family_is_named(models):
     )
     result = solve(2.131575802884788, params, compiled=models["as_printed"])
     assert result.status == PHYSICALLY_INFEASIBLE
-    assert "the family of extremals folds at E0 = 10.108" in result.message
+    fold = re.search(r"the family of extremals folds at E0 = ([0-9.]+) J", result.message)
+    assert fold and float(fold.group(1)) == pytest.approx(10.1084, abs=1e-3), result.message
 
 
 def test_a_degenerate_length_scale_is_named_with_the_solvers_diagnostic(models):
