@@ -95,6 +95,7 @@ def test_a_start_above_the_root_is_refused(located):
         locate_critical_energy(params, compiled, 150.0, 1.05)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("model", MODELS)
 def test_brent_on_min_F_N_finds_the_same_energy(located, model):
     """The definition solved independently: min_t F_N (the fine-grid search of every case)

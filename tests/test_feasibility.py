@@ -131,6 +131,7 @@ def test_mass_running_out_on_the_way_is_named(models):
     )
 
 
+@pytest.mark.slow
 def test_the_disk_stopping_to_turn_is_named(models):
     """A long way (7 m) for a quarter turn: below ~32 J the extremal would stop turning."""
     result = solve(10.0, Params(a=10.0), compiled=models["as_printed"])
@@ -169,6 +170,7 @@ def test_a_degenerate_length_scale_is_named_with_the_solvers_diagnostic(models):
     assert "(continuation stalled at E0 = " in result.message
 
 
+@pytest.mark.slow
 def test_a_numerical_failure_keeps_the_solvers_diagnostic(models):
     """Below ~1e-4 J the energy residual is at round-off: said, with the solver's words."""
     result = solve(1e-6, Params(), compiled=models["as_printed"])

@@ -57,6 +57,7 @@ def test_tracked_extrema_are_the_fine_grids_to_the_last_bit(critical, model):
         near = (reference[0][0], reference[1][0])
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("model", MODELS)
 def test_sweep_rows_are_the_solutions_with_their_extrema(critical, model):
     params, compiled, found = critical[model]
