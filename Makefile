@@ -54,9 +54,11 @@ venv-slurm: $(VENV)/.slurm
 replicate: venv
 	$(BIN)/snakemake -j2
 
-# The independent direct method of the audit (needs the `direct` extra, casadi).
+# The independent direct method of the audit (needs the `direct` extra, casadi); then the
+# default run, whose replication report holds the direct method's section once it is made.
 direct: venv-direct
 	$(BIN)/snakemake -j2 direct
+	$(BIN)/snakemake -j2
 
 lint: venv-dev
 	$(BIN)/ruff check src workflow tests $(wildcard benchmarks)
@@ -68,16 +70,19 @@ lint: venv-dev
 # one process leaves a core idle a third of the time. Each worker takes whole modules, the
 # modules sharing the small runs together (tests/conftest.py, pytest_xdist_make_scheduler).
 test: venv-dev $(VENV)/.slurm-extra lint
-	$(BIN)/pytest -n 2
+	$(BIN)/pytest -n 2 --dist loadfile
 
 # The unit and property tests: not the ones that run the Snakemake pipeline (marker
 # `workflow`) nor the few unit tests of several seconds (marker `slow`); within a minute.
 test-fast: venv-dev
 	$(BIN)/pytest -n 2 -m "not workflow and not slow"
 
-# The README's findings, generated from the default run's artifacts (snakemake -j2 first).
+# The README's generated sections: the findings from the default run's artifacts (snakemake -j2
+# first) and the performance tables from results/benchmarks.csv (benchmarks/run.py; where it is
+# absent the tables stay as they are, and the step says so).
 readme: venv
-	$(BIN)/python -m brachistochrone.reporting.readme --write results README.md
+	$(BIN)/python -m brachistochrone.reporting.readme --write \
+		--benchmarks results/benchmarks.csv results README.md
 
 # Check the stored results (manifests, records, boundary residuals) without rebuilding.
 verify: venv

@@ -21,18 +21,12 @@ include: "workflow/rules/manifest.smk"
 include: "workflow/rules/study.smk"
 include: "workflow/rules/crosschecks.smk"
 include: "workflow/rules/direct.smk"
+include: "workflow/rules/reports.smk"
 
 
 rule all:
     input:
-        TABLE1,
-        PAPER_FIGURES,
-        CLAIMS,
-        AUDIT,
-        REALIZATION,
-        REALIZATION_FIGURE,
-        f"{RESULTS}/table1_vs_paper.csv" if COMPARE else [],
-        MANIFEST,
+        final_output(),
 
 
 # The last lines of a run: warnings by model, where the reports are, Table 1's verdict.

@@ -89,6 +89,52 @@ def shared_temp(tmp_path_factory) -> Path:
     return root.parent if "PYTEST_XDIST_WORKER" in os.environ else root
 
 
+def made_once(folder: Path, build) -> Path:
+    """``folder``, made by ``build(folder)`` once for every pytest-xdist worker of the run.
+
+    The first worker that asks makes it under a file lock (pytest-xdist's way of sharing a
+    session fixture between workers); the others wait for the lock and find it done. A build
+    that failed leaves no mark, so the next one tries again from an empty folder.
+    """
+    import fcntl
+
+    done = folder.with_name(folder.name + ".done")
+    with folder.with_name(folder.name + ".lock").open("w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        if not done.exists():
+            shutil.rmtree(folder, ignore_errors=True)
+            build(folder)
+            done.touch()
+    return folder
+
+
+def runtime_python(dest: Path) -> Path:
+    """A Python with only what ``requirements/runtime.txt`` pins importable: what
+    ``make replicate`` installs, without the development tools of this venv.
+
+    A venv without pip (milliseconds), whose site-packages lists a folder of links to the
+    runtime distributions' files in this venv (read off their installed RECORDs): the pinned
+    versions themselves, and no package that only ``requirements/dev.txt`` adds.
+    """
+    import importlib.metadata
+    import venv
+
+    venv.create(dest, with_pip=False)
+    (site,) = dest.glob("lib/python*/site-packages")
+    view = dest / "runtime-view"
+    view.mkdir()
+    lines = (ROOT / "requirements" / "runtime.txt").read_text().splitlines()
+    names = [line.split("==")[0] for line in lines if "==" in line and not line.startswith("#")]
+    for name in names:
+        dist = importlib.metadata.distribution(name)
+        for top in {Path(f).parts[0] for f in dist.files or ()} - {"..", "__pycache__"}:
+            source = Path(dist.locate_file(top))
+            if source.exists() and not (view / top).exists():
+                (view / top).symlink_to(source)
+    (site / "runtime-view.pth").write_text(f"{view}\n")
+    return dest / "bin" / "python"
+
+
 def seed_derivations(cache: Path) -> Path:
     """``cache`` with the derivations this session already made (the generated code, never a
     compiled integrator), for a test of a machine without a compiler: such a machine derives

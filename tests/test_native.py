@@ -4,13 +4,22 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from conftest import BACKEND_AGREEMENT_TOL, JACOBIAN_FD_TOL, NATIVE_SCIPY_TOL
 from scipy.integrate import solve_ivp
+from shared_tolerances import BACKEND_AGREEMENT_TOL
 
 from brachistochrone import Params, solve
 from brachistochrone.numeric import native
+from brachistochrone.numeric.dense import DenseSolution
 from brachistochrone.solving.continuation import physical_guess
 from brachistochrone.solving.shooting import IntegrationFailure, ShootingMap
+
+#: Variational Jacobian against central differences with h = 1e-5 |z|: truncation ~h^2 |r'''|
+#: and integration noise ~1e-14 / h leave ~1e-8 relative; 1e-6 of the largest entry.
+JACOBIAN_FD_TOL = 1e-6
+
+#: Native (C) and scipy DOP853 take the same steps with the same tableau; their end states and
+#: dense outputs differ only by summation order: measured 2e-14, allowed 1e-12.
+NATIVE_SCIPY_TOL = 1e-12
 
 #: Unknowns near the extremal at E0 = 10 J (not exact: the map is probed, not solved).
 Z_NEAR = np.array([0.1422514, 1.0206967, 0.3081470, 0.8720995])
@@ -37,6 +46,17 @@ def test_dense_output_matches_solve_ivp(shooters):
     assert a.shape == b.shape == (9, t.size)
     assert np.max(np.abs(a - b)) <= NATIVE_SCIPY_TOL
     assert fast.integrate(Z_NEAR, dense=True).sol(0.5).shape == (9,)
+
+
+def test_compiled_dense_output_is_the_numpy_one(shooters):
+    """The interpolant evaluated by the library is numpy's evaluation of the same records, bit
+    for bit, at times in any order, outside the span too, and for one time."""
+    fast, _ = shooters
+    sol = fast.integrate(Z_NEAR, dense=True).sol
+    reference = DenseSolution(sol.records)  # no compiled evaluation: numpy
+    t = np.random.default_rng(7).uniform(-0.01, Z_NEAR[3] + 0.01, 999)
+    assert np.array_equal(sol(t), reference(t))
+    assert np.array_equal(sol(0.3), reference(0.3)) and sol(0.3).shape == (9,)
 
 
 def test_end_state_matches_an_independent_integrator(compiled, params, shooters):
@@ -149,8 +169,22 @@ def test_shipped_tableau_is_scipys():
     from scipy.integrate import DOP853
 
     text = native.INTEGRATOR.read_text()
-    for name in ("A", "B", "C", "E3", "E5", "A_EXTRA", "D"):
+    for name in ("A", "B", "C", "E3", "E5", "A_EXTRA", "C_EXTRA", "D"):
         match = re.search(rf"static const double {name}\[[^=]*= (\{{.*?\}});\n", text, re.S)
         assert match, name
         values = [float(v) for v in re.findall(r"-?[\d.]+(?:e[-+]?\d+)?", match.group(1))]
         assert values == np.asarray(getattr(DOP853, name), float).ravel().tolist(), name
+
+
+def test_each_unit_is_compiled_at_its_optimization_level(compiled, monkeypatch, tmp_path):
+    """The shooting at -O2, the others as OPTIMIZATION says (a build without the level once went
+    unnoticed: the results only move at round-off)."""
+    monkeypatch.setenv("BRACHISTOCHRONE_CACHE", str(tmp_path))
+    seen, run = [], native._run
+    monkeypatch.setattr(native, "_run", lambda commands: (seen.extend(commands), run(commands)))
+    native.build(compiled.scalar.C_MODEL)
+    units = {c[-1].rsplit("/", 1)[-1]: c for c in seen if "-c" in c}
+    assert sorted(units) == sorted(f"{system}.c" for system in native.SYSTEMS)
+    assert native.OPTIMIZATION["shooting"] == "-O2"
+    for system in native.SYSTEMS:
+        assert units[f"{system}.c"][1] == native.OPTIMIZATION[system]
