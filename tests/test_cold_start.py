@@ -8,7 +8,6 @@ import math
 
 import numpy as np
 import pytest
-from conftest import REINTEGRATION_TOL
 from scipy.integrate import solve_ivp
 
 from brachistochrone import Params, solve
@@ -21,6 +20,11 @@ from brachistochrone.symbolic.compile import compile_model
 
 #: The range of initial energies the issue asks for [J] (the schema allows (0, 1e6]).
 LOWEST, HIGHEST = 1e-3, 1e6
+
+#: An independent re-integration (LSODA, another method) of a converged extremal must hit the
+#: initial conditions to this, relative to the sizes met along the motion: both integrators
+#: are run at 1e-12, their difference is ~1e-10.
+REINTEGRATION_TOL = 1e-8
 
 #: The residuals of a native solution recomputed by the scipy backend (solve_ivp's DOP853 on
 #: the Python right-hand side): the two take the same steps and agree to ~1e-13 in the end

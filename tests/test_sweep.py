@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 from brachistochrone import Params
+from brachistochrone.core.catalog import SWEEP
 from brachistochrone.core.params import MODELS
 from brachistochrone.postprocess.extrema import (
     max_friction,
@@ -17,7 +18,7 @@ from brachistochrone.postprocess.extrema import (
 from brachistochrone.solving.continuation import cold_start, continue_to
 from brachistochrone.solving.critical import locate_critical_energy
 from brachistochrone.solving.shooting import ShootingMap
-from brachistochrone.solving.sweep import COLUMNS, energy_grid, sweep_energies
+from brachistochrone.solving.sweep import energy_grid, sweep_energies
 from brachistochrone.symbolic.compile import compile_model
 
 #: Energies of the sweep's test, fractions of the critical energy: the top, where the features
@@ -63,7 +64,7 @@ def test_sweep_rows_are_the_solutions_with_their_extrema(critical, model):
     params, compiled, found = critical[model]
     energies = energy_grid(0.9 * found.E0c, found.E0c, 6)
     rows = sweep_energies(energies, params, compiled)
-    assert [r["E0"] for r in rows] == list(energies) and set(rows[0]) == set(COLUMNS)
+    assert [r["E0"] for r in rows] == list(energies) and set(rows[0]) == set(SWEEP.columns)
     shooter = ShootingMap(params, compiled)
     for row in rows:
         result = shooter.trajectory(
