@@ -1,3 +1,4 @@
-"""The solver layer: shooting map, damped Newton, continuation in E0, the critical energy and
-the energy sweep. Numpy and the numeric layer only (no sympy; scipy only where a method needs
-it: the reference backend, and the one-dimensional searches of the critical energy)."""
+"""The solver layer: shooting map, damped Newton, the cold start by continuation in E0, the
+diagnosis of where a family of extremals ends, the critical energy and the energy sweep. Numpy
+and the numeric layer only (no sympy; scipy only where a method needs it: the reference
+backend and the limit of impulsive controls)."""
