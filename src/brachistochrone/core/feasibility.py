@@ -30,8 +30,9 @@ and ``W0 = M + 2 m0``.
    ``D`` of the centre's displacement and the turn ``dq3`` of eq. 13; the integral of a
    vector's norm bounds the norm of its integral), and ``int_0^tf w dt <= w0 t_f + A t_f^2/2``.
    So ``t_f >= T = 2L / (w0 + sqrt(w0^2 + 2 A L))`` (:func:`fastest_arrival`), a lower bound
-   of every admissible arrival time (the extremal's is 1-3 times longer). If ``T > m0/k`` the
-   mass runs out before any motion can arrive: ``E0`` is below :func:`lowest_energy`.
+   of every admissible arrival time (at the paper's parameters the extremal's is 1.0-1.9 times
+   longer, from 1e-3 J to 1e6 J). If ``T > m0/k`` the mass runs out before any motion can
+   arrive: ``E0`` is below :func:`lowest_energy`.
 2. The energy must lift the disk to the final height
    Integrating the identity above, ``w_f^2/2 = w0^2/2 + int (k v_r/W) b.P dt - g q2_final``
    (``int p2 dt = q2_final``), and ``w_f^2 >= 0``; the thrust term is at most
