@@ -8,10 +8,12 @@ or up, with the shooting tangent as predictor in log E0 (:func:`cold_start` does
 
 Why this is robust down to the smallest energies: as E0 falls the extremal tends to the one
 that starts from rest (t_f stays finite, ~0.97 s at the paper's parameters), so in log E0 the
-family flattens and the tangent predictor only gets better; the continuation needs ~10 steps
-from the anchor to 1e-3 J. Below ~1e-4 J (paper's parameters) the energy residual
-``(E(0) - E0)/E0`` reaches the integration's round-off (an absolute ~1e-14 J on E(0)) and the
-continuation stalls with Newton's diagnostic, a numerical limit, not a physical one.
+family flattens and the tangent predictor keeps Newton in its basin with steps of a factor
+1.5 (15 steps, ~200 shots, from the anchor at 65 J to 1e-3 J). Below ~1e-4 J (paper's
+parameters) the energy residual ``(E(0) - E0)/E0`` reaches the round-off of E(0) and the
+continuation stalls: a numerical limit, which :mod:`.diagnosis` names. Where the family of
+extremals itself ends before the wanted energy (the mass runs out, the rotation stops, a
+fold) the continuation stalls too, and :mod:`.diagnosis` says which.
 """
 
 from __future__ import annotations
