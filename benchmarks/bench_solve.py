@@ -1,7 +1,7 @@
 """Section ``solve``: the shooting solve of every default case, in one process.
 
 * the critical-energy search (``solving.critical.locate_critical_energy`` with the defaults'
-  search settings: Brent on min F_N, warm-started solves);
+  search settings: Newton on min_t F_N |v_b| with its exact derivative);
 * :func:`brachistochrone.solve` from a cold start (Newton and the 2001-point dense trajectory,
   as the ``solve`` rule does it) with the native backend, and with the scipy reference backend
   (its t_f difference and its time ratio to the native one);
@@ -45,7 +45,7 @@ def run(context) -> list[dict]:
     rows = [
         row(
             SECTION,
-            "critical energy search (Brent on min F_N, warm-started solves)",
+            "critical energy search (Newton with the exact derivative, from a cold start)",
             CRITICAL,
             few,
             stats,

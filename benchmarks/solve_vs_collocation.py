@@ -1,14 +1,10 @@
 r"""``solve()`` against a direct-collocation baseline, side by side in one run (issue 18, item 6).
 
-Run from the repository root (about a minute)::
+The section ``direct`` of ``benchmarks/run.py`` (its rows into ``results/benchmarks.csv``); alone,
+from the repository root (about a minute), it prints a table of medians and ratios::
 
-    .venv/bin/python benchmarks/solve_vs_collocation.py
-    .venv/bin/python benchmarks/solve_vs_collocation.py --models as_printed,consistent --csv out.csv
-
-It prints a table of medians and ratios; ``--csv PATH`` writes the rows with the columns of
-``results/benchmarks.csv`` (those of ``benchmarks/run.py``: section, item, case, runs,
-median_s, min_s, max_s, tf, tf_minus_shooting, ratio_to_shooting, detail; section
-``collocation``).
+    .venv/bin/python benchmarks/run.py --sections direct
+    .venv/bin/python benchmarks/solve_vs_collocation.py --models as_printed,consistent
 
 The shooting
     :func:`brachistochrone.solve` from a cold start (the generated code derived beforehand, as
@@ -46,13 +42,12 @@ speed; see the audit's direct method), so the row compares cost, not answers.
 from __future__ import annotations
 
 import argparse
-import csv
 import math
 import statistics
 import sys
 import time
-from pathlib import Path
 
+import common
 import numpy as np
 
 from brachistochrone import Params, solve
@@ -60,21 +55,7 @@ from brachistochrone.core.feasibility import fastest_arrival
 from brachistochrone.symbolic.compile import compile_model
 
 #: Section of these rows in results/benchmarks.csv.
-SECTION = "collocation"
-#: Columns of results/benchmarks.csv (benchmarks/run.py).
-COLUMNS = (
-    "section",
-    "item",
-    "case",
-    "runs",
-    "median_s",
-    "min_s",
-    "max_s",
-    "tf",
-    "tf_minus_shooting",
-    "ratio_to_shooting",
-    "detail",
-)
+SECTION = "direct"
 #: The issue's energies [J] and intervals of the baseline.
 ENERGIES = (90.0, 120.0, 150.0)
 INTERVALS = 200
@@ -136,19 +117,12 @@ def hermite_simpson(E0: float, params: Params, intervals: int = INTERVALS):
 
 
 def row(item, case, times, tf=None, tf_shooting=None, ratio=None, detail="") -> dict:
-    """One row of results/benchmarks.csv (formatted as benchmarks/run.py formats them)."""
-    out = {"section": SECTION, "item": item, "case": case, "runs": len(times)}
-    for key, value in zip(
-        ("median_s", "min_s", "max_s"),
-        (statistics.median(times), min(times), max(times)),
-        strict=True,
-    ):
-        out[key] = f"{value:.6g}"
-    out["tf"] = "" if tf is None else f"{tf:.12g}"
-    out["tf_minus_shooting"] = "" if tf_shooting is None else f"{tf - tf_shooting:.12g}"
-    out["ratio_to_shooting"] = "" if ratio is None else f"{ratio:.12g}"
-    out["detail"] = detail
-    return out
+    """One row of results/benchmarks.csv (:func:`common.row`)."""
+    diff = None if tf_shooting is None else tf - tf_shooting
+    return common.row(
+        SECTION, item, case, len(times), common.spread(times),
+        tf=tf, tf_minus_shooting=diff, ratio_to_shooting=ratio, detail=detail,
+    )  # fmt: skip
 
 
 def measure(model: str, E0: float, rounds: int, shots: int, intervals: int) -> list[dict]:
@@ -223,6 +197,15 @@ def table(rows: list[dict]) -> str:
     return "\n".join(lines)
 
 
+def run(context) -> list[dict]:
+    """The section's rows: both models at :data:`ENERGIES`, ``context.direct_runs`` rounds."""
+    rows = []
+    for model in ("as_printed", "consistent"):
+        for E0 in ENERGIES:
+            rows += measure(model, E0, context.direct_runs, SHOTS_PER_ROUND, INTERVALS)
+    return rows
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--models", default="as_printed", help="comma-separated models")
@@ -232,19 +215,13 @@ def main(argv=None) -> int:
     parser.add_argument("--rounds", type=int, default=ROUNDS)
     parser.add_argument("--shots", type=int, default=SHOTS_PER_ROUND)
     parser.add_argument("--intervals", type=int, default=INTERVALS)
-    parser.add_argument("--csv", type=Path, help="write the rows to this CSV file")
     args = parser.parse_args(argv)
     rows = []
     for model in args.models.split(","):
         for E0 in (float(e) for e in args.energies.split(",")):
             rows += measure(model, E0, args.rounds, args.shots, args.intervals)
-            print(f"[collocation] {model} {E0:g} J done", file=sys.stderr, flush=True)
+            print(f"[{SECTION}] {model} {E0:g} J done", file=sys.stderr, flush=True)
     print(table(rows))
-    if args.csv:
-        with args.csv.open("w", newline="") as f:
-            writer = csv.DictWriter(f, fieldnames=COLUMNS, lineterminator="\n")
-            writer.writeheader()
-            writer.writerows(rows)
     return 0 if all(math.isfinite(float(r["median_s"])) for r in rows) else 1
 
 

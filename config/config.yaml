@@ -51,13 +51,16 @@ solver:
   # cached, else scipy with a warning)
   backend: auto
 
-# Search for the critical energy, where min_t F_N first reaches zero: bracketing upward from
-# search_start by the factor growth, then Brent's method.
+# Search for the critical energy, where min_t F_N first reaches zero: Newton's method in E0 from
+# search_start, with the exact derivative of min_t F_N |v_b| (the shooting tangent and the envelope
+# theorem); where that still rises with E0 the search steps up by the factor growth instead.
 critical:
-  # Energy [J] where the upward bracketing starts; min_t F_N must be positive there (checked when
-  # the search runs)
+  # Energy [J] where the search starts; min_t F_N must be positive there (checked when the search
+  # runs)
   search_start: 100.0
-  growth: 1.05          # Bracketing factor [-]
+  # Factor of the upward step while min_t F_N |v_b| still rises with E0 [-] (Newton's step would go
+  # the wrong way there; from the paper's search_start it never does)
+  growth: 1.05
 
 # Sampling of each solved case for the tables behind Figures 2-6 and the Kelley check (eq. 39): a
 # uniform grid bisected until the monitored quantities change slowly (near the critical energy the

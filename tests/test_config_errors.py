@@ -80,6 +80,12 @@ BAD_OVERRIDES = [
         "'paper'",
     ),
     (
+        "params: {m0: 0.1, k: 5.0}\n",
+        "energies[0] = 10 is not allowed; allowed: a number >= 1.86e+04 with params.m0 = 0.1 "
+        "and params.k = 5 (no motion: the points' mass m0 - k t runs out at t = m0/k = 0.02 s, "
+        "before the fastest possible arrival (>= 0.356 s at E0 = 10 J))",
+    ),
+    (
         "solver: {backend: C}\n",
         'solver.backend = "C" is not allowed; allowed: one of "auto", "native", "scipy" '
         "(Integrator of the shooting: native (DOP853 in C, needs a C compiler)",
@@ -87,7 +93,8 @@ BAD_OVERRIDES = [
 ]
 
 #: Tried through snakemake too: one of each kind of problem (an unknown key, text for a
-#: number, YAML's reading of 1e-12, a repeated value, a semantic check, a non-finite number;
+#: number, YAML's reading of 1e-12, a repeated value, a semantic check, a non-finite number,
+#: a physical bound the configuration alone breaks;
 #: a bound and an unknown word are in test_workflow_reports_every_problem_at_once). Every case
 #: goes through settings.check, which the workflow calls; a run of snakemake costs 3-4 s of
 #: CPU, which the CI budget of make test counts.
@@ -98,6 +105,7 @@ THROUGH_WORKFLOW_KEYS = (
     "energies: [10, 10.0]\n",
     "boundary: {q3_final_over_pi: 0}\n",
     "params: {m0: .inf}\n",
+    "params: {m0: 0.1, k: 5.0}\n",
 )
 THROUGH_WORKFLOW = [case for case in BAD_OVERRIDES if case[0] in THROUGH_WORKFLOW_KEYS]
 
@@ -202,9 +210,10 @@ def rejections(repo, tmp_path_factory) -> dict:
 
 
 def test_bad_overrides_go_through_the_workflow_in_few_runs():
-    """Two runs of snakemake, not one per override: the schema's problems in one file, the
-    later checks' in another (:func:`batches`)."""
-    assert len(batches(THROUGH_WORKFLOW)) == 2
+    """Three runs of snakemake, not one per override: the schema's problems in one file, the
+    semantic checks' in another, the physical bounds (checked only on a config that passes
+    both) in a third (:func:`batches`)."""
+    assert len(batches(THROUGH_WORKFLOW)) == 3
     assert sum(len(b) for b in batches(THROUGH_WORKFLOW)) == len(THROUGH_WORKFLOW)
 
 

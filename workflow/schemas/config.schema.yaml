@@ -80,13 +80,15 @@ properties:
   critical:
     type: object
     description: >-
-      Search for the critical energy, where min_t F_N first reaches zero: bracketing upward
-      from search_start by the factor growth, then Brent's method.
+      Search for the critical energy, where min_t F_N first reaches zero: Newton's method in
+      E0 from search_start, with the exact derivative of min_t F_N |v_b| (the shooting
+      tangent and the envelope theorem); where that still rises with E0 the search steps up
+      by the factor growth instead.
     additionalProperties: false
     required: [search_start, growth]
     properties:
-      search_start: {type: number, exclusiveMinimum: 0, maximum: 1.0e+4, description: "Energy [J] where the upward bracketing starts; min_t F_N must be positive there (checked when the search runs). At most 1e4 J, where the search gives up."}
-      growth: {type: number, exclusiveMinimum: 1, maximum: 2, description: "Bracketing factor [-]."}
+      search_start: {type: number, exclusiveMinimum: 0, maximum: 1.0e+4, description: "Energy [J] where the search starts; min_t F_N must be positive there (checked when the search runs). At most 1e4 J, where the search gives up."}
+      growth: {type: number, exclusiveMinimum: 1, maximum: 2, description: "Factor of the upward step while min_t F_N |v_b| still rises with E0 [-] (Newton's step would go the wrong way there; from the paper's search_start it never does)."}
   analysis:
     type: object
     description: >-

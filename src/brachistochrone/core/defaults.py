@@ -44,10 +44,10 @@ DEFAULTS = {
         "trajectory_points": 2001,  # samples of each stored trajectory, uniform in t
         "backend": "auto",  # native where a C compiler works, else scipy
     },
-    # Critical energy (min_t F_N = 0, the end of Table 1): bracketing upward, then Brent.
+    # Critical energy (min_t F_N = 0, the end of Table 1): safeguarded Newton upward.
     "critical": {
         "search_start": 100.0,  # [J], eq. (12); min_t F_N > 0 there (Table 1)
-        "growth": 1.05,  # bracketing factor [-]
+        "growth": 1.05,  # upward step where Newton points the wrong way [-]
     },
     # Sampling of the tables behind Figures 2-6 and the Kelley check, eq. (39).
     "analysis": {

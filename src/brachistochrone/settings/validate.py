@@ -27,7 +27,17 @@ import re
 from collections.abc import Mapping
 
 from ..core.cases import CRITICAL, case_key
-from ..core.params import Q3_NONZERO, RULES, allowed_number, not_allowed, one_of, show
+from ..core.feasibility import feasibility_problems
+from ..core.params import (
+    Q3_NONZERO,
+    RULES,
+    ParameterError,
+    allowed_number,
+    from_sections,
+    not_allowed,
+    one_of,
+    show,
+)
 
 
 class ConfigError(ValueError):
@@ -255,7 +265,30 @@ def semantic_problems(config: dict, schema: dict | None = None) -> list[str]:
     if q3 == 0:
         rule = RULES["q3_final_over_pi"]
         problems.append(not_allowed(rule.key, q3, "a number other than 0", Q3_NONZERO))
+    if not problems:
+        problems += physical_problems(config)
     return problems
+
+
+def physical_problems(config: dict) -> list[str]:
+    """The necessary physical conditions (:mod:`brachistochrone.core.feasibility`) that the
+    configured parameters break at an energy the default run solves: each configured energy,
+    Figure 6's, the sweep's lowest and the critical energy's search start. The same lines as
+    the solver's refusal (``brachistochrone.solve``, the CLI), before any job runs. (The
+    parameter study's energies are checked by its own jobs: its k replaces params.k.)"""
+    sections = ("model", "params", "boundary")
+    if not all(s in config for s in sections):
+        return []
+    try:
+        params = from_sections(*(config[s] for s in sections))
+    except ParameterError:
+        return []  # the values themselves are refused above, one by one
+    energies = [(f"energies[{i}]", e) for i, e in enumerate(config.get("energies", []))]
+    figures = config.get("figures", {}).get("centrode_energies", [])
+    energies += [(f"figures.centrode_energies[{i}]", e) for i, e in enumerate(figures)]
+    energies += [("sweep.low", config.get("sweep", {}).get("low"))]
+    energies += [("critical.search_start", config.get("critical", {}).get("search_start"))]
+    return feasibility_problems(params, [(k, e) for k, e in energies if e is not None])
 
 
 def _finite_or_word(energy) -> bool:
