@@ -1,9 +1,21 @@
 """The one plotting style of the paper's figures, and deterministic saving.
 
-Every figure is drawn inside :func:`style` (a local ``plt.rc_context``, backend Agg, fixed
-sizes fit for a paper column) and written by :func:`save` as PDF and PNG whose bytes depend on
-the data only: no creation date or software stamp in the metadata, fixed DPI.
+Every figure is drawn inside :func:`style` (a local ``matplotlib.rc_context``) on a figure of
+fixed size fit for a paper column made by :func:`new_figure` (the Agg canvas, no pyplot, no
+``show()``), and written by :func:`save` as PNG and PDF whose bytes depend on the data only: no
+creation date or software stamp in the metadata, fixed DPI.
 Each energy case keeps its colour in every figure (:func:`case_styles`, by config order).
+
+Saving is the costly part of a figure job, and :func:`save` takes matplotlib's fast path:
+
+* the constrained layout is computed once, with the renderer of the PNG (the figure lives at
+  the PNG's resolution, so its text metrics are cached for the drawing), and then frozen:
+  ``savefig`` would otherwise lay the figure out again for each file, and before each draw of
+  a PDF with a throwaway renderer whose text metrics and mathtext are computed anew;
+* the PNG is the Agg canvas's own buffer, written as RGB (the figure is opaque: its alpha
+  channel carries nothing) at a moderate zlib level;
+* the PDF embeds each TrueType font once, as one Type 42 subset (see :data:`RC`), and no text
+  asks for a ligature, which would be a glyph of a subset of its own.
 """
 
 from __future__ import annotations
@@ -11,11 +23,11 @@ from __future__ import annotations
 import contextlib
 
 import matplotlib
-
-matplotlib.use("Agg")
-
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+import numpy as np
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
+from matplotlib.text import Text
+from PIL import Image
 
 #: Width of one column of a two-column paper [in].
 COLUMN_WIDTH = 3.4
@@ -39,29 +51,41 @@ RC = {
     "grid.alpha": 0.5,
     "legend.frameon": False,
     "legend.handlelength": 2.2,
-    "figure.dpi": 100,
     "savefig.dpi": PNG_DPI,
+    # TrueType fonts embedded as such (Type 42), subset to the glyphs used. The PDF backend
+    # groups the glyphs into subsets of the size of ps.fonttype's kind (256 for Type 3): at 42,
+    # one subset of each font holds them all, and each subset costs a pass of fontTools over
+    # the whole font file (~0.06 s).
     "pdf.fonttype": 42,
+    "ps.fonttype": 42,
     "svg.hashsalt": "brachistochrone",
 }
 
 #: Metadata that would otherwise stamp the time or the software version into the files.
 PDF_METADATA = {"CreationDate": None, "ModDate": None, "Producer": None, "Creator": None}
-PNG_METADATA = {"Software": None}
+
+#: zlib level of the PNG: 3 takes half the time of the default 6 for files ~7 % larger (still
+#: smaller than the RGBA files matplotlib writes at 6).
+PNG_COMPRESSION = 3
+
+#: Font features of every text (libraqm's syntax): no ligatures, so that no "fi" needs a glyph
+#: that stands for two characters, which the PDF backend puts into a font subset of its own.
+NO_LIGATURES = ("-liga",)
 
 
 @contextlib.contextmanager
 def style():
     """Context in which figures are drawn with the shared style."""
-    with plt.rc_context(RC):
+    with matplotlib.rc_context(RC):
         yield
 
 
 def new_figure(height: float, nrows: int = 1, ncols: int = 1, width: float = COLUMN_WIDTH, **kw):
-    """``(fig, axes)`` of fixed size ``width x height`` [in], constrained layout."""
-    return plt.subplots(
-        nrows, ncols, figsize=(width, height), layout="constrained", squeeze=False, **kw
-    )
+    """``(fig, axes)`` of fixed size ``width x height`` [in], constrained layout, on an Agg
+    canvas at the PNG's resolution (:func:`save` lays it out with that canvas's renderer)."""
+    fig = Figure(figsize=(width, height), dpi=PNG_DPI, layout="constrained")
+    FigureCanvasAgg(fig)
+    return fig, fig.subplots(nrows, ncols, squeeze=False, **kw)
 
 
 #: Colours of the cases in config order: the colour-blind-safe qualitative palette of Okabe and
@@ -109,7 +133,26 @@ def energy_label(summary: dict) -> str:
 
 
 def save(fig, pdf, png) -> None:
-    """Write ``fig`` as PDF and PNG with reproducible bytes, then close it."""
+    """Write ``fig`` as PNG and PDF with reproducible bytes, laid out once for both.
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+        A figure of :func:`new_figure`, drawn inside :func:`style`.
+    pdf, png : path-like
+        Output files.
+    """
+    for text in fig.findobj(Text):
+        text.set_fontfeatures(NO_LIGATURES)
+    engine = fig.get_layout_engine()
+    if engine is not None:
+        engine.execute(fig)
+        fig.set_layout_engine(None)
+    canvas = fig.canvas
+    canvas.draw()
+    width, height = canvas.get_width_height()
+    rgba = Image.frombuffer("RGBA", (width, height), canvas.buffer_rgba(), "raw", "RGBA", 0, 1)
+    rgba.convert("RGB").save(
+        png, format="png", dpi=(PNG_DPI, PNG_DPI), compress_level=PNG_COMPRESSION
+    )
     fig.savefig(pdf, format="pdf", metadata=PDF_METADATA)
-    fig.savefig(png, format="png", dpi=PNG_DPI, metadata=PNG_METADATA)
-    plt.close(fig)
