@@ -15,20 +15,20 @@ import numpy as np
 from matplotlib.lines import Line2D
 
 from . import plotting
-
-#: Line styles of the two members of a pair of curves (u1/u2; printed/consistent model).
-SOLID, DASHED, DOTTED = "-", (0, (4, 2)), (0, (1, 1.2))
-
-#: Grey of the legend entries that explain a style rather than a case.
-KEY_GREY = "0.3"
-
-#: Grey of the zero lines: lighter than the black of the critical case, which touches them.
-ZERO_GREY = "0.6"
-#: ... drawn under the curves (above the grid), so that a curve on zero stays visible.
-ZERO_Z = 1.6
-
-#: Size of the dots and crosses that mark points of a curve [pt].
-MARK = 2.5
+from .plotting import (
+    DASHED,
+    DOTTED,
+    KEY_GREY,
+    MARK,
+    MODEL_NAMES,
+    MODEL_TITLES,
+    SOLID,
+    ZERO_GREY,
+    ZERO_Z,
+    grouped_legend_below,
+    legend_below,
+    style_key,
+)
 
 #: Margin of the zoom of Figure 3 around its sharp feature [s].
 ZOOM_MARGIN = 0.005
@@ -42,32 +42,9 @@ FRAME_MARGIN = 0.03
 FIG6_SIDE, FIG6_TITLE, FIG6_BOTTOM = 0.52, 0.2, 0.72
 
 
-def _key(text: str, linestyle="-", marker: str = "", **kw) -> Line2D:
-    """A legend entry explaining a style: a grey line and/or marker labelled ``text``."""
-    style = {"color": KEY_GREY, "linestyle": linestyle, "marker": marker, "markersize": MARK}
-    return Line2D([], [], label=text, **(style | kw))
-
-
 def _case_keys(records, styles, label=plotting.energy_label) -> list:
     """Legend entries of the cases: a line of each case's colour labelled by its energy."""
     return [Line2D([], [], label=label(r), **s) for r, s in zip(records, styles, strict=True)]
-
-
-def _legend_below(fig, handles, ncols: int = 3) -> None:
-    """One legend under the panels, outside them."""
-    fig.legend(handles=handles, loc="outside lower center", ncols=ncols)
-
-
-def _grouped_legend_below(fig, groups) -> None:
-    """One legend under the panels in which each group ``(handles, columns)`` fills whole
-    columns of its own (the styles apart from the cases), padded with blank entries."""
-    rows = max(math.ceil(len(handles) / columns) for handles, columns in groups)
-    padded = []
-    for handles, columns in groups:
-        blanks = rows * columns - len(handles)
-        padded += list(handles) + [Line2D([], [], linestyle="none", label=" ")] * blanks
-    ncols = sum(columns for _handles, columns in groups)
-    fig.legend(handles=padded, loc="outside lower center", ncols=ncols)
 
 
 def fig2_controls(summaries, reactions, pdf, png) -> None:
@@ -81,8 +58,8 @@ def fig2_controls(summaries, reactions, pdf, png) -> None:
             ax.plot(d["t"], d["u2"], linestyle=DASHED, **s)
         ax.set_xlabel("$t$ [s]")
         ax.set_ylabel("control force [N]")
-        keys = [_key("$u_1$", SOLID), _key("$u_2$", DASHED)]
-        _legend_below(fig, _case_keys(summaries, styles) + keys)
+        keys = [style_key("$u_1$", SOLID), style_key("$u_2$", DASHED)]
+        legend_below(fig, _case_keys(summaries, styles) + keys)
         plotting.save(fig, pdf, png)
 
 
@@ -123,8 +100,8 @@ def fig3_reactions(summaries, reactions, pdf, png) -> None:
         zoom.set_title(f"zoom near the minimum of $F_N$ at {plotting.energy_label(low)}")
         for ax in (middle, zoom):
             ax.axhline(0.0, color=ZERO_GREY, linewidth=0.6, zorder=ZERO_Z)
-        keys = [_key("minimum of $F_N$", "none", "o")]
-        _legend_below(fig, _case_keys(summaries, styles) + keys)
+        keys = [style_key("minimum of $F_N$", "none", "o")]
+        legend_below(fig, _case_keys(summaries, styles) + keys)
         plotting.save(fig, pdf, png)
 
 
@@ -151,7 +128,7 @@ def fig4_friction(summaries, reactions, pdf, png) -> None:
         ax.set_ylim(bottom=floor)
         ax.set_xlabel("$t$ [s]")
         ax.set_ylabel(r"$|F_T|\,/\,F_N$ [-]")
-        _legend_below(fig, _case_keys(summaries, styles))
+        legend_below(fig, _case_keys(summaries, styles))
         plotting.save(fig, pdf, png)
 
 
@@ -172,7 +149,7 @@ def fig5_kelley(summaries, kelley, pdf, png) -> None:
             ax.set_yscale("log")
             ax.set_ylabel(f"{label} {unit}")
         axes[-1, 0].set_xlabel("$t$ [s]")
-        _legend_below(fig, _case_keys(summaries, styles))
+        legend_below(fig, _case_keys(summaries, styles))
         plotting.save(fig, pdf, png)
 
 
@@ -240,13 +217,13 @@ def fig6_centrodes(summaries, centrodes, R: float, pdf, png) -> None:
         handles = [Line2D([], [], color=color, label=name) for name, color in points]
         handles += [Line2D([], [], label=label, **kw) for _name, kw, label in curves]
         handles += [
-            _key("start", "none", "o"),
+            style_key("start", "none", "o"),
             Line2D(
                 [], [], color="0.75", linestyle="none", marker="o", markersize=7,
                 markerfacecolor="none", markeredgewidth=0.6, label="disk at $t = 0$, $t_f$",
             ),
         ]  # fmt: skip
-        _legend_below(fig, handles, ncols=4)
+        legend_below(fig, handles, ncols=4)
         plotting.save(fig, pdf, png)
 
 
@@ -278,18 +255,14 @@ def sweep_energy(data: dict, cases: list, pdf, png) -> None:
         ax_mu.semilogy(data["E0"][finite], data["max_friction"][finite], color="k")
         ax_mu.set_ylabel(r"$\max_t |F_T|/F_N$")
         ax_mu.set_xlabel("$E_0$ [J]")
-        lines = [_key(label, ls, color="k") for _name, label, ls in finals]
+        lines = [style_key(label, ls, color="k") for _name, label, ls in finals]
         dots = [
             Line2D([], [], marker="o", linestyle="none", markersize=3, label=label, **s)
             for label, s in zip((plotting.energy_label(c) for c in cases), styles, strict=True)
         ]
-        _grouped_legend_below(fig, ((lines, 1), (dots, 2)))
+        grouped_legend_below(fig, ((lines, 1), (dots, 2)))
         plotting.save(fig, pdf, png)
 
-
-#: Short names of the two models in the legend, and the titles of their panels.
-MODEL_NAMES = {"as_printed": "printed", "consistent": "consistent"}
-MODEL_TITLES = {"as_printed": "printed eq. (18)", "consistent": "consistent (inertia $W R^2$)"}
 
 #: Eq. (44)'s F_N under the rolled one: a wide pale band of the case's colour, so that the
 #: pair of one case is told apart where it crosses (a dashed partner is lost there).
@@ -364,14 +337,14 @@ def realization(summaries: dict, tables: dict, pdf, png) -> None:
             for case, by_model, st in zip(cases, by_case, styles, strict=True)
         ]
         keys = [
-            _key(f"top: {MODEL_NAMES.get(m, m)}", ls)
+            style_key(f"top: {MODEL_NAMES.get(m, m)}", ls)
             for m, ls in zip(models, (SOLID, DASHED), strict=False)
         ]
         keys += [
-            _key("arrival", "none", "o"),
-            _key(r"first $F_N = 0$", **cross, color=KEY_GREY),
-            _key("below: rolled $F_N$"),
-            _key("below: eq. (44) on the extremal", **BAND),
+            style_key("arrival", "none", "o"),
+            style_key(r"first $F_N = 0$", **cross, color=KEY_GREY),
+            style_key("below: rolled $F_N$"),
+            style_key("below: eq. (44) on the extremal", **BAND),
         ]
-        _grouped_legend_below(fig, ((case_keys, 1), (keys, 1)))
+        grouped_legend_below(fig, ((case_keys, 1), (keys, 1)))
         plotting.save(fig, pdf, png)

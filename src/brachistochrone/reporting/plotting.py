@@ -21,11 +21,13 @@ Saving is the costly part of a figure job, and :func:`save` takes matplotlib's f
 from __future__ import annotations
 
 import contextlib
+import math
 
 import matplotlib
 import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
+from matplotlib.lines import Line2D
 from matplotlib.text import Text
 from PIL import Image
 
@@ -71,6 +73,27 @@ PNG_COMPRESSION = 3
 #: Font features of every text (libraqm's syntax): no ligatures, so that no "fi" needs a glyph
 #: that stands for two characters, which the PDF backend puts into a font subset of its own.
 NO_LIGATURES = ("-liga",)
+
+
+#: Line styles of the two members of a pair of curves (u1/u2; printed/consistent model).
+SOLID, DASHED, DOTTED = "-", (0, (4, 2)), (0, (1, 1.2))
+
+#: Grey of the legend entries that explain a style rather than a case.
+KEY_GREY = "0.3"
+
+#: Grey of the zero lines: lighter than the black of the critical case, which touches them.
+ZERO_GREY = "0.6"
+#: ... drawn under the curves (above the grid), so that a curve on zero stays visible.
+ZERO_Z = 1.6
+
+#: Size of the dots and crosses that mark points of a curve [pt].
+MARK = 2.5
+
+#: Short names of the two models in the legend, and the titles of their panels.
+MODEL_NAMES = {"as_printed": "printed", "consistent": "consistent"}
+MODEL_TITLES = {"as_printed": "printed eq. (18)", "consistent": "consistent (inertia $W R^2$)"}
+#: The order of the models in every figure: the paper's first.
+MODEL_ORDER = ("as_printed", "consistent")
 
 
 @contextlib.contextmanager
@@ -130,6 +153,29 @@ def energy_label(summary: dict) -> str:
     """Legend label of a case: ``E0 = 90 J``; the computed critical one is marked."""
     label = f"$E_0$ = {summary['E0']:.6g} J"
     return label + " (critical)" if summary["case"] == "critical" else label
+
+
+def style_key(text: str, linestyle="-", marker: str = "", **kw) -> Line2D:
+    """A legend entry explaining a style: a grey line and/or marker labelled ``text``."""
+    style = {"color": KEY_GREY, "linestyle": linestyle, "marker": marker, "markersize": MARK}
+    return Line2D([], [], label=text, **(style | kw))
+
+
+def legend_below(fig, handles, ncols: int = 3) -> None:
+    """One legend under the panels, outside them."""
+    fig.legend(handles=handles, loc="outside lower center", ncols=ncols)
+
+
+def grouped_legend_below(fig, groups) -> None:
+    """One legend under the panels in which each group ``(handles, columns)`` fills whole
+    columns of its own (the styles apart from the cases), padded with blank entries."""
+    rows = max(math.ceil(len(handles) / columns) for handles, columns in groups)
+    padded = []
+    for handles, columns in groups:
+        blanks = rows * columns - len(handles)
+        padded += list(handles) + [Line2D([], [], linestyle="none", label=" ")] * blanks
+    ncols = sum(columns for _handles, columns in groups)
+    fig.legend(handles=padded, loc="outside lower center", ncols=ncols)
 
 
 def save(fig, pdf, png) -> None:
