@@ -1,10 +1,12 @@
-"""The paper's Figures 2-6, the sweep figure and the realization figure, drawn from stored tables.
+"""The paper's Figures 2-6, the sweep figure, the realization figure and the comparison of the
+printed model with the consistent one, drawn from stored tables.
 
 Each function takes the summaries (``summary.json``) and tables (column name -> array) that
 the rules wrote, as read by the pipeline, and draws exactly their columns, so every plotted
 number can be read back from ``results/``. Each case keeps one colour in every figure
 (:func:`.plotting.case_styles`); every line style and marker is explained in a legend outside
-the panels.
+the panels. One function per figure, each read top to bottom with the figure beside it; they
+share this module's constants, which is why it is longer than the house's ~300 lines.
 """
 
 from __future__ import annotations
@@ -269,7 +271,7 @@ def sweep_energy(data: dict, cases: list, pdf, png) -> None:
 BAND = {"linewidth": 3.2, "alpha": 0.3, "solid_capstyle": "butt"}
 
 
-def _realization_label(case: str, by_model: dict) -> str:
+def _models_case_label(case: str, by_model: dict) -> str:
     """``E0 = 90 J``; the critical case names each model's own critical energy, one a line."""
     first = next(iter(by_model.values()))
     if case != "critical":
@@ -333,7 +335,7 @@ def realization(summaries: dict, tables: dict, pdf, png) -> None:
         axes[-1, 0].set_xlabel(r"rolling parameter $\sigma$ (extremal's time at the contact) [s]")
         by_case = [{m: summaries[m][i] for m in models} for i in range(len(cases))]
         case_keys = [
-            Line2D([], [], label=_realization_label(case, by_model), **st)
+            Line2D([], [], label=_models_case_label(case, by_model), **st)
             for case, by_model, st in zip(cases, by_case, styles, strict=True)
         ]
         keys = [
@@ -347,4 +349,141 @@ def realization(summaries: dict, tables: dict, pdf, png) -> None:
             style_key("below: eq. (44) on the extremal", **BAND),
         ]
         grouped_legend_below(fig, ((case_keys, 1), (keys, 1)))
+        plotting.save(fig, pdf, png)
+
+
+#: Columns of a sweep table that :func:`printed_vs_corrected` draws.
+SWEEP_DRAWN = ("E0", "tf", "min_F_N")
+#: Keys of a case record that :func:`printed_vs_corrected` draws.
+CASE_DRAWN = ("E0", "tf", "F_N_min")
+#: A case counts as above its model's critical energy when its E0 exceeds E0c by more than
+#: this, relative: the computed critical case sits at E0c itself (the same float, or one
+#: round-trip through a decimal file away), and must not be flagged.
+ABOVE_CRITICAL_REL = 1e-9
+#: The critical energy: an open diamond on the zero line, a thin grey line through the panels.
+CRITICAL_MARK = {"marker": "D", "markersize": 4.0, "markerfacecolor": "white", "color": "k"}
+CRITICAL_LINE = {"color": "0.55", "linewidth": 0.6, "zorder": ZERO_Z}
+
+
+def _checked_comparison(sweeps: dict, criticals: dict, cases: dict) -> list:
+    """The models of :func:`printed_vs_corrected` in figure order, once their data are checked;
+    a ``ValueError`` names the model, the key and what is wrong."""
+    models = [m for m in plotting.MODEL_ORDER if m in sweeps] + sorted(
+        m for m in sweeps if m not in plotting.MODEL_ORDER
+    )
+    if not models:
+        raise ValueError("printed_vs_corrected: no model in sweeps")
+    for name, given in (("criticals", criticals), ("cases", cases)):
+        if set(given) != set(models):
+            raise ValueError(
+                f"printed_vs_corrected: {name} has the models {sorted(given)}, "
+                f"the sweeps {sorted(models)}; they must be the same"
+            )
+    for model in models:
+        table = sweeps[model]
+        for column in SWEEP_DRAWN:
+            if column not in table:
+                raise ValueError(
+                    f"sweep of model {model!r}: column {column!r} missing (has {', '.join(table)})"
+                )
+        lengths = {column: len(np.ravel(table[column])) for column in SWEEP_DRAWN}
+        if len(set(lengths.values())) != 1:
+            raise ValueError(f"sweep of model {model!r}: columns of unequal length {lengths}")
+        if not np.any(np.isfinite(np.asarray(table["tf"], dtype=float))):
+            raise ValueError(f"sweep of model {model!r}: no finite t_f to draw")
+        E0c = criticals[model]
+        if not (isinstance(E0c, (int, float)) and math.isfinite(E0c) and E0c > 0):
+            raise ValueError(
+                f"critical energy of model {model!r}: {E0c!r}; expected a positive number [J]"
+            )
+        for i, rec in enumerate(cases[model]):
+            for key in CASE_DRAWN:
+                if not isinstance(rec.get(key), (int, float)):
+                    raise ValueError(
+                        f"case {i} of model {model!r}: {key} is {rec.get(key)!r}; expected a number"
+                    )
+    return models
+
+
+def _case_record(rec: dict) -> dict:
+    """A case record with its key: ``case`` as given, else its energy (``90``)."""
+    return rec if "case" in rec else rec | {"case": f"{rec['E0']:g}"}
+
+
+def printed_vs_corrected(sweeps: dict, criticals: dict, cases: dict, pdf, png) -> None:
+    """The paper's model as printed against the consistent one, over the energy.
+
+    Two panels against E0: the final time t_f and the least normal reaction min_t F_N of each
+    model's sweep (printed eq. (18) solid, consistent dashed, black), each model's critical
+    energy E0c (where min_t F_N = 0: an open diamond on the zero line, a thin grey line through
+    both panels) and each model's solved cases (the rows of its Table 1) as dots of the case's
+    colour in the other figures, hollow where the case lies above that model's own critical
+    energy (a one-sided track would have to pull there).
+
+    Parameters
+    ----------
+    sweeps : dict
+        Model name -> sweep table (column name -> array), with at least ``E0``, ``tf`` and
+        ``min_F_N`` (the columns of ``results/sweep_energy.csv``).
+    criticals : dict
+        Model name -> its critical energy E0c [J].
+    cases : dict
+        Model name -> list of its case records (``solution.json``: ``E0``, ``tf``,
+        ``F_N_min``, and ``case``, the key of the row, if given).
+    pdf, png : path-like
+        Output files.
+
+    Raises
+    ------
+    ValueError
+        If the three dicts name different models, or a column, key or number is missing.
+    """
+    models = _checked_comparison(sweeps, criticals, cases)
+    records = {m: [_case_record(rec) for rec in cases[m]] for m in models}
+    keys = list(dict.fromkeys(rec["case"] for m in models for rec in records[m]))
+    colour = dict(zip(keys, plotting.case_styles([{"case": k} for k in keys]), strict=True))
+    lines = dict(zip(models, (SOLID, DASHED, DOTTED), strict=False))
+    with plotting.style():
+        fig, axes = plotting.new_figure(4.6, nrows=2, sharex=True)
+        ax_t, ax_n = axes[:, 0]
+        for model in models:
+            table = sweeps[model]
+            order = np.argsort(np.asarray(table["E0"], dtype=float), kind="stable")
+            E0 = np.asarray(table["E0"], dtype=float)[order]
+            ax_t.plot(E0, np.asarray(table["tf"], dtype=float)[order], color="k",
+                      linestyle=lines[model])  # fmt: skip
+            ax_n.plot(E0, np.asarray(table["min_F_N"], dtype=float)[order], color="k",
+                      linestyle=lines[model])  # fmt: skip
+            E0c = criticals[model]
+            for ax in (ax_t, ax_n):
+                ax.axvline(E0c, linestyle=lines[model], **CRITICAL_LINE)
+            ax_n.plot(E0c, 0.0, linestyle="none", zorder=3, **CRITICAL_MARK)
+            for rec in records[model]:
+                above = rec["E0"] > E0c * (1.0 + ABOVE_CRITICAL_REL)
+                dot = {"marker": "o", "linestyle": "none", "markersize": 3} | colour[rec["case"]]
+                if above:
+                    dot |= {"markerfacecolor": "white", "markeredgewidth": 0.8}
+                ax_t.plot(rec["E0"], rec["tf"], **dot)
+                ax_n.plot(rec["E0"], rec["F_N_min"], **dot)
+        ax_n.axhline(0.0, color=ZERO_GREY, linewidth=0.6, zorder=ZERO_Z)
+        ax_t.set_ylabel("$t_f$ [s]")
+        ax_n.set_ylabel(r"$\mathrm{min}_t\,F_N$ [N]")
+        ax_n.set_xlabel("$E_0$ [J]")
+        model_keys = [
+            style_key(f"{MODEL_TITLES.get(m, m)}: $E_{{0c}}$ = {criticals[m]:.2f} J",
+                      lines[m], color="k")
+            for m in models
+        ]  # fmt: skip
+        model_keys += [
+            style_key(r"critical energy ($\mathrm{min}_t\,F_N = 0$)", "none", **CRITICAL_MARK),
+            style_key("case above its model's $E_{0c}$", "none", "o", markersize=3,
+                      markerfacecolor="white", markeredgewidth=0.8),
+        ]  # fmt: skip
+        by_case = {k: {m: r for m in models for r in records[m] if r["case"] == k} for k in keys}
+        case_keys = [
+            Line2D([], [], marker="o", linestyle="none", markersize=3,
+                   label=_models_case_label(k, by_case[k]), **colour[k])
+            for k in keys
+        ]  # fmt: skip
+        grouped_legend_below(fig, ((model_keys, 1), (case_keys, 1)))
         plotting.save(fig, pdf, png)
