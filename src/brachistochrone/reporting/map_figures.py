@@ -1,0 +1,337 @@
+"""The figure of a parameter map: the critical energy, or t_f at chosen energies, over a grid of
+one or two design parameters, one panel per model.
+
+A map's rows are those of ``results/maps/<map>.csv``: ``model,<x>,<y>,E0c,success,reason``
+(a map of t_f adds ``E0`` and ``tf``). Over two parameters each panel is a heat map of the
+quantity with labelled contours, the paper's point (k = 0.4 kg/s, R = 0.5 m for the default map)
+marked by a star, and the grid points that failed (no extremal, infeasible physics: the row's
+``reason``) in grey, counted in the panel's title. On a map of t_f, the points whose energy is
+above their own critical energy, where a one-sided track detaches (min_t F_N < 0), are hatched,
+bounded by the contour E0c = E0. Over one parameter the panels hold curves instead: failed
+points as crosses on the axis, the detached part of a t_f curve dotted.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import Counter
+
+import matplotlib
+import numpy as np
+from matplotlib.colors import ListedColormap, Normalize
+from matplotlib.lines import Line2D
+from matplotlib.patches import Patch
+from matplotlib.ticker import MaxNLocator
+
+from . import plotting
+from .plotting import DASHED, DOTTED, KEY_GREY, MODEL_ORDER, MODEL_TITLES, SOLID, style_key
+
+#: The quantities a map can show: the key of the row, its axis label.
+QUANTITIES = {"E0c": "critical energy $E_{0c}$ [J]", "tf": "$t_f$ [s]"}
+#: Axis labels of the parameters (config keys); another name is shown as it is.
+PARAM_LABELS = {
+    "M": "$M$ [kg]",
+    "m0": "$m_0$ [kg]",
+    "k": "$k$ [kg/s]",
+    "v_r": "$v_r$ [m/s]",
+    "R": "$R$ [m]",
+    "g": "$g$ [m/s$^2$]",
+    "a": "$a$ [m]",
+    "E0": "$E_0$ [J]",
+}
+#: Keys every row needs, and those a map of t_f needs besides.
+ROW_KEYS = ("model", "E0c", "success", "reason")
+TF_KEYS = ("E0", "tf")
+#: Spellings of a flag in a row read from a CSV file.
+FLAGS = {"true": True, "1": True, "false": False, "0": False}
+
+#: Sequential, perceptually uniform and colour-blind safe; it holds no grey, so the grey of
+#: the failed points stands apart from every value.
+MAP_CMAP = "viridis"
+#: Grey of the failed grid points.
+FAILED_GREY = "0.7"
+#: At most this many contour levels, at round values (MaxNLocator).
+CONTOUR_BINS = 8
+#: An axis is logarithmic when its grid spans this factor or more (and is positive): such a
+#: grid is geometric, and its cells are then centred in log space.
+LOG_SPAN = 100.0
+#: Height [in] of a row of panels; the figure is two paper columns wide for two models.
+ROW_HEIGHT, LEGEND_HEIGHT = 2.5, 0.5
+#: The paper's point: a white star edged in black, above the map.
+PAPER_MARK = {"marker": "*", "markersize": 8, "markerfacecolor": "white", "color": "k",
+              "markeredgewidth": 0.7, "linestyle": "none", "zorder": 4}  # fmt: skip
+#: A failed point of a one-parameter map: a cross on the x axis.
+FAILED_MARK = {"marker": "x", "markersize": 4, "markeredgewidth": 0.8, "color": KEY_GREY,
+               "linestyle": "none", "clip_on": False, "zorder": 4}  # fmt: skip
+#: The region where a one-sided track detaches: hatched, bounded by a black contour.
+DETACH_HATCH, DETACH_RC = "////", {"hatch.color": "0.15", "hatch.linewidth": 0.4}
+#: Most frequent failure reasons named in the legend, each cut to this many characters.
+REASONS_SHOWN, REASON_CHARS = 2, 40
+
+
+def _number(row: dict, i: int, key: str) -> float:
+    value = row.get(key)
+    try:
+        return float(value)
+    except (TypeError, ValueError):
+        raise ValueError(f"map row {i}: {key} is {value!r}; expected a number") from None
+
+
+def _flag(row: dict, i: int) -> bool:
+    value = row["success"]
+    if isinstance(value, (bool, np.bool_)):
+        return bool(value)
+    flag = FLAGS.get(str(value).strip().lower())
+    if flag is None:
+        raise ValueError(f"map row {i}: success is {value!r}; expected true or false")
+    return flag
+
+
+def _checked_rows(rows, params: tuple, quantity: str) -> list:
+    """The rows as ``(model, coordinates, E0, value, E0c, failed, reason)``; a value is NaN
+    where its point failed. A ``ValueError`` names the row, the key and what is wrong."""
+    if quantity not in QUANTITIES:
+        raise ValueError(f"quantity {quantity!r}; expected one of {', '.join(QUANTITIES)}")
+    keys = ROW_KEYS + params + (TF_KEYS if quantity == "tf" else ())
+    checked, seen = [], set()
+    for i, row in enumerate(rows):
+        missing = [k for k in keys if k not in row]
+        if missing:
+            raise ValueError(f"map row {i}: {', '.join(missing)} missing (has {', '.join(row)})")
+        coords = tuple(_number(row, i, p) for p in params)
+        if not all(math.isfinite(c) for c in coords):
+            raise ValueError(f"map row {i}: a parameter is not finite: {coords}")
+        E0 = _number(row, i, "E0") if quantity == "tf" else math.nan
+        point = (str(row["model"]), coords, E0)
+        if point in seen:
+            raise ValueError(f"map row {i}: point {point} appears twice")
+        seen.add(point)
+        value, E0c = _number(row, i, quantity), _number(row, i, "E0c")
+        failed = not _flag(row, i) or not math.isfinite(value)
+        checked.append((*point, math.nan if failed else value, E0c, failed, str(row["reason"])))
+    if not checked:
+        raise ValueError("parameter map: no rows")
+    return checked
+
+
+def _is_log(values) -> bool:
+    values = np.asarray(values)
+    return bool(values.min() > 0 and values.max() / values.min() >= LOG_SPAN)
+
+
+def _edges(values, log: bool):
+    """Cell edges of grid values: midway between neighbours (in log space on a log axis)."""
+    v = np.log(values) if log else np.asarray(values, dtype=float)
+    mid = (v[1:] + v[:-1]) / 2
+    edges = np.concatenate([[2 * v[0] - mid[0]], mid, [2 * v[-1] - mid[-1]]])
+    return np.exp(edges) if log else edges
+
+
+def _failure_key(rows) -> Patch:
+    """The legend entry of the failed points with the commonest reasons and their counts."""
+    reasons = Counter(r[6] for r in rows if r[5])
+    common = sorted(reasons.items(), key=lambda kv: (-kv[1], kv[0]))[:REASONS_SHOWN]
+    text = "; ".join(f"{reason[:REASON_CHARS]} ({n})" for reason, n in common)
+    return Patch(facecolor=FAILED_GREY, label=f"failed point: {text}" if text else "failed point")
+
+
+def _title(model: str, rows, energy: float) -> str:
+    title = MODEL_TITLES.get(model, model)
+    if not math.isnan(energy):
+        title += f", $E_0$ = {energy:.6g} J"
+    failed = sum(r[5] for r in rows)
+    return title + (f": {failed} of {len(rows)} points failed" if failed else "")
+
+
+def _map_panel(ax, rows, xs, ys, log, norm, quantity: str):
+    """One heat map with contours, failed cells grey, the detaching region hatched (t_f)."""
+    grid = np.full((len(ys), len(xs)), np.nan)
+    failed = np.zeros(grid.shape, dtype=bool)
+    E0c = np.full(grid.shape, np.nan)
+    ix = {v: i for i, v in enumerate(xs)}
+    iy = {v: j for j, v in enumerate(ys)}
+    for _model, (x, y), _E0, value, e0c, bad, _reason in rows:
+        grid[iy[y], ix[x]], failed[iy[y], ix[x]], E0c[iy[y], ix[x]] = value, bad, e0c
+    xe, ye = _edges(xs, log[0]), _edges(ys, log[1])
+    mesh = ax.pcolormesh(xe, ye, np.ma.masked_invalid(grid), cmap=MAP_CMAP, norm=norm)
+    if failed.any():
+        grey = np.ma.masked_where(~failed, np.ones(grid.shape))
+        ax.pcolormesh(xe, ye, grey, cmap=ListedColormap([FAILED_GREY]), vmin=0, vmax=1)
+    finite = grid[np.isfinite(grid)]
+    if min(grid.shape) >= 2 and finite.size and finite.min() < finite.max():
+        levels = MaxNLocator(CONTOUR_BINS).tick_values(finite.min(), finite.max())
+        levels = levels[(levels > finite.min()) & (levels < finite.max())]
+        if levels.size:
+            lines = ax.contour(xs, ys, np.ma.masked_invalid(grid), levels=levels,
+                               colors="white", linewidths=0.5)  # fmt: skip
+            ax.clabel(lines, fmt="%.4g", fontsize=5)
+    energy = rows[0][2]
+    if quantity == "tf" and min(grid.shape) >= 2:
+        detach = np.where(np.isfinite(grid), E0c - energy, np.nan)
+        if np.any(detach < 0) and np.any(detach > 0):
+            ax.contour(xs, ys, np.ma.masked_invalid(detach), levels=[0.0], colors="k",
+                       linewidths=0.8)  # fmt: skip
+        if np.any(detach < 0):
+            with matplotlib.rc_context(DETACH_RC):
+                ax.contourf(xs, ys, np.ma.masked_invalid(detach),
+                            levels=[np.nanmin(detach) - 1.0, 0.0], colors="none",
+                            hatches=[DETACH_HATCH])  # fmt: skip
+    for axis, is_log in zip((ax.set_xscale, ax.set_yscale), log, strict=True):
+        axis("log" if is_log else "linear")
+    ax.set_xlim(xe[0], xe[-1])
+    ax.set_ylim(ye[0], ye[-1])
+    ax.grid(False)
+    return mesh
+
+
+def _curve_panel(ax, rows, quantity: str, energies: list, styles: dict, line):
+    """The quantity against the one varied parameter; failed points crossed on the x axis."""
+    for energy in energies:
+        mine = sorted((r for r in rows if r[2] == energy or math.isnan(energy)),
+                      key=lambda r: r[1][0])  # fmt: skip
+        xs = np.array([r[1][0] for r in mine])
+        values = np.array([r[3] for r in mine])
+        style = {"color": "k"} if quantity == "E0c" else styles[energy]
+        if quantity == "tf":
+            attached = np.array([not (r[4] < energy) for r in mine])
+            ax.plot(xs, values, linestyle=DOTTED, **style)
+            ax.plot(xs, np.where(attached, values, np.nan), linestyle=line, **style)
+        else:
+            ax.plot(xs, values, linestyle=line, **style)
+        bad = xs[[r[5] for r in mine]]
+        if bad.size:  # (an empty line off the clip box would still enter the layout)
+            ax.plot(bad, np.zeros_like(bad), transform=ax.get_xaxis_transform(), **FAILED_MARK)
+    if _is_log([r[1][0] for r in rows]):
+        ax.set_xscale("log")
+
+
+def _grid_values(rows, k: int) -> list:
+    return sorted({r[1][k] for r in rows})
+
+
+def parameter_map(rows, x: str, y, paper_point: dict, pdf, png, quantity: str = "E0c") -> None:
+    """Draw a parameter map: ``quantity`` (E0c, or t_f at the rows' energies) over ``x`` (and
+    ``y``), one panel per model (and per energy, for t_f), the paper's point marked.
+
+    Parameters
+    ----------
+    rows : list of dict
+        The map's rows (keys ``model``, ``x``, ``y``, ``E0c``, ``success``, ``reason``; for
+        t_f also ``E0`` and ``tf``), as numbers or as the strings of its CSV file. A point
+        whose ``success`` is false or whose quantity is not finite counts as failed.
+    x, y : str
+        The varied parameters (config keys, or the map's column names); ``y`` None, or a
+        ``y`` that takes one value, or an ``x`` that takes one value, makes a map over one
+        parameter: curves.
+    paper_point : dict
+        The paper's value of ``x`` and ``y`` (e.g. ``{"k": 0.4, "R": 0.5}``).
+    pdf, png : path-like
+        Output files.
+    quantity : {"E0c", "tf"}
+        What the map shows.
+
+    Raises
+    ------
+    ValueError
+        For a missing key, a value that is not a number or a flag, a point given twice, or
+        a paper's point without ``x`` or ``y``.
+    """
+    names = (x,) if y is None else (x, y)
+    if len(set(names)) != len(names):
+        raise ValueError(f"parameter map: x and y are both {x!r}; give two parameters")
+    for name in names:
+        if not isinstance(paper_point.get(name), (int, float)):
+            raise ValueError(
+                f"paper_point: {name} is {paper_point.get(name)!r}; expected a number "
+                f"(has {', '.join(paper_point) or 'nothing'})"
+            )
+    checked = _checked_rows(rows, names, quantity)
+    varied = [k for k in range(len(names)) if len(_grid_values(checked, k)) > 1]
+    if len(varied) < len(names):  # one parameter (or none) varies: curves over it
+        k = varied[0] if varied else 0
+        names = (names[k],)
+        checked = [(m, (c[k],), *rest) for m, c, *rest in checked]
+    models = [m for m in MODEL_ORDER if any(r[0] == m for r in checked)]
+    models += sorted({r[0] for r in checked} - set(models))
+    energies = sorted({r[2] for r in checked}) if quantity == "tf" else [math.nan]
+    point = tuple(float(paper_point[n]) for n in names)
+    with plotting.style():
+        if len(names) == 2:
+            _draw_maps(checked, names, models, energies, point, quantity, pdf, png)
+        else:
+            _draw_curves(checked, names[0], models, energies, point, quantity, pdf, png)
+
+
+def _draw_maps(checked, names, models, energies, point, quantity, pdf, png) -> None:
+    xs, ys = _grid_values(checked, 0), _grid_values(checked, 1)
+    log = (_is_log(xs), _is_log(ys))
+    width = plotting.COLUMN_WIDTH * (2 if len(models) > 1 else 1)
+    fig, axes = plotting.new_figure(
+        ROW_HEIGHT * len(energies) + LEGEND_HEIGHT, nrows=len(energies), ncols=len(models),
+        width=width, sharex=True, sharey=True,
+    )  # fmt: skip
+    for row, energy in enumerate(energies):
+        here = [r for r in checked if r[2] == energy or math.isnan(energy)]
+        finite = [r[3] for r in here if not r[5]]
+        norm = Normalize(min(finite), max(finite)) if finite else Normalize(0.0, 1.0)
+        mesh = None
+        for col, model in enumerate(models):
+            ax = axes[row, col]
+            mine = [r for r in here if r[0] == model]
+            if mine:
+                mesh = _map_panel(ax, mine, xs, ys, log, norm, quantity)
+            ax.plot(*point, **PAPER_MARK)
+            ax.set_title(_title(model, mine, energy))
+        if finite and mesh is not None:
+            fig.colorbar(mesh, ax=list(axes[row, :]), label=QUANTITIES[quantity])
+    for ax in axes[-1, :]:
+        ax.set_xlabel(PARAM_LABELS.get(names[0], names[0]))
+    for ax in axes[:, 0]:
+        ax.set_ylabel(PARAM_LABELS.get(names[1], names[1]))
+    keys = [Line2D([], [], label=_paper_label(names, point), **PAPER_MARK)]
+    if any(r[5] for r in checked):
+        keys.append(_failure_key(checked))
+    if quantity == "tf":
+        with matplotlib.rc_context(DETACH_RC):
+            keys.append(Patch(facecolor="none", edgecolor="k", linewidth=0.8,
+                              hatch=DETACH_HATCH, label="detaches: $E_0 > E_{0c}$"))  # fmt: skip
+    plotting.legend_below(fig, keys, ncols=len(keys) if len(models) > 1 else 1)
+    with matplotlib.rc_context(DETACH_RC):
+        plotting.save(fig, pdf, png)
+
+
+def _draw_curves(checked, name, models, energies, point, quantity, pdf, png) -> None:
+    lines = dict(zip(models, (SOLID, DASHED, DOTTED), strict=False))
+    records = [{"case": f"{e:g}", "E0": e} for e in energies]
+    styles = dict(zip(energies, plotting.case_styles(records), strict=True))
+    panels = models if quantity == "tf" else [None]
+    fig, axes = plotting.new_figure(
+        ROW_HEIGHT + LEGEND_HEIGHT, ncols=len(panels), width=plotting.COLUMN_WIDTH * len(panels),
+        sharey=True,
+    )  # fmt: skip
+    for ax, panel in zip(axes[0, :], panels, strict=True):
+        for model in models if panel is None else [panel]:
+            mine = [r for r in checked if r[0] == model]
+            line = lines[model] if panel is None else SOLID
+            _curve_panel(ax, mine, quantity, energies, styles, line)
+        ax.axvline(point[0], color=KEY_GREY, linewidth=0.6, linestyle=DOTTED)
+        ax.set_xlabel(PARAM_LABELS.get(name, name))
+        if panel is not None:
+            ax.set_title(_title(panel, [r for r in checked if r[0] == panel], math.nan))
+    axes[0, 0].set_ylabel(QUANTITIES[quantity])
+    keys = [style_key(_paper_label((name,), point), DOTTED)]
+    if quantity == "E0c":
+        keys += [style_key(MODEL_TITLES.get(m, m), lines[m], color="k") for m in models]
+    else:
+        keys += [Line2D([], [], label=f"$E_0$ = {e:.6g} J", **styles[e]) for e in energies]
+        keys.append(style_key("detaches: $E_0 > E_{0c}$", DOTTED))
+    if any(r[5] for r in checked):
+        reasons = _failure_key(checked).get_label().replace("failed point", "failed (on the axis)")
+        keys.append(style_key(reasons, **FAILED_MARK))
+    plotting.legend_below(fig, keys, ncols=1 if any(r[5] for r in checked) else 2)
+    plotting.save(fig, pdf, png)
+
+
+def _paper_label(names, point) -> str:
+    values = ", ".join(f"{n} = {v:g}" for n, v in zip(names, point, strict=True))
+    return f"the paper's point ({values})"
