@@ -88,8 +88,9 @@ def _flag(row: dict, i: int) -> bool:
 
 
 def _checked_rows(rows, params: tuple, quantity: str) -> list:
-    """The rows as ``(model, coordinates, E0, value, E0c, failed, reason)``; a value is NaN
-    where its point failed. A ``ValueError`` names the row, the key and what is wrong."""
+    """The rows as ``(model, coordinates, E0, value, E0c, failed, reason)`` (E0 NaN on a map of
+    E0c); a value is NaN where its point failed. A ``ValueError`` names the row, the key and
+    what is wrong."""
     if quantity not in QUANTITIES:
         raise ValueError(f"quantity {quantity!r}; expected one of {', '.join(QUANTITIES)}")
     keys = ROW_KEYS + params + (TF_KEYS if quantity == "tf" else ())
@@ -102,13 +103,14 @@ def _checked_rows(rows, params: tuple, quantity: str) -> list:
         if not all(math.isfinite(c) for c in coords):
             raise ValueError(f"map row {i}: a parameter is not finite: {coords}")
         E0 = _number(row, i, "E0") if quantity == "tf" else math.nan
-        point = (str(row["model"]), coords, E0)
+        point = (str(row["model"]), coords) + ((E0,) if quantity == "tf" else ())
         if point in seen:
             raise ValueError(f"map row {i}: point {point} appears twice")
         seen.add(point)
         value, E0c = _number(row, i, quantity), _number(row, i, "E0c")
         failed = not _flag(row, i) or not math.isfinite(value)
-        checked.append((*point, math.nan if failed else value, E0c, failed, str(row["reason"])))
+        checked.append((*point[:2], E0, math.nan if failed else value, E0c, failed,
+                        str(row["reason"])))  # fmt: skip
     if not checked:
         raise ValueError("parameter map: no rows")
     return checked
@@ -218,7 +220,8 @@ def parameter_map(rows, x: str, y, paper_point: dict, pdf, png, quantity: str = 
     rows : list of dict
         The map's rows (keys ``model``, ``x``, ``y``, ``E0c``, ``success``, ``reason``; for
         t_f also ``E0`` and ``tf``), as numbers or as the strings of its CSV file. A point
-        whose ``success`` is false or whose quantity is not finite counts as failed.
+        whose ``success`` is false or whose quantity is not finite counts as failed; a cell
+        of the grid without a row stays blank.
     x, y : str
         The varied parameters (config keys, or the map's column names); ``y`` None, or a
         ``y`` that takes one value, or an ``x`` that takes one value, makes a map over one
