@@ -5,10 +5,14 @@ same figure, and the style local to the drawing."""
 
 from __future__ import annotations
 
+import io
 import re
+import zlib
 
 import matplotlib
 import numpy as np
+from fontTools import subset
+from fontTools.ttLib import TTFont
 from matplotlib.layout_engine import ConstrainedLayoutEngine
 from PIL import Image
 
@@ -59,6 +63,28 @@ def test_one_layout_one_subset_per_font_an_opaque_png(tmp_path, monkeypatch):
         assert image.size == (round(plotting.COLUMN_WIDTH * plotting.PNG_DPI), 2 * plotting.PNG_DPI)
         assert abs(image.info["dpi"][0] - plotting.PNG_DPI) < DPI_READ_TOL
         assert "Software" not in image.info
+
+
+def embedded_fonts(pdf: bytes) -> list:
+    """The TrueType fonts embedded in a PDF of matplotlib's (its FontFile2 streams)."""
+    fonts = []
+    for m in re.finditer(
+        rb"<< /Length1 \d+ /Length (\d+) /Filter /FlateDecode >>\s*stream\r?\n", pdf
+    ):
+        data = pdf[m.end() : m.end() + int(m.group(1))]
+        fonts.append(TTFont(io.BytesIO(zlib.decompress(data))))
+    return fonts
+
+
+def test_embedded_fonts_hold_no_table_a_pdf_viewer_ignores(tmp_path):
+    defaults = list(subset.Options._drop_tables_default)
+    pdf, _png = draw(tmp_path, "a")
+    fonts = embedded_fonts(pdf)
+    assert len(fonts) == 2
+    for font in fonts:
+        assert not set(plotting.PDF_UNUSED_FONT_TABLES) & set(font.keys())
+        assert {"glyf", "loca", "hmtx", "cmap", "head"} <= set(font.keys())
+    assert subset.Options._drop_tables_default == defaults  # fontTools' defaults restored
 
 
 def test_same_figure_same_bytes_and_the_style_stays_local(tmp_path):

@@ -14,8 +14,9 @@ Saving is the costly part of a figure job, and :func:`save` takes matplotlib's f
   a PDF with a throwaway renderer whose text metrics and mathtext are computed anew;
 * the PNG is the Agg canvas's own buffer, written as RGB (the figure is opaque: its alpha
   channel carries nothing) at a moderate zlib level;
-* the PDF embeds each TrueType font once, as one Type 42 subset (see :data:`RC`), and no text
-  asks for a ligature, which would be a glyph of a subset of its own.
+* the PDF embeds each TrueType font once, as one Type 42 subset (see :data:`RC`), without the
+  tables a PDF viewer never reads (:func:`lean_font_subsets`), and no text asks for a
+  ligature, which would be a glyph of a subset of its own.
 """
 
 from __future__ import annotations
@@ -73,6 +74,15 @@ PNG_COMPRESSION = 3
 #: Font features of every text (libraqm's syntax): no ligatures, so that no "fi" needs a glyph
 #: that stands for two characters, which the PDF backend puts into a font subset of its own.
 NO_LIGATURES = ("-liga",)
+
+#: OpenType tables of no use in a font embedded in a PDF, which a viewer never shapes: it
+#: draws each glyph where the page says. GSUB, GPOS and GDEF hold substitutions, positioning
+#: and glyph classes (raqm applied them when matplotlib laid the text out), MATH the layout of
+#: formulas (mathtext's business, done). fontTools' subsetting decompiles each of them and
+#: closes it over the glyphs used, most of its time (~0.05 s a font); without them the subset
+#: holds the glyphs the pages use, with the same outlines and metrics, and every page stream
+#: keeps its bytes.
+PDF_UNUSED_FONT_TABLES = ("GSUB", "GPOS", "GDEF", "MATH")
 
 
 #: Line styles of the two members of a pair of curves (u1/u2; printed/consistent model).
@@ -178,6 +188,24 @@ def grouped_legend_below(fig, groups) -> None:
     fig.legend(handles=padded, loc="outside lower center", ncols=ncols)
 
 
+@contextlib.contextmanager
+def lean_font_subsets():
+    """Context in which the PDF backend's font subsets leave out :data:`PDF_UNUSED_FONT_TABLES`.
+
+    matplotlib builds the subsetter's options itself; the tables it drops come from the
+    default list of fontTools' ``Options`` (the pinned fontTools 4.69), extended here for the
+    time of the context only.
+    """
+    from fontTools import subset
+
+    defaults = subset.Options._drop_tables_default
+    subset.Options._drop_tables_default = [*defaults, *PDF_UNUSED_FONT_TABLES]
+    try:
+        yield
+    finally:
+        subset.Options._drop_tables_default = defaults
+
+
 def save(fig, pdf, png) -> None:
     """Write ``fig`` as PNG and PDF with reproducible bytes, laid out once for both.
 
@@ -201,4 +229,5 @@ def save(fig, pdf, png) -> None:
     rgba.convert("RGB").save(
         png, format="png", dpi=(PNG_DPI, PNG_DPI), compress_level=PNG_COMPRESSION
     )
-    fig.savefig(pdf, format="pdf", metadata=PDF_METADATA)
+    with lean_font_subsets():
+        fig.savefig(pdf, format="pdf", metadata=PDF_METADATA)
