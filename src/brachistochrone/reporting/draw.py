@@ -442,7 +442,7 @@ def printed_vs_corrected(sweeps: dict, criticals: dict, cases: dict, pdf, png) -
     records = {m: [_case_record(rec) for rec in cases[m]] for m in models}
     keys = list(dict.fromkeys(rec["case"] for m in models for rec in records[m]))
     colour = dict(zip(keys, plotting.case_styles([{"case": k} for k in keys]), strict=True))
-    lines = dict(zip(models, (SOLID, DASHED, DOTTED), strict=False))
+    lines = {m: (SOLID, DASHED, DOTTED)[i % 3] for i, m in enumerate(models)}
     with plotting.style():
         fig, axes = plotting.new_figure(4.6, nrows=2, sharex=True)
         ax_t, ax_n = axes[:, 0]

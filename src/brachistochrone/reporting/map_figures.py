@@ -304,7 +304,7 @@ def _draw_maps(checked, names, models, energies, point, quantity, pdf, png) -> N
 
 
 def _draw_curves(checked, name, models, energies, point, quantity, pdf, png) -> None:
-    lines = dict(zip(models, (SOLID, DASHED, DOTTED), strict=False))
+    lines = {m: (SOLID, DASHED, DOTTED)[i % 3] for i, m in enumerate(models)}
     records = [{"case": f"{e:g}", "E0": e} for e in energies]
     styles = dict(zip(energies, plotting.case_styles(records), strict=True))
     panels = models if quantity == "tf" else [None]
