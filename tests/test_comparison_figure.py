@@ -29,20 +29,24 @@ def synthetic_sweep(E0c: float, points: int = 40) -> dict:
                 nit=zeros + 3)  # fmt: skip
 
 
-def synthetic_cases(E0c: float) -> list:
-    """Records of the solved cases: Table 1's energies and the model's own critical one; the
+def synthetic_cases(E0c: float, critical: str) -> list:
+    """Records of the solved cases: Table 1's energies and the model's own critical one, keyed
+    ``critical`` (the printed paper's row 7) or ``own_critical`` (the corrected paper's); the
     cases above ``E0c`` have a negative least normal reaction."""
     cases = [
         {"case": f"{E0:g}", "E0": E0, "tf": 0.95 * E0**-0.2, "F_N_min": 300.0 - 2.0 * E0}
         for E0 in ENERGIES
     ]
-    return cases + [{"case": "critical", "E0": E0c, "tf": 0.95 * E0c**-0.2, "F_N_min": 0.0}]
+    return cases + [{"case": critical, "E0": E0c, "tf": 0.95 * E0c**-0.2, "F_N_min": 0.0}]
 
 
 @pytest.fixture
 def data():
     sweeps = {m: synthetic_sweep(E0c) for m, E0c in CRITICALS.items()}
-    cases = {m: synthetic_cases(E0c) for m, E0c in CRITICALS.items()}
+    cases = {
+        "as_printed": synthetic_cases(CRITICALS["as_printed"], "critical"),
+        "consistent": synthetic_cases(CRITICALS["consistent"], "own_critical"),
+    }
     return sweeps, dict(CRITICALS), cases
 
 
@@ -92,6 +96,8 @@ def test_it_draws_the_curves_criticals_and_cases(data, drawn, tmp_path):
     assert above == [150.0, 201.0]  # the consistent model's: 150 J and 201 J lie above 132.8 J
     labels = [t.get_text() for t in fig.legends[0].get_texts()]
     assert "$E_0$ = 10 J" in labels and "$E_0$ = 203.3 J" in labels
+    # the consistent model's own critical case is its row 7, one entry with the printed one's
+    assert "critical: consistent 132.8 J" in labels
 
 
 @pytest.mark.parametrize(

@@ -204,3 +204,14 @@ def test_case_styles_tell_neighbours_apart():
     assert moved[0] == styles[-1] and moved[1:] == styles[:-1]
     many = plotting.case_styles([{"case": str(e)} for e in range(12)])
     assert len({matplotlib.colors.to_hex(s["color"]) for s in many}) == 12
+
+
+def test_the_other_models_own_critical_case_is_styled_as_the_critical_one():
+    """The corrected paper's Table 1 ends in ``own_critical`` (its model's own critical
+    energy): black and labelled critical like ``critical``, so that the six numbered cases keep
+    their palette colours in both models' figures."""
+    paper = [{"case": c} for c in ("10", "30", "60", "90", "150", "201", "critical")]
+    own = [{"case": c} for c in ("10", "30", "60", "90", "150", "201", "own_critical")]
+    assert plotting.case_styles(own) == plotting.case_styles(paper)
+    label = plotting.energy_label({"case": "own_critical", "E0": 132.77338804582217})
+    assert label == "$E_0$ = 132.773 J (critical)"

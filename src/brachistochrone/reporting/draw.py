@@ -16,6 +16,7 @@ import math
 import numpy as np
 from matplotlib.lines import Line2D
 
+from ..core.cases import COMPUTED, CRITICAL
 from . import plotting
 from .plotting import (
     DASHED,
@@ -274,7 +275,7 @@ BAND = {"linewidth": 3.2, "alpha": 0.3, "solid_capstyle": "butt"}
 def _models_case_label(case: str, by_model: dict) -> str:
     """``E0 = 90 J``; the critical case names each model's own critical energy, one a line."""
     first = next(iter(by_model.values()))
-    if case != "critical":
+    if case not in COMPUTED:
         return plotting.energy_label(first)
     energies = ",\n".join(f"{MODEL_NAMES.get(m, m)} {s['E0']:.1f} J" for m, s in by_model.items())
     return f"critical: {energies}"
@@ -410,6 +411,12 @@ def _case_record(rec: dict) -> dict:
     return rec if "case" in rec else rec | {"case": f"{rec['E0']:g}"}
 
 
+def _row(rec: dict) -> str:
+    """The row of Table 1 a case stands for: its key, ``critical`` for either model's own
+    computed critical case (``critical``, ``own_critical``)."""
+    return CRITICAL if rec["case"] in COMPUTED else rec["case"]
+
+
 def printed_vs_corrected(sweeps: dict, criticals: dict, cases: dict, pdf, png) -> None:
     """The paper's model as printed against the consistent one, over the energy.
 
@@ -428,8 +435,10 @@ def printed_vs_corrected(sweeps: dict, criticals: dict, cases: dict, pdf, png) -
     criticals : dict
         Model name -> its critical energy E0c [J].
     cases : dict
-        Model name -> list of its case records (``solution.json``: ``E0``, ``tf``,
-        ``F_N_min``, and ``case``, the key of the row, if given).
+        Model name -> list of its case records, the rows of its own Table 1
+        (``solution.json``: ``E0``, ``tf``, ``F_N_min``, and ``case``, the key of the row, if
+        given; ``critical`` or ``own_critical`` for the model's own critical case, which both
+        models share in one legend entry).
     pdf, png : path-like
         Output files.
 
@@ -440,7 +449,7 @@ def printed_vs_corrected(sweeps: dict, criticals: dict, cases: dict, pdf, png) -
     """
     models = _checked_comparison(sweeps, criticals, cases)
     records = {m: [_case_record(rec) for rec in cases[m]] for m in models}
-    keys = list(dict.fromkeys(rec["case"] for m in models for rec in records[m]))
+    keys = list(dict.fromkeys(_row(rec) for m in models for rec in records[m]))
     colour = dict(zip(keys, plotting.case_styles([{"case": k} for k in keys]), strict=True))
     lines = {m: (SOLID, DASHED, DOTTED)[i % 3] for i, m in enumerate(models)}
     with plotting.style():
@@ -460,7 +469,7 @@ def printed_vs_corrected(sweeps: dict, criticals: dict, cases: dict, pdf, png) -
             ax_n.plot(E0c, 0.0, linestyle="none", zorder=3, **CRITICAL_MARK)
             for rec in records[model]:
                 above = rec["E0"] > E0c * (1.0 + ABOVE_CRITICAL_REL)
-                dot = {"marker": "o", "linestyle": "none", "markersize": 3} | colour[rec["case"]]
+                dot = {"marker": "o", "linestyle": "none", "markersize": 3} | colour[_row(rec)]
                 if above:
                     dot |= {"markerfacecolor": "white", "markeredgewidth": 0.8}
                 ax_t.plot(rec["E0"], rec["tf"], **dot)
@@ -479,7 +488,7 @@ def printed_vs_corrected(sweeps: dict, criticals: dict, cases: dict, pdf, png) -
             style_key("case above its model's $E_{0c}$", "none", "o", markersize=3,
                       markerfacecolor="white", markeredgewidth=0.8),
         ]  # fmt: skip
-        by_case = {k: {m: r for m in models for r in records[m] if r["case"] == k} for k in keys}
+        by_case = {k: {m: r for m in models for r in records[m] if _row(r) == k} for k in keys}
         case_keys = [
             Line2D([], [], marker="o", linestyle="none", markersize=3,
                    label=_models_case_label(k, by_case[k]), **colour[k])

@@ -32,6 +32,8 @@ from matplotlib.lines import Line2D
 from matplotlib.text import Text
 from PIL import Image
 
+from ..core.cases import COMPUTED
+
 #: Width of one column of a two-column paper [in].
 COLUMN_WIDTH = 3.4
 #: Resolution of the PNG versions [dpi].
@@ -142,12 +144,14 @@ MANY_CASES_CMAP, MANY_CASES_TOP = "viridis", 0.85
 def case_styles(records) -> list:
     """Keyword arguments of ``plot`` (``color``, ``zorder``) of each case, in the given order.
 
-    ``records`` are dicts with the case key ``case`` (summaries, solution records); the
-    computed critical case gets :data:`CRITICAL_STYLE`, the others :data:`CASE_PALETTE` in
-    order, or shades of :data:`MANY_CASES_CMAP` if there are more of them than it holds.
+    ``records`` are dicts with the case key ``case`` (summaries, solution records); a
+    computed critical case (``critical`` or ``own_critical``, :data:`..core.cases.COMPUTED`:
+    row 7 of either model's Table 1) gets :data:`CRITICAL_STYLE`, the others
+    :data:`CASE_PALETTE` in order, or shades of :data:`MANY_CASES_CMAP` if there are more of
+    them than it holds.
     """
     keys = [rec["case"] for rec in records]
-    n = sum(key != "critical" for key in keys)
+    n = sum(key not in COMPUTED for key in keys)
     if n <= len(CASE_PALETTE):
         colors = list(CASE_PALETTE[:n])
     else:
@@ -155,14 +159,14 @@ def case_styles(records) -> list:
         colors = [cmap(x) for x in np.linspace(0.0, MANY_CASES_TOP, n)]
     styles = []
     for key in keys:
-        styles.append(dict(CRITICAL_STYLE) if key == "critical" else {"color": colors.pop(0)})
+        styles.append(dict(CRITICAL_STYLE) if key in COMPUTED else {"color": colors.pop(0)})
     return styles
 
 
 def energy_label(summary: dict) -> str:
     """Legend label of a case: ``E0 = 90 J``; the computed critical one is marked."""
     label = f"$E_0$ = {summary['E0']:.6g} J"
-    return label + " (critical)" if summary["case"] == "critical" else label
+    return label + " (critical)" if summary["case"] in COMPUTED else label
 
 
 def style_key(text: str, linestyle="-", marker: str = "", **kw) -> Line2D:
