@@ -1,10 +1,12 @@
-"""The paper's Figures 2-6, the sweep figure and the realization figure, drawn from stored tables.
+"""The paper's Figures 2-6, the sweep figure, the realization figure and the comparison of the
+printed model with the consistent one, drawn from stored tables.
 
 Each function takes the summaries (``summary.json``) and tables (column name -> array) that
 the rules wrote, as read by the pipeline, and draws exactly their columns, so every plotted
 number can be read back from ``results/``. Each case keeps one colour in every figure
 (:func:`.plotting.case_styles`); every line style and marker is explained in a legend outside
-the panels.
+the panels. One function per figure, each read top to bottom with the figure beside it; they
+share this module's constants, which is why it is longer than the house's ~300 lines.
 """
 
 from __future__ import annotations
@@ -14,21 +16,22 @@ import math
 import numpy as np
 from matplotlib.lines import Line2D
 
+from ..core.cases import COMPUTED, CRITICAL
 from . import plotting
-
-#: Line styles of the two members of a pair of curves (u1/u2; printed/consistent model).
-SOLID, DASHED, DOTTED = "-", (0, (4, 2)), (0, (1, 1.2))
-
-#: Grey of the legend entries that explain a style rather than a case.
-KEY_GREY = "0.3"
-
-#: Grey of the zero lines: lighter than the black of the critical case, which touches them.
-ZERO_GREY = "0.6"
-#: ... drawn under the curves (above the grid), so that a curve on zero stays visible.
-ZERO_Z = 1.6
-
-#: Size of the dots and crosses that mark points of a curve [pt].
-MARK = 2.5
+from .plotting import (
+    DASHED,
+    DOTTED,
+    KEY_GREY,
+    MARK,
+    MODEL_NAMES,
+    MODEL_TITLES,
+    SOLID,
+    ZERO_GREY,
+    ZERO_Z,
+    grouped_legend_below,
+    legend_below,
+    style_key,
+)
 
 #: Margin of the zoom of Figure 3 around its sharp feature [s].
 ZOOM_MARGIN = 0.005
@@ -42,32 +45,9 @@ FRAME_MARGIN = 0.03
 FIG6_SIDE, FIG6_TITLE, FIG6_BOTTOM = 0.52, 0.2, 0.72
 
 
-def _key(text: str, linestyle="-", marker: str = "", **kw) -> Line2D:
-    """A legend entry explaining a style: a grey line and/or marker labelled ``text``."""
-    style = {"color": KEY_GREY, "linestyle": linestyle, "marker": marker, "markersize": MARK}
-    return Line2D([], [], label=text, **(style | kw))
-
-
 def _case_keys(records, styles, label=plotting.energy_label) -> list:
     """Legend entries of the cases: a line of each case's colour labelled by its energy."""
     return [Line2D([], [], label=label(r), **s) for r, s in zip(records, styles, strict=True)]
-
-
-def _legend_below(fig, handles, ncols: int = 3) -> None:
-    """One legend under the panels, outside them."""
-    fig.legend(handles=handles, loc="outside lower center", ncols=ncols)
-
-
-def _grouped_legend_below(fig, groups) -> None:
-    """One legend under the panels in which each group ``(handles, columns)`` fills whole
-    columns of its own (the styles apart from the cases), padded with blank entries."""
-    rows = max(math.ceil(len(handles) / columns) for handles, columns in groups)
-    padded = []
-    for handles, columns in groups:
-        blanks = rows * columns - len(handles)
-        padded += list(handles) + [Line2D([], [], linestyle="none", label=" ")] * blanks
-    ncols = sum(columns for _handles, columns in groups)
-    fig.legend(handles=padded, loc="outside lower center", ncols=ncols)
 
 
 def fig2_controls(summaries, reactions, pdf, png) -> None:
@@ -81,8 +61,8 @@ def fig2_controls(summaries, reactions, pdf, png) -> None:
             ax.plot(d["t"], d["u2"], linestyle=DASHED, **s)
         ax.set_xlabel("$t$ [s]")
         ax.set_ylabel("control force [N]")
-        keys = [_key("$u_1$", SOLID), _key("$u_2$", DASHED)]
-        _legend_below(fig, _case_keys(summaries, styles) + keys)
+        keys = [style_key("$u_1$", SOLID), style_key("$u_2$", DASHED)]
+        legend_below(fig, _case_keys(summaries, styles) + keys)
         plotting.save(fig, pdf, png)
 
 
@@ -123,8 +103,8 @@ def fig3_reactions(summaries, reactions, pdf, png) -> None:
         zoom.set_title(f"zoom near the minimum of $F_N$ at {plotting.energy_label(low)}")
         for ax in (middle, zoom):
             ax.axhline(0.0, color=ZERO_GREY, linewidth=0.6, zorder=ZERO_Z)
-        keys = [_key("minimum of $F_N$", "none", "o")]
-        _legend_below(fig, _case_keys(summaries, styles) + keys)
+        keys = [style_key("minimum of $F_N$", "none", "o")]
+        legend_below(fig, _case_keys(summaries, styles) + keys)
         plotting.save(fig, pdf, png)
 
 
@@ -151,7 +131,7 @@ def fig4_friction(summaries, reactions, pdf, png) -> None:
         ax.set_ylim(bottom=floor)
         ax.set_xlabel("$t$ [s]")
         ax.set_ylabel(r"$|F_T|\,/\,F_N$ [-]")
-        _legend_below(fig, _case_keys(summaries, styles))
+        legend_below(fig, _case_keys(summaries, styles))
         plotting.save(fig, pdf, png)
 
 
@@ -172,7 +152,7 @@ def fig5_kelley(summaries, kelley, pdf, png) -> None:
             ax.set_yscale("log")
             ax.set_ylabel(f"{label} {unit}")
         axes[-1, 0].set_xlabel("$t$ [s]")
-        _legend_below(fig, _case_keys(summaries, styles))
+        legend_below(fig, _case_keys(summaries, styles))
         plotting.save(fig, pdf, png)
 
 
@@ -240,13 +220,13 @@ def fig6_centrodes(summaries, centrodes, R: float, pdf, png) -> None:
         handles = [Line2D([], [], color=color, label=name) for name, color in points]
         handles += [Line2D([], [], label=label, **kw) for _name, kw, label in curves]
         handles += [
-            _key("start", "none", "o"),
+            style_key("start", "none", "o"),
             Line2D(
                 [], [], color="0.75", linestyle="none", marker="o", markersize=7,
                 markerfacecolor="none", markeredgewidth=0.6, label="disk at $t = 0$, $t_f$",
             ),
         ]  # fmt: skip
-        _legend_below(fig, handles, ncols=4)
+        legend_below(fig, handles, ncols=4)
         plotting.save(fig, pdf, png)
 
 
@@ -278,28 +258,24 @@ def sweep_energy(data: dict, cases: list, pdf, png) -> None:
         ax_mu.semilogy(data["E0"][finite], data["max_friction"][finite], color="k")
         ax_mu.set_ylabel(r"$\max_t |F_T|/F_N$")
         ax_mu.set_xlabel("$E_0$ [J]")
-        lines = [_key(label, ls, color="k") for _name, label, ls in finals]
+        lines = [style_key(label, ls, color="k") for _name, label, ls in finals]
         dots = [
             Line2D([], [], marker="o", linestyle="none", markersize=3, label=label, **s)
             for label, s in zip((plotting.energy_label(c) for c in cases), styles, strict=True)
         ]
-        _grouped_legend_below(fig, ((lines, 1), (dots, 2)))
+        grouped_legend_below(fig, ((lines, 1), (dots, 2)))
         plotting.save(fig, pdf, png)
 
-
-#: Short names of the two models in the legend, and the titles of their panels.
-MODEL_NAMES = {"as_printed": "printed", "consistent": "consistent"}
-MODEL_TITLES = {"as_printed": "printed eq. (18)", "consistent": "consistent (inertia $W R^2$)"}
 
 #: Eq. (44)'s F_N under the rolled one: a wide pale band of the case's colour, so that the
 #: pair of one case is told apart where it crosses (a dashed partner is lost there).
 BAND = {"linewidth": 3.2, "alpha": 0.3, "solid_capstyle": "butt"}
 
 
-def _realization_label(case: str, by_model: dict) -> str:
+def _models_case_label(case: str, by_model: dict) -> str:
     """``E0 = 90 J``; the critical case names each model's own critical energy, one a line."""
     first = next(iter(by_model.values()))
-    if case != "critical":
+    if case not in COMPUTED:
         return plotting.energy_label(first)
     energies = ",\n".join(f"{MODEL_NAMES.get(m, m)} {s['E0']:.1f} J" for m, s in by_model.items())
     return f"critical: {energies}"
@@ -360,18 +336,163 @@ def realization(summaries: dict, tables: dict, pdf, png) -> None:
         axes[-1, 0].set_xlabel(r"rolling parameter $\sigma$ (extremal's time at the contact) [s]")
         by_case = [{m: summaries[m][i] for m in models} for i in range(len(cases))]
         case_keys = [
-            Line2D([], [], label=_realization_label(case, by_model), **st)
+            Line2D([], [], label=_models_case_label(case, by_model), **st)
             for case, by_model, st in zip(cases, by_case, styles, strict=True)
         ]
         keys = [
-            _key(f"top: {MODEL_NAMES.get(m, m)}", ls)
+            style_key(f"top: {MODEL_NAMES.get(m, m)}", ls)
             for m, ls in zip(models, (SOLID, DASHED), strict=False)
         ]
         keys += [
-            _key("arrival", "none", "o"),
-            _key(r"first $F_N = 0$", **cross, color=KEY_GREY),
-            _key("below: rolled $F_N$"),
-            _key("below: eq. (44) on the extremal", **BAND),
+            style_key("arrival", "none", "o"),
+            style_key(r"first $F_N = 0$", **cross, color=KEY_GREY),
+            style_key("below: rolled $F_N$"),
+            style_key("below: eq. (44) on the extremal", **BAND),
         ]
-        _grouped_legend_below(fig, ((case_keys, 1), (keys, 1)))
+        grouped_legend_below(fig, ((case_keys, 1), (keys, 1)))
+        plotting.save(fig, pdf, png)
+
+
+#: Columns of a sweep table that :func:`printed_vs_corrected` draws.
+SWEEP_DRAWN = ("E0", "tf", "min_F_N")
+#: Keys of a case record that :func:`printed_vs_corrected` draws.
+CASE_DRAWN = ("E0", "tf", "F_N_min")
+#: A case counts as above its model's critical energy when its E0 exceeds E0c by more than
+#: this, relative: the computed critical case sits at E0c itself (the same float, or one
+#: round-trip through a decimal file away), and must not be flagged.
+ABOVE_CRITICAL_REL = 1e-9
+#: The critical energy: an open diamond on the zero line, a thin grey line through the panels.
+CRITICAL_MARK = {"marker": "D", "markersize": 4.0, "markerfacecolor": "white", "color": "k"}
+CRITICAL_LINE = {"color": "0.55", "linewidth": 0.6, "zorder": ZERO_Z}
+
+
+def _checked_comparison(sweeps: dict, criticals: dict, cases: dict) -> list:
+    """The models of :func:`printed_vs_corrected` in figure order, once their data are checked;
+    a ``ValueError`` names the model, the key and what is wrong."""
+    models = [m for m in plotting.MODEL_ORDER if m in sweeps] + sorted(
+        m for m in sweeps if m not in plotting.MODEL_ORDER
+    )
+    if not models:
+        raise ValueError("printed_vs_corrected: no model in sweeps")
+    for name, given in (("criticals", criticals), ("cases", cases)):
+        if set(given) != set(models):
+            raise ValueError(
+                f"printed_vs_corrected: {name} has the models {sorted(given)}, "
+                f"the sweeps {sorted(models)}; they must be the same"
+            )
+    for model in models:
+        table = sweeps[model]
+        for column in SWEEP_DRAWN:
+            if column not in table:
+                raise ValueError(
+                    f"sweep of model {model!r}: column {column!r} missing (has {', '.join(table)})"
+                )
+        lengths = {column: len(np.ravel(table[column])) for column in SWEEP_DRAWN}
+        if len(set(lengths.values())) != 1:
+            raise ValueError(f"sweep of model {model!r}: columns of unequal length {lengths}")
+        if not np.any(np.isfinite(np.asarray(table["tf"], dtype=float))):
+            raise ValueError(f"sweep of model {model!r}: no finite t_f to draw")
+        E0c = criticals[model]
+        if not (isinstance(E0c, (int, float)) and math.isfinite(E0c) and E0c > 0):
+            raise ValueError(
+                f"critical energy of model {model!r}: {E0c!r}; expected a positive number [J]"
+            )
+        for i, rec in enumerate(cases[model]):
+            for key in CASE_DRAWN:
+                if not isinstance(rec.get(key), (int, float)):
+                    raise ValueError(
+                        f"case {i} of model {model!r}: {key} is {rec.get(key)!r}; expected a number"
+                    )
+    return models
+
+
+def _case_record(rec: dict) -> dict:
+    """A case record with its key: ``case`` as given, else its energy (``90``)."""
+    return rec if "case" in rec else rec | {"case": f"{rec['E0']:g}"}
+
+
+def _row(rec: dict) -> str:
+    """The row of Table 1 a case stands for: its key, ``critical`` for either model's own
+    computed critical case (``critical``, ``own_critical``)."""
+    return CRITICAL if rec["case"] in COMPUTED else rec["case"]
+
+
+def printed_vs_corrected(sweeps: dict, criticals: dict, cases: dict, pdf, png) -> None:
+    """The paper's model as printed against the consistent one, over the energy.
+
+    Two panels against E0: the final time t_f and the least normal reaction min_t F_N of each
+    model's sweep (printed eq. (18) solid, consistent dashed, black), each model's critical
+    energy E0c (where min_t F_N = 0: an open diamond on the zero line, a thin grey line through
+    both panels) and each model's solved cases (the rows of its Table 1) as dots of the case's
+    colour in the other figures, hollow where the case lies above that model's own critical
+    energy (a one-sided track would have to pull there).
+
+    Parameters
+    ----------
+    sweeps : dict
+        Model name -> sweep table (column name -> array), with at least ``E0``, ``tf`` and
+        ``min_F_N`` (the columns of ``results/sweep_energy.csv``).
+    criticals : dict
+        Model name -> its critical energy E0c [J].
+    cases : dict
+        Model name -> list of its case records, the rows of its own Table 1
+        (``solution.json``: ``E0``, ``tf``, ``F_N_min``, and ``case``, the key of the row, if
+        given; ``critical`` or ``own_critical`` for the model's own critical case, which both
+        models share in one legend entry).
+    pdf, png : path-like
+        Output files.
+
+    Raises
+    ------
+    ValueError
+        If the three dicts name different models, or a column, key or number is missing.
+    """
+    models = _checked_comparison(sweeps, criticals, cases)
+    records = {m: [_case_record(rec) for rec in cases[m]] for m in models}
+    keys = list(dict.fromkeys(_row(rec) for m in models for rec in records[m]))
+    colour = dict(zip(keys, plotting.case_styles([{"case": k} for k in keys]), strict=True))
+    lines = {m: (SOLID, DASHED, DOTTED)[i % 3] for i, m in enumerate(models)}
+    with plotting.style():
+        fig, axes = plotting.new_figure(4.6, nrows=2, sharex=True)
+        ax_t, ax_n = axes[:, 0]
+        for model in models:
+            table = sweeps[model]
+            order = np.argsort(np.asarray(table["E0"], dtype=float), kind="stable")
+            E0 = np.asarray(table["E0"], dtype=float)[order]
+            ax_t.plot(E0, np.asarray(table["tf"], dtype=float)[order], color="k",
+                      linestyle=lines[model])  # fmt: skip
+            ax_n.plot(E0, np.asarray(table["min_F_N"], dtype=float)[order], color="k",
+                      linestyle=lines[model])  # fmt: skip
+            E0c = criticals[model]
+            for ax in (ax_t, ax_n):
+                ax.axvline(E0c, linestyle=lines[model], **CRITICAL_LINE)
+            ax_n.plot(E0c, 0.0, linestyle="none", zorder=3, **CRITICAL_MARK)
+            for rec in records[model]:
+                above = rec["E0"] > E0c * (1.0 + ABOVE_CRITICAL_REL)
+                dot = {"marker": "o", "linestyle": "none", "markersize": 3} | colour[_row(rec)]
+                if above:
+                    dot |= {"markerfacecolor": "white", "markeredgewidth": 0.8}
+                ax_t.plot(rec["E0"], rec["tf"], **dot)
+                ax_n.plot(rec["E0"], rec["F_N_min"], **dot)
+        ax_n.axhline(0.0, color=ZERO_GREY, linewidth=0.6, zorder=ZERO_Z)
+        ax_t.set_ylabel("$t_f$ [s]")
+        ax_n.set_ylabel(r"$\mathrm{min}_t\,F_N$ [N]")
+        ax_n.set_xlabel("$E_0$ [J]")
+        model_keys = [
+            style_key(f"{MODEL_TITLES.get(m, m)}: $E_{{0c}}$ = {criticals[m]:.2f} J",
+                      lines[m], color="k")
+            for m in models
+        ]  # fmt: skip
+        model_keys += [
+            style_key(r"critical energy ($\mathrm{min}_t\,F_N = 0$)", "none", **CRITICAL_MARK),
+            style_key("case above its model's $E_{0c}$", "none", "o", markersize=3,
+                      markerfacecolor="white", markeredgewidth=0.8),
+        ]  # fmt: skip
+        by_case = {k: {m: r for m in models for r in records[m] if _row(r) == k} for k in keys}
+        case_keys = [
+            Line2D([], [], marker="o", linestyle="none", markersize=3,
+                   label=_models_case_label(k, by_case[k]), **colour[k])
+            for k in keys
+        ]  # fmt: skip
+        grouped_legend_below(fig, ((model_keys, 1), (case_keys, 1)))
         plotting.save(fig, pdf, png)
