@@ -1,5 +1,5 @@
 # Cross-checks of the paper's derivation: the other model variant, transversality at t0, the
-# energy sweep and its figure. Cheap rules: part of the default run.
+# energy sweep and its figure, and the printed model set beside the consistent one. Cheap rules: part of the default run.
 
 
 rule variants:
@@ -79,3 +79,28 @@ rule sweep_figure:
         "../envs/replication.yaml"
     script:
         "../scripts/sweep_figure.py"
+
+
+rule printed_vs_corrected:
+    input:
+        package=package_sources("printed_vs_corrected.py"),
+        sweeps=paths(catalog.SWEEP, tree=list(TREES)),
+        criticals=paths(catalog.CRITICAL_ENERGY, tree=list(TREES)),
+        solutions=[
+            p
+            for tree in TREES
+            for p in paths(catalog.SOLUTION, tree=[tree], case=PLAN.paper_cases(tree))
+        ],
+    output:
+        pdf=path(catalog.PRINTED_VS_CORRECTED, ext="pdf"),
+        png=report(
+            path(catalog.PRINTED_VS_CORRECTED, ext="png"),
+            caption="../report/printed_vs_corrected.rst",
+            category="The paper corrected (consistent)",
+        ),
+    log:
+        log("printed_vs_corrected"),
+    conda:
+        "../envs/replication.yaml"
+    script:
+        "../scripts/printed_vs_corrected.py"

@@ -7,6 +7,7 @@ REPORT_FIGURES = [
     for entry in (
         *catalog.PAPER_FIGURES,
         catalog.SWEEP_FIGURE,
+        catalog.PRINTED_VS_CORRECTED,
         catalog.REALIZATION_FIGURE,
     )
 ]

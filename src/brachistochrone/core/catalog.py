@@ -258,6 +258,10 @@ PAPER_FIGURES = (FIG2, FIG3, FIG4, FIG5, FIG6)
 SWEEP_FIGURE = _entry(
     "sweep_figure", "{figures}/sweep_energy.{ext}", about="the sweep against E0", **_FIGURE
 )
+PRINTED_VS_CORRECTED = _entry(
+    "printed_vs_corrected", "{figures}/printed_vs_corrected.{ext}",
+    about="the printed model against the consistent one over E0", **_FIGURE,
+)  # fmt: skip
 #: In the configured model's folder with the other model's cases beside its own, for comparison.
 REALIZATION_FIGURE = _entry(
     "realization_figure", "{figtree}/realization.{ext}", about="the rolled time laws",

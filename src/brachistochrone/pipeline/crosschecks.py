@@ -1,5 +1,5 @@
 """Rules of ``workflow/rules/crosschecks.smk``: both models side by side, transversality at t0, the
-energy sweep and its figure."""
+energy sweep, its figure and the figure of the printed model against the corrected one."""
 
 from __future__ import annotations
 
@@ -88,3 +88,26 @@ def sweep_figure(*, table, solutions, pdf, png) -> None:
 
     solved = [catalog.SOLUTION.read(p) for p in solutions]
     sweep_energy(catalog.SWEEP.read(table), solved, pdf, png)
+
+
+def printed_vs_corrected(*, sweeps, criticals, solutions, pdf, png) -> None:
+    """Both models' sweeps, critical energies and own Table 1 cases in one figure.
+
+    ``sweeps[i]`` and ``criticals[i]`` are one model tree's; each record names its model
+    (``params.model``), which groups the solutions.
+    """
+    from ..reporting.draw import printed_vs_corrected as draw
+
+    tables, energies, cases = {}, {}, {}
+    for table, critical in zip(sweeps, criticals, strict=True):
+        record = catalog.CRITICAL_ENERGY.read(critical)
+        model = record["params"]["model"]
+        tables[model], energies[model], cases[model] = catalog.SWEEP.read(table), record["E0c"], []
+    for solution in solutions:
+        record = catalog.SOLUTION.read(solution)
+        cases[record["params"]["model"]].append(record)
+    draw(tables, energies, cases, pdf, png)
+    print(
+        "critical energy: "
+        + ", ".join(f"{model} {energy!r} J" for model, energy in energies.items())
+    )

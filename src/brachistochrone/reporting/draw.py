@@ -76,11 +76,13 @@ def _zoom_window(low: dict) -> tuple:
 def fig3_reactions(summaries, reactions, pdf, png) -> None:
     """Figure 3: reactions F_T and F_N of the fixed centrode vs t (eq. 44), and a zoom.
 
-    The zoom spans the sharp feature of the case with the lowest normal reaction
-    (:func:`_zoom_window`) and shows the cases whose sharp feature lies inside it.
+    The zoom spans the sharp feature (:func:`_zoom_window`) of the case nearest to detaching,
+    the least ``|min_t F_N|`` (the critical case where there is one; not a case above the
+    critical energy, whose reaction pulls), and shows the cases whose sharp feature lies inside
+    it.
     """
     styles = plotting.case_styles(summaries)
-    low = min(summaries, key=lambda r: r["F_N_min"])
+    low = min(summaries, key=lambda r: abs(r["F_N_min"]))
     window = _zoom_window(low)
     with plotting.style():
         fig, axes = plotting.new_figure(5.6, nrows=3, height_ratios=(1.0, 1.0, 0.8))
