@@ -97,3 +97,22 @@ study:
 sweep:
   low: 1.0              # Lowest energy of the sweep [J], eq. (12); below the critical energy
   points: 100           # Grid points, both ends included [-]
+
+# Maps over the design parameters (workflow/rules/maps.smk, target `maps`; not part of rule all):
+# the critical energy E0c, or t_f at chosen energies, over a grid of one or two of the parameters of
+# eq. (40), the others as in params, for each chosen model. Each map is solved by continuation along
+# its grid in chunks, one job per chunk, and written to results/maps/<map>.csv and
+# paper_figures/maps/<map>.{pdf,png}. config/maps.yaml adds a map of 10^4 points for a cluster.
+maps:
+  # Grid points of a map per job, at most [-]; the continuation runs inside a job, from point to
+  # neighbouring point, so a chunk costs one job start (about 0.2 s) and a solve per point
+  # (milliseconds)
+  chunk_points: 210
+  # The maps, by name (the name of its table and figure): each with quantity, models, energies and
+  # axes
+  grids:
+    critical_energy:
+      quantity: E0c
+      models: [as_printed, consistent]
+      energies: []
+      axes: {k: {low: 0.05, high: 1.0, points: 20}, R: {low: 0.3, high: 0.8, points: 21}}

@@ -12,7 +12,7 @@ description: >-
   in such a line and the comment of the key in config/config.yaml.
 type: object
 additionalProperties: false
-required: [run, model, params, boundary, energies, solver, critical, analysis, figures, study, sweep]
+required: [run, model, params, boundary, energies, solver, critical, analysis, figures, study, sweep, maps]
 properties:
   run:
     type: string
@@ -154,3 +154,42 @@ properties:
     properties:
       low: {type: number, exclusiveMinimum: 0, description: "Lowest energy of the sweep [J], eq. (12); below the critical energy."}
       points: {type: integer, minimum: 2, maximum: 100000, description: "Grid points, both ends included [-]."}
+  maps:
+    type: object
+    description: >-
+      Maps over the design parameters (workflow/rules/maps.smk, target `maps`; not part of rule
+      all): the critical energy E0c, or t_f at chosen energies, over a grid of one or two of the
+      parameters of eq. (40), the others as in params, for each chosen model. Each map is solved
+      by continuation along its grid in chunks, one job per chunk, and written to
+      results/maps/<map>.csv and paper_figures/maps/<map>.{pdf,png}. config/maps.yaml adds a
+      map of 10^4 points for a cluster.
+    additionalProperties: false
+    required: [chunk_points, grids]
+    properties:
+      chunk_points: {type: integer, minimum: 1, maximum: 100000, description: "Grid points of a map per job, at most [-]; the continuation runs inside a job, from point to neighbouring point, so a chunk costs one job start (about 0.2 s) and a solve per point (milliseconds)."}
+      grids:
+        type: object
+        description: "The maps, by name (the name of its table and figure): each with quantity, models, energies and axes."
+        propertyNames: {pattern: "^[A-Za-z0-9][A-Za-z0-9_-]*$"}
+        additionalProperties:
+          type: object
+          additionalProperties: false
+          required: [quantity, models, energies, axes]
+          properties:
+            quantity: {type: string, enum: [E0c, tf], description: "What the map shows: E0c, the critical energy in J (where min_t F_N reaches 0), or tf, the final time in s at each of energies."}
+            models: {type: array, minItems: 1, uniqueItems: true, items: {type: string, enum: [as_printed, consistent]}, description: "Model variants of eq. (18) mapped, each a row per grid point."}
+            energies: {type: array, uniqueItems: true, maxItems: 100, items: {type: number, exclusiveMinimum: 0, maximum: 1.0e+6}, description: "Initial energies E0 [J], eq. (12), of a map of t_f (empty for a map of E0c)."}
+            axes:
+              type: object
+              minProperties: 1
+              maxProperties: 2
+              propertyNames: {enum: [M, m0, k, v_r, R, g, a]}
+              description: "The one or two varied parameters (keys of params), each a uniform grid from low to high with points values, both ends included."
+              additionalProperties:
+                type: object
+                additionalProperties: false
+                required: [low, high, points]
+                properties:
+                  low: {type: number, description: "First value of the parameter, in its unit of params."}
+                  high: {type: number, description: "Last value; above low when points > 1, equal to it when points = 1."}
+                  points: {type: integer, minimum: 1, maximum: 10000, description: "Values of the parameter, both ends included [-]."}

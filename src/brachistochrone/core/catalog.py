@@ -25,14 +25,26 @@ To add a kind of artifact: one entry here, one rule naming it, one task writing 
 
 from __future__ import annotations
 
+import dataclasses
 import itertools
 import re
 import string
 from dataclasses import dataclass, field
 
 from .cases import own_cases
-from .layouts import FLAG, INTEGER, TEXT, VERDICT, Figure, NumericTable, Record, RowTable, TextFile
-from .params import MODELS
+from .layouts import (
+    FLAG,
+    INTEGER,
+    TEXT,
+    VERDICT,
+    Figure,
+    MapTable,
+    NumericTable,
+    Record,
+    RowTable,
+    TextFile,
+)
+from .params import MODELS, Params
 from .state import REDUCED
 
 #: The sets of a run in which an artifact exists, each with the wildcards it is expanded over
@@ -41,9 +53,9 @@ from .state import REDUCED
 #: ``realized`` each case of each tree solved, analysed for the figures, rolled on its
 #: centrodes; ``run`` once per run; ``compared`` once per run with the paper's physics (the
 #: diff against the printed Table 1 and the reports built on it); ``direct`` and ``study`` the
-#: targets of the same names; ``input`` and ``benchmark`` no run's.
+#: ``maps`` the targets of the same names; ``input`` and ``benchmark`` no run's.
 SCOPES = ("tree", "figtree", "solved", "analysed", "realized", "run", "compared", "direct")
-SCOPES += ("study", "input", "benchmark")
+SCOPES += ("study", "maps", "input", "benchmark")
 #: The scopes of a run's default target (rule ``all``) and of its manifest.
 DEFAULT_SCOPES = ("tree", "figtree", "solved", "analysed", "realized", "run", "compared")
 
@@ -347,6 +359,35 @@ STUDY_SUMMARY = _entry(
                   "tf_halving_delta", "nfev"), rising=False),
     "study", "every solved case of the study, sorted by (k, E0)",
 )  # fmt: skip
+
+# -- the maps over the design parameters (target maps) --------------------------------------------
+
+#: A map's columns: ``model``, its one or two varied parameters (config keys), then what it
+#: shows: the critical energy E0c (``t_star``: the time at which F_N vanishes there), or t_f
+#: at chosen energies E0 (with the point's E0c, so that E0 > E0c marks where a one-sided track
+#: detaches). ``success`` False: the point failed, NaN values, ``reason`` says why in one line.
+MAP_LAYOUT = MapTable(
+    lead=("model",),
+    parameters=tuple(f.name for f in dataclasses.fields(Params) if f.name != "model"),
+    tails=(("E0c", "success", "reason", "t_star"), ("E0", "tf", "E0c", "success", "reason")),
+    kinds=dict(model=TEXT, success=FLAG, reason=TEXT),
+    nan=("E0c", "t_star", "tf"), empty=("reason",),
+)  # fmt: skip
+#: The quantities a map shows, each with its tail of :data:`MAP_LAYOUT`.
+MAP_QUANTITIES = {"E0c": 0, "tf": 1}
+MAP_CHUNK = _entry(
+    "map_chunk", "{results}/maps/{map}/{model}/chunk_{chunk}.csv", MAP_LAYOUT, "maps",
+    "one chunk of a map for one model, solved by continuation in one job",
+)  # fmt: skip
+MAP_TABLE = _entry(
+    "map_table", "{results}/maps/{map}.csv", MAP_LAYOUT, "maps",
+    "a map over one or two parameters: its chunks of every model, in grid order",
+)  # fmt: skip
+MAP_FIGURE = _entry(
+    "map_figure", "{figures}/maps/{map}.{ext}", Figure(), "maps",
+    "a map drawn: heat map with contours (two parameters) or curves (one)", exts=("pdf", "png"),
+)  # fmt: skip
+
 BENCHMARKS = _entry(
     "benchmarks", "results/benchmarks.csv",
     RowTable(("section", "item", "case", "runs", "median_s", "min_s", "max_s", "tf",
@@ -381,6 +422,9 @@ class RunPlan:
     study_k: tuple = ()
     study_cases: tuple = ()
     direct_models: tuple = field(default=MODELS)
+    #: The maps of the run: ``{name: (models, chunks)}``, each map solved for each of its
+    #: models in ``chunks`` chunks.
+    maps: dict = field(default_factory=dict)
 
     @property
     def main(self) -> str:
@@ -442,6 +486,7 @@ class RunPlan:
             "compared": lambda: self.paths(entry) if self.compare else [],
             "direct": lambda: self._direct(entry),
             "study": lambda: self._study(entry),
+            "maps": lambda: self._maps(entry),
         }
         return by_scope[entry.scope]() if entry.scope in by_scope else []
 
@@ -454,6 +499,19 @@ class RunPlan:
         if "k" in entry.wildcards:
             return self.paths(entry, k=self.study_k, case=self.study_cases)
         return self.paths(entry)
+
+    def map_chunks(self, name: str) -> list[str]:
+        """The chunks of map ``name``, model by model, each in grid order."""
+        models, chunks = self.maps[name]
+        return [
+            self.path(MAP_CHUNK, map=name, model=m, chunk=c) for m in models for c in range(chunks)
+        ]
+
+    def _maps(self, entry):
+        exts = {"ext": entry.exts} if entry.exts else {}
+        if "chunk" in entry.wildcards:
+            return [p for name in self.maps for p in self.map_chunks(name)]
+        return self.paths(entry, map=list(self.maps), **exts)
 
 
 def _fill(pattern: str, values: dict) -> str:
@@ -481,6 +539,9 @@ _MATCH = {
     "case": r"[^/]+",
     "variant": r"[^/]+",
     "k": r"[^/]+",
+    "map": r"[^/]+",
+    "model": r"[^/]+",
+    "chunk": r"[0-9]+",
     "ext": r"pdf|png",
 }
 

@@ -71,4 +71,21 @@ DEFAULTS = {
         "low": 1.0,  # [J], eq. (12)
         "points": 100,  # grid points, both ends included
     },
+    # Maps over the design parameters (target `maps`): the critical energy over k x R, 420
+    # points with the paper's (k = 0.4 kg/s, R = 0.5 m), for both models; config/maps.yaml adds
+    # one of 10^4 points for a cluster.
+    "maps": {
+        "chunk_points": 210,  # two chunks per model: four jobs for two cores
+        "grids": {
+            "critical_energy": {
+                "quantity": "E0c",
+                "models": ["as_printed", "consistent"],
+                "energies": [],
+                "axes": {
+                    "k": {"low": 0.05, "high": 1.0, "points": 20},  # [kg/s], step 0.05
+                    "R": {"low": 0.3, "high": 0.8, "points": 21},  # [m], step 0.025
+                },
+            },
+        },
+    },
 }

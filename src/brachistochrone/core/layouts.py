@@ -5,6 +5,7 @@ its layout):
 
 * :class:`NumericTable`: a CSV of numbers with a header line, read as ``name -> array``;
 * :class:`RowTable`: a CSV of typed cells (text, numbers, verdict words, flags), read as rows;
+  :class:`MapTable`, one whose header names the parameters it varies;
 * :class:`Record`: a JSON object with typed keys;
 * :class:`TextFile` (generated code, Markdown, LaTeX) and :class:`Figure` (PDF, PNG).
 
@@ -279,6 +280,66 @@ class RowTable:
                 raise ArtifactError(path, f"line {line}: {name} = {text} is not an integer")
             return int(value)
         return value
+
+
+@dataclass(frozen=True)
+class MapTable:
+    """A :class:`RowTable` over one or two varied parameters that its header names.
+
+    The columns are ``lead``, then one or two of ``parameters`` (the map's axes, in the map's
+    order), then one of ``tails`` (what the map shows). ``kinds``, ``nan`` and ``empty`` are
+    those of :class:`RowTable`, for every column a map may have.
+    """
+
+    lead: tuple
+    parameters: tuple
+    tails: tuple
+    kinds: dict = field(default_factory=dict)
+    nan: tuple = ()
+    empty: tuple = ()
+
+    def table(self, columns) -> RowTable:
+        """The :class:`RowTable` of a map with ``columns``; ``ValueError`` if they are not
+        those of a map of this layout."""
+        columns, n = tuple(columns), len(self.lead)
+        varied = columns[n : len(columns) - len(self._tail(columns))]
+        if columns[:n] != self.lead or not 1 <= len(varied) <= 2:
+            raise ValueError(f"not the columns of a map: {', '.join(columns)}")
+        if len(set(varied)) != len(varied) or not set(varied) <= set(self.parameters):
+            raise ValueError(f"a map varies one or two of {', '.join(self.parameters)}")
+        return RowTable(columns, kinds=self.kinds, nan=self.nan, empty=self.empty)
+
+    def _tail(self, columns) -> tuple:
+        for tail in self.tails:
+            if columns[len(columns) - len(tail) :] == tail:
+                return tail
+        allowed = " or ".join(", ".join(t) for t in self.tails)
+        raise ValueError(f"a map's last columns are {allowed}; found {', '.join(columns)}")
+
+    def columns(self, varied, tail: int) -> tuple:
+        """The columns of a map varying ``varied`` that shows ``tails[tail]``."""
+        return self.lead + tuple(varied) + self.tails[tail]
+
+    def write_rows(self, path, rows, columns=None) -> None:
+        """Dict rows as CSV with ``columns`` (:meth:`columns`; by default the keys of the first
+        row, in their order)."""
+        rows = list(rows)
+        if columns is None:
+            if not rows:
+                raise ValueError(f"{path}: a map without rows names no columns")
+            columns = tuple(rows[0])
+        self.table(columns).write_rows(path, rows)
+
+    def read(self, path) -> Rows:
+        text = _text(path)
+        header = next(csv.reader(io.StringIO(text)), None)
+        if not header:
+            raise ArtifactError(path, "is empty")
+        try:
+            table = self.table(header)
+        except ValueError as exc:
+            raise ArtifactError(path, str(exc)) from None
+        return table.read(path)
 
 
 # -- records ---------------------------------------------------------------------------------------

@@ -114,7 +114,20 @@ def scalar(value) -> str:
         return value if plain and yaml.safe_load(value) == value else json.dumps(value)
     if isinstance(value, list):
         return "[" + ", ".join(scalar(v) for v in value) + "]"
+    if isinstance(value, dict):
+        return "{" + ", ".join(f"{scalar(k)}: {scalar(v)}" for k, v in value.items()) + "}"
     raise TypeError(f"no YAML form for {value!r}")
+
+
+def _block(key: str, value, indent: str) -> list[str]:
+    """``key: value`` as YAML lines: on one line where it fits in :data:`WIDTH`, else a
+    mapping as a block of its keys (the maps' grids)."""
+    line = f"{indent}{key}: {scalar(value)}"
+    if len(line) <= WIDTH or not isinstance(value, dict):
+        return [line]
+    return [f"{indent}{key}:"] + [
+        line for k, v in value.items() for line in _block(k, v, indent + "  ")
+    ]
 
 
 def same_typed(a, b) -> bool:
@@ -157,14 +170,14 @@ def config_yaml(defaults: dict = DEFAULTS, schema: dict | None = None) -> str:
             lines.append(f"{key}: {scalar(value)}")
             continue
         lines.append(f"{key}:")
-        entries = [(f"  {k}: {scalar(value[k])}", meaning(s)) for k, s in sub["properties"].items()]
-        column = max([COMMENT_COLUMN] + [len(e) + 2 for e, _ in entries])
+        entries = [(_block(k, value[k], "  "), meaning(s)) for k, s in sub["properties"].items()]
+        column = max([COMMENT_COLUMN] + [len(e[0]) + 2 for e, _ in entries if len(e) == 1])
         for entry, words in entries:
-            inline = f"{entry.ljust(column)}# {words}" if words else entry
-            if len(inline) <= WIDTH:
+            inline = f"{entry[0].ljust(column)}# {words}" if words else entry[0]
+            if len(entry) == 1 and len(inline) <= WIDTH:
                 lines.append(inline)
             else:
-                lines += [*_comment(words, "  "), entry]
+                lines += [*_comment(words, "  "), *entry]
     text = "\n".join(lines) + "\n"
     if not same_typed(yaml.safe_load(text), defaults):
         raise AssertionError("the generated config.yaml does not read back as DEFAULTS")
@@ -192,9 +205,22 @@ def _row(key: str, schema: dict, default) -> str:
         _cell(schema.get("description", "")),
         _cell(_unit(schema)),
         _cell(allowed(schema)),
-        f"`{scalar(default)}`",
+        "(above)" if default is None else f"`{scalar(default)}`",
     )
     return "| " + " | ".join(cells) + " |"
+
+
+def _nested_rows(key: str, schema: dict, placeholder: str = "<map>") -> str:
+    """Rows of the keys inside a mapping of names (the maps' grids and their axes), each under
+    a placeholder for the name; their defaults are in the mapping's own row."""
+    extra = schema.get("additionalProperties")
+    if not isinstance(extra, dict):
+        return ""
+    rows = ""
+    for k, s in extra.get("properties", {}).items():
+        name = f"{key}.{placeholder}.{k}"
+        rows += "\n" + _row(name, s, None) + _nested_rows(name, s, "<parameter>")
+    return rows
 
 
 def readme(defaults: dict = DEFAULTS, schema: dict | None = None) -> str:
@@ -208,7 +234,8 @@ def readme(defaults: dict = DEFAULTS, schema: dict | None = None) -> str:
         if sub.get("type") != "object":
             continue
         rows = "".join(
-            "\n" + _row(f"{key}.{k}", s, defaults[key][k]) for k, s in sub["properties"].items()
+            "\n" + _row(f"{key}.{k}", s, defaults[key][k]) + _nested_rows(f"{key}.{k}", s)
+            for k, s in sub["properties"].items()
         )
         parts += [f"### `{key}`", _cell(sub.get("description", "")), head + rows]
     parts.append(README_USAGE)

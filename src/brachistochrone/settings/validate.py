@@ -37,6 +37,7 @@ from ..core.params import (
     not_allowed,
     one_of,
     show,
+    within,
 )
 
 
@@ -159,6 +160,9 @@ def _explain(error, root: dict) -> list[str]:
             f"{key} = {show(error.instance)} is not allowed; allowed: each value at most once "
             f"(equal values: {', '.join(show(v) for v in twice)})"
         ]
+    if "propertyNames" in error.schema_path:  # a name of a mapping of names (maps.grids)
+        return [f"{key}: the name {show(error.instance)} is not allowed; allowed: "
+                f"{allowed(sub)}"]  # fmt: skip
     described = meaning(_at(root, path))
     return [not_allowed(key, error.instance, allowed(sub), described) + _hint(error.instance)]
 
@@ -182,8 +186,11 @@ def _at(schema: dict, path) -> dict:
     for part in path:
         if isinstance(part, int):
             schema = schema.get("items", {})
-        else:
-            schema = schema.get("properties", {}).get(part, {})
+        elif part in schema.get("properties", {}):
+            schema = schema["properties"][part]
+        else:  # a key of a mapping of names (the maps' grids, their axes)
+            extra = schema.get("additionalProperties")
+            schema = extra if isinstance(extra, dict) else {}
     return schema
 
 
@@ -219,8 +226,18 @@ def allowed(schema: dict) -> str:
         distinct = " distinct" if schema.get("uniqueItems") else ""
         return f"a list of {size}{distinct} items, each {allowed(schema.get('items', {}))}"
     if kind == "object":
+        extra = schema.get("additionalProperties")
+        if isinstance(extra, dict):
+            names = schema.get("propertyNames", {})
+            size = [f"{w} {schema[k]}" for k, w in (("minProperties", "at least"),
+                    ("maxProperties", "at most")) if k in schema]  # fmt: skip
+            keys = f"{' and '.join(size)} " if size else ""
+            words = f"matching {names['pattern']}" if "pattern" in names else allowed(names)
+            return f"a mapping of {keys}names ({words if names else 'any'}), each to " + (
+                allowed(extra)
+            )
         return "a mapping with the keys " + ", ".join(schema.get("properties", {}))
-    if kind == "string":
+    if kind == "string" or "pattern" in schema:
         return f"a string matching {schema['pattern']}" if "pattern" in schema else "a string"
     if kind == "boolean":
         return "true or false"
@@ -265,8 +282,48 @@ def semantic_problems(config: dict, schema: dict | None = None) -> list[str]:
     if q3 == 0:
         rule = RULES["q3_final_over_pi"]
         problems.append(not_allowed(rule.key, q3, "a number other than 0", Q3_NONZERO))
+    problems += map_problems(config.get("maps", {}))
     if not problems:
         problems += physical_problems(config)
+    return problems
+
+
+#: At most this many points in one map (a cluster's day at ~10 ms per point and model).
+MAX_MAP_POINTS = 1_000_000
+
+
+def map_problems(maps: dict) -> list[str]:
+    """What the schema cannot say about the maps: each axis rises from low to high (or is one
+    value), within its parameter's range; a map of t_f has energies, one of E0c none."""
+    problems = []
+    for name, spec in maps.get("grids", {}).items():
+        key = f"maps.grids.{name}"
+        count = 1
+        for param, axis in spec.get("axes", {}).items():
+            where, rule = f"{key}.axes.{param}", RULES[param]
+            low, high, points = axis["low"], axis["high"], axis["points"]
+            count *= points
+            for end in ("low", "high"):
+                if not within(axis[end], rule.bounds):
+                    allowed_values = allowed_number(rule.bounds)
+                    problems.append(not_allowed(f"{where}.{end}", axis[end], allowed_values,
+                                                rule.meaning))  # fmt: skip
+            if points == 1 and high != low:
+                problems.append(not_allowed(f"{where}.high", high, f"{show(low)} (= low, "
+                                            "since points = 1)"))  # fmt: skip
+            if points > 1 and not high > low:
+                problems.append(not_allowed(f"{where}.high", high, f"a number > low = "
+                                            f"{show(low)} (points = {points})"))  # fmt: skip
+        if count > MAX_MAP_POINTS:
+            problems.append(not_allowed(f"{key}.axes", spec["axes"], f"at most {MAX_MAP_POINTS}"
+                                        f" points in all (these axes give {count})"))  # fmt: skip
+        energies = spec.get("energies", [])
+        if spec.get("quantity") == "tf" and not energies:
+            problems.append(not_allowed(f"{key}.energies", energies, "at least one energy [J] "
+                                        "for a map of t_f (quantity: tf)"))  # fmt: skip
+        if spec.get("quantity") == "E0c" and energies:
+            problems.append(not_allowed(f"{key}.energies", energies, "[] for a map of the "
+                                        "critical energy (quantity: E0c)"))  # fmt: skip
     return problems
 
 
