@@ -90,6 +90,36 @@ BAD_OVERRIDES = [
         'solver.backend = "C" is not allowed; allowed: one of "auto", "native", "scipy" '
         "(Integrator of the shooting: native (DOP853 in C, needs a C compiler)",
     ),
+    (
+        "maps: {grids: {critical_energy: {axes: {x: {low: 0, high: 1, points: 2}}}}}\n",
+        'maps.grids.critical_energy.axes: the name "x" is not allowed; allowed: one of "M", '
+        '"m0", "k", "v_r", "R", "g", "a"',
+    ),
+    (
+        "maps: {grids: {critical_energy: {axes: {R: {low: -0.1, high: 0.8, points: 21}}}}}\n",
+        "maps.grids.critical_energy.axes.R.low = -0.1 is not allowed; allowed: a number > 0 "
+        "(Disk radius [m]",
+    ),
+    (
+        "maps: {grids: {critical_energy: {axes: {k: {low: 0.5, high: 0.5, points: 20}}}}}\n",
+        "maps.grids.critical_energy.axes.k.high = 0.5 is not allowed; allowed: a number > low "
+        "= 0.5 (points = 20)",
+    ),
+    (
+        "maps: {grids: {t: {quantity: tf, models: [consistent], energies: [],"
+        " axes: {k: {low: 0, high: 1, points: 3}}}}}\n",
+        "maps.grids.t.energies = [] is not allowed; allowed: at least one energy [J] for a map "
+        "of t_f (quantity: tf)",
+    ),
+    (
+        "maps: {grids: {my map: {quantity: E0c, models: [consistent], energies: [],"
+        " axes: {k: {low: 0, high: 1, points: 3}}}}}\n",
+        'maps.grids: the name "my map" is not allowed; allowed: a string matching',
+    ),
+    (
+        "maps: {grids: {critical_energy: {axes: {k: {low: 0.1, high: 1.0, points: 0}}}}}\n",
+        "maps.grids.critical_energy.axes.k.points = 0 is not allowed; allowed: an integer >= 1",
+    ),
 ]
 
 #: Tried through snakemake too: one of each kind of problem (an unknown key, text for a
@@ -106,6 +136,7 @@ THROUGH_WORKFLOW_KEYS = (
     "boundary: {q3_final_over_pi: 0}\n",
     "params: {m0: .inf}\n",
     "params: {m0: 0.1, k: 5.0}\n",
+    "maps: {grids: {critical_energy: {axes: {R: {low: -0.1, high: 0.8, points: 21}}}}}\n",
 )
 THROUGH_WORKFLOW = [case for case in BAD_OVERRIDES if case[0] in THROUGH_WORKFLOW_KEYS]
 

@@ -25,13 +25,20 @@ CONFIG_TEXT = (ROOT / docs.CONFIG).read_text()
 BOUNDS = ("exclusiveMinimum", "minimum", "exclusiveMaximum", "maximum")
 
 
-def keys_of_config(value, prefix="") -> list[str]:
-    """Dotted keys of a nested configuration (lists are values)."""
+def named(schema) -> bool:
+    """Whether a schema is a mapping of names (the maps' grids, a map's axes): its keys are
+    the user's, each value of the one schema ``additionalProperties``."""
+    return isinstance(schema.get("additionalProperties"), dict)
+
+
+def keys_of_config(value, prefix="", schema=SCHEMA) -> list[str]:
+    """Dotted keys of a nested configuration (lists are values; so is a mapping of names)."""
     out = []
     for key, sub in value.items():
         out.append(prefix + key)
-        if isinstance(sub, dict):
-            out += keys_of_config(sub, f"{prefix}{key}.")
+        inner = schema.get("properties", {}).get(key, {})
+        if isinstance(sub, dict) and not named(inner):
+            out += keys_of_config(sub, f"{prefix}{key}.", inner)
     return out
 
 
@@ -39,16 +46,20 @@ def keys_of_schema(schema, prefix="") -> list[str]:
     out = []
     for key, sub in schema.get("properties", {}).items():
         out.append(prefix + key)
-        if sub.get("type") == "object":
+        if sub.get("type") == "object" and not named(sub):
             out += keys_of_schema(sub, f"{prefix}{key}.")
     return out
 
 
 def objects_of(schema, path="(top)"):
+    """Every object schema with keys of its own, a mapping of names' values included."""
+    if named(schema):
+        yield from objects_of(schema["additionalProperties"], f"{path}.<name>")
+        return
     yield path, schema
     for key, sub in schema.get("properties", {}).items():
         if sub.get("type") == "object":
-            yield from objects_of(sub, key)
+            yield from objects_of(sub, f"{path}.{key}")
 
 
 # -- the generated files -----------------------------------------------------------------------
