@@ -7,6 +7,9 @@ small run: four artifacts of each kind, the ``j``-th of a kind getting damage ``
 kind meets every damage once and the rerun repairs all 24 artifacts at once. For every cell:
 the rerun names the artifact with its path and the right words, makes it again with the same
 bytes, and ends with the clean run's manifest.
+
+The matrix and the other damages (records, foreign files, runs apart) share one finished run;
+hence longer than the house's ~300 lines.
 """
 
 from __future__ import annotations

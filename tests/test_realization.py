@@ -5,6 +5,9 @@ Closed forms first (a disk rolling down and up an incline, leaving the top of a 
 hanging under a ceiling), then the numeric 1-DOF equation against its symbolic derivation
 (:mod:`brachistochrone.symbolic.rolling_equation`), then the extremals of both models: every case of
 Table 1 plus each model's own critical energy.
+
+Each closed form and each model's cases is a test of its own; hence longer than the house's ~300
+lines.
 """
 
 from __future__ import annotations

@@ -1,4 +1,7 @@
-"""REPLICATION.md: numbers from the inputs, prose from the template, never a missing number."""
+"""REPLICATION.md: numbers from the inputs, prose from the template, never a missing number.
+
+Every section of the report has its tests of numbers and of missing inputs; hence longer than
+the house's ~300 lines."""
 
 from __future__ import annotations
 

@@ -5,6 +5,9 @@ and returns a :class:`Claim`: the statement, where the paper makes it, the numbe
 it, its verdict (:mod:`brachistochrone.core.verdicts`: ``holds``, ``fails``, or
 ``not evaluated`` when the configured cases cannot decide it), and over which range of ``E0``
 it holds where it holds only in part.
+
+One check per claim of the text, each short and read beside the paper; hence, thirteen of them,
+longer than the house's ~300 lines.
 """
 
 from __future__ import annotations

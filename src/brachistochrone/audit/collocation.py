@@ -29,6 +29,9 @@ intervals whose error exceeds ``DIRECT_SPLIT_FRACTION`` of the largest (or
 ``DIRECT_DEFECT_TOL``), and re-solves warm-started from the previous level. It stops when
 ``t_f`` changes by at most ``DIRECT_TF_TOL`` between levels. The first level starts from the
 problem's generic guess (:attr:`MinTimeProblem.guess`), with zero controls.
+
+One concept, the transcription with its mesh refinement, whose problem, defect, error estimate
+and refinement share their arrays; hence longer than the house's ~300 lines.
 """
 
 from __future__ import annotations

@@ -27,6 +27,9 @@ refused by the writer (``ValueError``) and by the reader (:class:`ArtifactError`
 
 Standard library only at import (the workflow's parse imports the catalog), numpy when a
 numeric table is read.
+
+One module for every layout, since they share one NaN rule, one cell format and one error type;
+hence longer than the house's ~300 lines.
 """
 
 from __future__ import annotations

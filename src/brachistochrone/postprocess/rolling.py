@@ -88,6 +88,9 @@ that ``C'`` is the derivative of ``C`` and that the power of ``u_dot`` is the po
 
 The integration of this equation, its outcome (arrival, stall, detachment) and the rolled
 motion's dense output are in :mod:`.rolled_motion`.
+
+The rolling equation's pieces (the poses from the centrodes, the constraint, the energy check)
+share their arrays; hence longer than the house's ~300 lines.
 """
 
 from __future__ import annotations

@@ -9,6 +9,9 @@ marked by a star, and the grid points that failed (no extremal, infeasible physi
 above their own critical energy, where a one-sided track detaches (min_t F_N < 0), are hatched,
 bounded by the contour E0c = E0. Over one parameter the panels hold curves instead: failed
 points as crosses on the axis, the detached part of a t_f curve dotted.
+
+Heat maps, contours, failed points and the detaching region of the two quantities share their
+styles and checks of the rows; hence longer than the house's ~300 lines.
 """
 
 from __future__ import annotations

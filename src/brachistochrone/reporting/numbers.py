@@ -10,6 +10,9 @@ caption missing) raises :class:`MissingNumber`, naming the file and what is miss
 
 Each section has its function (:func:`table1`, :func:`variants`, ...), public so that the
 README's findings (:mod:`.readme`) take the same numbers from the same artifacts.
+
+One section function per part of the report, all reading through the catalog with the same
+checks; hence longer than the house's ~300 lines.
 """
 
 from __future__ import annotations

@@ -17,6 +17,9 @@ t_f, which is known only after solving: for any depletion time m0/k some energie
 admissible (t_f falls towards 0 as E0 grows) and lower ones may not be. So no (m0, k) pair
 is meaningless in itself; the solver refuses every trial t_f outside (0, m0/k), and a case
 whose extremal would need a longer motion fails its job saying so.
+
+The schema's violations and the checks a schema cannot make are one concept, the configuration's
+validation in words; hence longer than the house's ~300 lines.
 """
 
 from __future__ import annotations

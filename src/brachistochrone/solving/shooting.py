@@ -9,6 +9,10 @@ exact Jacobian (:mod:`brachistochrone.numeric.native`); ``"scipy"`` runs
 Jacobian (the reference implementation, :data:`SCIPY_SLOWDOWN` times slower). ``"auto"``
 (default) is native where its library is cached or a C compiler works, otherwise scipy, saying
 so once per process on stderr (:func:`choose_backend`).
+
+The shooting map with its two backends and its Jacobian is one concept, which the backends'
+shared checks (guard, step limit, refusals) keep in one place; hence longer than the house's
+~300 lines.
 """
 
 from __future__ import annotations
