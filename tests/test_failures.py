@@ -2,9 +2,10 @@
 
 The case made to fail is physical, not a solver knob: with m0 = 0.2 kg and k = 0.4 kg/s the
 points are used up at m0/k = 0.5 s, while the extremal of E0 = 10 J would need t_f ~ 0.8 s
-(0.87 s with the paper's masses). No trial t_f of the solver may reach m0/k, so continuation
-from the energies that can be solved stalls at the depletion time. E0 = 90 and 150 J, with
-the same parameters, take 0.38 s and 0.28 s and are solved.
+(0.87 s with the paper's masses). No trial t_f of the solver may reach m0/k: following the
+extremal down from an energy that can be solved, t_f reaches the depletion time first (at about
+57 J), and the job says so. E0 = 90 and 150 J, with the same parameters, take 0.38 s and
+0.28 s and are solved.
 """
 
 from __future__ import annotations
@@ -35,11 +36,12 @@ def test_the_run_fails(failed_run):
 
 
 def test_the_job_reports_why(failed_run):
-    """Diagnostic: the case, where continuation stalled, the depletion bound, residuals."""
+    """Diagnostic: the case, the physical reason (the depletion time, and the energy below
+    which the extremal would need more of it), the residuals and iterations."""
     _, _, proc = failed_run
     out = proc.stdout + proc.stderr
-    assert "SolveError: case E0=10: shooting failed: continuation stalled at E0 = " in out
-    assert "is outside (0, m0/k = 0.5 s)" in out
+    assert "SolveError: case E0=10: shooting failed: no motion at E0 = 10 J" in out
+    assert "its t_f grows to m0/k = 0.5 s, when the points' mass m0 - k t runs out" in out
     assert "residuals" in out and "iterations" in out
 
 
