@@ -35,6 +35,17 @@ rises with E0 (left of its maximum, where Newton would go the wrong way) the sea
 the factor ``growth`` of the configuration. At the root, ``t_star`` and ``F_N_min`` are located
 on the fine grid of :func:`~brachistochrone.postprocess.extrema.min_normal_reaction`, as for
 every case.
+
+From any parameter set (:func:`find_critical_energy`, the command line's ``critical`` and the
+cold starts of the maps) the start may lie where ``h <= 0`` already: the disk detaches there,
+and the energies where it rolls (``h > 0``), if any, lie below or above. Above the maximum of
+``h`` (``dh/dE0 < 0``) the search takes Newton steps down towards the root, below it
+(``dh/dE0 >= 0``) up; once points on both sides of the maximum have ``h <= 0``, the zero of
+``dh/dE0`` between them is sought by the secant: a point with ``h > 0`` starts the Newton
+iteration above, with the bracket of the points met; a maximum of ``h`` that stays negative
+means the disk detaches at every energy, and energies below the necessary conditions of
+:mod:`brachistochrone.core.feasibility` mean there is no motion: each a one-line reason.
+(One concept, the root of ``h`` and the search for its sign change, hence ~300 lines.)
 """
 
 from __future__ import annotations
@@ -42,6 +53,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from ..core.feasibility import climbing_energy, lowest_energy
 from ..core.params import Params
 from ..numeric.compiled import CompiledModel
 from ..postprocess.extrema import (
@@ -49,8 +61,9 @@ from ..postprocess.extrema import (
     min_normal_reaction,
     normal_numerator_gradient,
 )
-from .continuation import cold_start, continue_to
-from .result import ShootingResult, SolveError
+from .continuation import ContinuationStall, cold_start, continue_to
+from .diagnosis import diagnose
+from .result import PHYSICALLY_INFEASIBLE, ShootingResult, SolveError
 from .shooting import DEFAULT_BACKEND, ShootingMap
 
 #: Critical energy: Newton stops when its correction is at most this [J], well below the
@@ -69,10 +82,26 @@ CRITICAL_MAX_STEP = 4.0
 #: Newton iterations (solves) at most: 5 suffice from the paper's start for either model.
 CRITICAL_MAX_SOLVES = 12
 
+#: :func:`find_critical_energy` looks for energies where the disk rolls no lower than this
+#: [J]: the cold start resolves E0 down to ~1e-4 J (:mod:`.continuation`), and a window of
+#: rolling below 1e-2 J would be below every energy of interest (the paper's lowest is 10 J).
+CRITICAL_E_MIN = 1e-2
+
+#: The maximum of h over E0 counts as located, and as negative if h < 0 there, when the
+#: energies on its two sides with h <= 0 are within this factor - 1 of each other: h is
+#: smooth, so its maximum exceeds their larger h by ~(this * E0)^2 |h''| / 8, ~1e-4 N m/s at
+#: the measured curvatures (~10 N m/s per J^2 at ~7 J, k = 0.1 kg/s, R = 0.1 m, consistent).
+WINDOW_RTOL = 1e-3
+
+#: Solves of the search for an energy with h > 0 at most: halving the distance to the maximum
+#: of h takes ~10 from a bracket of a factor 4 to WINDOW_RTOL, the descent from 1e4 J to
+#: 1e-2 J by factors of CRITICAL_MAX_STEP another 10.
+WINDOW_MAX_SOLVES = 24
+
 
 @dataclass
 class CriticalEnergy:
-    """Result of :func:`locate_critical_energy`."""
+    """Result of :func:`locate_critical_energy` and :func:`find_critical_energy`."""
 
     E0c: float  # [J]
     t_star: float  # time of the zero of F_N [s]
@@ -131,7 +160,128 @@ def locate_critical_energy(
             f"critical energy: min F_N <= 0 already at the search start E0 = {E_start:g} J "
             f"(min F_N |v_b| = {point.h:.6g} N m/s); lower critical.search_start"
         )
-    evaluations, lo, hi = 1, point, None
+    return _newton_from(shooter, point, 1, growth, E_max, point, None)
+
+
+def find_critical_energy(
+    params: Params,
+    compiled: CompiledModel,
+    E_start: float,
+    growth: float,
+    E_max: float = CRITICAL_E_MAX,
+    backend: str = DEFAULT_BACKEND,
+) -> CriticalEnergy:
+    """:func:`locate_critical_energy` from any parameter set: where ``min_t F_N <= 0`` at
+    ``E_start``, first the search for energies where it is positive (module docstring).
+
+    Where ``h(E_start) > 0`` (the paper's parameters from its ``search_start``) the result is
+    :func:`locate_critical_energy`'s, operation for operation. ``E_start`` below the lowest
+    energy that the necessary conditions allow (:mod:`brachistochrone.core.feasibility`) is
+    raised to twice that energy.
+
+    Raises
+    ------
+    SolveError
+        With a one-line reason: no motion (a necessary condition, or where the family of
+        extremals ends: :mod:`.diagnosis`), the disk detaches at every energy (the largest
+        ``min_t F_N |v_b|`` over E0 is negative), ``min F_N`` stays positive up to ``E_max``,
+        or a numerical failure.
+    """
+    floor = max(CRITICAL_E_MIN, lowest_energy(params), climbing_energy(params))
+    floor_reason = _below(params, floor)
+    E_start = max(E_start, 2 * floor) if floor > CRITICAL_E_MIN else E_start
+    shooter = ShootingMap(params, compiled, backend=backend)
+    try:
+        try:
+            start = cold_start(shooter, E_start)
+        except ContinuationStall as stall:
+            # The extremals end above the start (the cold start comes down from an anchor
+            # above it): the search starts where they end and goes no lower.
+            status, message = diagnose(shooter, stall)
+            if status != PHYSICALLY_INFEASIBLE or not stall.last.E0 > E_start:
+                raise SolveError(f"critical energy: {message}") from None
+            start, floor = stall.last, stall.last.E0
+            floor_reason = f"the lowest energy with an extremal: {message}"
+        point = _evaluate(shooter, start, compiled, params)
+        if point.h > 0:
+            return _newton_from(shooter, point, 1, growth, E_max, point, None)
+        point, evaluations, hi = _window(shooter, point, floor, floor_reason, E_max)
+        return _newton_from(shooter, point, evaluations, growth, E_max, point, hi)
+    except ContinuationStall as stall:
+        raise SolveError(f"critical energy: {diagnose(shooter, stall).message}") from None
+
+
+def _window(shooter, point, floor: float, floor_reason: str, E_max: float):
+    """From ``point`` with ``h <= 0``: ``(a point with h > 0, solves made, the lowest point
+    above it with h <= 0 or None)``, else :class:`SolveError` saying why there is none
+    (``floor_reason``: why the search goes no lower than ``floor`` [J])."""
+    params, compiled, start = shooter.params, shooter.compiled, point.E0
+    above = below = None  # points with h <= 0 above and below the maximum of h
+    evaluations = 1
+    while point.h <= 0:
+        if point.slope < 0:
+            above = point if above is None or point.E0 < above.E0 else above
+        else:
+            below = point if below is None or point.E0 > below.E0 else below
+        if above is not None and below is not None:
+            best = max(above, below, key=lambda p: p.h)
+            if above.E0 <= below.E0 * (1 + WINDOW_RTOL):
+                raise SolveError(
+                    f"critical energy: the disk detaches at every energy: min_t F_N < 0 "
+                    f"throughout, its largest value over E0 (min F_N |v_b| = {best.h:.3g} N m/s "
+                    f"near E0 = {best.E0:.6g} J) is negative"
+                )
+            share = min(max(below.slope / (below.slope - above.slope), 0.1), 0.9)
+            target = below.E0 + share * (above.E0 - below.E0)  # secant zero of dh/dE0
+        else:  # Newton towards the root, at most a factor CRITICAL_MAX_STEP
+            newton = point.E0 - point.h / point.slope if point.slope != 0 else math.inf
+            low, high = point.E0 / CRITICAL_MAX_STEP, point.E0 * CRITICAL_MAX_STEP
+            target = min(max(newton, low), high)
+        if target < floor:
+            if not point.E0 > floor:
+                where = f"from {start:g} J down to" if start > point.E0 else "at"
+                raise SolveError(
+                    f"critical energy: the disk detaches {where} {point.E0:.6g} J (min F_N "
+                    f"|v_b| = {point.h:.3g} N m/s there, falling as E0 rises), {floor_reason}"
+                )
+            target = floor
+        if target > E_max:
+            raise SolveError(
+                f"critical energy: min_t F_N < 0 from {start:g} J up to {E_max:g} J (the disk "
+                "detaches at every energy searched)"
+            )
+        if evaluations >= WINDOW_MAX_SOLVES:
+            raise SolveError(
+                f"critical energy: no energy with min_t F_N > 0 found within "
+                f"{WINDOW_MAX_SOLVES} solves (last E0 = {point.E0:.6g} J, min F_N |v_b| = "
+                f"{point.h:.3g} N m/s)"
+            )
+        try:
+            result = continue_to(shooter, point.result, target)
+        except ContinuationStall as stall:
+            raise SolveError(
+                f"critical energy: the disk detaches at every energy from {start:g} J to "
+                f"{stall.last.E0:.6g} J, where the search stops: {diagnose(shooter, stall)[1]}"
+            ) from None
+        point = _evaluate(shooter, result, compiled, params)
+        evaluations += 1
+    return point, evaluations, above
+
+
+def _below(params: Params, floor: float) -> str:
+    """Why the search goes no lower than ``floor`` [J], in words."""
+    if floor == lowest_energy(params):
+        return "below which the points' mass m0 - k t runs out before any motion can arrive"
+    if floor == climbing_energy(params):
+        return f"below which no motion reaches boundary.q2_final = {params.q2_final:g} m"
+    return f"the lowest energy searched (CRITICAL_E_MIN = {CRITICAL_E_MIN:g} J)"
+
+
+def _newton_from(shooter, point, evaluations, growth, E_max, lo, hi) -> CriticalEnergy:
+    """Newton's iteration on ``h`` from the evaluated ``point`` (``evaluations`` solves so
+    far; ``lo`` and ``hi`` the points with ``h > 0`` and ``h <= 0`` met so far, or None) to
+    the root (see :func:`locate_critical_energy`)."""
+    params, compiled = shooter.params, shooter.compiled
     while True:
         step = _newton_step(point, lo, hi, growth)
         if abs(step) <= CRITICAL_ENERGY_XTOL:
@@ -187,6 +337,9 @@ def _newton_step(point: _Point, lo: _Point | None, hi: _Point | None, growth: fl
         return target - E0
     target = E0 - point.h / point.slope
     target = min(max(target, E0 / CRITICAL_MAX_STEP), E0 * CRITICAL_MAX_STEP)
-    if lo is not None and hi is not None and not lo.E0 < target < hi.E0:
+    # A converged step is taken as it is: at a root to round-off the target can round to E0
+    # itself, an end of the bracket, and bisecting from there would walk away from the root.
+    converged = abs(target - E0) <= CRITICAL_ENERGY_XTOL
+    if lo is not None and hi is not None and not lo.E0 < target < hi.E0 and not converged:
         target = (lo.E0 + hi.E0) / 2
     return target - E0

@@ -1,0 +1,491 @@
+r"""The critical energy along one parameter: a curve continued on the augmented system, with
+its turns and the jumps of the minimum located.
+
+Along a parameter ``lambda`` (a field of :class:`~brachistochrone.core.params.Params`) the
+roots of the augmented system ``F(X; lambda) = 0`` of :mod:`.critical_point`, ``X = (p(t_f),
+t_f, E0, t*)``, form a curve in ``(X, lambda)``. It is followed by *pseudo-arclength
+continuation* (Keller; the predictor-corrector of AUTO and BifurcationKit): with ``Y = (X,
+lambda)`` scaled by ``W`` (each unknown over its size at the start, ``lambda`` over the length
+of the range), the unit tangent ``tau`` spans the null space of ``[F_X  F_lambda]``; the
+predictor is ``Y + ds tau``, the corrector Newton's iteration on
+
+.. math:: F(X; \lambda) = 0, \qquad \tau^T W^2 (Y - Y_{k}) = ds,
+
+whose Jacobian ``[[F_X, F_lambda], [tau^T W^2]]`` stays regular where the curve turns in
+``lambda`` (``F_X`` singular). ``F_X`` is the augmented system's own (:mod:`.critical_point`),
+``F_lambda`` central differences of ``F`` in ``lambda`` (:data:`CURVE_FD_STEP`), refreshed at
+every point; the root of each corrector is the exact root of ``F``, so the curve's E0c are
+the grid's (:mod:`.maps`) at the same parameter, to the solves' round-off. ``ds`` grows after
+easy steps and is halved after failed ones (:data:`CURVE_GROWTH`, :data:`CURVE_MIN_STEP`).
+
+Events, each located by the secant (the Illinois variant of regula falsi) on a test function
+along the arc between the two points where it changes sign, every trial point a corrector
+solve, as continuation tools locate theirs:
+
+``turn``
+    The tangent's ``lambda`` component changes sign: the curve turns back in ``lambda``
+    (a fold of E0c(lambda), where ``dh/dE0 = 0``: the upper and the lower critical energy
+    meet; beyond it the curve continues on the lower one, ``root = "lower"``: the energy above
+    which the disk rolls, below the window).
+``jump``
+    Another local minimum of N becomes lower than the followed one: its value, refined by
+    Newton on ``N_t = 0`` along the dense output, changes sign. There both minima vanish at
+    the same energy; the curve goes on with the other one (its time and case).
+``end`` / ``start``
+    The interior minimum leaves through an end of the motion (``t*`` followed beyond it on
+    the extended flow, :class:`~.critical_point.AugmentedSystem`): from there the minimum is
+    at that end (case ``end`` or ``start``). Or the reverse: at the end, ``N_t`` changes sign
+    and a minimum moves inside.
+
+The curve ends where ``lambda`` leaves the range (the last point solved at the range's end
+exactly), after :data:`CURVE_MAX_POINTS`, or where the corrector fails below the smallest
+step (the reason: the augmented system's, or where the extremals end).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..core import tolerances as tol
+from ..core.params import ParameterError, Params
+from ..numeric.compiled import CompiledModel
+from .critical import CRITICAL_E_MIN
+from .critical_point import (
+    END,
+    INTERIOR,
+    POINT_XTOL,
+    START,
+    AugmentedSystem,
+    CriticalPoint,
+    cold_critical_point,
+    critical_point,
+    numerator_columns,
+    numerator_derivatives,
+)
+from .maps import AXES, POINT_ERRORS, SEARCH
+from .shooting import DEFAULT_BACKEND, ShootingMap
+
+#: Steps in the scaled arclength (module docstring): the first, the largest (a fiftieth and
+#: a twentieth of a range along which the unknowns change as much as lambda), the smallest
+#: before the curve is given up, and the growth after a corrector of at most
+#: CURVE_EASY_ITER iterations (halved after a failed one).
+CURVE_FIRST_STEP = 0.02
+CURVE_MAX_STEP = 0.05
+CURVE_MIN_STEP = 1e-6
+CURVE_GROWTH = 1.5
+CURVE_EASY_ITER = 5
+
+#: Corrector iterations at most: 2-4 on the curves of the tests.
+CURVE_CORRECTOR_ITER = 8
+
+#: Central differences of F in lambda: step CURVE_FD_STEP times the range's length, the
+#: cube root of the shots' noise (1e-12 relative, hence ~1e-8 relative errors in F_lambda),
+#: ample for a predictor and a corrector's Jacobian (the root itself is F's).
+CURVE_FD_STEP = 1e-5
+
+#: Points of a curve at most.
+CURVE_MAX_POINTS = 2000
+
+#: An event is located when its test function is at most EVENT_TOL (scaled: the tangent's
+#: component, t*/t_f, N/N_ref, N_t/N_t_ref) or its bracket in arclength has shrunk to
+#: EVENT_STEP_TOL of the step, within EVENT_MAX_ITER secant steps.
+EVENT_TOL = 1e-10
+EVENT_STEP_TOL = 1e-9
+EVENT_MAX_ITER = 40
+
+#: Newton iterations on N_t = 0 that refine another minimum of N from its sample.
+MINIMUM_NEWTON_ITER = 4
+
+#: Keys of a curve's rows: the model, the parameter (its name), the root, the case of the
+#: minimum, whether it is the upper critical energy (dh/dE0 < 0) or a lower one, and the event
+#: at that point ("" for none) with its description.
+CURVE_COLUMNS = ("E0c", "t_star", "tf", "case", "root", "event", "detail")
+
+
+@dataclass
+class CriticalCurve:
+    """Result of :func:`critical_curve`: ``rows`` in the order of the arclength (keys
+    ``model``, the parameter's name, then :data:`CURVE_COLUMNS`), ``events`` the rows with an
+    event, ``success`` whether the curve reached the end of the range, ``message`` how it
+    ended, ``nit`` the corrector iterations."""
+
+    rows: list
+    success: bool
+    message: str
+    nit: int = 0
+    events: list = field(default_factory=list)
+
+
+@dataclass
+class _Node:
+    """A solved point of the curve: the augmented root, its lambda, ``dF/dlambda`` there, its
+    unit tangent and the values of the events' test functions."""
+
+    point: CriticalPoint
+    lam: float
+    column: np.ndarray
+    tangent: np.ndarray
+    tests: dict = field(default_factory=dict)
+
+    @property
+    def Y(self) -> np.ndarray:
+        return np.append(self.point.X, self.lam)
+
+
+class _Curve:
+    """The continuation of one curve (module docstring)."""
+
+    def __init__(self, base, compiled, name, start, stop, backend):
+        self.base, self.compiled, self.name, self.backend = base, compiled, name, backend
+        self.start, self.stop = start, stop
+        self.span = abs(stop - start)
+        self.systems = {}
+        self.nit = 0
+
+    def system(self, lam: float) -> AugmentedSystem:
+        if lam not in self.systems:
+            if len(self.systems) > 8:
+                self.systems.clear()
+            params = dataclasses.replace(self.base, **{self.name: lam})
+            shooter = ShootingMap(params, self.compiled, backend=self.backend)
+            self.systems[lam] = AugmentedSystem(shooter, extend=True)
+        return self.systems[lam]
+
+    def lam_column(self, X, lam: float, case: str) -> np.ndarray:
+        """``dF/dlambda`` at ``(X, lambda)`` by central differences; one-sided, of second
+        order, where ``lambda - h`` or ``lambda + h`` is not an allowed value (``k = 0``)."""
+        h = CURVE_FD_STEP * self.span
+
+        def F(at: float) -> np.ndarray:
+            return self.system(at).evaluate(X, case)[0]
+
+        try:
+            minus = F(lam - h)
+        except ParameterError:
+            return (-3 * F(lam) + 4 * F(lam + h) - F(lam + 2 * h)) / (2 * h)
+        try:
+            plus = F(lam + h)
+        except ParameterError:
+            return (3 * F(lam) - 4 * minus + F(lam - 2 * h)) / (2 * h)
+        return (plus - minus) / (2 * h)
+
+    def node(self, point: CriticalPoint, lam: float, previous=None) -> _Node:
+        """The node of a root: ``dF/dlambda``, the unit tangent (in the W norm) oriented along
+        ``previous`` (or, at the first point, towards ``stop``), the events' tests."""
+        column = self.lam_column(point.X, lam, point.case)
+        A = np.column_stack([point.jacobian, column])
+        _u, _s, vt = np.linalg.svd(A * self.scale)
+        t = vt[-1] * self.scale  # the null vector of A W^-1, back in the unscaled unknowns
+        if previous is None:
+            sign = math.copysign(1.0, t[6] * (self.stop - self.start))
+        else:
+            sign = math.copysign(1.0, (t * self.weights**2) @ previous)
+        node = _Node(point, lam, column, sign * t)
+        node.tests = _tests(self, node)
+        return node
+
+    def correct(self, node: _Node, ds: float, case: str) -> _Node | None:
+        """The corrector from ``node`` at arclength ``ds`` in ``case``: the node it converges
+        to, or None."""
+        tau, W2 = node.tangent, self.weights**2
+        Y, small = node.Y + ds * tau, False
+        for it in range(CURVE_CORRECTOR_ITER + 1):
+            lam = float(Y[6])
+            system = self.system(lam)
+            try:
+                F, J = system.evaluate(Y[:6], case)
+            except POINT_ERRORS:
+                return None
+            if it > 0 and small:
+                if np.max(np.abs(F[:4])) > tol.RESIDUAL_TOL:
+                    return None
+                return self.node(system.root(Y[:6], case, F, J, it), lam, tau)
+            G = np.append(F, tau * W2 @ (Y - node.Y) - ds)
+            JG = np.zeros((7, 7))
+            JG[:6, :6], JG[:6, 6], JG[6] = J, node.column, tau * W2
+            try:
+                dY = np.linalg.solve(JG, -G)
+            except np.linalg.LinAlgError:
+                return None
+            small = bool(np.all(np.abs(dY) <= POINT_XTOL * self.scale))
+            Y = Y + dY
+            if case == START:
+                Y[5] = 0.0
+            elif case == END:
+                Y[5] = Y[3]
+            self.nit += 1
+        return None
+
+    def other_minimum(self, point: CriticalPoint, lam: float):
+        """``(N/N_ref, case, t)`` of the lowest minimum of N other than the followed one
+        (interior ones refined by Newton on N_t = 0), or None if there is none."""
+        system = self.system(lam)
+        result = system.shooter.trajectory(point.result, 2)
+        t = np.linspace(0.0, result.tf, 2001)
+        values = numerator_columns(self.compiled, system.params, result.sol(t))
+        mins = [
+            i
+            for i in range(t.size)
+            if (i == 0 or values[i] < values[i - 1])
+            and (i == t.size - 1 or values[i] <= values[i + 1])
+        ]
+        if point.case == INTERIOR:
+            own = min(mins, key=lambda i: abs(t[i] - point.t_star))
+        else:
+            own = 0 if point.case == START else t.size - 1
+        others = [i for i in mins if i != own]
+        if not others:
+            return None
+        best = None
+        for i in others:
+            case = START if i == 0 else END if i == t.size - 1 else INTERIOR
+            s, value = float(t[i]), float(values[i])
+            if case == INTERIOR:
+                for _ in range(MINIMUM_NEWTON_ITER):
+                    N, _g, N_t, _gt, N_tt = numerator_derivatives(
+                        self.compiled, system.params, result.sol(np.array([s]))[:, 0]
+                    )
+                    if not N_tt > 0:
+                        break
+                    s = min(max(s - N_t / N_tt, 0.0), result.tf)
+                y = result.sol(np.array([s]))
+                value = float(numerator_columns(self.compiled, system.params, y)[0])
+            if best is None or value < best[0]:
+                best = (value, case, s)
+        return best[0] / system.N_ref, best[1], best[2]
+
+    def end_slope(self, point: CriticalPoint, lam: float) -> float:
+        """``N_t/N_t_ref`` at the end where the minimum is, signed so that it is positive
+        while that end is a minimum (N rises away from it)."""
+        system = self.system(lam)
+        z = point.X[:4]
+        t = 0.0 if point.case == START else float(z[3])
+        y, _S = system.state(z, t)
+        N_t = numerator_derivatives(self.compiled, system.params, y)[2] / system.N_t_ref
+        return N_t if point.case == START else -N_t
+
+
+def critical_curve(
+    base: Params,
+    compiled: CompiledModel,
+    name: str,
+    start: float,
+    stop: float,
+    *,
+    max_points: int = CURVE_MAX_POINTS,
+    search_start: float = SEARCH["search_start"],
+    growth: float = SEARCH["growth"],
+    backend: str = DEFAULT_BACKEND,
+) -> CriticalCurve:
+    """The critical energy along ``name`` from ``start`` to ``stop`` by pseudo-arclength
+    continuation of the augmented system, with its events (module docstring).
+
+    Parameters
+    ----------
+    base : Params
+        The other parameters and the model (that of ``compiled``).
+    compiled : CompiledModel
+        Generated code of ``base.model``.
+    name : str
+        The parameter continued (a field of Params).
+    start, stop : float
+        Its range; the curve starts at ``start`` from a cold start
+        (:func:`~.critical_point.cold_critical_point` from ``search_start``, ``growth``).
+    max_points : int
+        Points at most.
+    backend : {"auto", "native", "scipy"}
+        The shooting's; following ``t*`` beyond the ends of the motion needs the native one.
+
+    Returns
+    -------
+    CriticalCurve
+        The rows, the events, ``success`` and ``message``; a start that cannot be solved is
+        ``success = False`` with its reason and no rows.
+
+    Raises
+    ------
+    ValueError
+        If ``name`` is not a parameter, or ``start == stop``.
+    """
+    if name not in AXES:
+        raise ValueError(
+            f"curve parameter {name!r} is not allowed; allowed: one of {', '.join(AXES)}"
+        )
+    start, stop = float(start), float(stop)
+    if not (math.isfinite(start) and math.isfinite(stop) and start != stop):
+        raise ValueError(
+            f"curve range [{start!r}, {stop!r}] is not allowed; allowed: two different finite "
+            "numbers"
+        )
+    curve = _Curve(base, compiled, name, start, stop, backend)
+    try:
+        first = cold_critical_point(curve.system(start), search_start, growth, backend)
+    except POINT_ERRORS as exc:
+        return CriticalCurve([], False, f"no critical energy at {name} = {start:g}: {exc}")
+    if not first.success:
+        return CriticalCurve(
+            [], False, f"no critical energy at {name} = {start:g}: {first.message}"
+        )
+    X = first.X
+    curve.scale = np.array([*([np.max(np.abs(X[:3]))] * 3), X[3], X[4], X[3], curve.span])
+    curve.weights = 1.0 / curve.scale
+    node = curve.node(first, start)
+    rows = [_row(curve, node, "", "")]
+    ds, message, success = CURVE_FIRST_STEP, "", False
+    low, high = min(start, stop), max(start, stop)
+    while len(rows) < max_points:
+        new = curve.correct(node, ds, node.point.case)
+        if new is None:
+            ds /= 2
+            if ds < CURVE_MIN_STEP:
+                message = (
+                    f"the corrector fails from {name} = {node.lam:.9g} (E0c = "
+                    f"{node.point.E0c:.9g} J) at every step down to {CURVE_MIN_STEP:g}"
+                )
+                break
+            continue
+        if not low <= new.lam <= high:  # the last point at the end of the range, exactly
+            end = stop if (new.lam - start) * (stop - start) > 0 else start
+            X = _towards(node, new, end)
+            final = critical_point(curve.system(end), X, new.point.case)
+            if final.success:
+                rows.append(_row(curve, _Node(final, end, new.column, new.tangent), "", ""))
+            success = end == stop and final.success
+            message = f"reached {name} = {end:g}" if final.success else final.message
+            if end != stop and final.success:
+                message += " (the curve turned back out of the range)"
+            break
+        if new.point.E0c < CRITICAL_E_MIN:
+            message = (
+                f"E0c falls below CRITICAL_E_MIN = {CRITICAL_E_MIN:g} J at {name} = "
+                f"{new.lam:.9g} (the lowest energy searched)"
+            )
+            break
+        event = _event(curve, node, new, ds)
+        if event is not None:
+            kind, detail, new = event
+            rows.append(_row(curve, new, kind, detail))
+            node, ds = new, CURVE_FIRST_STEP / 10
+            continue
+        rows.append(_row(curve, new, "", ""))
+        node = new
+        if new.point.nit <= CURVE_EASY_ITER:
+            ds = min(ds * CURVE_GROWTH, CURVE_MAX_STEP)
+    else:
+        message = f"stopped after {max_points} points at {name} = {node.lam:.9g}"
+    events = [r for r in rows if r["event"]]
+    return CriticalCurve(rows, success, message, curve.nit, events)
+
+
+def _towards(node: _Node, new: _Node, end: float) -> np.ndarray:
+    """The unknowns at ``lambda = end`` interpolated between ``node`` and ``new``."""
+    share = (end - node.lam) / (new.lam - node.lam)
+    return node.point.X + share * (new.point.X - node.point.X)
+
+
+def _tests(curve: _Curve, node: _Node) -> dict:
+    """The test functions of the events at ``node`` (module docstring): each positive on the
+    side of ``node`` where the event has not happened (the turn's: either sign)."""
+    point = node.point
+    tests = {"turn": float(node.tangent[6] * curve.weights[6])}
+    if point.case == INTERIOR:
+        tests["end"] = (point.X[3] - point.t_star) / point.X[3]
+        tests["start"] = point.t_star / point.X[3]
+    else:
+        tests[point.case] = curve.end_slope(point, node.lam)
+    other = curve.other_minimum(point, node.lam)
+    tests["jump"] = other[0] if other is not None else math.inf
+    return tests
+
+
+def _event(curve: _Curve, node: _Node, new: _Node, ds: float):
+    """``(kind, detail, node at the event)`` of the first event between ``node`` and ``new``
+    (located, and the case switched where the minimum moved), or None."""
+    before, after = node.tests, new.tests
+    changed = [k for k in before if k != "turn" and k in after and before[k] > 0 >= after[k]]
+    if before["turn"] * after["turn"] < 0:
+        changed.append("turn")
+    if not changed:
+        return None
+    kind = changed[0]
+    found = _locate(curve, node, ds, kind) or new
+    name, lam, point = curve.name, found.lam, found.point
+    where = f"{name} = {lam:.9g}, E0c = {point.E0c:.9g} J"
+    if kind == "turn":
+        root = "upper" if found.point.slope < 0 else "lower"
+        detail = (
+            f"the curve turns back in {name} at {where}: the upper and the lower critical "
+            f"energy meet (dh/dE0 = {point.slope:.2g}; here the {root} one)"
+        )
+        found.tests["turn"] = new.tests["turn"]  # the turn is behind: its side is new's
+        return kind, detail, found
+    if kind == "jump":
+        _value, case, t = curve.other_minimum(point, lam)
+        X = point.X.copy()
+        X[5] = t
+    else:
+        case, X = (kind if point.case == INTERIOR else INTERIOR), point.X
+    switched = critical_point(curve.system(lam), X, case)
+    if not switched.success:
+        return kind, f"the minimum of F_N moves ({kind}) at {where}; {switched.message}", found
+    if kind == "jump":
+        move = (
+            f"jumps from t* = {point.t_star:.6g} s ({point.case}) to t* = "
+            f"{switched.t_star:.6g} s ({switched.case})"
+        )
+    elif case == INTERIOR:
+        move = f"moves inside from the {kind} of the motion (t* = {switched.t_star:.6g} s)"
+    else:
+        move = f"reaches the {kind} of the motion (t* = {switched.t_star:.6g} s) and stays there"
+    detail = f"the minimum of F_N {move} at {where}"
+    return kind, detail, curve.node(switched, lam, found.tangent)
+
+
+def _locate(curve: _Curve, node: _Node, ds: float, kind: str) -> _Node | None:
+    """The node where test ``kind`` vanishes between arclength 0 (``node``) and ``ds``, by
+    the Illinois method (secant steps, the retained end's value halved when the same end is
+    kept twice); None if a corrector fails."""
+    a, b = 0.0, ds
+    ga, gb = node.tests[kind], None
+    new = curve.correct(node, ds, node.point.case)
+    if new is None:
+        return None
+    gb, found, side = new.tests[kind], new, 0
+    for _ in range(EVENT_MAX_ITER):
+        s = b - gb * (b - a) / (gb - ga) if gb != ga else (a + b) / 2
+        if not a < s < b:
+            s = (a + b) / 2
+        trial = curve.correct(node, s, node.point.case)
+        if trial is None:
+            return found
+        found, g = trial, trial.tests[kind]
+        if abs(g) <= EVENT_TOL or b - a <= EVENT_STEP_TOL * ds:
+            return found
+        if (g > 0) == (ga > 0):
+            a, ga = s, g
+            gb = gb / 2 if side == -1 else gb
+            side = -1
+        else:
+            b, gb = s, g
+            ga = ga / 2 if side == 1 else ga
+            side = 1
+    return found
+
+
+def _row(curve: _Curve, node: _Node, event: str, detail: str) -> dict:
+    point = node.point
+    return {
+        "model": curve.base.model,
+        curve.name: node.lam,
+        "E0c": point.E0c,
+        "t_star": point.t_star,
+        "tf": float(point.X[3]),
+        "case": point.case,
+        "root": "upper" if point.slope < 0 else "lower",
+        "event": event,
+        "detail": detail,
+    }
