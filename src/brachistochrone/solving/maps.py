@@ -10,8 +10,9 @@ The grid
     most one (:func:`grid_chunk`): the split depends on the grid and ``chunk_size`` alone.
 The continuation inside a chunk (:func:`map_points`)
     Each point is predicted from the points solved before it in the same call: the previous
-    point, extrapolated linearly along the axis that changed through the solved point beyond
-    it on the same line (within the chunk), else the previous point as it is. The critical
+    point, extrapolated linearly along the axis that changed through the point of the same
+    line beyond it that was solved last (within the chunk; on the serpentine, its neighbour on
+    that line), else the previous point as it is. The critical
     energy is the root of the augmented system (:mod:`.critical_point`) from that predictor:
     the extremal, E0c and the time t* of the zero of F_N together. A value of t_f at an
     energy E0 is the shooting's Newton from the predicted unknowns at that energy. Where the
@@ -31,9 +32,9 @@ Rows are dicts in the order of the points, with the keys :func:`row_keys` names:
 ``E0c`` has ``model``, the varied parameters, ``E0c``, ``t_star``, ``success``, ``reason``; a
 map of ``tf`` one row per point and energy with ``model``, the parameters, ``E0``, ``tf``,
 ``E0c`` (so that a figure can show where a one-sided track detaches: ``E0 > E0c``),
-``success`` (of t_f) and ``reason`` (why t_f failed; else, where only E0c failed, why it did;
-else empty). The same arguments give the same rows, float for float: a chunk's rows depend on
-its own points only.
+``success`` (of t_f) and ``reason`` (why t_f failed; else, where only E0c failed, why it did,
+a line that begins with "critical"; else empty). The same arguments give the same rows, float
+for float: a chunk's rows depend on its own points only.
 """
 
 from __future__ import annotations
@@ -200,10 +201,8 @@ def map_points(
             new = []
             for E0 in energies:
                 tf, why = walk.final_time(coords, params, E0)
-                if not why and reason:
-                    why = f"E0c: {reason}"
                 row = {**common, "E0": E0, "tf": tf, "E0c": E0c, "success": math.isfinite(tf)}
-                new.append({**row, "reason": why})
+                new.append({**row, "reason": why or reason})
         walk.advance(coords)
         rows.extend({k: row[k] for k in keys} for row in new)
         if progress is not None:
@@ -259,19 +258,12 @@ class _Continuation:
             return entry, None
         (i,) = changed
         others = last[:i] + last[i + 1 :]
-        beyond = [
-            v
-            for v in self.lines.get((i, others), ())
-            if (v - last[i]) * (here[i] - last[i]) < 0
-            and (others[:i] + (v,) + others[i:], *extra) in table
-        ]
-        if not beyond:
-            return entry, None
-        v = min(beyond, key=lambda value: abs(value - last[i]))
-        ratio = (here[i] - last[i]) / (last[i] - v)
-        if ratio > MAX_EXTRAPOLATION:
-            return entry, None
-        return entry, (table[(others[:i] + (v,) + others[i:], *extra)], ratio)
+        for v in reversed(self.lines.get((i, others), ())):  # the latest visit first
+            key = (others[:i] + (v,) + others[i:], *extra)
+            if (v - last[i]) * (here[i] - last[i]) < 0 and key in table:
+                ratio = (here[i] - last[i]) / (last[i] - v)
+                return entry, ((table[key], ratio) if ratio <= MAX_EXTRAPOLATION else None)
+        return entry, None
 
     def critical(self, coords: tuple, params: Params) -> tuple[float, float, str]:
         """``(E0c, t*, "")`` at ``coords``, or ``(nan, nan, reason)``."""
