@@ -100,10 +100,11 @@ EVENT_MAX_ITER = 40
 #: Newton iterations on N_t = 0 that refine another minimum of N from its sample.
 MINIMUM_NEWTON_ITER = 4
 
-#: Keys of a curve's rows: the model, the parameter (its name), the root, the case of the
-#: minimum, whether it is the upper critical energy (dh/dE0 < 0) or a lower one, and the event
-#: at that point ("" for none) with its description.
-CURVE_COLUMNS = ("E0c", "t_star", "tf", "case", "root", "event", "detail")
+#: Keys of a curve's rows after the model and the parameter (its name): the root (E0c [J], t*
+#: and t_f [s]), the case of the minimum, dh/dE0 [N m/s per J] and whether the root is the
+#: upper critical energy (dh/dE0 < 0) or a lower one, and the event at that point ("" for
+#: none) with its description.
+CURVE_COLUMNS = ("E0c", "t_star", "tf", "case", "slope", "root", "event", "detail")
 
 
 @dataclass
@@ -485,6 +486,7 @@ def _row(curve: _Curve, node: _Node, event: str, detail: str) -> dict:
         "t_star": point.t_star,
         "tf": float(point.X[3]),
         "case": point.case,
+        "slope": point.slope,
         "root": "upper" if point.slope < 0 else "lower",
         "event": event,
         "detail": detail,

@@ -207,7 +207,7 @@ class AugmentedSystem:
             S[:, 3] += _columns(self.compiled.vector.rhs, y[:, None], self.params.physical)[:, 0]
             F[5], J[5, 3], J[5, 5] = t_star - z[3], -1.0, 1.0
         else:
-            if not 0.0 <= t_star <= z[3] and not (self.extend and case == INTERIOR):
+            if case == INTERIOR and not (0.0 <= t_star <= z[3] or self.extend):
                 raise IntegrationFailure(f"t* = {t_star:.6g} s is outside [0, t_f]")
             y, S = self.state(z, 0.0 if case == START else t_star)
         N, grad, N_t, grad_t, N_tt = numerator_derivatives(self.compiled, self.params, y)
