@@ -52,6 +52,16 @@ def test_serpentine_order_visits_neighbours():
     assert points[0] == {"k": 0.2, "R": 0.4} and points[5] == {"k": 0.6, "R": 0.45}
 
 
+def test_linear_axes_hold_their_decimals():
+    k, R = maps.linear_axis(0.0, 1.0, 21), maps.linear_axis(0.1, 1.05, 20)
+    assert len(k) == 21 and k[0] == 0.0 and k[-1] == 1.0 and k[8] == 0.4
+    assert len(R) == 20 and R[8] == 0.5 and R[-1] == 1.05
+    assert len(maps.grid_points({"k": k, "R": R})) == 420
+    assert maps.linear_axis(2.0, 3.0, 1) == (2.0,)
+    with pytest.raises(ValueError, match="num = 0 is not allowed"):
+        maps.linear_axis(0.0, 1.0, 0)
+
+
 def test_chunks_cover_the_grid_once_in_order():
     points = maps.grid_points(AXES)
     for size in (1, 3, 7, 20, 50):

@@ -20,7 +20,7 @@ easy steps and is halved after failed ones (:data:`CURVE_GROWTH`, :data:`CURVE_M
 
 Events, each located by the secant (the Illinois variant of regula falsi) on a test function
 along the arc between the two points where it changes sign, every trial point a corrector
-solve, as continuation tools locate theirs:
+solve, as continuation tools locate theirs (:mod:`.curve_events`):
 
 ``turn``
     The tangent's ``lambda`` component changes sign: the curve turns back in ``lambda``
@@ -56,30 +56,30 @@ from ..numeric.compiled import CompiledModel
 from .critical import CRITICAL_E_MIN
 from .critical_point import (
     END,
-    INTERIOR,
     POINT_XTOL,
     START,
     AugmentedSystem,
     CriticalPoint,
     cold_critical_point,
     critical_point,
-    numerator_columns,
-    numerator_derivatives,
 )
+from .curve_events import event_tests, next_event
 from .maps import AXES, POINT_ERRORS, SEARCH
 from .shooting import DEFAULT_BACKEND, ShootingMap
 
-#: Steps in the scaled arclength (module docstring): the first, the largest (a fiftieth and
-#: a twentieth of a range along which the unknowns change as much as lambda), the smallest
-#: before the curve is given up, and the growth after a corrector of at most
-#: CURVE_EASY_ITER iterations (halved after a failed one).
+#: Steps in the scaled arclength (module docstring): the first (and the first after an
+#: event, a tenth of it), the largest (a fiftieth and a twentieth of a range along which the
+#: unknowns change as much as lambda), the smallest before the curve is given up, and the
+#: growth after a corrector of at most CURVE_EASY_ITER iterations (halved after a failed one).
 CURVE_FIRST_STEP = 0.02
 CURVE_MAX_STEP = 0.05
 CURVE_MIN_STEP = 1e-6
 CURVE_GROWTH = 1.5
 CURVE_EASY_ITER = 5
 
-#: Corrector iterations at most: 2-4 on the curves of the tests.
+#: Corrector iterations at most. Its lambda column is the node's (a chord), so it converges
+#: linearly at a rate ~ds: 4-6 iterations on the curves of the tests, hence the growth of the
+#: step after at most CURVE_EASY_ITER = 5.
 CURVE_CORRECTOR_ITER = 8
 
 #: Central differences of F in lambda: step CURVE_FD_STEP times the range's length, the
@@ -89,16 +89,6 @@ CURVE_FD_STEP = 1e-5
 
 #: Points of a curve at most.
 CURVE_MAX_POINTS = 2000
-
-#: An event is located when its test function is at most EVENT_TOL (scaled: the tangent's
-#: component, t*/t_f, N/N_ref, N_t/N_t_ref) or its bracket in arclength has shrunk to
-#: EVENT_STEP_TOL of the step, within EVENT_MAX_ITER secant steps.
-EVENT_TOL = 1e-10
-EVENT_STEP_TOL = 1e-9
-EVENT_MAX_ITER = 40
-
-#: Newton iterations on N_t = 0 that refine another minimum of N from its sample.
-MINIMUM_NEWTON_ITER = 4
 
 #: Keys of a curve's rows after the model and the parameter (its name): the root (E0c [J], t*
 #: and t_f [s]), the case of the minimum, dh/dE0 [N m/s per J] and whether the root is the
@@ -122,7 +112,7 @@ class CriticalCurve:
 
 
 @dataclass
-class _Node:
+class CurveNode:
     """A solved point of the curve: the augmented root, its lambda, ``dF/dlambda`` there, its
     unit tangent and the values of the events' test functions."""
 
@@ -137,8 +127,9 @@ class _Node:
         return np.append(self.point.X, self.lam)
 
 
-class _Curve:
-    """The continuation of one curve (module docstring)."""
+class CurveContinuation:
+    """The continuation of one curve (module docstring): the augmented system at each
+    ``lambda``, ``dF/dlambda``, the nodes with their tangents, and the corrector."""
 
     def __init__(self, base, compiled, name, start, stop, backend):
         self.base, self.compiled, self.name, self.backend = base, compiled, name, backend
@@ -146,6 +137,14 @@ class _Curve:
         self.span = abs(stop - start)
         self.systems = {}
         self.nit = 0
+        self.scale = self.weights = None
+
+    def scaled_by(self, X) -> None:
+        """The scales of ``W`` from the first root ``X``: ``|p|``, ``t_f``, E0c, ``t_f`` (for
+        ``t*``) and the range's length."""
+        p = float(np.max(np.abs(X[:3])))
+        self.scale = np.array([p, p, p, X[3], X[4], X[3], self.span])
+        self.weights = 1.0 / self.scale
 
     def system(self, lam: float) -> AugmentedSystem:
         if lam not in self.systems:
@@ -174,7 +173,7 @@ class _Curve:
             return (3 * F(lam) - 4 * minus + F(lam - 2 * h)) / (2 * h)
         return (plus - minus) / (2 * h)
 
-    def node(self, point: CriticalPoint, lam: float, previous=None) -> _Node:
+    def node(self, point: CriticalPoint, lam: float, previous=None) -> CurveNode:
         """The node of a root: ``dF/dlambda``, the unit tangent (in the W norm) oriented along
         ``previous`` (or, at the first point, towards ``stop``), the events' tests."""
         column = self.lam_column(point.X, lam, point.case)
@@ -185,11 +184,11 @@ class _Curve:
             sign = math.copysign(1.0, t[6] * (self.stop - self.start))
         else:
             sign = math.copysign(1.0, (t * self.weights**2) @ previous)
-        node = _Node(point, lam, column, sign * t)
-        node.tests = _tests(self, node)
+        node = CurveNode(point, lam, column, sign * t)
+        node.tests = event_tests(self, node)
         return node
 
-    def correct(self, node: _Node, ds: float, case: str) -> _Node | None:
+    def correct(self, node: CurveNode, ds: float, case: str) -> CurveNode | None:
         """The corrector from ``node`` at arclength ``ds`` in ``case``: the node it converges
         to, or None."""
         tau, W2 = node.tangent, self.weights**2
@@ -220,54 +219,6 @@ class _Curve:
                 Y[5] = Y[3]
             self.nit += 1
         return None
-
-    def other_minimum(self, point: CriticalPoint, lam: float):
-        """``(N/N_ref, case, t)`` of the lowest minimum of N other than the followed one
-        (interior ones refined by Newton on N_t = 0), or None if there is none."""
-        system = self.system(lam)
-        result = system.shooter.trajectory(point.result, 2)
-        t = np.linspace(0.0, result.tf, 2001)
-        values = numerator_columns(self.compiled, system.params, result.sol(t))
-        mins = [
-            i
-            for i in range(t.size)
-            if (i == 0 or values[i] < values[i - 1])
-            and (i == t.size - 1 or values[i] <= values[i + 1])
-        ]
-        if point.case == INTERIOR:
-            own = min(mins, key=lambda i: abs(t[i] - point.t_star))
-        else:
-            own = 0 if point.case == START else t.size - 1
-        others = [i for i in mins if i != own]
-        if not others:
-            return None
-        best = None
-        for i in others:
-            case = START if i == 0 else END if i == t.size - 1 else INTERIOR
-            s, value = float(t[i]), float(values[i])
-            if case == INTERIOR:
-                for _ in range(MINIMUM_NEWTON_ITER):
-                    N, _g, N_t, _gt, N_tt = numerator_derivatives(
-                        self.compiled, system.params, result.sol(np.array([s]))[:, 0]
-                    )
-                    if not N_tt > 0:
-                        break
-                    s = min(max(s - N_t / N_tt, 0.0), result.tf)
-                y = result.sol(np.array([s]))
-                value = float(numerator_columns(self.compiled, system.params, y)[0])
-            if best is None or value < best[0]:
-                best = (value, case, s)
-        return best[0] / system.N_ref, best[1], best[2]
-
-    def end_slope(self, point: CriticalPoint, lam: float) -> float:
-        """``N_t/N_t_ref`` at the end where the minimum is, signed so that it is positive
-        while that end is a minimum (N rises away from it)."""
-        system = self.system(lam)
-        z = point.X[:4]
-        t = 0.0 if point.case == START else float(z[3])
-        y, _S = system.state(z, t)
-        N_t = numerator_derivatives(self.compiled, system.params, y)[2] / system.N_t_ref
-        return N_t if point.case == START else -N_t
 
 
 def critical_curve(
@@ -310,8 +261,12 @@ def critical_curve(
     Raises
     ------
     ValueError
-        If ``name`` is not a parameter, or ``start == stop``.
+        If ``name`` is not a parameter, ``start == stop`` or ``max_points < 2``; a value of
+        the parameter that Params does not allow is a :class:`ParameterError` (a
+        ``ValueError``) naming it.
     """
+    if not (isinstance(max_points, int) and max_points >= 2):
+        raise ValueError(f"max_points = {max_points!r} is not allowed; allowed: an integer >= 2")
     if name not in AXES:
         raise ValueError(
             f"curve parameter {name!r} is not allowed; allowed: one of {', '.join(AXES)}"
@@ -322,7 +277,9 @@ def critical_curve(
             f"curve range [{start!r}, {stop!r}] is not allowed; allowed: two different finite "
             "numbers"
         )
-    curve = _Curve(base, compiled, name, start, stop, backend)
+    for value in (start, stop):  # a value Params does not allow is named before any solve
+        dataclasses.replace(base, **{name: value})
+    curve = CurveContinuation(base, compiled, name, start, stop, backend)
     try:
         first = cold_critical_point(curve.system(start), search_start, growth, backend)
     except POINT_ERRORS as exc:
@@ -331,9 +288,7 @@ def critical_curve(
         return CriticalCurve(
             [], False, f"no critical energy at {name} = {start:g}: {first.message}"
         )
-    X = first.X
-    curve.scale = np.array([*([np.max(np.abs(X[:3]))] * 3), X[3], X[4], X[3], curve.span])
-    curve.weights = 1.0 / curve.scale
+    curve.scaled_by(first.X)
     node = curve.node(first, start)
     rows = [_row(curve, node, "", "")]
     ds, message, success = CURVE_FIRST_STEP, "", False
@@ -354,7 +309,7 @@ def critical_curve(
             X = _towards(node, new, end)
             final = critical_point(curve.system(end), X, new.point.case)
             if final.success:
-                rows.append(_row(curve, _Node(final, end, new.column, new.tangent), "", ""))
+                rows.append(_row(curve, CurveNode(final, end, new.column, new.tangent), "", ""))
             success = end == stop and final.success
             message = f"reached {name} = {end:g}" if final.success else final.message
             if end != stop and final.success:
@@ -366,7 +321,7 @@ def critical_curve(
                 f"{new.lam:.9g} (the lowest energy searched)"
             )
             break
-        event = _event(curve, node, new, ds)
+        event = next_event(curve, node, new, ds)
         if event is not None:
             kind, detail, new = event
             rows.append(_row(curve, new, kind, detail))
@@ -382,102 +337,13 @@ def critical_curve(
     return CriticalCurve(rows, success, message, curve.nit, events)
 
 
-def _towards(node: _Node, new: _Node, end: float) -> np.ndarray:
+def _towards(node: CurveNode, new: CurveNode, end: float) -> np.ndarray:
     """The unknowns at ``lambda = end`` interpolated between ``node`` and ``new``."""
     share = (end - node.lam) / (new.lam - node.lam)
     return node.point.X + share * (new.point.X - node.point.X)
 
 
-def _tests(curve: _Curve, node: _Node) -> dict:
-    """The test functions of the events at ``node`` (module docstring): each positive on the
-    side of ``node`` where the event has not happened (the turn's: either sign)."""
-    point = node.point
-    tests = {"turn": float(node.tangent[6] * curve.weights[6])}
-    if point.case == INTERIOR:
-        tests["end"] = (point.X[3] - point.t_star) / point.X[3]
-        tests["start"] = point.t_star / point.X[3]
-    else:
-        tests[point.case] = curve.end_slope(point, node.lam)
-    other = curve.other_minimum(point, node.lam)
-    tests["jump"] = other[0] if other is not None else math.inf
-    return tests
-
-
-def _event(curve: _Curve, node: _Node, new: _Node, ds: float):
-    """``(kind, detail, node at the event)`` of the first event between ``node`` and ``new``
-    (located, and the case switched where the minimum moved), or None."""
-    before, after = node.tests, new.tests
-    changed = [k for k in before if k != "turn" and k in after and before[k] > 0 >= after[k]]
-    if before["turn"] * after["turn"] < 0:
-        changed.append("turn")
-    if not changed:
-        return None
-    kind = changed[0]
-    found = _locate(curve, node, ds, kind) or new
-    name, lam, point = curve.name, found.lam, found.point
-    where = f"{name} = {lam:.9g}, E0c = {point.E0c:.9g} J"
-    if kind == "turn":
-        root = "upper" if found.point.slope < 0 else "lower"
-        detail = (
-            f"the curve turns back in {name} at {where}: the upper and the lower critical "
-            f"energy meet (dh/dE0 = {point.slope:.2g}; here the {root} one)"
-        )
-        found.tests["turn"] = new.tests["turn"]  # the turn is behind: its side is new's
-        return kind, detail, found
-    if kind == "jump":
-        _value, case, t = curve.other_minimum(point, lam)
-        X = point.X.copy()
-        X[5] = t
-    else:
-        case, X = (kind if point.case == INTERIOR else INTERIOR), point.X
-    switched = critical_point(curve.system(lam), X, case)
-    if not switched.success:
-        return kind, f"the minimum of F_N moves ({kind}) at {where}; {switched.message}", found
-    if kind == "jump":
-        move = (
-            f"jumps from t* = {point.t_star:.6g} s ({point.case}) to t* = "
-            f"{switched.t_star:.6g} s ({switched.case})"
-        )
-    elif case == INTERIOR:
-        move = f"moves inside from the {kind} of the motion (t* = {switched.t_star:.6g} s)"
-    else:
-        move = f"reaches the {kind} of the motion (t* = {switched.t_star:.6g} s) and stays there"
-    detail = f"the minimum of F_N {move} at {where}"
-    return kind, detail, curve.node(switched, lam, found.tangent)
-
-
-def _locate(curve: _Curve, node: _Node, ds: float, kind: str) -> _Node | None:
-    """The node where test ``kind`` vanishes between arclength 0 (``node``) and ``ds``, by
-    the Illinois method (secant steps, the retained end's value halved when the same end is
-    kept twice); None if a corrector fails."""
-    a, b = 0.0, ds
-    ga, gb = node.tests[kind], None
-    new = curve.correct(node, ds, node.point.case)
-    if new is None:
-        return None
-    gb, found, side = new.tests[kind], new, 0
-    for _ in range(EVENT_MAX_ITER):
-        s = b - gb * (b - a) / (gb - ga) if gb != ga else (a + b) / 2
-        if not a < s < b:
-            s = (a + b) / 2
-        trial = curve.correct(node, s, node.point.case)
-        if trial is None:
-            return found
-        found, g = trial, trial.tests[kind]
-        if abs(g) <= EVENT_TOL or b - a <= EVENT_STEP_TOL * ds:
-            return found
-        if (g > 0) == (ga > 0):
-            a, ga = s, g
-            gb = gb / 2 if side == -1 else gb
-            side = -1
-        else:
-            b, gb = s, g
-            ga = ga / 2 if side == 1 else ga
-            side = 1
-    return found
-
-
-def _row(curve: _Curve, node: _Node, event: str, detail: str) -> dict:
+def _row(curve: CurveContinuation, node: CurveNode, event: str, detail: str) -> dict:
     point = node.point
     return {
         "model": curve.base.model,

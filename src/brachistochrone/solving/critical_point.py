@@ -21,8 +21,8 @@ backward shot at ``t*`` and ``c`` the condition of the *case* of the minimum:
 The Jacobian is exact in its shooting rows (the variational equations, :mod:`.shooting`) and
 in ``d y(t*) / dz`` (:meth:`~.shooting.ShootingMap.state_sensitivity`); ``d y(t*)/dt* =
 f(y(t*))``; ``grad N`` is a complex step of the generated code (exact to round-off), ``N_t`` is
-``grad N . f`` and ``grad N_t`` central differences of complex steps
-(:data:`NUMERATOR_FD_STEP`, ~1e-10 relative). Newton's iteration from a predictor (a
+``grad N . f`` and ``grad N_t`` central differences of complex steps, ~1e-10 relative
+(:mod:`.numerator`). Newton's iteration from a predictor (a
 neighbour's root, :mod:`.maps`, :mod:`.critical_curve`) stops when its correction is below
 :data:`POINT_XTOL`, relative to each unknown's scale; it converges quadratically, so the root
 is then known to round-off.
@@ -46,9 +46,10 @@ import numpy as np
 
 from ..core import tolerances as tol
 from ..numeric import native
-from ..postprocess.extrema import NUMERATOR_FD_STEP, NUMERATOR_GRID
-from ..postprocess.kinematics import fixed_centrode_velocity
+from ..postprocess.extrema import NUMERATOR_GRID
 from .critical import find_critical_energy
+from .newton import CONVERGED, EVALUATION_FAILED, ITERATION_LIMIT, NO_DESCENT
+from .numerator import numerator_columns, numerator_derivatives, references, state_columns
 from .result import ShootingResult
 from .shooting import MAX_STEPS, P3_GUARD, IntegrationFailure, ShootingMap
 
@@ -56,20 +57,23 @@ from .shooting import MAX_STEPS, P3_GUARD, IntegrationFailure, ShootingMap
 INTERIOR, START, END = "interior", "start", "end"
 CASES = (INTERIOR, START, END)
 
-#: Complex step of grad N: Im N(y + i h e_j) / h is exact to round-off for any h far below
-#: the scale of y (truncation ~h^2), and 1e-20 has no subtraction (no round-off lost).
-COMPLEX_STEP = 1e-20
-
 #: Newton stops when every correction is at most this, relative to the unknown's scale (|p|,
-#: t_f, E0; t* relative to t_f): ~1e3 times the noise of the shots (rtol 1e-12 on states whose
-#: round-off the energy residual sums), so that the noise cannot keep it going, and with
-#: quadratic convergence the last correction's own error is far smaller still (measured: the
-#: correction before the last is ~1e-7 relative, the last ~1e-14).
+#: t_f, E0; t* relative to t_f), and takes that correction whole: ~1e2 times the noise of the
+#: shots (rtol 1e-12), so that the noise cannot keep it going, and with quadratic convergence
+#: the point it reaches is exact to round-off. Measured on the 420 points of the default map
+#: (the printed model): 3 corrections at 389 of them, e.g. 3e-4, 5e-8, 4e-15 relative; the
+#: last is at most 1e-10 (median 1e-15), the one before at least 1e-10.
 POINT_XTOL = 1e-10
 
-#: Newton iterations at most: 3-5 from a neighbour's root on the default map; more means the
+#: Newton iterations at most: 2-5 from a neighbour's root on the default map; more means the
 #: predictor is outside the basin, and a cold start is cheaper than a long damped iteration.
 POINT_MAX_ITER = 12
+
+#: Status of a :class:`CriticalPoint`: Newton's (:mod:`.newton`: 0 converged, 1 iteration
+#: limit, 2 no descent, 3 the predictor cannot be evaluated), then the minimum kept moving to
+#: another time (MINIMUM_MOVES) or the root is a lower critical energy (LOWER_ROOT).
+MINIMUM_MOVES = 5
+LOWER_ROOT = 6
 
 #: Backtracking of a Newton step: halved while the scaled residual does not decrease by the
 #: fraction 1e-4 of the step (Armijo's rule, as :mod:`.newton`), down to a step of 1/64.
@@ -90,13 +94,15 @@ MAX_SWITCHES = 4
 class CriticalPoint:
     """A root of the augmented system (module docstring).
 
-    ``success`` and ``message`` say whether it converged and its minimum is global; ``X`` is
-    ``(p1, p2, p3, t_f, E0c, t*)``, ``residuals`` the six scaled equations there, ``case``
-    one of :data:`CASES`, ``slope`` ``dh/dE0`` [N m/s per J], ``nit`` the Newton iterations
-    of all solves and ``result`` the extremal at ``E0c`` (with its shooting Jacobian).
+    ``success``, ``status`` (see :data:`MINIMUM_MOVES`) and ``message`` say whether it
+    converged and its minimum is global; ``X`` is ``(p1, p2, p3, t_f, E0c, t*)``,
+    ``residuals`` the six scaled equations there, ``case`` one of :data:`CASES`, ``slope``
+    ``dh/dE0`` [N m/s per J], ``nit`` the Newton iterations of all solves, ``result`` the
+    extremal at ``E0c`` (with its shooting Jacobian) and ``jacobian`` the system's.
     """
 
     success: bool
+    status: int
     message: str
     X: np.ndarray
     case: str
@@ -113,49 +119,6 @@ class CriticalPoint:
     @property
     def t_star(self) -> float:
         return float(self.X[5])
-
-
-def references(params) -> tuple[float, float]:
-    """``(N_ref, N_t_ref)``: the weight ``(M + 2 m0) g`` times the speed ``sqrt(g a)`` [N m/s]
-    and that over the time ``sqrt(a/g)``, the scales of the rows of N and N_t."""
-    weight = (params.M + 2 * params.m0) * params.g
-    N_ref = weight * math.sqrt(params.g * params.a)
-    return N_ref, N_ref / math.sqrt(params.a / params.g)
-
-
-def _columns(function, y, par) -> np.ndarray:
-    """Vector ``function`` of the generated code on columns ``y`` (real or complex), its
-    constant outputs broadcast."""
-    out = function(0.0, y, par) if function.__name__ == "rhs" else function(y, par)
-    return np.array(np.broadcast_arrays(*out, y[0]))[:-1]
-
-
-def numerator_columns(compiled, params, y) -> np.ndarray:
-    """``N = u1 y_b' - u2 x_b'`` on the columns of ``y`` (shape ``(9, n)``, real or complex)."""
-    par = params.physical
-    xb_dot, yb_dot = fixed_centrode_velocity(y, _columns(compiled.vector.rhs, y, par))
-    u1, u2 = _columns(compiled.vector.control, y, par)
-    return u1 * yb_dot - u2 * xb_dot
-
-
-def numerator_derivatives(compiled, params, y) -> tuple:
-    """``(N, grad N, N_t, grad N_t, N_tt)`` at one state ``y`` (module docstring): two calls
-    of the generated code, the flow at ``y`` and its 18 shifts, then N on 27 complex columns
-    (the 9 complex steps of ``grad N`` and the complex steps along the flow of ``N_t`` at the
-    shifts)."""
-    y = np.asarray(y, dtype=float)
-    steps = NUMERATOR_FD_STEP * np.maximum(np.abs(y), 1.0)
-    shifted = np.repeat(y[:, None], 19, axis=1)
-    shifted[np.arange(9), 1 + np.arange(9)] += steps
-    shifted[np.arange(9), 10 + np.arange(9)] -= steps
-    flows = _columns(compiled.vector.rhs, shifted, params.physical)
-    probes = np.concatenate([y[:, None] + 1j * COMPLEX_STEP * np.eye(9), shifted[:, 1:]], axis=1)
-    probes[:, 9:] = probes[:, 9:] + 1j * COMPLEX_STEP * flows[:, 1:]
-    values = numerator_columns(compiled, params, probes)
-    slopes = values.imag / COMPLEX_STEP
-    N, grad, f = float(values[0].real), slopes[:9], flows[:, 0]
-    grad_t = (slopes[9:18] - slopes[18:]) / (2 * steps)
-    return N, grad, float(grad @ f), grad_t, float(grad_t @ f)
 
 
 class AugmentedSystem:
@@ -204,7 +167,7 @@ class AugmentedSystem:
         if case == END:
             y = np.array(shooter.final_state(z))
             S = shooter.final_sensitivity(z, y.tolist())
-            S[:, 3] += _columns(self.compiled.vector.rhs, y[:, None], self.params.physical)[:, 0]
+            S[:, 3] += state_columns(self.compiled, "rhs", y[:, None], self.params.physical)[:, 0]
             F[5], J[5, 3], J[5, 5] = t_star - z[3], -1.0, 1.0
         else:
             if case == INTERIOR and not (0.0 <= t_star <= z[3] or self.extend):
@@ -236,7 +199,8 @@ class AugmentedSystem:
         try:
             F, J = self.evaluate(X, case)
         except (IntegrationFailure, ValueError) as exc:
-            return CriticalPoint(False, f"critical point: the predictor fails: {exc}", X, case)
+            message = f"critical point: the predictor fails: {exc}"
+            return CriticalPoint(False, EVALUATION_FAILED, message, X, case)
         for it in range(maxiter):
             dX = _step(J, F)
             small = bool(np.all(np.abs(dX) <= POINT_XTOL * self.scale(X)))
@@ -253,6 +217,7 @@ class AugmentedSystem:
                 if small or step < MIN_STEP:
                     return CriticalPoint(
                         False,
+                        NO_DESCENT,
                         f"critical point ({case}): no step along the Newton direction reduces "
                         f"the residual at iteration {it} (|F| = {norm:.3g})",
                         X, case, tuple(F.tolist()), nit=it,
@@ -262,6 +227,7 @@ class AugmentedSystem:
                 return self.root(X, case, F, J, it + 1)
         return CriticalPoint(
             False,
+            ITERATION_LIMIT,
             f"critical point ({case}): not converged in {maxiter} Newton iterations "
             f"(max |F| = {np.max(np.abs(F)):.3g})",
             X, case, tuple(F.tolist()), nit=maxiter,
@@ -273,10 +239,14 @@ class AugmentedSystem:
         shooter, z, E0 = self.shooter, X[:4], float(X[4])
         result = shooter.newton(z, E0, maxiter=0)
         if not result.success:  # the residuals F[:4] were below tolerance: cannot happen
-            return CriticalPoint(False, f"critical point: {result.message}", X, case, nit=nit)
+            message = f"critical point: {result.message}"
+            return CriticalPoint(False, EVALUATION_FAILED, message, X, case, nit=nit)
         result.jacobian = J[:4, :4].copy()
         slope = float(self.N_ref * J[4, :4] @ shooter.energy_tangent(result))
-        return CriticalPoint(True, "converged", X, case, tuple(F.tolist()), slope, nit, result, J)
+        residuals = tuple(F.tolist())
+        return CriticalPoint(
+            True, CONVERGED, "converged", X, case, residuals, slope, nit, result, J
+        )
 
     def lower_minimum(self, point: CriticalPoint) -> tuple[str, float] | None:
         """``(case, t)`` of a minimum of N lower than the root's (a sample below
@@ -343,6 +313,7 @@ def critical_point(system: AugmentedSystem, X0, case: str) -> CriticalPoint:
         X[5] = t
     return CriticalPoint(
         False,
+        MINIMUM_MOVES,
         f"critical point: the minimum of F_N kept moving to another time after {MAX_SWITCHES} "
         "switches",
         point.X, point.case, point.residuals, nit=nit,
@@ -369,7 +340,7 @@ def cold_critical_point(
     case = START if found.t_star == 0.0 else END if found.t_star == tf else INTERIOR
     point = critical_point(system, X, case)
     if point.success and not point.slope < 0:
-        point.success = False
+        point.success, point.status = False, LOWER_ROOT
         point.message = (
             f"critical point: the root at E0 = {point.E0c:.9g} J has dh/dE0 = "
             f"{point.slope:.3g} >= 0 (a lower critical energy, not the upper one)"

@@ -62,6 +62,10 @@ AXES = tuple(f.name for f in dataclasses.fields(Params) if f.name != "model")
 #: point two rows down may be longer): beyond, the previous point alone is the predictor.
 MAX_EXTRAPOLATION = 2.0
 
+#: Significant digits of the values of :func:`linear_axis`: far more than any grid resolves
+#: (a step of 1e-12 relative), few enough that a decimal value is exactly that decimal.
+AXIS_DIGITS = 12
+
 #: Newton iterations of a warm t_f solve from the predictor: 2-4 on the default map; a
 #: predictor that needs more is left for the cold start.
 TF_NEWTON_ITER = 10
@@ -93,6 +97,19 @@ def check_axes(axes: Mapping[str, Sequence[float]]) -> dict[str, tuple[float, ..
             raise ValueError(f"map axis {name}: {values!r}; allowed: strictly increasing values")
         checked[name] = floats
     return checked
+
+
+def linear_axis(start: float, stop: float, num: int) -> tuple[float, ...]:
+    """``num`` values from ``start`` to ``stop``, both included, evenly spaced and each
+    rounded to :data:`AXIS_DIGITS` significant digits, so that a decimal value on the grid is
+    that decimal (``linear_axis(0, 1, 21)[8] == 0.4``, where ``numpy.linspace`` may be off in
+    the last bit)."""
+    if not (isinstance(num, int) and not isinstance(num, bool) and num >= 1):
+        raise ValueError(f"num = {num!r} is not allowed; allowed: an integer >= 1")
+    if num == 1:
+        return (float(start),)
+    step = (stop - start) / (num - 1)
+    return tuple(float(f"{start + i * step:.{AXIS_DIGITS}g}") for i in range(num))
 
 
 def grid_points(axes: Mapping[str, Sequence[float]]) -> list[dict]:
