@@ -44,6 +44,10 @@ def test_the_curve_is_the_grid_where_both_exist(compiled):
     for row in curve.rows:
         assert grid[row["k"]]["success"]
         assert abs(grid[row["k"]]["E0c"] - row["E0c"]) <= GRID_AGREEMENT * row["E0c"]
+    again = critical_curve(Params(), compiled, "k", 0.0, 0.8)  # the same bytes
+    assert [repr(list(r.values())) for r in again.rows] == [
+        repr(list(r.values())) for r in curve.rows
+    ]
 
 
 @pytest.mark.slow
