@@ -15,7 +15,7 @@ import pytest
 from sandbox import ROOT
 
 from brachistochrone import Params
-from brachistochrone.solving import maps
+from brachistochrone.solving import grid, maps
 from brachistochrone.solving.critical import find_critical_energy
 from brachistochrone.symbolic.compile import compile_model
 
@@ -43,7 +43,7 @@ def consistent():
 
 
 def test_serpentine_order_visits_neighbours():
-    points = maps.grid_points(AXES)
+    points = grid.grid_points(AXES)
     assert len(points) == 20 and len({tuple(p.values()) for p in points}) == 20
     index = {"k": AXES["k"].index, "R": AXES["R"].index}
     for a, b in zip(points, points[1:], strict=False):
@@ -53,35 +53,35 @@ def test_serpentine_order_visits_neighbours():
 
 
 def test_linear_axes_hold_their_decimals():
-    k, R = maps.linear_axis(0.0, 1.0, 21), maps.linear_axis(0.1, 1.05, 20)
+    k, R = grid.linear_axis(0.0, 1.0, 21), grid.linear_axis(0.1, 1.05, 20)
     assert len(k) == 21 and k[0] == 0.0 and k[-1] == 1.0 and k[8] == 0.4
     assert len(R) == 20 and R[8] == 0.5 and R[-1] == 1.05
-    assert len(maps.grid_points({"k": k, "R": R})) == 420
-    assert maps.linear_axis(2.0, 3.0, 1) == (2.0,)
+    assert len(grid.grid_points({"k": k, "R": R})) == 420
+    assert grid.linear_axis(2.0, 3.0, 1) == (2.0,)
     with pytest.raises(ValueError, match="num = 0 is not allowed"):
-        maps.linear_axis(0.0, 1.0, 0)
+        grid.linear_axis(0.0, 1.0, 0)
 
 
 def test_chunks_cover_the_grid_once_in_order():
-    points = maps.grid_points(AXES)
+    points = grid.grid_points(AXES)
     for size in (1, 3, 7, 20, 50):
-        count = maps.chunk_count(AXES, size)
-        chunks = [maps.grid_chunk(AXES, size, i) for i in range(count)]
+        count = grid.chunk_count(AXES, size)
+        chunks = [grid.grid_chunk(AXES, size, i) for i in range(count)]
         assert [p for c in chunks for p in c] == points
         assert max(len(c) for c in chunks) <= size
         assert max(len(c) for c in chunks) - min(len(c) for c in chunks) <= 1
-        assert chunks == [maps.grid_chunk(AXES, size, i) for i in range(count)]
+        assert chunks == [grid.grid_chunk(AXES, size, i) for i in range(count)]
 
 
 @pytest.mark.parametrize(
     ("call", "message"),
     [
-        (lambda: maps.grid_points({"mass": [1.0]}), "map axis 'mass' is not allowed; allowed"),
-        (lambda: maps.grid_points({"k": [0.1, 0.1]}), "strictly increasing"),
-        (lambda: maps.grid_points({"k": [0.1, math.nan]}), "finite numbers"),
-        (lambda: maps.grid_points({"k": [1], "R": [1], "M": [1]}), "one or two parameters"),
-        (lambda: maps.chunk_count(AXES, 0), "chunk_size = 0 is not allowed"),
-        (lambda: maps.grid_chunk(AXES, 5, 4), "chunk index = 4 is not allowed; allowed: 0 ... 3"),
+        (lambda: grid.grid_points({"mass": [1.0]}), "map axis 'mass' is not allowed; allowed"),
+        (lambda: grid.grid_points({"k": [0.1, 0.1]}), "strictly increasing"),
+        (lambda: grid.grid_points({"k": [0.1, math.nan]}), "finite numbers"),
+        (lambda: grid.grid_points({"k": [1], "R": [1], "M": [1]}), "one or two parameters"),
+        (lambda: grid.chunk_count(AXES, 0), "chunk_size = 0 is not allowed"),
+        (lambda: grid.grid_chunk(AXES, 5, 4), "chunk index = 4 is not allowed; allowed: 0 ... 3"),
         (lambda: maps.row_keys(AXES, "t_f"), "quantity = 't_f' is not allowed"),
     ],
 )
@@ -103,7 +103,7 @@ def tf_maps(compiled, consistent):
     """The small grid's map of t_f at two energies (with E0c), both models, one chunk each."""
     out = {}
     for model, code in (("as_printed", compiled), ("consistent", consistent)):
-        points = maps.grid_points(AXES)
+        points = grid.grid_points(AXES)
         out[model] = (code, maps.map_points(Params(model=model), code, points, "tf", (90.0, 150.0)))
     return out
 
@@ -131,7 +131,7 @@ def test_map_of_E0c_is_the_critical_energy(tf_maps, model):
     """The E0c map's rows are the tf map's E0c, and agree with the independent h-Newton of
     find_critical_energy (the command line's) at the paper's point."""
     code, rows = tf_maps[model]
-    points = maps.grid_points(AXES)
+    points = grid.grid_points(AXES)
     crit = maps.map_points(Params(model=model), code, points)
     assert list(crit[0]) == list(maps.row_keys(AXES, "E0c"))
     assert [r["E0c"] for r in crit] == [r["E0c"] for r in rows if r["E0"] == 90.0]
@@ -152,10 +152,10 @@ def test_map_of_E0c_is_the_critical_energy(tf_maps, model):
 CHUNK_SCRIPT = """
 import json, sys
 from brachistochrone import Params
-from brachistochrone.solving import maps
+from brachistochrone.solving import grid, maps
 from brachistochrone.symbolic.compile import compile_model
 axes, size, index = json.loads(sys.argv[1])
-rows = maps.map_points(Params(), compile_model("as_printed"), maps.grid_chunk(axes, size, index))
+rows = maps.map_points(Params(), compile_model("as_printed"), grid.grid_chunk(axes, size, index))
 print(json.dumps([[repr(v) for v in row.values()] for row in rows]))
 """
 
@@ -163,10 +163,10 @@ print(json.dumps([[repr(v) for v in row.values()] for row in rows]))
 def test_a_chunk_does_not_depend_on_the_others(compiled):
     """Chunk 1 of 3 alone in a fresh process gives the same rows, float for float (repr), as
     in this process after chunk 0."""
-    size, count = 7, maps.chunk_count(AXES, 7)
+    size, count = 7, grid.chunk_count(AXES, 7)
     assert count == 3
-    before = maps.map_points(Params(), compiled, maps.grid_chunk(AXES, size, 0))
-    here = maps.map_points(Params(), compiled, maps.grid_chunk(AXES, size, 1))
+    before = maps.map_chunk(Params(), compiled, AXES, size, 0)
+    here = maps.map_chunk(Params(), compiled, AXES, size, 1)
     assert len(before) + len(here) <= 14
     proc = subprocess.run(
         [sys.executable, "-c", CHUNK_SCRIPT, json.dumps([AXES, size, 1])],
@@ -184,7 +184,7 @@ def test_failures_are_rows_with_reasons_and_the_chunk_goes_on(consistent):
     """A row of the consistent model at R = 0.1 through k where the disk detaches at every
     energy: those points are rows with success False, NaN and the reason; the points after
     them are solved again (cold), and agree with a chunk of their own."""
-    points = maps.grid_points(FAILING)
+    points = grid.grid_points(FAILING)
     base = Params(model="consistent")
     rows = maps.map_points(base, consistent, points)
     ok = [r["success"] for r in rows]

@@ -64,7 +64,8 @@ from .critical_point import (
     critical_point,
 )
 from .curve_events import event_tests, next_event
-from .maps import AXES, POINT_ERRORS, SEARCH
+from .grid import AXES
+from .maps import POINT_ERRORS, SEARCH
 from .shooting import DEFAULT_BACKEND, ShootingMap
 
 #: Steps in the scaled arclength (module docstring): the first (and the first after an

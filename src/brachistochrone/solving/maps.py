@@ -1,21 +1,18 @@
 r"""Maps over a grid of one or two parameters: the critical energy, or t_f at chosen energies,
 solved by continuation along the grid in chunks.
 
-The grid
-    ``axes`` maps one or two fields of :class:`~brachistochrone.core.params.Params` (``k``,
-    ``R``, ...) to their values, strictly increasing. Its points are visited in *serpentine*
-    order (:func:`grid_points`): the first axis fastest, every other row of it backwards, so
-    consecutive points are neighbours on the grid. The order is cut into
-    :func:`chunk_count` ``= ceil(n / chunk_size)`` consecutive chunks whose sizes differ by at
-    most one (:func:`grid_chunk`): the split depends on the grid and ``chunk_size`` alone.
+The grid (:mod:`.grid`)
+    One or two fields of Params with their values, visited in serpentine order so that
+    consecutive points are neighbours, cut into chunks that depend on the grid and the chunk
+    size alone.
 The continuation inside a chunk (:func:`map_points`)
     Each point is predicted from the points solved before it in the same call: the previous
     point, extrapolated linearly along the axis that changed through the point of the same
-    line beyond it that was solved last (within the chunk; on the serpentine, its neighbour on
-    that line), else the previous point as it is. The critical
-    energy is the root of the augmented system (:mod:`.critical_point`) from that predictor:
-    the extremal, E0c and the time t* of the zero of F_N together. A value of t_f at an
-    energy E0 is the shooting's Newton from the predicted unknowns at that energy. Where the
+    line beyond it that was solved last (within the chunk; on the serpentine, its neighbour
+    on that line), else the previous point as it is. The critical energy is the root of the
+    augmented system (:mod:`.critical_point`) from that predictor: the extremal, E0c and the
+    time t* of the zero of F_N together. A value of t_f at an energy E0 is the shooting's
+    Newton from the predicted unknowns at that energy. Where the
     previous point failed, or Newton does not converge from the predictor, or converges to a
     root that is not the upper critical energy (``dh/dE0 >= 0``: a lower one, where rolling
     starts), the point is solved from a cold start: :func:`~.critical.find_critical_energy`
@@ -48,23 +45,17 @@ from ..core.params import Params
 from ..numeric.compiled import CompiledModel
 from .critical_point import AugmentedSystem, cold_critical_point, critical_point
 from .extremal import refusal, solve_tpbvp
+from .grid import check_axes, grid_chunk
 from .result import SolveError
 from .shooting import DEFAULT_BACKEND, ShootingMap
 
 #: What a map can show: the critical energy, or t_f at chosen energies.
 QUANTITIES = ("E0c", "tf")
 
-#: The fields of Params a map may vary (the numbers; not the model).
-AXES = tuple(f.name for f in dataclasses.fields(Params) if f.name != "model")
-
 #: A linear extrapolation along an axis is made only where the new step is at most this many
 #: times the previous one (on a uniform grid it is 1; at a row's turn, the step back to a
 #: point two rows down may be longer): beyond, the previous point alone is the predictor.
 MAX_EXTRAPOLATION = 2.0
-
-#: Significant digits of the values of :func:`linear_axis`: far more than any grid resolves
-#: (a step of 1e-12 relative), few enough that a decimal value is exactly that decimal.
-AXIS_DIGITS = 12
 
 #: Newton iterations of a warm t_f solve from the predictor: 2-4 on the default map; a
 #: predictor that needs more is left for the cold start.
@@ -75,72 +66,6 @@ SEARCH = DEFAULTS["critical"]
 
 #: Errors of a solve that make a point's row a failure (a bug in the code is none of them).
 POINT_ERRORS = (SolveError, ArithmeticError, ValueError)
-
-
-def check_axes(axes: Mapping[str, Sequence[float]]) -> dict[str, tuple[float, ...]]:
-    """``axes`` as ``{name: tuple of floats}`` if it is one or two fields of Params with
-    strictly increasing finite values; else :class:`ValueError` naming the axis and what is
-    allowed."""
-    if not isinstance(axes, Mapping) or not 1 <= len(axes) <= 2:
-        raise ValueError(f"map axes: {axes!r}; allowed: one or two parameters with their values")
-    checked = {}
-    for name, values in axes.items():
-        if name not in AXES:
-            raise ValueError(f"map axis {name!r} is not allowed; allowed: one of {', '.join(AXES)}")
-        try:
-            floats = tuple(float(v) for v in values)
-        except (TypeError, ValueError):
-            raise ValueError(f"map axis {name}: {values!r}; allowed: a list of numbers") from None
-        if not floats or not all(math.isfinite(v) for v in floats):
-            raise ValueError(f"map axis {name}: {values!r}; allowed: finite numbers, at least one")
-        if any(b <= a for a, b in zip(floats, floats[1:], strict=False)):
-            raise ValueError(f"map axis {name}: {values!r}; allowed: strictly increasing values")
-        checked[name] = floats
-    return checked
-
-
-def linear_axis(start: float, stop: float, num: int) -> tuple[float, ...]:
-    """``num`` values from ``start`` to ``stop``, both included, evenly spaced and each
-    rounded to :data:`AXIS_DIGITS` significant digits, so that a decimal value on the grid is
-    that decimal (``linear_axis(0, 1, 21)[8] == 0.4``, where ``numpy.linspace`` may be off in
-    the last bit)."""
-    if not (isinstance(num, int) and not isinstance(num, bool) and num >= 1):
-        raise ValueError(f"num = {num!r} is not allowed; allowed: an integer >= 1")
-    if num == 1:
-        return (float(start),)
-    step = (stop - start) / (num - 1)
-    return tuple(float(f"{start + i * step:.{AXIS_DIGITS}g}") for i in range(num))
-
-
-def grid_points(axes: Mapping[str, Sequence[float]]) -> list[dict]:
-    """The grid's points ``{name: value}`` in serpentine order (module docstring)."""
-    axes = check_axes(axes)
-    names = list(axes)
-    if len(names) == 1:
-        return [{names[0]: v} for v in axes[names[0]]]
-    x, y = names
-    points = []
-    for j, yv in enumerate(axes[y]):
-        row = axes[x] if j % 2 == 0 else axes[x][::-1]
-        points.extend({x: xv, y: yv} for xv in row)
-    return points
-
-
-def chunk_count(axes: Mapping[str, Sequence[float]], chunk_size: int) -> int:
-    """How many chunks of at most ``chunk_size`` points the grid is cut into."""
-    if not (isinstance(chunk_size, int) and not isinstance(chunk_size, bool) and chunk_size > 0):
-        raise ValueError(f"chunk_size = {chunk_size!r} is not allowed; allowed: an integer > 0")
-    return math.ceil(len(grid_points(axes)) / chunk_size)
-
-
-def grid_chunk(axes: Mapping[str, Sequence[float]], chunk_size: int, index: int) -> list[dict]:
-    """The points of chunk ``index`` (0-based) of the grid (module docstring)."""
-    count = chunk_count(axes, chunk_size)
-    if not (isinstance(index, int) and 0 <= index < count):
-        raise ValueError(f"chunk index = {index!r} is not allowed; allowed: 0 ... {count - 1}")
-    points = grid_points(axes)
-    n = len(points)
-    return points[index * n // count : (index + 1) * n // count]
 
 
 def row_keys(axes: Mapping[str, Sequence[float]], quantity: str) -> tuple[str, ...]:
@@ -225,6 +150,23 @@ def map_points(
         if progress is not None:
             progress(done, len(points), new)
     return rows
+
+
+def map_chunk(
+    base: Params,
+    compiled: CompiledModel,
+    axes: Mapping[str, Sequence[float]],
+    chunk_size: int,
+    index: int,
+    quantity: str = "E0c",
+    energies: Sequence[float] = (),
+    **options,
+) -> list[dict]:
+    """The rows of chunk ``index`` of the grid ``axes`` cut into chunks of at most
+    ``chunk_size`` points: :func:`map_points` on :func:`grid_chunk` (``options``: its
+    keywords ``search_start``, ``growth``, ``backend``, ``progress``)."""
+    points = grid_chunk(axes, chunk_size, index)
+    return map_points(base, compiled, points, quantity, energies, **options)
 
 
 def _energies(quantity: str, energies) -> tuple[float, ...]:
