@@ -7,10 +7,13 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import os
+import subprocess
+import sys
 
 import pytest
+from sandbox import ROOT
 from scipy.optimize import brentq
-from test_cli import cli
 
 from brachistochrone import Params
 from brachistochrone.core.defaults import DEFAULTS
@@ -36,6 +39,17 @@ ELSEWHERE = [
     ("as_printed", {"k": 0.8, "R": 0.75}),
     ("consistent", {"k": 0.4, "R": 0.25}),
 ]
+
+
+def cli(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run(
+        [sys.executable, "-m", "brachistochrone", *args],
+        cwd=ROOT,
+        env={**os.environ, "PYTHONPATH": str(ROOT / "src")},
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
 
 
 def run(*args):

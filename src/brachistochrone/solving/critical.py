@@ -175,9 +175,9 @@ def find_critical_energy(
     ``E_start``, first the search for energies where it is positive (module docstring).
 
     Where ``h(E_start) > 0`` (the paper's parameters from its ``search_start``) the result is
-    :func:`locate_critical_energy`'s, operation for operation. ``E_start`` below the lowest
-    energy that the necessary conditions allow (:mod:`brachistochrone.core.feasibility`) is
-    raised to twice that energy.
+    :func:`locate_critical_energy`'s, operation for operation. Where the necessary conditions
+    (:mod:`brachistochrone.core.feasibility`) allow no energy below some ``E_low`` >
+    :data:`CRITICAL_E_MIN`, an ``E_start`` below ``2 E_low`` is raised to ``2 E_low``.
 
     Raises
     ------
