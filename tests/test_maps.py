@@ -15,7 +15,8 @@ import pytest
 from sandbox import ROOT
 
 from brachistochrone import Params
-from brachistochrone.solving import grid, maps
+from brachistochrone.core import map_grid as grid
+from brachistochrone.solving import maps
 from brachistochrone.solving.critical import find_critical_energy
 from brachistochrone.symbolic.compile import compile_model
 
@@ -152,7 +153,8 @@ def test_map_of_E0c_is_the_critical_energy(tf_maps, model):
 CHUNK_SCRIPT = """
 import json, sys
 from brachistochrone import Params
-from brachistochrone.solving import grid, maps
+from brachistochrone.core import map_grid as grid
+from brachistochrone.solving import maps
 from brachistochrone.symbolic.compile import compile_model
 axes, size, index = json.loads(sys.argv[1])
 rows = maps.map_points(Params(), compile_model("as_printed"), grid.grid_chunk(axes, size, index))

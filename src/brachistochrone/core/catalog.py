@@ -25,7 +25,6 @@ To add a kind of artifact: one entry here, one rule naming it, one task writing 
 
 from __future__ import annotations
 
-import dataclasses
 import itertools
 import re
 import string
@@ -44,7 +43,8 @@ from .layouts import (
     RowTable,
     TextFile,
 )
-from .params import MODELS, Params
+from .map_grid import AXES
+from .params import MODELS
 from .state import REDUCED
 
 #: The sets of a run in which an artifact exists, each with the wildcards it is expanded over
@@ -368,7 +368,7 @@ STUDY_SUMMARY = _entry(
 #: detaches). ``success`` False: the point failed, NaN values, ``reason`` says why in one line.
 MAP_LAYOUT = MapTable(
     lead=("model",),
-    parameters=tuple(f.name for f in dataclasses.fields(Params) if f.name != "model"),
+    parameters=AXES,
     tails=(("E0c", "success", "reason", "t_star"), ("E0", "tf", "E0c", "success", "reason")),
     kinds=dict(model=TEXT, success=FLAG, reason=TEXT),
     nan=("E0c", "t_star", "tf"), empty=("reason",),

@@ -1,54 +1,43 @@
-"""The grid of a map: from its configuration to its points, in the order they are solved, and
-its cut into chunks.
+"""The grid of a map: one or two parameters with their values, the order in which they are
+visited, and the chunks it is cut into.
 
-A map (configuration section ``maps``) varies one or two parameters of eq. (40), each over a
-uniform axis ``{low, high, points}`` (:func:`axis_values`). Its points are visited in
-*serpentine* order (:func:`grid_points`): the first axis fastest, every other row of it
-backwards, so that consecutive points are neighbours on the grid and a continuation from each
-point to the next never jumps. The order is cut into :func:`chunk_count` ``= ceil(n /
-chunk_points)`` consecutive chunks whose sizes differ by at most one (:func:`grid_chunk`): the
-split depends on the grid and ``chunk_points`` alone, so that the workflow knows its jobs when
-it parses (standard library only).
+``axes`` maps one or two fields of :class:`~brachistochrone.core.params.Params` (``k``,
+``R``, ...) to their values, strictly increasing (:func:`check_axes`; :func:`linear_axis`
+makes evenly spaced ones, :func:`map_axes` those of a map's configuration). The points are
+visited in *serpentine* order (:func:`grid_points`): the first axis fastest, every other row
+of it backwards, so that consecutive points are neighbours on the grid and a continuation can
+go from each to the next (:mod:`brachistochrone.solving.maps`). The order is cut into
+:func:`chunk_count` ``= ceil(n / chunk_size)`` consecutive chunks whose sizes differ by at most
+one (:func:`grid_chunk`): the split depends on the grid and ``chunk_size`` alone, so that the
+workflow knows its jobs when it parses (no numpy here).
 """
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Mapping, Sequence
 
-#: Significant digits an axis value is rounded to: low + i (high - low) / (points - 1) in
-#: floating point is 0.30000000000000004 where the configuration means 0.3, and the paper's
-#: point (k = 0.4, R = 0.5) must be a point of the grid as written. Twelve digits keep every
-#: step of an axis of up to 10^4 points distinct and lose nothing a configuration writes.
+from ..core.params import Params
+
+#: The fields of Params a map may vary (the numbers; not the model).
+AXES = tuple(f.name for f in dataclasses.fields(Params) if f.name != "model")
+
+#: Significant digits of the values of :func:`linear_axis`: far more than any grid resolves
+#: (a step of 1e-12 relative), few enough that a decimal value is exactly that decimal.
 AXIS_DIGITS = 12
 
 
-def axis_values(low: float, high: float, points: int) -> tuple[float, ...]:
-    """The ``points`` values of a uniform axis from ``low`` to ``high``, both included, each
-    rounded to :data:`AXIS_DIGITS` significant digits."""
-    if points == 1:
-        return (float(low),)
-    step = (high - low) / (points - 1)
-    values = [low + i * step for i in range(points - 1)] + [high]
-    return tuple(float(f"{v:.{AXIS_DIGITS}g}") for v in values)
-
-
-def map_axes(spec: Mapping) -> dict[str, tuple[float, ...]]:
-    """The axes of a map's configuration (``spec["axes"]``) as ``{parameter: values}``."""
-    return {
-        name: axis_values(axis["low"], axis["high"], axis["points"])
-        for name, axis in spec["axes"].items()
-    }
-
-
 def check_axes(axes: Mapping[str, Sequence[float]]) -> dict[str, tuple[float, ...]]:
-    """``axes`` as ``{name: tuple of floats}`` if it holds one or two parameters, each with
+    """``axes`` as ``{name: tuple of floats}`` if it is one or two fields of Params with
     strictly increasing finite values; else :class:`ValueError` naming the axis and what is
-    allowed (which parameters may vary is the configuration's schema)."""
+    allowed."""
     if not isinstance(axes, Mapping) or not 1 <= len(axes) <= 2:
         raise ValueError(f"map axes: {axes!r}; allowed: one or two parameters with their values")
     checked = {}
     for name, values in axes.items():
+        if name not in AXES:
+            raise ValueError(f"map axis {name!r} is not allowed; allowed: one of {', '.join(AXES)}")
         try:
             floats = tuple(float(v) for v in values)
         except (TypeError, ValueError):
@@ -59,6 +48,19 @@ def check_axes(axes: Mapping[str, Sequence[float]]) -> dict[str, tuple[float, ..
             raise ValueError(f"map axis {name}: {values!r}; allowed: strictly increasing values")
         checked[name] = floats
     return checked
+
+
+def linear_axis(start: float, stop: float, num: int) -> tuple[float, ...]:
+    """``num`` values from ``start`` to ``stop``, both included, evenly spaced and each
+    rounded to :data:`AXIS_DIGITS` significant digits, so that a decimal value on the grid is
+    that decimal (``linear_axis(0, 1, 21)[8] == 0.4``, where ``numpy.linspace`` may be off in
+    the last bit)."""
+    if not (isinstance(num, int) and not isinstance(num, bool) and num >= 1):
+        raise ValueError(f"num = {num!r} is not allowed; allowed: an integer >= 1")
+    if num == 1:
+        return (float(start),)
+    step = (stop - start) / (num - 1)
+    return tuple(float(f"{start + i * step:.{AXIS_DIGITS}g}") for i in range(num))
 
 
 def grid_points(axes: Mapping[str, Sequence[float]]) -> list[dict]:
@@ -75,20 +77,27 @@ def grid_points(axes: Mapping[str, Sequence[float]]) -> list[dict]:
     return points
 
 
-def chunk_count(axes: Mapping[str, Sequence[float]], chunk_points: int) -> int:
-    """How many chunks of at most ``chunk_points`` points the grid is cut into."""
-    if not (isinstance(chunk_points, int) and not isinstance(chunk_points, bool)):
-        raise ValueError(f"chunk_points = {chunk_points!r} is not allowed; allowed: an integer > 0")
-    if chunk_points < 1:
-        raise ValueError(f"chunk_points = {chunk_points!r} is not allowed; allowed: an integer > 0")
-    return math.ceil(len(grid_points(axes)) / chunk_points)
+def chunk_count(axes: Mapping[str, Sequence[float]], chunk_size: int) -> int:
+    """How many chunks of at most ``chunk_size`` points the grid is cut into."""
+    if not (isinstance(chunk_size, int) and not isinstance(chunk_size, bool) and chunk_size > 0):
+        raise ValueError(f"chunk_size = {chunk_size!r} is not allowed; allowed: an integer > 0")
+    return math.ceil(len(grid_points(axes)) / chunk_size)
 
 
-def grid_chunk(axes: Mapping[str, Sequence[float]], chunk_points: int, index: int) -> list[dict]:
-    """The points of chunk ``index`` (0-based) of the grid, in the order of the continuation."""
-    count = chunk_count(axes, chunk_points)
+def grid_chunk(axes: Mapping[str, Sequence[float]], chunk_size: int, index: int) -> list[dict]:
+    """The points of chunk ``index`` (0-based) of the grid (module docstring)."""
+    count = chunk_count(axes, chunk_size)
     if not (isinstance(index, int) and 0 <= index < count):
         raise ValueError(f"chunk index = {index!r} is not allowed; allowed: 0 ... {count - 1}")
     points = grid_points(axes)
     n = len(points)
     return points[index * n // count : (index + 1) * n // count]
+
+
+def map_axes(spec: Mapping) -> dict[str, tuple[float, ...]]:
+    """The axes of a map's configuration (``spec["axes"]``, each ``{low, high, points}``) as
+    ``{parameter: values}`` (:func:`linear_axis`)."""
+    return {
+        name: linear_axis(axis["low"], axis["high"], axis["points"])
+        for name, axis in spec["axes"].items()
+    }

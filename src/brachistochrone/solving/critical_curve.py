@@ -51,6 +51,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..core import tolerances as tol
+from ..core.map_grid import AXES
 from ..core.params import ParameterError, Params
 from ..numeric.compiled import CompiledModel
 from .critical import CRITICAL_E_MIN
@@ -64,7 +65,6 @@ from .critical_point import (
     critical_point,
 )
 from .curve_events import event_tests, next_event
-from .grid import AXES
 from .maps import POINT_ERRORS, SEARCH
 from .shooting import DEFAULT_BACKEND, ShootingMap
 

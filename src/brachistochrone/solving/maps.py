@@ -41,11 +41,11 @@ import math
 from collections.abc import Callable, Mapping, Sequence
 
 from ..core.defaults import DEFAULTS
+from ..core.map_grid import check_axes, grid_chunk
 from ..core.params import Params
 from ..numeric.compiled import CompiledModel
 from .critical_point import AugmentedSystem, cold_critical_point, critical_point
 from .extremal import refusal, solve_tpbvp
-from .grid import check_axes, grid_chunk
 from .result import SolveError
 from .shooting import DEFAULT_BACKEND, ShootingMap
 
