@@ -15,6 +15,7 @@ from brachistochrone.core import integrity
 from brachistochrone.core import catalog
 from brachistochrone.core.cases import CRITICAL, OWN_CRITICAL, case_key, cases
 from brachistochrone.core.defaults import DEFAULTS
+from brachistochrone.core.map_grid import chunk_count, map_axes
 from brachistochrone.core.params import MODELS
 from brachistochrone.pipeline.deps import package_sources as _closure
 from brachistochrone.pipeline.summary import run_summary
@@ -99,6 +100,13 @@ PLAN = catalog.RunPlan(
     study_k=tuple(case_key(k) for k in config["study"]["k"]),
     study_cases=tuple(case_key(e) for e in config["study"]["energies"]),
     direct_models=tuple(sorted({MODEL, OTHER_MODEL})),
+    maps={
+        name: (
+            tuple(spec["models"]),
+            chunk_count(map_axes(spec), config["maps"]["chunk_points"]),
+        )
+        for name, spec in config["maps"]["grids"].items()
+    },
 )
 path, paths = PLAN.path, PLAN.paths
 

@@ -1,0 +1,83 @@
+# Maps over the design parameters (config["maps"]): each map's grid is cut into chunks, one
+# job per chunk and model solving its points by continuation; the chunks of a map make its
+# table and its figure. Not part of rule all: run `snakemake maps -j2` (the default map,
+# about a minute), or the large one of config/maps.yaml on a cluster
+# (`--configfile config/maps.yaml --workflow-profile workflow/profiles/slurm`). A chunk is an
+# artifact with its record: a damaged or missing chunk is solved again alone.
+MAPS = config["maps"]["grids"]
+
+
+wildcard_constraints:
+    map="|".join(re.escape(name) for name in MAPS) or "(?!)",
+    chunk=r"[0-9]+",
+
+
+rule maps:
+    input:
+        final_output(["maps"]),
+
+
+def map_code(wildcards):
+    """The generated code of the chunk's model: from its tree (configured or variant)."""
+    tree = next(tree for tree, model in TREES.items() if model == wildcards.model)
+    return path(catalog.DERIVED_CODE, tree=tree)
+
+
+rule map_chunk:
+    input:
+        package=package_sources("map_chunk.py"),
+        code=map_code,
+    output:
+        rows=path(catalog.MAP_CHUNK),
+    log:
+        log("map_{map}_{model}_chunk_{chunk}", f"{RESULTS}/maps"),
+    wildcard_constraints:
+        model="|".join(MODELS),
+    conda:
+        "../envs/replication.yaml"
+    params:
+        **PHYSICS,
+        spec=lambda wildcards: MAPS[wildcards.map],
+        search=config["critical"],
+        chunk_points=config["maps"]["chunk_points"],
+        backend=config["solver"]["backend"],
+    script:
+        "../scripts/map_chunk.py"
+
+
+rule map_table:
+    input:
+        package=package_sources("map_table.py"),
+        chunks=lambda wildcards: PLAN.map_chunks(wildcards.map),
+    output:
+        table=path(catalog.MAP_TABLE),
+    log:
+        log("map_{map}", f"{RESULTS}/maps"),
+    conda:
+        "../envs/replication.yaml"
+    params:
+        spec=lambda wildcards: MAPS[wildcards.map],
+    script:
+        "../scripts/map_table.py"
+
+
+rule map_figure:
+    input:
+        package=package_sources("map_figure.py"),
+        table=path(catalog.MAP_TABLE),
+    output:
+        pdf=path(catalog.MAP_FIGURE, ext="pdf"),
+        png=report(
+            path(catalog.MAP_FIGURE, ext="png"),
+            caption="../report/map.rst",
+            category="Maps",
+        ),
+    log:
+        log("map_figure_{map}", f"{RESULTS}/maps"),
+    conda:
+        "../envs/replication.yaml"
+    params:
+        spec=lambda wildcards: MAPS[wildcards.map],
+        physical=config["params"],
+    script:
+        "../scripts/map_figure.py"
