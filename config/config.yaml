@@ -107,7 +107,7 @@ maps:
   # Grid points of a map per job, at most [-]; the continuation runs inside a job, from point to
   # neighbouring point, so a chunk costs one job start (about 0.2 s) and a solve per point
   # (milliseconds)
-  chunk_points: 210
+  chunk_points: 221
   # The maps, by name (the name of its table and figure): each with quantity, models, energies and
   # axes
   grids:
@@ -115,4 +115,13 @@ maps:
       quantity: E0c
       models: [as_printed, consistent]
       energies: []
-      axes: {k: {low: 0.05, high: 1.0, points: 20}, R: {low: 0.3, high: 0.8, points: 21}}
+      axes: {k: {low: 0.0, high: 1.0, points: 21}, R: {low: 0.1, high: 1.1, points: 21}}
+  # The critical energy along one parameter, by name (the name of its table and figure): a curve
+  # continued on the augmented system (shooting residual = 0, F_N = 0 at the minimum over the
+  # motion), from start to stop, with the points where it turns or the minimum jumps to another time
+  # or an end of the motion
+  curves:
+    critical_energy_k: {models: [as_printed, consistent], parameter: k, start: 0.0, stop: 1.0}
+    critical_energy_R: {models: [as_printed, consistent], parameter: R, start: 1.1, stop: 0.1}
+    minimum_jumps: {models: [as_printed], parameter: q3_final_over_pi, start: 2.0, stop: 2.5}
+    minimum_at_arrival: {models: [as_printed], parameter: q2_final, start: -0.5, stop: -1.0}

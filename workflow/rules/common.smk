@@ -107,6 +107,7 @@ PLAN = catalog.RunPlan(
         )
         for name, spec in config["maps"]["grids"].items()
     },
+    curves=tuple(config["maps"]["curves"]),
 )
 path, paths = PLAN.path, PLAN.paths
 

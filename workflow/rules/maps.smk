@@ -1,14 +1,17 @@
 # Maps over the design parameters (config["maps"]): each map's grid is cut into chunks, one
 # job per chunk and model solving its points by continuation; the chunks of a map make its
-# table and its figure. Not part of rule all: run `snakemake maps -j2` (the default map,
+# table and its figure. Each curve of the critical energy along one parameter is one job (all
+# its models), continued on the augmented system, and its figure. Not part of rule all: run `snakemake maps -j2` (the default map,
 # about a minute), or the large one of config/maps.yaml on a cluster
 # (`--configfile config/maps.yaml --workflow-profile workflow/profiles/slurm`). A chunk is an
 # artifact with its record: a damaged or missing chunk is solved again alone.
 MAPS = config["maps"]["grids"]
+CURVES = config["maps"]["curves"]
 
 
 wildcard_constraints:
     map="|".join(re.escape(name) for name in MAPS) or "(?!)",
+    curve="|".join(re.escape(name) for name in CURVES) or "(?!)",
     chunk=r"[0-9]+",
 
 
@@ -17,10 +20,20 @@ rule maps:
         final_output(["maps"]),
 
 
-def map_code(wildcards):
-    """The generated code of the chunk's model: from its tree (configured or variant)."""
-    tree = next(tree for tree, model in TREES.items() if model == wildcards.model)
+def code_of(model):
+    """The generated code of ``model``: from its tree (the configured model's or the other's)."""
+    tree = next(tree for tree, m in TREES.items() if m == model)
     return path(catalog.DERIVED_CODE, tree=tree)
+
+
+def map_code(wildcards):
+    """The generated code of the chunk's model."""
+    return code_of(wildcards.model)
+
+
+def curve_codes(wildcards):
+    """The generated code of each model of the curve, in the configuration's order."""
+    return [code_of(model) for model in CURVES[wildcards.curve]["models"]]
 
 
 rule map_chunk:
@@ -77,7 +90,48 @@ rule map_figure:
     conda:
         "../envs/replication.yaml"
     params:
+        **PHYSICS,
         spec=lambda wildcards: MAPS[wildcards.map],
-        physical=config["params"],
     script:
         "../scripts/map_figure.py"
+
+
+rule map_curve:
+    input:
+        package=package_sources("map_curve.py"),
+        codes=curve_codes,
+    output:
+        table=path(catalog.MAP_CURVE),
+    log:
+        log("curve_{curve}", f"{RESULTS}/maps"),
+    conda:
+        "../envs/replication.yaml"
+    params:
+        **PHYSICS,
+        spec=lambda wildcards: CURVES[wildcards.curve],
+        search=config["critical"],
+        backend=config["solver"]["backend"],
+    script:
+        "../scripts/map_curve.py"
+
+
+rule map_curve_figure:
+    input:
+        package=package_sources("map_curve_figure.py"),
+        table=path(catalog.MAP_CURVE),
+    output:
+        pdf=path(catalog.MAP_CURVE_FIGURE, ext="pdf"),
+        png=report(
+            path(catalog.MAP_CURVE_FIGURE, ext="png"),
+            caption="../report/map_curve.rst",
+            category="Maps",
+        ),
+    log:
+        log("curve_figure_{curve}", f"{RESULTS}/maps"),
+    conda:
+        "../envs/replication.yaml"
+    params:
+        **PHYSICS,
+        spec=lambda wildcards: CURVES[wildcards.curve],
+    script:
+        "../scripts/map_curve_figure.py"

@@ -164,7 +164,7 @@ properties:
       results/maps/<map>.csv and paper_figures/maps/<map>.{pdf,png}. config/maps.yaml adds a
       map of 10^4 points for a cluster.
     additionalProperties: false
-    required: [chunk_points, grids]
+    required: [chunk_points, grids, curves]
     properties:
       chunk_points: {type: integer, minimum: 1, maximum: 100000, description: "Grid points of a map per job, at most [-]; the continuation runs inside a job, from point to neighbouring point, so a chunk costs one job start (about 0.2 s) and a solve per point (milliseconds)."}
       grids:
@@ -183,13 +183,26 @@ properties:
               type: object
               minProperties: 1
               maxProperties: 2
-              propertyNames: {enum: [M, m0, k, v_r, R, g, a]}
-              description: "The one or two varied parameters (keys of params), each a uniform grid from low to high with points values, both ends included."
+              propertyNames: {enum: [M, m0, k, v_r, R, g, a, q1_final_over_a, q2_final, q3_final_over_pi]}
+              description: "The one or two varied parameters (keys of params or boundary), each a uniform grid from low to high with points values, both ends included."
               additionalProperties:
                 type: object
                 additionalProperties: false
                 required: [low, high, points]
                 properties:
-                  low: {type: number, description: "First value of the parameter, in its unit of params."}
+                  low: {type: number, description: "First value of the parameter, in its unit of params or boundary."}
                   high: {type: number, description: "Last value; above low when points > 1, equal to it when points = 1."}
                   points: {type: integer, minimum: 1, maximum: 10000, description: "Values of the parameter, both ends included [-]."}
+      curves:
+        type: object
+        description: "The critical energy along one parameter, by name (the name of its table and figure): a curve continued on the augmented system (shooting residual = 0, F_N = 0 at the minimum over the motion), from start to stop, with the points where it turns or the minimum jumps to another time or an end of the motion."
+        propertyNames: {pattern: "^[A-Za-z0-9][A-Za-z0-9_-]*$"}
+        additionalProperties:
+          type: object
+          additionalProperties: false
+          required: [models, parameter, start, stop]
+          properties:
+            models: {type: array, minItems: 1, uniqueItems: true, items: {type: string, enum: [as_printed, consistent]}, description: "Model variants of eq. (18) whose curves are followed."}
+            parameter: {type: string, enum: [M, m0, k, v_r, R, g, a, q1_final_over_a, q2_final, q3_final_over_pi], description: "The parameter along which the curve is followed (a key of params or boundary)."}
+            start: {type: number, description: "Where the curve starts (from a cold start), in the parameter's unit."}
+            stop: {type: number, description: "Where it ends, above or below start."}

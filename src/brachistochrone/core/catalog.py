@@ -387,6 +387,26 @@ MAP_FIGURE = _entry(
     "map_figure", "{figures}/maps/{map}.{ext}", Figure(), "maps",
     "a map drawn: heat map with contours (two parameters) or curves (one)", exts=("pdf", "png"),
 )  # fmt: skip
+#: A curve's columns: ``model``, its parameter, then E0c, the time t* of the minimum of F_N
+#: and t_f there, where the minimum lies (``case``: interior, start, end), dh/dE0 (``slope``,
+#: h = min_t F_N |v_b|) and which critical energy it is (``root``: upper, or lower past a
+#: turn), the ``event`` at the point (turn, jump, end, start) and its ``detail``. The last row
+#: of each model says how its curve ended (event ``stop`` where it reached its end, ``failed``
+#: where it could not go on): its detail the reason, its numbers NaN.
+CURVE_LAYOUT = MapTable(
+    lead=("model",), parameters=AXES,
+    tails=(("E0c", "t_star", "tf", "case", "slope", "root", "event", "detail"),),
+    kinds=dict(model=TEXT, case=TEXT, root=TEXT, event=TEXT, detail=TEXT),
+    nan=("E0c", "t_star", "tf", "slope"), empty=("case", "root", "event", "detail"),
+)  # fmt: skip
+MAP_CURVE = _entry(
+    "map_curve", "{results}/maps/curves/{curve}.csv", CURVE_LAYOUT, "maps",
+    "the critical energy along one parameter, continued on the augmented system, per model",
+)  # fmt: skip
+MAP_CURVE_FIGURE = _entry(
+    "map_curve_figure", "{figures}/maps/curves/{curve}.{ext}", Figure(), "maps",
+    "a curve drawn: E0c and t*/t_f along the parameter, its events marked", exts=("pdf", "png"),
+)  # fmt: skip
 
 BENCHMARKS = _entry(
     "benchmarks", "results/benchmarks.csv",
@@ -425,6 +445,8 @@ class RunPlan:
     #: The maps of the run: ``{name: (models, chunks)}``, each map solved for each of its
     #: models in ``chunks`` chunks.
     maps: dict = field(default_factory=dict)
+    #: The curves of the run, by name.
+    curves: tuple = ()
 
     @property
     def main(self) -> str:
@@ -511,6 +533,8 @@ class RunPlan:
         exts = {"ext": entry.exts} if entry.exts else {}
         if "chunk" in entry.wildcards:
             return [p for name in self.maps for p in self.map_chunks(name)]
+        if "curve" in entry.wildcards:
+            return self.paths(entry, curve=list(self.curves), **exts)
         return self.paths(entry, map=list(self.maps), **exts)
 
 
@@ -540,6 +564,7 @@ _MATCH = {
     "variant": r"[^/]+",
     "k": r"[^/]+",
     "map": r"[^/]+",
+    "curve": r"[^/]+",
     "model": r"[^/]+",
     "chunk": r"[0-9]+",
     "ext": r"pdf|png",

@@ -71,20 +71,48 @@ DEFAULTS = {
         "low": 1.0,  # [J], eq. (12)
         "points": 100,  # grid points, both ends included
     },
-    # Maps over the design parameters (target `maps`): the critical energy over k x R, 420
-    # points with the paper's (k = 0.4 kg/s, R = 0.5 m), for both models; config/maps.yaml adds
-    # one of 10^4 points for a cluster.
+    # Maps over the design parameters (target `maps`): the critical energy over k x R, 441
+    # points with the paper's (k = 0.4 kg/s, R = 0.5 m), for both models, and its curves along
+    # one parameter; config/maps.yaml adds a map of 10^4 points for a cluster.
     "maps": {
-        "chunk_points": 210,  # two chunks per model: four jobs for two cores
+        "chunk_points": 221,  # two chunks per model: four jobs for two cores
         "grids": {
             "critical_energy": {
                 "quantity": "E0c",
                 "models": ["as_printed", "consistent"],
                 "energies": [],
                 "axes": {
-                    "k": {"low": 0.05, "high": 1.0, "points": 20},  # [kg/s], step 0.05
-                    "R": {"low": 0.3, "high": 0.8, "points": 21},  # [m], step 0.025
+                    "k": {"low": 0.0, "high": 1.0, "points": 21},  # [kg/s], step 0.05
+                    "R": {"low": 0.1, "high": 1.1, "points": 21},  # [m], step 0.05
                 },
+            },
+        },
+        # E0c along one parameter: the map's row R = 0.5 and column k = 0.4 (the consistent
+        # model's curve turns at R ~ 0.155 m), and two curves with events of the printed model.
+        "curves": {
+            "critical_energy_k": {
+                "models": ["as_printed", "consistent"],
+                "parameter": "k",
+                "start": 0.0,
+                "stop": 1.0,
+            },
+            "critical_energy_R": {
+                "models": ["as_printed", "consistent"],
+                "parameter": "R",
+                "start": 1.1,
+                "stop": 0.1,
+            },
+            "minimum_jumps": {  # the lowest minimum of F_N jumps to another time near 2.453
+                "models": ["as_printed"],
+                "parameter": "q3_final_over_pi",
+                "start": 2.0,
+                "stop": 2.5,
+            },
+            "minimum_at_arrival": {  # the minimum of F_N reaches t_f near q2_final = -0.729 m
+                "models": ["as_printed"],
+                "parameter": "q2_final",
+                "start": -0.5,
+                "stop": -1.0,
             },
         },
     },

@@ -1,7 +1,9 @@
-"""Rules of ``workflow/rules/maps.smk``: a map's chunks, its table and its figure."""
+"""Rules of ``workflow/rules/maps.smk``: a map's chunks, its table and its figure; a curve of
+the critical energy along one parameter and its figure."""
 
 from __future__ import annotations
 
+import math
 import time
 
 from ..core import catalog
@@ -11,41 +13,43 @@ from ..core.map_grid import grid_chunk, map_axes
 def map_chunk(*, code, map, model, chunk, spec, physical, boundary, search, chunk_points,
               backend, rows) -> None:  # fmt: skip
     """Chunk ``chunk`` of map ``map`` (configuration ``spec``) for ``model``: its grid points
-    solved by continuation from each to the next, one row per point (and energy)."""
+    solved by continuation from each to the next, one row per point (and energy); a point
+    that fails is a row with its reason, not a failed job."""
     from ..core.params import from_sections
     from ..numeric.compiled import load_model
-    from ..solving.maps import map_points
+    from ..solving import maps
 
-    axes = map_axes(spec)
-    points = grid_chunk(axes, chunk_points, int(chunk))
-    base = from_sections(model, physical, boundary)
-    start = time.perf_counter()
-    failed = 0
+    axes, index = map_axes(spec), int(chunk)
+    points = grid_chunk(axes, chunk_points, index)
+    start, failed = time.perf_counter(), 0
 
     def progress(done, total, new):
         nonlocal failed
         failed += sum(not row["success"] for row in new)
         if done % 50 == 0 or done == total:
             elapsed = time.perf_counter() - start
-            print(f"[{done}/{total}] points, {failed} failed ({elapsed:.1f} s)", flush=True)
+            eta = elapsed / done * (total - done)
+            print(f"[{done}/{total}] points, {failed} failed ({elapsed:.1f} s, about "
+                  f"{eta:.0f} s to go)", flush=True)  # fmt: skip
 
-    first, last = points[0], points[-1]
-    print(f"map {map}, model {model}, chunk {chunk}: {len(points)} points from {first} to {last}")
-    found = map_points(
-        base, load_model(code), points, spec["quantity"], spec["energies"],
-        search_start=search["search_start"], growth=search["growth"], backend=backend,
-        progress=progress,
+    print(f"map {map}, model {model}, chunk {index}: {len(points)} points, from {points[0]} "
+          f"to {points[-1]}")  # fmt: skip
+    found = maps.map_chunk(
+        from_sections(model, physical, boundary), load_model(code), axes, chunk_points, index,
+        spec["quantity"], spec["energies"], search_start=search["search_start"],
+        growth=search["growth"], backend=backend, progress=progress,
     )  # fmt: skip
-    tail = catalog.MAP_QUANTITIES[spec["quantity"]]
-    columns = catalog.MAP_LAYOUT.columns(list(axes), tail)
+    columns = catalog.MAP_LAYOUT.columns(list(axes), catalog.MAP_QUANTITIES[spec["quantity"]])
     catalog.MAP_CHUNK.layout.write_rows(rows, [{c: r[c] for c in columns} for r in found], columns)
     elapsed = time.perf_counter() - start
-    print(f"{len(points)} points in {elapsed:.2f} s: {len(points) / elapsed:.0f} points per second")
+    print(f"{len(points)} points in {elapsed:.2f} s ({len(points) / elapsed:.0f} per second), "
+          f"{failed} failed")  # fmt: skip
 
 
-def map_table(*, chunks, spec, table) -> None:
-    """The rows of every chunk of a map (model by model, as the configuration lists them),
-    sorted by the varied parameters: the last axis slowest, the first fastest, each rising."""
+def map_table(*, map, chunks, spec, table) -> None:
+    """The rows of every chunk of a map, model by model as the configuration lists them, each
+    model's sorted by the varied parameters (the last axis slowest, each rising; on a map of
+    t_f the energy slowest of all)."""
     axes = list(map_axes(spec))
     models = {m: i for i, m in enumerate(spec["models"])}
     rows = [row for path in chunks for row in catalog.MAP_CHUNK.read(path)]
@@ -54,15 +58,56 @@ def map_table(*, chunks, spec, table) -> None:
     columns = catalog.MAP_LAYOUT.columns(axes, catalog.MAP_QUANTITIES[spec["quantity"]])
     catalog.MAP_TABLE.layout.write_rows(table, rows, columns)
     failed = sum(not r["success"] for r in rows)
-    print(f"{len(rows)} rows from {len(chunks)} chunks, {failed} failed points")
+    print(f"map {map}: {len(rows)} rows from {len(chunks)} chunks, {failed} failed points")
 
 
-def map_figure(*, table, spec, physical, pdf, png) -> None:
-    """The map drawn, with the configured parameters' point (the paper's, in its run)."""
+def map_figure(*, map, table, spec, physical, boundary, pdf, png) -> None:
+    """Map ``map`` drawn, with the run's parameters marked (the paper's, in its run)."""
     from ..reporting.map_figures import parameter_map
 
     axes = list(map_axes(spec))
+    values = {**physical, **boundary}
     rows = catalog.MAP_TABLE.read(table)
-    point = {a: physical[a] for a in axes}
     y = axes[1] if len(axes) > 1 else None
+    point = {a: values[a] for a in axes}
     parameter_map(list(rows), axes[0], y, point, pdf, png, quantity=spec["quantity"])
+
+
+def map_curve(*, curve, codes, spec, physical, boundary, search, backend, table) -> None:
+    """Curve ``curve``: the critical energy along ``spec["parameter"]`` for each model of
+    ``spec`` (``codes``: each model's generated code, in the order of ``spec["models"]``),
+    continued on the augmented system; each model's last row says how its curve ended."""
+    from ..core.params import from_sections
+    from ..numeric.compiled import load_model
+    from ..solving.critical_curve import critical_curve
+
+    name = spec["parameter"]
+    columns = catalog.CURVE_LAYOUT.columns([name], 0)
+    rows = []
+    for model, code in zip(spec["models"], codes, strict=True):
+        start = time.perf_counter()
+        found = critical_curve(
+            from_sections(model, physical, boundary), load_model(code), name, spec["start"],
+            spec["stop"], search_start=search["search_start"], growth=search["growth"],
+            backend=backend,
+        )  # fmt: skip
+        last = found.rows[-1][name] if found.rows else spec["start"]
+        end = dict.fromkeys(columns, "")
+        end.update(model=model, **{name: last}, E0c=math.nan, t_star=math.nan, tf=math.nan)
+        end.update(slope=math.nan, event="stop" if found.success else "failed",
+                   detail=found.message)  # fmt: skip
+        rows += [{c: r[c] for c in columns} for r in found.rows] + [end]
+        events = "; ".join(f"{e['event']} at {name} = {e[name]:.6g}" for e in found.events)
+        elapsed = time.perf_counter() - start
+        print(f"curve {curve}, model {model}: {len(found.rows)} points in {elapsed:.2f} s, "
+              f"{found.message}; events: {events or 'none'}")  # fmt: skip
+    catalog.MAP_CURVE.layout.write_rows(table, rows, columns)
+
+
+def map_curve_figure(*, curve, table, spec, physical, boundary, pdf, png) -> None:
+    """Curve ``curve`` drawn, with the run's value of its parameter marked."""
+    from ..reporting.curve_figures import critical_curve_figure
+
+    name = spec["parameter"]
+    value = {**physical, **boundary}[name]
+    critical_curve_figure(list(catalog.MAP_CURVE.read(table)), name, value, pdf, png)

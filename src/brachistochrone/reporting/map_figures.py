@@ -17,6 +17,7 @@ styles and checks of the rows; hence longer than the house's ~300 lines.
 from __future__ import annotations
 
 import math
+import re
 from collections import Counter
 
 import matplotlib
@@ -40,6 +41,9 @@ PARAM_LABELS = {
     "R": "$R$ [m]",
     "g": "$g$ [m/s$^2$]",
     "a": "$a$ [m]",
+    "q1_final_over_a": "$q_1(t_f)/a$",
+    "q2_final": "$q_2(t_f)$ [m]",
+    "q3_final_over_pi": r"$q_3(t_f)/\pi$",
     "E0": "$E_0$ [J]",
 }
 #: Keys every row needs, and those a map of t_f needs besides.
@@ -69,7 +73,7 @@ FAILED_MARK = {"marker": "x", "markersize": 4, "markeredgewidth": 0.8, "color": 
 #: The region where a one-sided track detaches: hatched, bounded by a black contour.
 DETACH_HATCH, DETACH_RC = "////", {"hatch.color": "0.15", "hatch.linewidth": 0.4}
 #: Most frequent failure reasons named in the legend, each cut to this many characters.
-REASONS_SHOWN, REASON_CHARS = 2, 40
+REASONS_SHOWN, REASON_CHARS = 2, 90
 
 
 def _number(row: dict, i: int, key: str) -> float:
@@ -132,9 +136,19 @@ def _edges(values, log: bool):
     return np.exp(edges) if log else edges
 
 
+def _kind(reason: str) -> str:
+    """A failure's kind: its reason up to its first parenthesis, without the prefix naming the
+    step (``critical energy: ``) and with its numbers but 0 as ``...`` (each point's reason
+    names its own energies and times), so that the same failure at many points counts once."""
+    text = reason.split(" (")[0].removeprefix("critical energy: ")
+    number = r"(?<![A-Za-z_\d.])(?!0(?![\d.e]))[-+]?(?:\d+\.?\d*|\.\d+)(?:e[-+]?\d+)?"
+    return re.sub(number, "...", text)
+
+
 def _failure_key(rows) -> Patch:
-    """The legend entry of the failed points with the commonest reasons and their counts."""
-    reasons = Counter(r[6] for r in rows if r[5])
+    """The legend entry of the failed points with the commonest kinds of reason (numbers left
+    out) and their counts."""
+    reasons = Counter(_kind(r[6]) for r in rows if r[5])
     common = sorted(reasons.items(), key=lambda kv: (-kv[1], kv[0]))[:REASONS_SHOWN]
     text = "; ".join(f"{reason[:REASON_CHARS]} ({n})" for reason, n in common)
     return Patch(facecolor=FAILED_GREY, label=f"failed point: {text}" if text else "failed point")
@@ -301,7 +315,8 @@ def _draw_maps(checked, names, models, energies, point, quantity, pdf, png) -> N
         with matplotlib.rc_context(DETACH_RC):
             keys.append(Patch(facecolor="none", edgecolor="k", linewidth=0.8,
                               hatch=DETACH_HATCH, label="detaches: $E_0 > E_{0c}$"))  # fmt: skip
-    plotting.legend_below(fig, keys, ncols=len(keys) if len(models) > 1 else 1)
+    failed = any(r[5] for r in checked)
+    plotting.legend_below(fig, keys, ncols=len(keys) if len(models) > 1 and not failed else 1)
     with matplotlib.rc_context(DETACH_RC):
         plotting.save(fig, pdf, png)
 

@@ -297,7 +297,8 @@ MAX_MAP_POINTS = 1_000_000
 
 def map_problems(maps: dict) -> list[str]:
     """What the schema cannot say about the maps: each axis rises from low to high (or is one
-    value), within its parameter's range; a map of t_f has energies, one of E0c none."""
+    value), within its parameter's range; a map of t_f has energies, one of E0c none; a curve
+    runs between two values of its parameter's range."""
     problems = []
     for name, spec in maps.get("grids", {}).items():
         key = f"maps.grids.{name}"
@@ -327,6 +328,15 @@ def map_problems(maps: dict) -> list[str]:
         if spec.get("quantity") == "E0c" and energies:
             problems.append(not_allowed(f"{key}.energies", energies, "[] for a map of the "
                                         "critical energy (quantity: E0c)"))  # fmt: skip
+    for name, spec in maps.get("curves", {}).items():
+        key, rule = f"maps.curves.{name}", RULES[spec["parameter"]]
+        for end in ("start", "stop"):
+            if not within(spec[end], rule.bounds):
+                problems.append(not_allowed(f"{key}.{end}", spec[end],
+                                            allowed_number(rule.bounds), rule.meaning))  # fmt: skip
+        if spec["stop"] == spec["start"]:
+            problems.append(not_allowed(f"{key}.stop", spec["stop"], "a number other than "
+                                        f"start = {show(spec['start'])}"))  # fmt: skip
     return problems
 
 
