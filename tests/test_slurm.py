@@ -145,3 +145,78 @@ def test_small_study_runs_on_slurm(study):
     # More thrust (a larger mass rate k) and more energy both shorten the motion.
     assert got[(0.4, 60.0)] < got[(0.2, 60.0)] and got[(0.4, 150.0)] < got[(0.2, 150.0)]
     assert got[(0.2, 150.0)] < got[(0.2, 60.0)]
+
+
+# -- the maps ------------------------------------------------------------------------------
+
+#: The reduced map of the SLURM test: 2 x 2 points of k x R in chunks of 2, one model, no
+#: curve: two map_chunk jobs on the cluster, then the table and the figure.
+SMALL_MAPS = {
+    "chunk_points": 2,
+    "grids": {
+        "critical_energy": {
+            "quantity": "E0c",
+            "models": ["as_printed"],
+            "energies": [],
+            "axes": {
+                "k": {"low": 0.3, "high": 0.4, "points": 2},
+                "R": {"low": 0.5, "high": 0.6, "points": 2},
+            },
+        }
+    },
+    "curves": {},
+}
+
+
+@needs_plugin
+def test_profile_dry_run_fans_out_the_large_map(tmp_path):
+    """config/maps.yaml: at least 10^4 points, in chunks, one SLURM job each."""
+    repo = copy_repo(tmp_path / "repo")
+    proc = run(
+        repo, "maps", "-n", "--configfile", "config/maps.yaml", "--workflow-profile", PROFILE
+    )
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    fine = yaml.safe_load((ROOT / "config" / "maps.yaml").read_text())["maps"]
+    spec = fine["grids"]["critical_energy_fine"]
+    points = 1
+    for axis in spec["axes"].values():
+        points *= axis["points"]
+    assert points >= 10**4
+    chunks = len(spec["models"]) * -(-points // fine["chunk_points"])
+    default = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())["maps"]
+    chunks += sum(
+        len(g["models"]) * -(-_points(g) // fine["chunk_points"]) for g in default["grids"].values()
+    )
+    assert re.search(rf"^map_chunk\s+{chunks}$", proc.stdout, flags=re.MULTILINE), proc.stdout
+
+
+def _points(grid: dict) -> int:
+    points = 1
+    for axis in grid["axes"].values():
+        points *= axis["points"]
+    return points
+
+
+@needs_plugin
+@pytest.mark.skipif(bool(slurm_missing()), reason=slurm_missing() or "SLURM available")
+def test_small_map_runs_on_slurm(tmp_path):
+    repo = copy_repo(tmp_path / "repo")
+    config = repo / "config" / "config.yaml"
+    text = yaml.safe_load(config.read_text())
+    text["maps"] = SMALL_MAPS
+    config.write_text(yaml.safe_dump(text, sort_keys=False))
+    proc = run(repo, "maps", "--workflow-profile", PROFILE, *TEST_CLUSTER, timeout=STUDY_TIMEOUT)
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    logs = list((repo / ".snakemake" / "slurm_logs" / "rule_map_chunk").rglob("*.log"))
+    assert len(logs) == 2, logs
+    with (repo / "results" / "maps" / "critical_energy.csv").open() as f:
+        rows = list(csv.DictReader(f))
+    assert [(r["k"], r["R"]) for r in rows] == [("0.3", "0.5"), ("0.4", "0.5"), ("0.3", "0.6"),
+                                                ("0.4", "0.6")]  # fmt: skip
+    assert all(r["success"] == "True" for r in rows)
+    # The cluster's E0c at the paper's point: the in-process search's (see test_maps_workflow).
+    from brachistochrone.solving.critical import locate_critical_energy
+    from brachistochrone.symbolic.compile import compile_model
+
+    found = locate_critical_energy(Params(), compile_model("as_printed"), 100.0, 1.05)
+    assert abs(float(rows[1]["E0c"]) - found.E0c) <= 1e-8
