@@ -36,6 +36,9 @@ figures
     ``bench_figures``: each figure rule's job time with 1, 10 and 100 cases.
 realization
     ``bench_realization``: reconstruct and roll each case of both models.
+maps
+    ``bench_maps``: maps of E0c on growing grids and the curves in one process, the target
+    ``maps`` from clean, the 10^4-point map through the SLURM profile where a cluster answers.
 tests
     ``bench_tests``: ``make test`` and ``make test-fast`` (not a default section).
 """
@@ -66,6 +69,7 @@ SECTIONS = {
     "sweep": "bench_sweep",
     "figures": "bench_figures",
     "realization": "bench_realization",
+    "maps": "bench_maps",
     "tests": "bench_tests",
 }
 #: Sections run only when asked for (``tests`` runs the test suite: minutes).

@@ -65,6 +65,7 @@ TABLES = {
     "sweep": ("sweep, one process", "plain"),
     "figures": ("figure rule", "plain"),
     "realization": ("realization, per case", "plain"),
+    "maps": ("maps and curves (value: points per CPU-second)", "plain"),
 }
 
 
