@@ -3,6 +3,7 @@ and derived anew in the same call (issue 17), whatever the damage."""
 
 from __future__ import annotations
 
+import os
 import types
 
 import pytest
@@ -100,9 +101,17 @@ def library(tmp_path, monkeypatch, compiled):
     return native, model, native.library_path(model)
 
 
+def _replaced(path, data: bytes) -> None:
+    """``path`` now holds ``data``, as a new file: the library the fixture built is mapped into
+    this process, and writing into that file would end the process with SIGBUS."""
+    new = path.with_name(path.name + ".new")
+    new.write_bytes(data)
+    os.replace(new, path)
+
+
 LIBRARY_DAMAGES = {
-    "truncated": lambda p: p.write_bytes(p.read_bytes()[: p.stat().st_size // 2]),
-    "garbage appended": lambda p: p.write_bytes(p.read_bytes() + b"garbage"),
+    "truncated": lambda p: _replaced(p, p.read_bytes()[: p.stat().st_size // 2]),
+    "garbage appended": lambda p: _replaced(p, p.read_bytes() + b"garbage"),
     "its record deleted": lambda p: p.with_name(p.name + ".sha256").unlink(),
 }
 
