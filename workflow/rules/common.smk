@@ -241,3 +241,24 @@ def direct_inputs(wildcards):
     if all(Path(p).is_file() for p in records):
         return {"direct": path(catalog.DIRECT_COMPARISON)}
     return {}
+
+
+# The maps of config["maps"] (workflow/rules/maps.smk): each chunk's and curve's generated code.
+MAPS = config["maps"]["grids"]
+CURVES = config["maps"]["curves"]
+
+
+def code_of(model):
+    """The generated code of ``model``: from its tree (the configured model's or the other's)."""
+    tree = next(tree for tree, m in TREES.items() if m == model)
+    return path(catalog.DERIVED_CODE, tree=tree)
+
+
+def map_code(wildcards):
+    """The generated code of the chunk's model."""
+    return code_of(wildcards.model)
+
+
+def curve_codes(wildcards):
+    """The generated code of each model of the curve, in the configuration's order."""
+    return [code_of(model) for model in CURVES[wildcards.curve]["models"]]

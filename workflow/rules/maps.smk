@@ -5,8 +5,6 @@
 # about a minute), or the large one of config/maps.yaml on a cluster
 # (`--configfile config/maps.yaml --workflow-profile workflow/profiles/slurm`). A chunk is an
 # artifact with its record: a damaged or missing chunk is solved again alone.
-MAPS = config["maps"]["grids"]
-CURVES = config["maps"]["curves"]
 
 
 wildcard_constraints:
@@ -18,22 +16,6 @@ wildcard_constraints:
 rule maps:
     input:
         final_output(["maps"]),
-
-
-def code_of(model):
-    """The generated code of ``model``: from its tree (the configured model's or the other's)."""
-    tree = next(tree for tree, m in TREES.items() if m == model)
-    return path(catalog.DERIVED_CODE, tree=tree)
-
-
-def map_code(wildcards):
-    """The generated code of the chunk's model."""
-    return code_of(wildcards.model)
-
-
-def curve_codes(wildcards):
-    """The generated code of each model of the curve, in the configuration's order."""
-    return [code_of(model) for model in CURVES[wildcards.curve]["models"]]
 
 
 rule map_chunk:
