@@ -67,7 +67,9 @@ def check_initial(y0, compiled: CompiledModel, params: Params) -> dict:
     g = np.array(energy_gradient(params.model)(y0[:7], par), dtype=float)
     tangential = v - (v @ g) / (g @ g) * g
     residual = float(np.linalg.norm(tangential) / np.linalg.norm(v))
-    cosine = float(np.clip(v @ g / (np.linalg.norm(v) * np.linalg.norm(g)), -1.0, 1.0))
+    # atan2(|v x g|, v.g), not acos of the cosine: near 0 the cosine is 1 - angle^2/2, so acos
+    # cannot resolve an angle below sqrt(2 ulp) = 2.1e-8 rad (1.2e-6 degrees).
+    angle = math.atan2(float(np.linalg.norm(np.cross(v, g))), float(v @ g))
     claim = metric_claim(y0, params)
     return {
         "p1_0": y0[4],
@@ -79,7 +81,7 @@ def check_initial(y0, compiled: CompiledModel, params: Params) -> dict:
         "grad1": float(g[0]),
         "grad2": float(g[1]),
         "grad3": float(g[2]),
-        "angle_deg": math.degrees(math.acos(cosine)),
+        "angle_deg": math.degrees(angle),
         "residual": residual,
         "tf_rate_tangential": float(np.linalg.norm(tangential)),
         "claim34_ratio_1": float(v[0] / claim[0]),
