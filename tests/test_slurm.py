@@ -97,11 +97,15 @@ STUDY_TIMEOUT = 900
 
 @pytest.fixture(scope="module")
 def study(tmp_path_factory):
-    """The small study run on SLURM in a copy of the repository: (repo, the process)."""
+    """The small study and the small map run on SLURM in a copy of the repository, in one
+    snakemake run (its wait on the cluster's polling, not its CPU, is most of its time):
+    (repo, the process)."""
     repo = copy_repo(tmp_path_factory.mktemp("slurm_study"))
-    config = repo / "config" / "small_study.yaml"
-    config.write_text(yaml.safe_dump(SMALL_STUDY))
-    args = ["study", "--configfile", str(config), "--workflow-profile", PROFILE, *TEST_CLUSTER]
+    config = repo / "config" / "config.yaml"
+    text = yaml.safe_load(config.read_text())
+    text.update(SMALL_STUDY, maps=SMALL_MAPS)
+    config.write_text(yaml.safe_dump(text, sort_keys=False))
+    args = ["study", "maps", "--workflow-profile", PROFILE, *TEST_CLUSTER]
     return repo, run(repo, *args, timeout=STUDY_TIMEOUT)
 
 
@@ -199,13 +203,8 @@ def _points(grid: dict) -> int:
 
 @needs_plugin
 @pytest.mark.skipif(bool(slurm_missing()), reason=slurm_missing() or "SLURM available")
-def test_small_map_runs_on_slurm(tmp_path):
-    repo = copy_repo(tmp_path / "repo")
-    config = repo / "config" / "config.yaml"
-    text = yaml.safe_load(config.read_text())
-    text["maps"] = SMALL_MAPS
-    config.write_text(yaml.safe_dump(text, sort_keys=False))
-    proc = run(repo, "maps", "--workflow-profile", PROFILE, *TEST_CLUSTER, timeout=STUDY_TIMEOUT)
+def test_small_map_runs_on_slurm(study):
+    repo, proc = study
     assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
     logs = list((repo / ".snakemake" / "slurm_logs" / "rule_map_chunk").rglob("*.log"))
     assert len(logs) == 2, logs
