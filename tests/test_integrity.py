@@ -6,7 +6,8 @@ changed number, deleted). The 24 cells are laid out over one rerun of a copy of 
 small run: four artifacts of each kind, the ``j``-th of a kind getting damage ``j``, so every
 kind meets every damage once and the rerun repairs all 24 artifacts at once. For every cell:
 the rerun names the artifact with its path and the right words, makes it again with the same
-bytes, and ends with the clean run's manifest.
+bytes, and ends with the clean run's manifest. The same rerun finds the derivation cache
+damaged too, and repairs it.
 
 The matrix and the other damages (records, foreign files, runs apart) share one finished run;
 hence longer than the house's ~300 lines.
@@ -101,13 +102,27 @@ def cells() -> dict[str, str]:
     return {path: DAMAGES[j] for paths in KINDS.values() for j, path in enumerate(paths)}
 
 
+#: The derivation cache's damages of the same rerun (its derive jobs run: the matrix damages
+#: both models' derivations), one per model.
+CACHE_DAMAGES = {"as_printed": "garbage row", "consistent": "truncated"}
+
+
 @pytest.fixture(scope="module")
 def repaired(small_run, tmp_path_factory):
-    """A damaged copy of the small run, rerun once: (repo, process)."""
+    """A damaged copy of the small run, rerun once with a damaged copy of the derivation cache:
+    (repo, process)."""
+    from brachistochrone.symbolic.compile import cache_entry
+
     repo = clone(small_run, tmp_path_factory.mktemp("damaged"))
     for path, how in cells().items():
         damage(repo / path, how)
-    return repo, snakemake(repo, "--configfile", "test.yaml")
+    cache = tmp_path_factory.mktemp("damaged_cache") / "cache"
+    shutil.copytree(SHARED_CACHE, cache)
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setenv("BRACHISTOCHRONE_CACHE", str(cache))
+        for model, how in CACHE_DAMAGES.items():
+            damage(cache_entry(model).with_suffix(".py"), how)
+    return repo, snakemake(repo, "--configfile", "test.yaml", cache=cache)
 
 
 def test_the_matrix_covers_every_kind_with_every_damage():
@@ -296,23 +311,13 @@ def test_read_only_results_is_one_line(small_run, tmp_path):
 
 
 @pytest.mark.workflow
-def test_a_damaged_derivation_cache_is_repaired_by_a_plain_rerun(small_run, tmp_path, monkeypatch):
-    """Garbage appended to one model's cached code, the other's truncated, both derivations
-    deleted from the results: the rerun names both entries, derives them anew and ends in the
-    clean run's manifest (issue 17; before, derive failed with a SyntaxError at every run)."""
-    from brachistochrone.symbolic.compile import cache_entry
-
-    repo = clone(small_run, tmp_path / "repo")
-    cache = tmp_path / "cache"
-    shutil.copytree(SHARED_CACHE, cache)
-    monkeypatch.setenv("BRACHISTOCHRONE_CACHE", str(cache))
-    for model, how in (("as_printed", "garbage row"), ("consistent", "truncated")):
-        damage(cache_entry(model).with_suffix(".py"), how)
-    for tree in ("results", "results/variants/consistent"):
-        (repo / tree / "derivation" / "reduced.py").unlink()
-    proc = snakemake(repo, "--configfile", "test.yaml", cache=cache)
+def test_a_damaged_derivation_cache_is_repaired_by_a_plain_rerun(small_run, repaired):
+    """Garbage in one model's cached code, the other's truncated, in the matrix's rerun (whose
+    derive jobs run): the rerun names both entries, derives them anew and ends in the clean
+    run's manifest (issue 17; before, derive failed with a SyntaxError at every run)."""
+    repo, proc = repaired
     assert proc.returncode == 0, (proc.stdout + proc.stderr)[-3000:]
-    for model in ("as_printed", "consistent"):
+    for model in CACHE_DAMAGES:
         assert f"model {model}: cached derivation {model}-" in proc.stdout + proc.stderr
     assert "discarded, derived anew" in (repo / "results" / "logs" / "derive.log").read_text()
     clean = (small_run / "results" / "MANIFEST.sha256").read_bytes()
