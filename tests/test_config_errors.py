@@ -345,11 +345,23 @@ def test_check_names_missing_key(dotted, expected):
         ("critical: {search_start: 2.0e+4}", "critical.search_start = 20000.0 is not allowed"),
         ("boundary: {q2_final: x}", 'boundary.q2_final = "x" is not allowed; allowed: a number'),
         ("solver: {rtol: 5E-12}", "YAML reads 5E-12 as text: write 5.0e-12"),
+        ("energies: [2e6]", "YAML reads 2e6 as text: write 2.0e+6"),
+        ("energies: [1.0e6]", "YAML reads 1.0e6 as text: write 1.0e+6"),
+        ("energies: ['1.0e+6']", "a number in quotes is text: write it without quotes"),
         ("model: {name: consistent}", 'model = {name: "consistent"} is not allowed; allowed: one'),
     ],
 )
 def test_check_rejects_more(override, expected):
     assert mentions(problems_of(merged(DEFAULT, yaml.safe_load(override))), expected)
+
+
+@pytest.mark.parametrize("text", ["1e3", "1E+3", "1.5e3", ".5e3", "2e-1", "7.0E2"])
+def test_the_yaml_hint_is_a_number_yaml_reads(text):
+    """The form the hint advises reads back in PyYAML (YAML 1.1) as the number meant."""
+    (problem,) = problems_of(merged(DEFAULT, {"energies": [text]}))
+    advised = problem.rpartition("write ")[2]
+    assert yaml.safe_load(advised) == float(text)
+    assert isinstance(yaml.safe_load(advised), float)
 
 
 def test_check_lists_each_problem_once():

@@ -248,11 +248,18 @@ def allowed(schema: dict) -> str:
 
 
 def _hint(value) -> str:
-    """Advice for the usual YAML slips."""
+    """Advice for the usual YAML slips.
+
+    PyYAML reads YAML 1.1, whose floats have a point in the mantissa and a sign in the
+    exponent: ``1e6``, ``1.0e6`` and ``1e-12`` are text, ``1.0e+6`` and ``1.0e-12`` numbers.
+    """
     if isinstance(value, str):
-        if re.fullmatch(r"[+-]?\d+(\.\d*)?[eE][+-]?\d+", value) and "." not in value:
-            mantissa, _, exponent = value.lower().partition("e")
-            return f"; YAML reads {value} as text: write {mantissa}.0e{exponent}"
+        exponential = re.fullmatch(r"([+-]?(?:\d+\.?\d*|\.\d+))[eE]([+-]?)(\d+)", value)
+        if exponential:
+            mantissa, sign, digits = exponential.groups()
+            number = f"{mantissa if '.' in mantissa else mantissa + '.0'}e{sign or '+'}{digits}"
+            if number != value:
+                return f"; YAML reads {value} as text: write {number}"
         try:
             float(value)
         except ValueError:
