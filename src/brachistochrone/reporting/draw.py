@@ -117,8 +117,12 @@ def fig4_friction(summaries, reactions, pdf, png) -> None:
     with plotting.style():
         fig, axes = plotting.new_figure(3.1)
         ax = axes[0, 0]
+        pulled = set()  # cases whose F_N <= 0 throughout: no |F_T|/F_N to draw
         for rec, d, s in zip(summaries, reactions, styles, strict=True):
             mu = np.where(np.isfinite(d["mu"]), d["mu"], np.nan)
+            if np.isnan(mu).all():
+                pulled.add(rec["case"])
+                continue
             ax.plot(d["t"], mu, **s)
             if rec["mu_unbounded"]:
                 ax.annotate(
@@ -133,7 +137,12 @@ def fig4_friction(summaries, reactions, pdf, png) -> None:
         ax.set_ylim(bottom=floor)
         ax.set_xlabel("$t$ [s]")
         ax.set_ylabel(r"$|F_T|\,/\,F_N$ [-]")
-        legend_below(fig, _case_keys(summaries, styles))
+
+        def label(rec):
+            text = plotting.energy_label(rec)
+            return text + r" ($F_N \leq 0$ throughout)" if rec["case"] in pulled else text
+
+        legend_below(fig, _case_keys(summaries, styles, label))
         plotting.save(fig, pdf, png)
 
 
