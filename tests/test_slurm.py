@@ -154,7 +154,8 @@ def test_small_study_runs_on_slurm(study):
 # -- the maps ------------------------------------------------------------------------------
 
 #: The reduced map of the SLURM test: 2 x 2 points of k x R in chunks of 2, one model, no
-#: curve: two map_chunk jobs on the cluster, then the table and the figure.
+#: curve: two map_chunk jobs on the cluster, then the table and the figure where Snakemake
+#: runs (local rules).
 SMALL_MAPS = {
     "chunk_points": 2,
     "grids": {
@@ -208,6 +209,10 @@ def test_small_map_runs_on_slurm(study):
     assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
     logs = list((repo / ".snakemake" / "slurm_logs" / "rule_map_chunk").rglob("*.log"))
     assert len(logs) == 2, logs
+    # The jobs that only gather ran where Snakemake runs (local rules), not through sbatch.
+    for rule in ("study_summary", "map_table", "map_figure"):
+        assert not (repo / ".snakemake" / "slurm_logs" / f"rule_{rule}").exists(), rule
+    assert (repo / "paper_figures" / "maps" / "critical_energy.png").is_file()
     with (repo / "results" / "maps" / "critical_energy.csv").open() as f:
         rows = list(csv.DictReader(f))
     assert [(r["k"], r["R"]) for r in rows] == [("0.3", "0.5"), ("0.4", "0.5"), ("0.3", "0.6"),

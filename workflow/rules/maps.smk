@@ -13,6 +13,14 @@ wildcard_constraints:
     chunk=r"[0-9]+",
 
 
+# The table and the figures only gather a map's chunks (a curve's table): on a cluster they
+# run where Snakemake runs, instead of waiting in the queue and on the executor's polling.
+localrules:
+    map_table,
+    map_figure,
+    map_curve_figure,
+
+
 rule maps:
     input:
         final_output(["maps"]),

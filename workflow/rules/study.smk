@@ -31,6 +31,12 @@ rule study_solve:
         "../scripts/study_solve.py"
 
 
+# The summary only gathers the study's small solution files: on a cluster it runs where
+# Snakemake runs, instead of waiting in the queue and on the executor's polling.
+localrules:
+    study_summary,
+
+
 rule study_summary:
     input:
         package=package_sources("study_summary.py"),

@@ -1,6 +1,8 @@
 # Snakemake workflow profile for a SLURM cluster (snakemake-executor-plugin-slurm, pinned in
-# requirements/slurm.txt). Every job becomes one sbatch job; the working directory must be on a
-# file system that the compute nodes share (the venv too: jobs run its snakemake and python).
+# requirements/slurm.txt). Every job becomes one sbatch job, but the local rules (derive, and
+# the jobs that only gather: study_summary, map_table, map_figure, map_curve_figure), which run
+# where Snakemake runs; the working directory must be on a file system that the compute nodes
+# share (the venv too: jobs run its snakemake and python).
 #
 #   snakemake study --configfile config/study.yaml --workflow-profile workflow/profiles/slurm
 #
