@@ -231,15 +231,40 @@ def files_under(repo: Path) -> set[str]:
     }
 
 
+#: Longest wait for an interrupted run to stop [s]: it finishes the jobs that are running
+#: (each a second or two) and exits.
+STOP_TIMEOUT = 120
+
+
+def _dispatched(log: Path) -> bool:
+    """Whether Snakemake's scheduler has handed out the jobs it last selected (its log holds an
+    ``Execute`` line after its last ``Select jobs to execute...``).
+
+    Snakemake 9's SIGTERM handler (``JobScheduler.exit_gracefully``) takes the scheduler's
+    non-reentrant lock, which the main thread holds while it selects jobs: a signal that lands
+    then deadlocks the run. A signal sent while the scheduler waits for its jobs does not."""
+    text = log.read_text(errors="replace") if log.exists() else ""
+    return "Execute " in text.rpartition("Select jobs to execute...")[2]
+
+
 def interrupt(repo: Path, args, log: Path, ready, send, cache: Path | None = None) -> int:
-    """Start ``snakemake -j2 <args>``, wait for ``ready(repo)``, then ``send(process)``.
+    """Start ``snakemake -j2 <args>``, wait for ``ready(repo)`` and for the scheduler to wait on
+    its jobs (:func:`_dispatched`), then ``send(process)``.
 
     Returns the run's exit code."""
     proc = start(repo, *args, log=log, cache=cache)
     deadline = time.monotonic() + REACH_TIMEOUT
-    while not ready(repo):
+    while not (ready(repo) and _dispatched(log)):
         assert proc.poll() is None, f"run ended before the interrupt:\n{log.read_text()[-3000:]}"
         assert time.monotonic() < deadline, "run did not reach the interrupt point"
         time.sleep(0.1)
     send(proc)
-    return proc.wait(timeout=REACH_TIMEOUT)
+    try:
+        return proc.wait(timeout=STOP_TIMEOUT)
+    except subprocess.TimeoutExpired:
+        os.killpg(proc.pid, signal.SIGKILL)
+        proc.wait()
+        raise AssertionError(
+            f"the interrupted run did not stop within {STOP_TIMEOUT} s (Snakemake's signal "
+            f"handler waits on the scheduler's lock?):\n{log.read_text()[-3000:]}"
+        ) from None
