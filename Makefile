@@ -69,8 +69,15 @@ lint: venv-dev
 # Two pytest-xdist workers: the workflow tests are Snakemake runs with serial stretches, and
 # one process leaves a core idle a third of the time. Each worker takes whole modules, the
 # modules sharing the small runs together (tests/conftest.py, pytest_xdist_make_scheduler).
+# The modules that run the pipeline several times go first, longest first, so that the two
+# workers end together: pytest-xdist hands out whole modules (loadfile) in collection order,
+# which --no-loadscope-reorder keeps (by default it hands out the modules of most tests first).
+LONG_TESTS := $(patsubst %,tests/test_%.py,slurm determinism integrity workflow staleness \
+	maps_workflow failures config_errors)
+TESTS := $(LONG_TESTS) $(filter-out $(LONG_TESTS),$(sort $(wildcard tests/test_*.py)))
+
 test: venv-dev $(VENV)/.slurm-extra lint
-	$(BIN)/pytest -n 2 --dist loadfile
+	$(BIN)/pytest -n 2 --dist loadfile --no-loadscope-reorder $(TESTS)
 
 # The unit and property tests: not the ones that run the Snakemake pipeline (marker
 # `workflow`) nor the few unit tests of several seconds (marker `slow`); within a minute.
