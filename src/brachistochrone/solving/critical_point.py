@@ -45,13 +45,12 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..core import tolerances as tol
-from ..numeric import native
 from ..postprocess.extrema import NUMERATOR_GRID
 from .critical import find_critical_energy
 from .newton import CONVERGED, EVALUATION_FAILED, ITERATION_LIMIT, NO_DESCENT
 from .numerator import numerator_columns, numerator_derivatives, references, state_columns
 from .result import ShootingResult
-from .shooting import MAX_STEPS, P3_GUARD, IntegrationFailure, ShootingMap
+from .shooting import IntegrationFailure, ShootingMap
 
 #: Cases of the minimum of N (module docstring), in the order of the check's preference.
 INTERIOR, START, END = "interior", "start", "end"
@@ -139,18 +138,7 @@ class AugmentedSystem:
     def state(self, z, t: float) -> tuple[np.ndarray, np.ndarray]:
         """``(y(t), dy(t)/dz)`` of the shot ``z`` at ``t`` (beyond ``[0, t_f]`` if
         ``extend``)."""
-        if 0.0 <= t <= z[3] or not self.extend:
-            return self.shooter.state_sensitivity(z, t)
-        shooter = self.shooter
-        y_final = shooter.final_state(z)
-        out = self.compiled.native.integrate(
-            np.array(self.params.physical), float(z[3]), float(t), y_final,
-            shooter.final_sensitivity(z, y_final), rtol=shooter.rtol, atol=shooter.atol,
-            guard_index=6, guard=P3_GUARD, max_steps=MAX_STEPS,
-        )  # fmt: skip
-        if out.status != native.OK:
-            raise IntegrationFailure(f"integration to t = {t:.6g} s stopped: {out.message}")
-        return out.y, out.S
+        return self.shooter.state_sensitivity(z, t, beyond=self.extend)
 
     def evaluate(self, X, case: str) -> tuple[np.ndarray, np.ndarray]:
         """``(F, J)``: the six scaled equations at ``X`` and their Jacobian ``dF/dX``.

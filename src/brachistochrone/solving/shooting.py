@@ -229,13 +229,13 @@ class ShootingMap:
             raise IntegrationFailure(f"integration stopped at t = {where:.6g} s: {reason}")
         return sol
 
-    def _shoot(self, z, sensitivity: bool, dense: bool) -> Shot:
-        y_final = self.final_state(z)
-        S0 = self.final_sensitivity(z, y_final) if sensitivity else None
-        out = self._native.integrate(
+    def _from_final(self, z, t: float, y_final, S0, dense: bool = False):
+        """The native integration of the shot ``z`` from ``t_f`` (state ``y_final``, and
+        sensitivity ``S0`` or ``None``) to ``t``, with the map's tolerances and guard."""
+        return self._native.integrate(
             self._par_array,
             float(z[3]),
-            0.0,
+            float(t),
             y_final,
             S0,
             rtol=self.rtol,
@@ -245,6 +245,11 @@ class ShootingMap:
             max_steps=MAX_STEPS,
             dense=dense,
         )
+
+    def _shoot(self, z, sensitivity: bool, dense: bool) -> Shot:
+        y_final = self.final_state(z)
+        S0 = self.final_sensitivity(z, y_final) if sensitivity else None
+        out = self._from_final(z, 0.0, y_final, S0, dense=dense)
         if out.status == native.NONFINITE:
             raise IntegrationFailure(
                 f"arithmetic failure in the right-hand side at t = {out.t:.6g} s"
@@ -380,17 +385,18 @@ class ShootingMap:
         rhs[3] = (1.0 + r[3]) / result.E0
         return np.linalg.solve(J, rhs)
 
-    def state_sensitivity(self, z, t: float) -> tuple[np.ndarray, np.ndarray]:
+    def state_sensitivity(self, z, t: float, beyond: bool = False) -> tuple[np.ndarray, np.ndarray]:
         """``(y(t), dy(t)/dz)``: the state at time ``t`` of the shot ``z`` and its derivative
         with respect to the unknowns at fixed ``t`` (shape ``(9, 4)``).
 
         Native backend: the variational equations integrated backward from ``t_f`` to ``t``
         (exact for the discrete flow); scipy: forward differences of the state at ``t``
-        (:data:`FD_STEP`, four more integrations).
+        (:data:`FD_STEP`, four more integrations). ``t`` lies in ``[0, t_f]``, or anywhere
+        with ``beyond`` (the native backend only: the flow continued past the motion's ends).
         """
         z = np.asarray(z, dtype=float)
         tf = float(z[3])
-        if not (0.0 <= t <= tf):
+        if not (0.0 <= t <= tf or (beyond and self._native is not None)):
             raise ValueError(f"t = {t!r} s is outside [0, t_f = {tf!r} s]")
         if self._native is None:
             y = self._state_scipy(z, t)
@@ -406,18 +412,7 @@ class ShootingMap:
         if t == tf:
             return np.array(y_final), S0
         self.nfev += 1
-        out = self._native.integrate(
-            self._par_array,
-            tf,
-            float(t),
-            y_final,
-            S0,
-            rtol=self.rtol,
-            atol=self.atol,
-            guard_index=6,
-            guard=P3_GUARD,
-            max_steps=MAX_STEPS,
-        )
+        out = self._from_final(z, t, y_final, S0)
         if out.status != native.OK:
             raise IntegrationFailure(f"integration to t = {t:.6g} s stopped: {out.message}")
         return out.y, out.S
