@@ -176,11 +176,13 @@ def snakemake(
     )
 
 
-def start(repo: Path, *args: str, log: Path, cache: Path | None = None) -> subprocess.Popen:
-    """Start ``snakemake -j2 <args>`` in its own process group, output to ``log``."""
+def start(
+    repo: Path, *args: str, log: Path, cache: Path | None = None, jobs: int = 2
+) -> subprocess.Popen:
+    """Start ``snakemake -j<jobs> <args>`` in its own process group, output to ``log``."""
     with open(log, "w") as out:
         return subprocess.Popen(
-            [str(SNAKEMAKE), "-j2", *args],
+            [str(SNAKEMAKE), f"-j{jobs}", *args],
             cwd=repo,
             env=env_for(repo, cache),
             stdout=out,
@@ -236,28 +238,36 @@ def files_under(repo: Path) -> set[str]:
 STOP_TIMEOUT = 120
 
 
-def _dispatched(log: Path) -> bool:
-    """Whether Snakemake's scheduler has handed out the jobs it last selected (its log holds an
-    ``Execute`` line after its last ``Select jobs to execute...``).
+def _waiting(log: Path) -> bool:
+    """Whether Snakemake's scheduler waits on a running job: its log holds an ``Execute`` line
+    after its last ``Select jobs to execute...``, and no job has ended since (no job's closing
+    ``done in`` line, :func:`brachistochrone.pipeline.jobs.run`, nor Snakemake's ``Finished``).
 
     Snakemake 9's SIGTERM handler (``JobScheduler.exit_gracefully``) takes the scheduler's
-    non-reentrant lock, which the main thread holds while it selects jobs: a signal that lands
-    then deadlocks the run. A signal sent while the scheduler waits for its jobs does not."""
+    non-reentrant lock, and it runs on the main thread, which holds that lock while it selects
+    jobs and while it books the jobs that ended: a SIGTERM landing then deadlocks the run. In a
+    run of one job at a time the main thread, once it has handed out the job, waits on it
+    without the lock until the job's process exits; a job's exit takes tens of milliseconds
+    after its ``done in`` line, far longer than this check takes to the signal."""
     text = log.read_text(errors="replace") if log.exists() else ""
-    return "Execute " in text.rpartition("Select jobs to execute...")[2]
+    since = text.rpartition("Select jobs to execute...")[2].partition("Execute ")
+    return bool(since[1]) and "] done in " not in since[2] and "Finished job" not in since[2]
 
 
-def interrupt(repo: Path, args, log: Path, ready, send, cache: Path | None = None) -> int:
-    """Start ``snakemake -j2 <args>``, wait for ``ready(repo)`` and for the scheduler to wait on
-    its jobs (:func:`_dispatched`), then ``send(process)``.
+def interrupt(
+    repo: Path, args, log: Path, ready, send, cache: Path | None = None, jobs: int = 2
+) -> int:
+    """Start ``snakemake -j<jobs> <args>``, wait for ``ready(repo)`` and then for the
+    scheduler to wait on a running job (:func:`_waiting`), then ``send(process)``. A SIGTERM
+    is safe only with ``jobs=1`` (see :func:`_waiting`); a SIGINT (Ctrl-C) at any moment.
 
     Returns the run's exit code."""
-    proc = start(repo, *args, log=log, cache=cache)
+    proc = start(repo, *args, log=log, cache=cache, jobs=jobs)
     deadline = time.monotonic() + REACH_TIMEOUT
-    while not (ready(repo) and _dispatched(log)):
+    while not (ready(repo) and _waiting(log)):
         assert proc.poll() is None, f"run ended before the interrupt:\n{log.read_text()[-3000:]}"
         assert time.monotonic() < deadline, "run did not reach the interrupt point"
-        time.sleep(0.1)
+        time.sleep(0.02)
     send(proc)
     try:
         return proc.wait(timeout=STOP_TIMEOUT)

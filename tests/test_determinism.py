@@ -58,7 +58,7 @@ def second_run(snapshot, tmp_path_factory):
     rc_term = interrupt(
         repo, args, logs / "term.log",
         ready=lambda r: len(files_under(r) - after_int) >= 2,
-        send=lambda p: p.send_signal(signal.SIGTERM),
+        send=lambda p: p.send_signal(signal.SIGTERM), jobs=1,
     )  # fmt: skip
     final = snakemake(repo, *args)
     return SimpleNamespace(repo=repo, rc_int=rc_int, rc_term=rc_term, final=final, logs=logs)
