@@ -238,36 +238,50 @@ def files_under(repo: Path) -> set[str]:
 STOP_TIMEOUT = 120
 
 
-def _waiting(log: Path) -> bool:
-    """Whether Snakemake's scheduler waits on a running job: its log holds an ``Execute`` line
-    after its last ``Select jobs to execute...``, and no job has ended since (no job's closing
-    ``done in`` line, :func:`brachistochrone.pipeline.jobs.run`, nor Snakemake's ``Finished``).
+def _waiting(log: Path) -> int | None:
+    """Where the scheduler's log says it waits on a running job: the offset of an ``Execute``
+    line after its last ``Select jobs to execute...``, if no job has ended since (no job's
+    closing ``done in`` line, :func:`brachistochrone.pipeline.jobs.run`, nor Snakemake's
+    ``Finished``); None otherwise.
 
-    Snakemake 9's SIGTERM handler (``JobScheduler.exit_gracefully``) takes the scheduler's
-    non-reentrant lock, and it runs on the main thread, which holds that lock while it selects
-    jobs and while it books the jobs that ended: a SIGTERM landing then deadlocks the run. In a
-    run of one job at a time the main thread, once it has handed out the job, waits on it
-    without the lock until the job's process exits; a job's exit takes tens of milliseconds
-    after its ``done in`` line, far longer than this check takes to the signal."""
+    Snakemake 9's SIGTERM handler (``JobScheduler.exit_gracefully``) runs on the main thread
+    and takes two non-reentrant locks: the scheduler's, which the main thread holds while it
+    selects jobs and books the ones that ended, and that of the semaphore it releases, which
+    the main thread holds as it wakes to a job's end. A SIGTERM landing then deadlocks the run.
+    In a run of one job at a time the main thread, once it has handed out the job, waits on it
+    holding neither until the job's process exits, which takes tens of milliseconds after its
+    ``done in`` line."""
     text = log.read_text(errors="replace") if log.exists() else ""
-    since = text.rpartition("Select jobs to execute...")[2].partition("Execute ")
-    return bool(since[1]) and "] done in " not in since[2] and "Finished job" not in since[2]
+    at = text.rfind("Execute ", max(text.rfind("Select jobs to execute..."), 0))
+    rest = text[at:]
+    return at if at >= 0 and "] done in " not in rest and "Finished job" not in rest else None
+
+
+#: Poll interval of :func:`interrupt` [s]; it sends once :func:`_waiting` found the same job
+#: at two polls in a row, by when the main thread has long gone from handing out the job to
+#: waiting on it (a job's process lives ≥ 0.3 s).
+POLL = 0.05
 
 
 def interrupt(
     repo: Path, args, log: Path, ready, send, cache: Path | None = None, jobs: int = 2
 ) -> int:
     """Start ``snakemake -j<jobs> <args>``, wait for ``ready(repo)`` and then for the
-    scheduler to wait on a running job (:func:`_waiting`), then ``send(process)``. A SIGTERM
-    is safe only with ``jobs=1`` (see :func:`_waiting`); a SIGINT (Ctrl-C) at any moment.
+    scheduler to wait on a running job (:func:`_waiting`, the same job at two polls in a row),
+    then ``send(process)``. A SIGTERM is safe only with ``jobs=1`` (see :func:`_waiting`); a
+    SIGINT (Ctrl-C) raises in the main thread instead and takes no lock.
 
     Returns the run's exit code."""
     proc = start(repo, *args, log=log, cache=cache, jobs=jobs)
     deadline = time.monotonic() + REACH_TIMEOUT
-    while not (ready(repo) and _waiting(log)):
+    seen = None
+    while True:
         assert proc.poll() is None, f"run ended before the interrupt:\n{log.read_text()[-3000:]}"
         assert time.monotonic() < deadline, "run did not reach the interrupt point"
-        time.sleep(0.02)
+        time.sleep(POLL)
+        last, seen = seen, _waiting(log) if ready(repo) else None
+        if seen is not None and seen == last:
+            break
     send(proc)
     try:
         return proc.wait(timeout=STOP_TIMEOUT)
@@ -276,5 +290,5 @@ def interrupt(
         proc.wait()
         raise AssertionError(
             f"the interrupted run did not stop within {STOP_TIMEOUT} s (Snakemake's signal "
-            f"handler waits on the scheduler's lock?):\n{log.read_text()[-3000:]}"
+            f"handler waits on a lock the main thread holds?):\n{log.read_text()[-3000:]}"
         ) from None
