@@ -40,6 +40,9 @@ solve, as continuation tools locate theirs (:mod:`.curve_events`):
 The curve ends where ``lambda`` leaves the range (the last point solved at the range's end
 exactly), after :data:`CURVE_MAX_POINTS`, or where the corrector fails below the smallest
 step (the reason: the augmented system's, or where the extremals end).
+
+One concept, the continuation with its step control and the case changes at its events (the
+events' location is :mod:`.curve_events`), hence its ~360 lines.
 """
 
 from __future__ import annotations

@@ -35,6 +35,9 @@ end, or the root is a maximum): the system is solved again in that minimum's cas
 sample (:func:`critical_point`, at most :data:`MAX_SWITCHES` times). ``slope = dh/dE0`` at the
 root (the envelope theorem, with the shooting tangent) tells the upper root (``< 0``: the disk
 rolls below it, detaches above) from a lower one (``> 0``).
+
+One concept, the augmented system with its Jacobian, its cases and their switches, hence its
+~340 lines.
 """
 
 from __future__ import annotations
