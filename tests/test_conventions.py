@@ -1,8 +1,9 @@
-"""The repository's conventions (license, citation, changelog, ignored build folders) and what
-an optional target says when its extra is not installed."""
+"""The repository's conventions (license, citation, changelog, ignored build folders, the
+length of modules) and what an optional target says when its extra is not installed."""
 
 from __future__ import annotations
 
+import ast
 import importlib.util
 import re
 import subprocess
@@ -95,3 +96,28 @@ def test_direct_without_casadi_says_how_to_install_it(task, names, monkeypatch):
     message = str(exit_.value.code)
     assert "\n" not in message
     assert "make direct" in message and "pip install -r requirements/direct.txt" in message
+
+
+#: The house's module length (issue "One catalog"): a module longer says why in its docstring.
+MODULE_LINES = 300
+
+
+def test_every_long_module_says_why_in_its_docstring():
+    """A module of the package, the workflow's scripts or the benchmarks over
+    :data:`MODULE_LINES` lines gives its reason (its size, or "longer than") in its
+    docstring; the C integrator is not Python and not held to it."""
+    unexplained = []
+    for path in (
+        sorted(ROOT.glob("src/**/*.py"))
+        + sorted(ROOT.glob("workflow/**/*.py"))
+        + sorted(ROOT.glob("benchmarks/**/*.py"))
+    ):
+        text = path.read_text()
+        if text.count("\n") <= MODULE_LINES:
+            continue
+        doc = ast.get_docstring(ast.parse(text)) or ""
+        if not re.search(r"~\d{3} lines|longer than", " ".join(doc.split())):
+            unexplained.append(f"{path.relative_to(ROOT)} ({text.count(chr(10))} lines)")
+    assert not unexplained, "long modules without a reason in their docstring: " + ", ".join(
+        unexplained
+    )
