@@ -67,8 +67,9 @@ lint: venv-dev
 	$(BIN)/snakemake --lint
 
 # Two pytest-xdist workers: the workflow tests are Snakemake runs with serial stretches, and
-# one process leaves a core idle a third of the time. Each worker takes whole modules, the
-# modules sharing the small runs together (tests/conftest.py, pytest_xdist_make_scheduler).
+# one process leaves a core idle a third of the time. Each worker takes whole modules; a run
+# that modules share is made once, by the first worker that needs it (tests/sandbox.py,
+# made_once).
 # The modules that run the pipeline several times go first, longest first, so that the two
 # workers end together: pytest-xdist hands out whole modules (loadfile) in collection order,
 # which --no-loadscope-reorder keeps (by default it hands out the modules of most tests first).
