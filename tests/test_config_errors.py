@@ -1,9 +1,9 @@
 """Bad configurations are rejected before any job, with a message naming key, value and rule.
 
-Each bad configuration is tried through :func:`brachistochrone.settings.check` directly, and
-one of each kind also through ``snakemake -n`` in a copy of the repository (the message the
-user sees on stderr, no traceback, nothing written), merged into as few config files as the
-checks allow. Values given with ``--config`` are read as a
+Each bad configuration is tried through :func:`brachistochrone.settings.validate.check`
+directly, and one of each kind also through ``snakemake -n`` in a copy of the repository (the
+message the user sees on stderr, no traceback, nothing written), merged into as few config
+files as the checks allow. Values given with ``--config`` are read as a
 config file would give them (:func:`brachistochrone.settings.validate.read_command_line`).
 
 A table of cases, one per kind of bad value, hence longer than the house's ~300 lines.
