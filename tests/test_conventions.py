@@ -121,3 +121,40 @@ def test_every_long_module_says_why_in_its_docstring():
     assert not unexplained, "long modules without a reason in their docstring: " + ", ".join(
         unexplained
     )
+
+
+#: Text files whose dotted ``brachistochrone.…`` names are checked (sources, docs, rules).
+NAMED_SUFFIXES = (".py", ".md", ".smk", ".rst", ".j2", ".yaml", ".toml", ".cff", ".txt")
+
+
+def test_every_dotted_name_of_the_package_exists():
+    """A dotted name of the package written in a source, a docstring, a template, a generated
+    file's header or a document names a module of the package or an attribute of one (the
+    stale references of issue "One catalog": a module that moved leaves its old name behind)."""
+    files = subprocess.run(
+        ["git", "ls-files"], cwd=ROOT, capture_output=True, text=True, check=True
+    ).stdout.split()
+    missing = set()
+    for name in files:
+        path = ROOT / name
+        if not (path.suffix in NAMED_SUFFIXES or path.name in ("Snakefile", "Makefile")):
+            continue
+        for dotted in set(re.findall(r"\bbrachistochrone(?:\.[A-Za-z_]\w*)+", path.read_text())):
+            if not _resolves(dotted):
+                missing.add(f"{name}: {dotted}")
+    assert not missing, "names of nothing in the package: " + ", ".join(sorted(missing))
+
+
+def _resolves(dotted: str) -> bool:
+    parts = dotted.split(".")
+    for i in range(len(parts), 0, -1):
+        try:
+            obj = importlib.import_module(".".join(parts[:i]))
+        except ImportError:
+            continue
+        for attr in parts[i:]:
+            if not hasattr(obj, attr):
+                return False
+            obj = getattr(obj, attr)
+        return True
+    return False
