@@ -7,6 +7,8 @@ The tiers are markers on the tests themselves (``workflow``, ``slow``; declared 
 
 from __future__ import annotations
 
+import os
+
 import matplotlib
 
 matplotlib.use("Agg")
@@ -16,6 +18,19 @@ import sandbox  # noqa: E402
 
 from brachistochrone.core.params import Params  # noqa: E402
 from brachistochrone.symbolic.compile import compile_model  # noqa: E402
+
+
+@pytest.fixture(scope="session", autouse=True)
+def _shared_cache():
+    """The test processes keep their derivations and compiled integrators in the cache that the
+    pipeline runs of the tests share (:data:`sandbox.SHARED_CACHE`), unless the environment
+    names one: each is then made once per session, by the first test or run that needs it."""
+    if "BRACHISTOCHRONE_CACHE" in os.environ:
+        yield
+        return
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setenv("BRACHISTOCHRONE_CACHE", str(sandbox.SHARED_CACHE))
+        yield
 
 
 @pytest.fixture(scope="session")
