@@ -146,11 +146,15 @@ def test_every_dotted_name_of_the_package_exists():
 
 
 def _resolves(dotted: str) -> bool:
+    """Whether ``dotted`` is a module of the package or an attribute of one (a module that
+    needs an extra that is not installed counts as there)."""
     parts = dotted.split(".")
     for i in range(len(parts), 0, -1):
         try:
             obj = importlib.import_module(".".join(parts[:i]))
-        except ImportError:
+        except ModuleNotFoundError as error:
+            if not (error.name or "").startswith("brachistochrone"):
+                return True
             continue
         for attr in parts[i:]:
             if not hasattr(obj, attr):
