@@ -4,9 +4,10 @@ the manifest and provenance say so.
 The small run (``small_run``, conftest) and the second run (:func:`second_run`, here) are made
 in different temporary directories, each a git copy of the same files (hence the same commit,
 as two clones). The second is interrupted twice: by Ctrl-C once the first case is solved and
-by ``kill -TERM`` of Snakemake once more artifacts exist. Each time the jobs that were running
-are left marked incomplete; the workflow profile's ``rerun-incomplete`` makes the plain rerun
-re-make them (without it, Snakemake stops with IncompleteFilesException).
+by ``kill -TERM`` of Snakemake once more artifacts exist (a run of one job at a time, so that
+the signal can land while the scheduler waits: ``sandbox._waiting``). Each time the jobs that
+were running are left marked incomplete; the workflow profile's ``rerun-incomplete`` makes the
+plain rerun re-make them (without it, Snakemake stops with IncompleteFilesException).
 ``results/MANIFEST.sha256`` lists the SHA-256 of every artifact; equal manifests mean equal
 bytes for every CSV, JSON, PNG and PDF.
 """
