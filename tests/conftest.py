@@ -25,11 +25,9 @@ def _shared_cache():
     """The test processes keep their derivations and compiled integrators in the cache that the
     pipeline runs of the tests share (:data:`sandbox.SHARED_CACHE`), unless the environment
     names one: each is then made once per session, by the first test or run that needs it."""
-    if "BRACHISTOCHRONE_CACHE" in os.environ:
-        yield
-        return
     with pytest.MonkeyPatch.context() as patch:
-        patch.setenv("BRACHISTOCHRONE_CACHE", str(sandbox.SHARED_CACHE))
+        if "BRACHISTOCHRONE_CACHE" not in os.environ:
+            patch.setenv("BRACHISTOCHRONE_CACHE", str(sandbox.SHARED_CACHE))
         yield
 
 
