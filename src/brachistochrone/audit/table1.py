@@ -6,6 +6,7 @@ from dataclasses import dataclass
 from decimal import Decimal
 
 from ..core import verdicts
+from ..core.cases import COMPUTED
 from ..core.catalog import TABLE1_COLUMNS
 
 #: A regenerated Table 1 cell passes when it is within this many units of the paper's last
@@ -39,9 +40,17 @@ def row_from_record(record: dict) -> dict:
 #: The mark of a row above its model's own critical energy, and the note that explains it.
 ABOVE = {"markdown": " †", "latex": r"$^\dagger$"}
 ABOVE_NOTE = (
-    "above this model's own critical energy (the last row): the normal reaction of the fixed "
+    "above this model's own critical energy ({where}): the normal reaction of the fixed "
     "centrode would have to pull, so rolling centrodes cannot realize it (toothed ones can)"
 )
+#: Where the note says the critical energy is: its row where the table has one, else what it is.
+CRITICAL_ROW = "the last row"
+NO_CRITICAL_ROW = "where min_t F_N first reaches zero; the case `critical` is not configured"
+
+
+def _above_note(rows) -> str:
+    has_row = any(r["case"] in COMPUTED for r in rows)
+    return ABOVE_NOTE.format(where=CRITICAL_ROW if has_row else NO_CRITICAL_ROW)
 
 
 def _cells(row, digits: int, kind: str) -> list[str]:
@@ -56,7 +65,7 @@ def format_markdown(rows, digits: int = 6) -> str:
     head = "| " + " | ".join(f"${HEADERS[c]}$" for c in TABLE1_COLUMNS) + " |"
     rule = "|" + "---:|" * len(TABLE1_COLUMNS)
     body = ["| " + " | ".join(_cells(r, digits, "markdown")) + " |" for r in rows]
-    note = [f"\n{ABOVE['markdown'].strip()} {ABOVE_NOTE}."] if _flagged(rows) else []
+    note = [f"\n{ABOVE['markdown'].strip()} {_above_note(rows)}."] if _flagged(rows) else []
     return "\n".join([head, rule, *body, *note]) + "\n"
 
 
@@ -71,7 +80,7 @@ def format_latex(rows, digits: int = 6) -> str:
     lines += [" & ".join(_cells(r, digits, "latex")) + r" \\" for r in rows]
     lines += [r"\hline", r"\end{tabular}"]
     if _flagged(rows):
-        lines += ["", f"{ABOVE['latex']} {ABOVE_NOTE}."]
+        lines += ["", f"{ABOVE['latex']} {_above_note(rows)}."]
     return "\n".join(lines) + "\n"
 
 
@@ -139,6 +148,8 @@ def verdict_lines(cells) -> str:
         worst = max(mine, key=lambda c: abs(c.units))
         detail = "  ".join(f"{c.column}={c.regenerated:.7g}({c.units:+.2f})" for c in mine)
         lines.append(f"E0={case}: {verdict}  {detail}  worst {worst.column} {worst.units:+.2f}")
+    if not cells:
+        return f"Table 1 cells: {verdicts.NOT_EVALUATED}: {verdicts.NO_PRINTED_ROW}\n"
     n = verdicts.count(verdicts.verdict(c.passed) for c in cells)
     lines.append(
         f"Table 1 cells: {n[verdicts.HOLDS]} {verdicts.HOLDS}, {n[verdicts.FAILS]} {verdicts.FAILS}"

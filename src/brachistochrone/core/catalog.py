@@ -30,12 +30,16 @@ import re
 import string
 from dataclasses import dataclass, field
 
+from . import integrity
 from .cases import own_cases
 from .layouts import (
     FLAG,
     INTEGER,
+    REMEDY,
     TEXT,
+    UNRECORDED_REMEDY,
     VERDICT,
+    ArtifactError,
     Figure,
     MapTable,
     NumericTable,
@@ -72,8 +76,31 @@ class Artifact:
     exts: tuple = ()  # a figure: one file per extension
 
     def read(self, path):
-        """The artifact at ``path``, checked whole by its layout (``ArtifactError`` if not)."""
-        return self.layout.read(path)
+        """The artifact at ``path``, checked whole by its layout (``ArtifactError`` if not).
+
+        The error's remedy follows the job's integrity record (:func:`.integrity.agreement`):
+        "not what its rule wrote" only where the file differs from what its job wrote; a file
+        that is what its job wrote is named with the rule, and the problem is the message (a
+        rerun would make the same bytes); an input of the workflow is to be restored.
+        """
+        try:
+            return self.layout.read(path)
+        except ArtifactError as exc:
+            if exc.remedy != REMEDY:
+                raise
+            raise self._explained(exc) from None
+
+    def _explained(self, exc: ArtifactError) -> ArtifactError:
+        if self.scope == "input":
+            return exc.with_remedy(
+                "it is an input of the workflow, not made by a rule: restore it (git checkout)"
+            )
+        state, rule = integrity.agreement(exc.path)
+        if state == integrity.DIFFERS:
+            return exc
+        if state == integrity.AS_WRITTEN:
+            return exc.with_remedy(f"this is what rule {rule} wrote, so a rerun makes the same")
+        return exc.with_remedy(UNRECORDED_REMEDY)
 
     def write(self, path, data) -> None:
         """Write ``data`` (columns, rows, a record or text, by the layout) deterministically."""
@@ -192,7 +219,7 @@ PAPER_TABLE1 = _entry(
 TABLE1_VS_PAPER = _entry(
     "table1_vs_paper", "{results}/table1_vs_paper.csv",
     RowTable(("case", "cell", "paper", "regenerated", "last_digit_units", "verdict"),
-             kinds=dict(case=TEXT, cell=TEXT, paper=TEXT, verdict=VERDICT)),
+             kinds=dict(case=TEXT, cell=TEXT, paper=TEXT, verdict=VERDICT), rowless=True),
     "compared", "Table 1 against the printed one, cell by cell",
 )  # fmt: skip
 CLAIMS = _entry(

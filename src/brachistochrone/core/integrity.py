@@ -133,6 +133,31 @@ def check(root, manifest=None) -> list[Damage]:
     return [Damage(p, damaged[p]) for p in sorted(damaged)]
 
 
+#: What :func:`agreement` finds of a file against the record of the job that wrote it.
+AS_WRITTEN, DIFFERS, UNRECORDED = "as written", "differs", "unrecorded"
+
+
+def agreement(path) -> tuple[str, str | None]:
+    """Whether the file at ``path`` is what its job wrote: ``(AS_WRITTEN, rule)`` where its
+    SHA-256 is that of its record, ``(DIFFERS, rule)`` where it is not (or the file is gone),
+    ``(UNRECORDED, None)`` where no record of its run names it (not made by a job of this
+    workflow, or made before the job recorded it). ``path`` as the workflow names it
+    (``results/...``), or absolute inside the working directory."""
+    path = Path(path)
+    if path.is_absolute():
+        try:
+            path = path.relative_to(Path.cwd())
+        except ValueError:
+            return UNRECORDED, None
+    root = run_root(path.as_posix())
+    entry = records(root).get(path.as_posix()) if root is not None else None
+    if entry is None:
+        return UNRECORDED, None
+    if not path.is_file() or sha256_file(path) != entry.get("sha256"):
+        return DIFFERS, entry.get("rule")
+    return AS_WRITTEN, entry.get("rule")
+
+
 def manifest_lines(paths, root) -> str:
     """``sha256sum`` lines ``<hex>  <path>`` of ``paths``, sorted by path, each hash verified.
 

@@ -43,10 +43,16 @@ from pathlib import Path
 
 from . import verdicts
 
-#: What to do about a damaged artifact, said after every reading failure.
+#: What to do about an artifact that its job's integrity record says is not what the job
+#: wrote (:func:`brachistochrone.core.catalog.Artifact.read` says so only then).
 REMEDY = (
     "it is not what its rule wrote: a plain rerun (snakemake -j2) makes it anew, "
     "and `make verify` lists every damaged artifact"
+)
+#: The remedy for an artifact that no job recorded: it can have been made or changed by hand.
+UNRECORDED_REMEDY = (
+    "no job of this workflow recorded it: a plain rerun (snakemake -j2) makes it anew if its "
+    "rule's outputs are missing or older than its inputs; delete it to have it made again"
 )
 
 
@@ -55,8 +61,12 @@ class ArtifactError(ValueError):
     problem and the remedy."""
 
     def __init__(self, path, problem: str, remedy: str = REMEDY):
-        self.path, self.problem = str(path), problem
+        self.path, self.problem, self.remedy = str(path), problem, remedy
         super().__init__(f"{path}: {problem}; {remedy}" if remedy else f"{path}: {problem}")
+
+    def with_remedy(self, remedy: str) -> ArtifactError:
+        """The same problem with another remedy (``""``: the problem alone)."""
+        return ArtifactError(self.path, self.problem, remedy)
 
 
 def _text(path) -> str:
@@ -103,9 +113,10 @@ def _quoted_lines(columns, rows) -> str:
     return out.getvalue()
 
 
-def _split(path, columns, quoted: bool = False) -> list[list[str]]:
+def _split(path, columns, quoted: bool = False, rowless: bool = False) -> list[list[str]]:
     """The cells of a CSV with exactly ``columns`` as its header, checked line by line
-    (``quoted``: by the csv module, for text cells that may hold commas)."""
+    (``quoted``: by the csv module, for text cells that may hold commas; ``rowless``: a header
+    without rows is a valid table)."""
     text = _text(path)
     if quoted:
         try:
@@ -126,7 +137,7 @@ def _split(path, columns, quoted: bool = False) -> list[list[str]]:
         if len(cells) != len(names):
             raise ArtifactError(path, f"line {i} has {len(cells)} values, expected {len(names)}")
         rows.append(cells)
-    if not rows:
+    if not rows and not rowless:
         raise ArtifactError(path, "has no data rows")
     return rows
 
@@ -217,7 +228,9 @@ class RowTable:
     :data:`INTEGER`, :data:`VERDICT` for the words of :mod:`.verdicts`, :data:`FLAG`);
     ``nan``: the number columns where ``nan`` is allowed (a value that does not exist);
     ``infinite``: those where ``inf`` is (a change from nothing); ``empty``: the text columns
-    that may be empty.
+    that may be empty; ``rowless``: the table may hold its header alone (a check that had
+    nothing to compare, such as Table 1's comparison when no configured energy is a printed
+    row), which its readers report as not evaluated.
     """
 
     columns: tuple
@@ -225,6 +238,7 @@ class RowTable:
     nan: tuple = ()
     infinite: tuple = ()
     empty: tuple = ()
+    rowless: bool = False
 
     def _allowed(self, name: str, value: float) -> bool:
         return math.isfinite(value) or (
@@ -248,7 +262,8 @@ class RowTable:
 
     def read(self, path) -> Rows:
         rows = []
-        for i, cells in enumerate(_split(path, self.columns, quoted=True), start=2):
+        cells_of = _split(path, self.columns, quoted=True, rowless=self.rowless)
+        for i, cells in enumerate(cells_of, start=2):
             rows.append(
                 {
                     name: self._parse(path, i, name, c)

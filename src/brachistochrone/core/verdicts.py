@@ -25,6 +25,8 @@ HOLDS = "holds"
 FAILS = "fails"
 #: The inputs cannot decide the check (e.g. a claim about a trend with a single energy).
 NOT_EVALUATED = "not evaluated"
+#: Why Table 1's comparison is not evaluated: its table holds the header alone.
+NO_PRINTED_ROW = "no printed row among the configured energies"
 #: Every verdict word, in this order (for tables and tests).
 VERDICTS = (HOLDS, FAILS, NOT_EVALUATED)
 

@@ -12,7 +12,7 @@ from pathlib import Path
 
 from ..core import catalog
 from ..core.layouts import ArtifactError
-from ..core.verdicts import FAILS, HOLDS, count
+from ..core.verdicts import FAILS, HOLDS, NO_PRINTED_ROW, count
 
 
 def _read(entry, path: Path):
@@ -24,30 +24,48 @@ def _read(entry, path: Path):
         return None
 
 
-def _above_critical(tree: Path, model: str) -> list[str]:
-    """One line if cases of this model's tree are above that model's critical energy."""
+def _above_critical(plan, tree: str) -> list[str]:
+    """One line if cases of this run in this model's tree are above that model's critical
+    energy; a case solved only for Figure 6 is named as such."""
     above = []
-    for path in sorted(tree.glob("cases/E0=*/solution.json")):
-        record = _read(catalog.SOLUTION, path)
+    paper = set(plan.realized(tree))
+    for case in plan.solved(tree):
+        record = _read(catalog.SOLUTION, Path(tree) / "cases" / f"E0={case}" / "solution.json")
         if record and record.get("above_critical"):
-            above.append(record)
+            above.append((record["E0"], case not in paper))
     if not above:
         return []
-    above.sort(key=lambda r: r["E0"])
-    critical = _read(catalog.CRITICAL_ENERGY, tree / "critical_energy.json")
+    above.sort()
+    critical = _read(catalog.CRITICAL_ENERGY, Path(tree) / "critical_energy.json")
     own = f"its own critical energy {critical['E0c']:.7g} J" if critical else "its critical energy"
-    energies = ", ".join(f"{r['E0']:.6g} J" for r in above)
+    energies = ", ".join(
+        f"{E0:.6g} J" + (" (solved for Figure 6)" if figure_only else "")
+        for E0, figure_only in above
+    )
     return [
-        f"warning: model {model} ({tree}/): E0 = {energies} above {own}: the normal reaction of "
-        "the fixed centrode would have to pull, so these motions need toothed centrodes"
+        f"warning: model {plan.trees[tree]} ({tree}/): E0 = {energies} above {own}: the normal "
+        "reaction of the fixed centrode would have to pull, so these motions need toothed "
+        "centrodes"
     ]
 
 
-def _backend(trees: dict) -> list[str]:
+def _run_logs(plan, tree: str) -> list[Path]:
+    """The job logs of this run in a model tree: a case's log only for a case of the run (a
+    folder keeps the logs of energies an earlier run configured)."""
+    cases = set(plan.solved(tree))
+    logs = []
+    for log in sorted(Path(tree).glob("logs/*.log")):
+        _, found, case = log.stem.rpartition("E0=")
+        if not found or case in cases:
+            logs.append(log)
+    return logs
+
+
+def _backend(plan) -> list[str]:
     """One warning if the shooting of this run fell back to scipy (no working C compiler)."""
     marker = "no working C compiler"
-    for tree in trees:
-        for log in sorted(Path(tree).glob("logs/*.log")):
+    for tree in plan.trees:
+        for log in _run_logs(plan, tree):
             try:
                 text = log.read_text()
             except OSError:
@@ -84,7 +102,9 @@ def _table1(results: Path) -> list[str]:
         return []
     cells = _read(catalog.TABLE1_VS_PAPER, path)
     if cells is None:
-        return [f"Table 1: {path} does not read as a comparison (it is made anew by a rerun)"]
+        return [f"Table 1: {path} does not read as a comparison (`make verify` says why)"]
+    if not cells:
+        return [f"Table 1: not evaluated: {NO_PRINTED_ROW} ({path})"]
     counts = count(c["verdict"] for c in cells)
     verdict = "reproduced" if counts[FAILS] == 0 else "NOT reproduced"
     return [
@@ -93,16 +113,17 @@ def _table1(results: Path) -> list[str]:
     ]
 
 
-def run_summary(run: str, results, figures, trees: dict, failed: bool = False) -> str:
+def run_summary(run: str, plan, failed: bool = False) -> str:
     """The closing lines of a run: warnings by model, reports, and Table 1's verdict last.
 
-    ``trees`` maps each model's results folder to the model's name.
+    ``plan`` is the run's :class:`~brachistochrone.core.catalog.RunPlan`: the summary reads
+    only its cases and its jobs' logs, never a case folder an earlier run left.
     """
-    results, figures = Path(results), Path(figures)
+    results, figures = Path(plan.results), Path(plan.figures)
     lines = [f"Summary of run {run!r} ({'failed' if failed else 'finished'}):"]
-    lines += _backend(trees)
-    for tree, model in trees.items():
-        lines += _above_critical(Path(tree), model)
+    lines += _backend(plan)
+    for tree in plan.trees:
+        lines += _above_critical(plan, tree)
     lines += _realization(results)
     report = figures / "REPLICATION.md"
     if report.is_file():

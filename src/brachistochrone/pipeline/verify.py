@@ -19,7 +19,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from ..core import catalog, integrity
+from ..core import catalog, integrity, verdicts
 from ..core import tolerances as tol
 from ..core.layouts import ArtifactError
 
@@ -56,6 +56,21 @@ def unreadable(paths) -> list[str]:
     return problems
 
 
+def not_evaluated(paths) -> list[str]:
+    """One line for each listed comparison with the printed Table 1 that holds no cell (no
+    configured energy is a printed row): valid, and not evaluated."""
+    lines = []
+    for path in paths:
+        if catalog.entry_of(path) is catalog.TABLE1_VS_PAPER and Path(path).is_file():
+            try:
+                rows = catalog.TABLE1_VS_PAPER.read(path)
+            except ArtifactError:
+                continue  # unreadable: listed among the problems
+            if not rows:
+                lines.append(f"{path}: Table 1 not evaluated: {verdicts.NO_PRINTED_ROW}")
+    return lines
+
+
 def verify_solution(solution: Path, code: Path) -> str | None:
     """``None`` if the stored solution meets its boundary conditions, else the problem."""
     from ..numeric.compiled import load_model
@@ -81,7 +96,7 @@ def main(argv=None) -> int:
     )
     parser.add_argument("results", nargs="?", default="results", help="results folder")
     args = parser.parse_args(argv)
-    problems, checked, solved = [], 0, 0
+    problems, notes, checked, solved = [], [], 0, 0
     for root in run_roots(Path(args.results)):
         manifest = root / "MANIFEST.sha256"
         damaged = integrity.check(str(root), manifest if manifest.is_file() else None)
@@ -89,6 +104,7 @@ def main(argv=None) -> int:
         listed = manifest.read_text().splitlines() if manifest.is_file() else []
         checked += len(listed)
         problems += unreadable(line.partition("  ")[2] for line in listed)
+        notes += not_evaluated(line.partition("  ")[2] for line in listed)
         for solution, code in solutions(root):
             problem = verify_solution(solution, code)
             solved += problem is None
@@ -99,6 +115,8 @@ def main(argv=None) -> int:
     if not checked and not solved:
         print(f"{args.results}/ holds no results to verify", file=sys.stderr)
         return 1
+    for line in notes:
+        print(line)
     verdict = "FAILED" if problems else "verified"
     print(
         f"{verdict}: {checked} listed artifacts, {solved} solutions meeting their boundary "

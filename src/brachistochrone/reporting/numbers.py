@@ -96,19 +96,28 @@ def _finite_or_none(value: float):
 
 
 def table1(rows) -> dict:
-    """Table 1 against the printed one (the rows of ``table1_vs_paper.csv``)."""
+    """Table 1 against the printed one (the rows of ``table1_vs_paper.csv``).
+
+    Without rows (no configured energy is a printed row) the comparison is not evaluated:
+    ``evaluated`` is false, ``worst`` is ``None`` and ``not_evaluated`` says why.
+    """
     cells = [
         {k: r[k] for k in ("case", "cell", "paper", "regenerated", "last_digit_units", "verdict")}
         for r in rows
     ]
-    worst = max(cells, key=lambda c: abs(c["last_digit_units"]))
-    return {
+    found = {
         "source": rows.path,
         "cells": cells,
         "count": len(cells),
         "verdicts": verdicts.count(c["verdict"] for c in cells),
-        "worst": {k: worst[k] for k in ("case", "cell", "last_digit_units")},
+        "evaluated": bool(cells),
+        "not_evaluated": None if cells else verdicts.NO_PRINTED_ROW,
+        "worst": None,
     }
+    if cells:
+        worst = max(cells, key=lambda c: abs(c["last_digit_units"]))
+        found["worst"] = {k: worst[k] for k in ("case", "cell", "last_digit_units")}
+    return found
 
 
 def figures(paths, captions) -> list:
