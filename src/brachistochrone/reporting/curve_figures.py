@@ -29,8 +29,6 @@ EVENTS = {
 ENDINGS = ("stop", "failed")
 #: Size [in] of the two panels and the legend: two paper columns wide, for the legend's words.
 HEIGHT, WIDTH = 4.2, 2 * plotting.COLUMN_WIDTH
-#: A failure's reason is cut to this many characters in the legend.
-REASON_CHARS = 60
 
 
 def critical_curve_figure(rows, name: str, value: float, pdf, png) -> None:
@@ -99,10 +97,7 @@ def critical_curve_figure(rows, name: str, value: float, pdf, png) -> None:
             keys.append(style_key(f"the run's value, {name} = {value:g}", DOTTED))
         for r in rows:
             if r["event"] == "failed":
-                text = r["detail"][:REASON_CHARS] + (
-                    "..." if len(r["detail"]) > REASON_CHARS else ""
-                )
-                keys.append(style_key(f"{MODEL_TITLES.get(r['model'], r['model'])} ends: {text}",
-                                      "none"))  # fmt: skip
+                title = MODEL_TITLES.get(r["model"], r["model"])
+                keys.append(style_key(f"{title} ends: {plotting.as_math(r['detail'])}", "none"))
         plotting.legend_below(fig, keys, ncols=2)
         plotting.save(fig, pdf, png)

@@ -18,7 +18,6 @@ from __future__ import annotations
 
 import math
 import re
-from collections import Counter
 
 import matplotlib
 import numpy as np
@@ -72,8 +71,8 @@ FAILED_MARK = {"marker": "x", "markersize": 4, "markeredgewidth": 0.8, "color": 
                "linestyle": "none", "clip_on": False, "zorder": 4}  # fmt: skip
 #: The region where a one-sided track detaches: hatched, bounded by a black contour.
 DETACH_HATCH, DETACH_RC = "////", {"hatch.color": "0.15", "hatch.linewidth": 0.4}
-#: Most frequent failure reasons named in the legend, each cut to this many characters.
-REASONS_SHOWN, REASON_CHARS = 2, 90
+#: Most frequent kinds of failure named in the legend, each with the range of its numbers.
+REASONS_SHOWN = 2
 
 
 def _number(row: dict, i: int, key: str) -> float:
@@ -136,22 +135,41 @@ def _edges(values, log: bool):
     return np.exp(edges) if log else edges
 
 
-def _kind(reason: str) -> str:
-    """A failure's kind: its reason up to its first parenthesis, without the prefix naming the
-    step (``critical energy: ``) and with its numbers but 0 as ``...`` (each point's reason
-    names its own energies and times), so that the same failure at many points counts once."""
+#: A number in a failure's reason, except a lone 0 (``F_N = 0`` is part of the sentence).
+_NUMBER = re.compile(r"(?<![A-Za-z_\d.])(?!0(?![\d.e]))[-+]?(?:\d+\.?\d*|\.\d+)(?:e[-+]?\d+)?")
+
+
+def _kind(reason: str) -> tuple[str, tuple[str, ...]]:
+    """A failure's kind and its numbers: the reason up to its first parenthesis, without the
+    prefix naming the step (``critical energy: ``), with each number but 0 as ``{}``, and those
+    numbers as written, so that the same failure at many points counts once."""
     text = reason.split(" (")[0].removeprefix("critical energy: ")
-    number = r"(?<![A-Za-z_\d.])(?!0(?![\d.e]))[-+]?(?:\d+\.?\d*|\.\d+)(?:e[-+]?\d+)?"
-    return re.sub(number, "...", text)
+    template = _NUMBER.sub("{}", text.replace("{", "{{").replace("}", "}}"))
+    return template, tuple(_NUMBER.findall(text))
+
+
+def _ranged(template: str, numbers: list[tuple[str, ...]]) -> str:
+    """``template`` with each of its numbers as the range over the points of its kind:
+    ``detaches at 3.1–7.9 J`` (one value where they agree)."""
+    spans = []
+    for values in zip(*numbers, strict=True):
+        low, high = min(values, key=float), max(values, key=float)
+        spans.append(low if float(low) == float(high) else f"{low}–{high}")
+    return template.format(*spans)
 
 
 def _failure_key(rows) -> Patch:
-    """The legend entry of the failed points with the commonest kinds of reason (numbers left
-    out) and their counts."""
-    reasons = Counter(_kind(r[6]) for r in rows if r[5])
-    common = sorted(reasons.items(), key=lambda kv: (-kv[1], kv[0]))[:REASONS_SHOWN]
-    text = "; ".join(f"{reason[:REASON_CHARS]} ({n})" for reason, n in common)
-    return Patch(facecolor=FAILED_GREY, label=f"failed point: {text}" if text else "failed point")
+    """The legend entry of the failed points with the commonest kinds of reason, each with
+    the range of its numbers over its points and its count."""
+    kinds: dict[str, list] = {}
+    for r in rows:
+        if r[5]:
+            template, numbers = _kind(r[6])
+            kinds.setdefault(template, []).append(numbers)
+    common = sorted(kinds.items(), key=lambda kv: (-len(kv[1]), kv[0]))[:REASONS_SHOWN]
+    text = "; ".join(f"{_ranged(t, numbers)} ({len(numbers)})" for t, numbers in common)
+    label = f"failed point: {plotting.as_math(text)}" if text else "failed point"
+    return Patch(facecolor=FAILED_GREY, label=label)
 
 
 def _title(model: str, rows, energy: float) -> str:

@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import contextlib
 import math
+import re
 
 import matplotlib
 import numpy as np
@@ -167,6 +168,24 @@ def energy_label(summary: dict) -> str:
     """Legend label of a case: ``E0 = 90 J``; the computed critical one is marked."""
     label = f"$E_0$ = {summary['E0']:.6g} J"
     return label + " (critical)" if summary["case"] in COMPUTED else label
+
+
+#: The paper's symbols as the pipeline's messages write them (plain text, for logs and CSV
+#: cells), and as a figure sets them.
+SYMBOLS = {
+    "min_t F_N": r"$\min_t F_N$",
+    "min F_N": r"$\min F_N$",
+    "E0c": r"$E_{0c}$",
+    "E0": r"$E_0$",
+    "F_N": r"$F_N$",
+    "t_f": r"$t_f$",
+}
+_SYMBOL = re.compile(r"(?<![\w$])(?:" + "|".join(map(re.escape, SYMBOLS)) + r")(?![\w$])")
+
+
+def as_math(text: str) -> str:
+    """A message's plain symbols (``E0c``, ``min_t F_N``) set as the figure's mathtext."""
+    return _SYMBOL.sub(lambda m: SYMBOLS[m.group(0)], text)
 
 
 def style_key(text: str, linestyle="-", marker: str = "", **kw) -> Line2D:

@@ -321,8 +321,8 @@ def critical_curve(
             break
         if new.point.E0c < CRITICAL_E_MIN:
             message = (
-                f"E0c falls below CRITICAL_E_MIN = {CRITICAL_E_MIN:g} J at {name} = "
-                f"{new.lam:.9g} (the lowest energy searched)"
+                f"E0c falls below {CRITICAL_E_MIN:g} J, the lowest energy searched, at {name} = "
+                f"{new.lam:.9g}"
             )
             break
         event = next_event(curve, node, new, ds)
