@@ -65,7 +65,9 @@ def test_the_curve_turns_where_the_disk_detaches_at_every_energy():
     at = curve.rows.index(turn)
     assert all(r["root"] == "upper" and r["k"] < k_turn for r in curve.rows[:at])
     assert all(r["root"] == "lower" and r["k"] < k_turn for r in curve.rows[at + 1 :])
-    assert not curve.success and "E0c falls below 0.01 J, the lowest energy searched," in curve.message
+    assert (
+        not curve.success and "E0c falls below 0.01 J, the lowest energy searched," in curve.message
+    )
     assert "CRITICAL_E_MIN" not in curve.message  # a message in the reader's words
     assert abs(turn["slope"]) <= FOLD_SLOPE * abs(curve.rows[0]["slope"])
     with pytest.raises(SolveError, match="the disk detaches at every energy"):

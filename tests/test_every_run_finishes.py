@@ -40,9 +40,7 @@ def test_a_comparison_without_rows_is_valid_and_not_evaluated(workdir):
     assert summary._table1(Path("results")) == [
         f"Table 1: {NOT_EVALUATED}: {NO_PRINTED_ROW} ({path})"
     ]
-    assert verify.not_evaluated([str(path)]) == [
-        f"{path}: Table 1 not evaluated: {NO_PRINTED_ROW}"
-    ]
+    assert verify.not_evaluated([str(path)]) == [f"{path}: Table 1 not evaluated: {NO_PRINTED_ROW}"]
     assert table.verdict_lines([]) == f"Table 1 cells: {NOT_EVALUATED}: {NO_PRINTED_ROW}\n"
 
 
