@@ -184,7 +184,7 @@ def test_a_legend_groups_failures_with_the_range_of_their_numbers():
     ]
     label = map_figures._failure_key(rows).get_label()
     assert "the disk detaches at 19.4792–31.2371 J (3)" in label
-    assert r"$\min_t F_N$ < 0 throughout, its largest value over $E_0$ (1)" in label
+    assert r"$\mathrm{min}_t\,F_N$ < 0 throughout, its largest value over $E_0$ (1)" in label
     assert "..." not in label
 
 
@@ -192,5 +192,5 @@ def test_symbols_become_mathtext_once():
     from brachistochrone.reporting.plotting import as_math
 
     assert as_math("E0c falls below 0.01 J at R = 0.1") == "$E_{0c}$ falls below 0.01 J at R = 0.1"
-    assert as_math("min_t F_N < 0 near E0 = 12 J") == r"$\min_t F_N$ < 0 near $E_0$ = 12 J"
+    assert as_math("min_t F_N < 0 near E0 = 12 J") == r"$\mathrm{min}_t\,F_N$ < 0 near $E_0$ = 12 J"
     assert as_math("$E_{0c}$ and E0_x") == "$E_{0c}$ and E0_x"  # set already, or another word

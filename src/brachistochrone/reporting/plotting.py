@@ -173,8 +173,8 @@ def energy_label(summary: dict) -> str:
 #: The paper's symbols as the pipeline's messages write them (plain text, for logs and CSV
 #: cells), and as a figure sets them.
 SYMBOLS = {
-    "min_t F_N": r"$\min_t F_N$",
-    "min F_N": r"$\min F_N$",
+    "min_t F_N": r"$\mathrm{min}_t\,F_N$",
+    "min F_N": r"$\mathrm{min}\,F_N$",
     "E0c": r"$E_{0c}$",
     "E0": r"$E_0$",
     "F_N": r"$F_N$",
