@@ -74,7 +74,7 @@ lint: venv-dev
 # workers end together: pytest-xdist hands out whole modules (loadfile) in collection order,
 # which --no-loadscope-reorder keeps (by default it hands out the modules of most tests first).
 LONG_TESTS := $(patsubst %,tests/test_%.py,slurm determinism integrity workflow staleness \
-	maps_workflow failures config_errors)
+	maps_workflow norows_workflow failures config_errors)
 TESTS := $(LONG_TESTS) $(filter-out $(LONG_TESTS),$(sort $(wildcard tests/test_*.py)))
 
 test: venv-dev $(VENV)/.slurm-extra lint
