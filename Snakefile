@@ -33,8 +33,8 @@ rule all:
 
 # The last lines of a run: warnings by model, where the reports are, Table 1's verdict.
 onsuccess:
-    print(run_summary(RUN, RESULTS, FIGURES, TREES), file=sys.stderr)
+    print(summary(), file=sys.stderr)
 
 
 onerror:
-    print(run_summary(RUN, RESULTS, FIGURES, TREES, failed=True), file=sys.stderr)
+    print(summary(failed=True), file=sys.stderr)

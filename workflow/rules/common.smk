@@ -4,12 +4,14 @@
 # key, value and what is allowed (brachistochrone.settings.validate.report), printed to
 # stderr by sys.exit. An exception raised here would print as "<Error> in file common.smk,
 # line N:" plus traceback lines of the package, which is not a message for a user.
+import copy
 import os
 import re
 import sys
 from pathlib import Path
 
 import yaml
+from snakemake.utils import update_config
 
 from brachistochrone.core import integrity
 from brachistochrone.core import catalog
@@ -21,7 +23,38 @@ from brachistochrone.pipeline.deps import package_sources as _closure
 from brachistochrone.pipeline.summary import run_summary
 from brachistochrone.settings import validate as settings
 
-SCHEMA = Path(workflow.basedir) / "workflow" / "schemas" / "config.schema.yaml"
+#: The repository of this workflow, two folders above this file, found as the file is parsed:
+#: what the workflow reads of its own (its defaults, the schema, the package sources, the
+#: report captions, the printed Table 1) is read from here, also where it is a module of the
+#: user's Snakefile (README, "The workflow as a module"). Not workflow.basedir: that is the
+#: main Snakefile's folder, in a module the user's. What the workflow writes goes to the
+#: working directory.
+HOME = Path(str(workflow.current_basedir)).parents[1]
+
+
+def own(relative):
+    """A file of the workflow's own, ``relative`` to its repository, named as an input: as it
+    is where the run is in the repository (relative to the working directory, as every other
+    path), absolute where the working directory is another (a module)."""
+    return str(relative) if HOME == Path.cwd() else str(HOME / relative)
+
+
+SCHEMA = HOME / "workflow" / "schemas" / "config.schema.yaml"
+
+
+def _with_defaults(given):
+    """The workflow's defaults (its config/config.yaml) with ``given`` merged over them, as
+    Snakemake merges a --configfile; ``given`` itself is left as it is.
+
+    In a module the root Snakefile's configfile is skipped and ``config`` is the user's, which
+    may hold overrides only; in the repository itself it already holds every default, and this
+    changes nothing."""
+    merged = yaml.safe_load((HOME / "config" / "config.yaml").read_text())
+    update_config(merged, copy.deepcopy(given))
+    return merged
+
+
+config = _with_defaults(config)
 # Lists and mappings given on the command line (--config energies=[45,120]) are read as a
 # config file would read them (Snakemake splits them into strings).
 settings.read_command_line(config, workflow.config_settings.config)
@@ -116,6 +149,13 @@ def log(name, where=RESULTS):
     """The log of a job: ``<where>/logs/<name>.log`` (``where``: the run's results, or a model
     tree ``{tree}``; ``name``: the rule's, with the job's wildcards)."""
     return f"{where}/logs/{name}.log"
+
+
+def summary(failed=False):
+    """The closing lines of this run (brachistochrone.pipeline.summary), from what is on disk:
+    the root Snakefile's onsuccess and onerror print them, and so can a Snakefile that uses
+    the workflow as a module (``brachistochrone.summary()``; a module's are not run)."""
+    return run_summary(RUN, RESULTS, FIGURES, TREES, failed=failed)
 
 
 def final_output(scopes=catalog.DEFAULT_SCOPES):
@@ -215,7 +255,7 @@ def package_sources(script):
     and names its software with `conda: "../envs/replication.yaml"` (for snakemake --lint).
     tests/test_staleness.py checks that each script rule uses its own script's name.
     """
-    return _closure(Path("workflow/scripts") / script, "src/brachistochrone")
+    return _closure(Path(own("workflow/scripts")) / script, own("src/brachistochrone"))
 
 
 def manifest_artifacts(wildcards):

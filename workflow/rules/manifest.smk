@@ -13,7 +13,7 @@ rule provenance:
         "../envs/replication.yaml"
     params:
         # Made at parse time: a new commit, version or config re-runs this rule.
-        record=provenance_record(config, workflow.basedir),
+        record=provenance_record(config, HOME),
     script:
         "../scripts/provenance.py"
 

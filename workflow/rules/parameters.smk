@@ -26,7 +26,7 @@ rule parameter_fit:
     input:
         package=package_sources("parameter_fit.py"),
         code=path(catalog.DERIVED_CODE, tree=RESULTS),
-        paper=catalog.PAPER_TABLE1.pattern,
+        paper=own(catalog.PAPER_TABLE1.pattern),
     output:
         fit=report(
             path(catalog.PARAMETER_FIT),

@@ -11,7 +11,7 @@ REPORT_FIGURES = [
         catalog.REALIZATION_FIGURE,
     )
 ]
-REPORT_CAPTIONS = [f"workflow/report/{Path(f).stem}.rst" for f in REPORT_FIGURES]
+REPORT_CAPTIONS = [own(f"workflow/report/{Path(f).stem}.rst") for f in REPORT_FIGURES]
 
 
 rule replication_report:

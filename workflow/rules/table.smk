@@ -25,7 +25,7 @@ rule compare_table1:
     input:
         package=package_sources("compare_table1.py"),
         solutions=paths(catalog.SOLUTION, tree=[RESULTS], case=CASES),
-        paper=catalog.PAPER_TABLE1.pattern,
+        paper=own(catalog.PAPER_TABLE1.pattern),
     output:
         comparison=report(
             path(catalog.TABLE1_VS_PAPER),

@@ -184,6 +184,9 @@ TABLE1 = _entry(
 )  # fmt: skip
 TABLE1_MD = _entry("table1_md", "{figtree}/table1.md", TextFile(), "figtree", "Table 1, Markdown")
 TABLE1_TEX = _entry("table1_tex", "{figtree}/table1.tex", TextFile(), "figtree", "Table 1, LaTeX")
+#: A file of the workflow's own, its path relative to the repository, not to the working
+#: directory (the rules name it by ``own()`` of workflow/rules/common.smk: in a module the
+#: working directory is the user's).
 PAPER_TABLE1 = _entry(
     "paper_table1", "config/paper/table1.csv",
     RowTable(("case",) + TABLE1_COLUMNS, kinds=dict.fromkeys(("case",) + TABLE1_COLUMNS, TEXT)),
