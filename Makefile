@@ -73,8 +73,8 @@ lint: venv-dev
 # The modules that run the pipeline several times go first, longest first, so that the two
 # workers end together: pytest-xdist hands out whole modules (loadfile) in collection order,
 # which --no-loadscope-reorder keeps (by default it hands out the modules of most tests first).
-LONG_TESTS := $(patsubst %,tests/test_%.py,slurm determinism integrity workflow staleness \
-	maps_workflow failures config_errors)
+LONG_TESTS := $(patsubst %,tests/test_%.py,slurm readme_commands determinism integrity workflow \
+	staleness maps_workflow failures config_errors)
 TESTS := $(LONG_TESTS) $(filter-out $(LONG_TESTS),$(sort $(wildcard tests/test_*.py)))
 
 test: venv-dev $(VENV)/.slurm-extra lint

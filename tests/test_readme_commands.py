@@ -1,11 +1,19 @@
 """The README's commands are tests: every command of its section "Running parts of it", as
-written, each in its own copy of a finished default run.
+written, each in its own copy of a finished run.
 
 The commands are read from the section's fenced bash block, so the test follows the README.
 ``.venv/bin/`` is this test's venv (a link ``.venv`` in each copy to it); the jobs import the
 copy's package (``PYTHONPATH``, tests/sandbox.py). A command that names a file of the user's
 (``--configfile my.yaml``) gets one first (:data:`USER_FILES`). Each must end with status 0,
 and a Snakemake command that names its targets must leave them on disk.
+
+The finished run is the small configuration's (conftest ``small_run``, made once for the
+suite), in a copy whose ``config/config.yaml`` is that configuration (and the reduced maps of
+tests/test_maps_workflow.py): so each command runs as written, on the configuration the copy
+holds, for what ``make test`` can afford. In a finished
+run of the paper's default configuration the same commands took 304 s in all on two loaded
+cores (the run itself 64 s, ``--config model=consistent`` 69 s, ``--configfile my.yaml`` 74 s,
+``maps`` 52 s), more than the whole suite's budget.
 """
 
 from __future__ import annotations
@@ -19,6 +27,9 @@ from pathlib import Path
 
 import pytest
 import sandbox
+import yaml
+from snakemake.utils import update_config
+from test_maps_workflow import MAPS as REDUCED_MAPS
 
 pytestmark = pytest.mark.workflow
 
@@ -60,15 +71,17 @@ def named_targets(command: str) -> list[str]:
 
 
 @pytest.fixture(scope="module")
-def finished(snapshot, tmp_path_factory):
-    """The default configuration run to its end (``snakemake -j2``), once for every worker."""
-
-    def build(repo):
-        sandbox.clone(snapshot, repo)
-        proc = sandbox.snakemake(repo)
-        assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
-
-    return sandbox.made_once(sandbox.shared_temp(tmp_path_factory) / "finished_default", build)
+def finished(small_run, tmp_path_factory):
+    """The small run, its configuration written into the copy's ``config/config.yaml`` (the
+    defaults with the small configuration merged over them, as Snakemake merged them for the
+    run; the maps reduced as tests/test_maps_workflow.py reduces them): a finished run of the
+    configuration that the copy holds."""
+    repo = sandbox.clone(small_run, tmp_path_factory.mktemp("readme") / "finished")
+    config = yaml.safe_load((repo / "config" / "config.yaml").read_text())
+    update_config(config, yaml.safe_load(sandbox.SMALL_CONFIG))
+    config["maps"] = REDUCED_MAPS  # the target maps of no rule of the small run
+    (repo / "config" / "config.yaml").write_text(yaml.safe_dump(config, sort_keys=False))
+    return repo
 
 
 def test_the_section_has_its_commands():
