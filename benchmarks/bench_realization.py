@@ -14,9 +14,11 @@ from brachistochrone.api import solve
 from brachistochrone.core.cases import CRITICAL, case_key
 from brachistochrone.core.defaults import DEFAULTS
 from brachistochrone.core.params import MODELS, Params
+from brachistochrone.core.solver_setting import DEFAULT_SOLVER
 from brachistochrone.pipeline.solve import solution_record
 from brachistochrone.postprocess.realize import realize
 from brachistochrone.solving.extremal import reconstruct
+from brachistochrone.solving.shooting import solver_record
 from brachistochrone.symbolic.compile import compile_model
 
 SECTION = "realization"
@@ -30,7 +32,10 @@ def run(context) -> list[dict]:
         E0c = critical_search(params, compiled).E0c
         for case in map(case_key, DEFAULTS["energies"]):
             E0 = E0c if case == CRITICAL else float(case)
-            record = solution_record(solve(E0, params, compiled=compiled), params, case)
+            result = solve(E0, params, compiled=compiled)
+            record = solution_record(
+                result, params, case, **solver_record(DEFAULT_SOLVER, compiled)
+            )
 
             def rolled(r=record, c=compiled, p=params, k=case):
                 return realize(reconstruct(r, c), c, p, k)

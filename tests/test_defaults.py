@@ -17,6 +17,7 @@ from sandbox import ROOT
 from brachistochrone.core import tolerances
 from brachistochrone.core.defaults import DEFAULTS
 from brachistochrone.core.params import ENERGY_RULE, MODEL_RULE, MODELS, RULES, Params
+from brachistochrone.core.solver_setting import DEFAULT_SOLVER, SolverSetting
 from brachistochrone.settings import docs
 from brachistochrone.settings.validate import meaning
 
@@ -204,13 +205,18 @@ def test_solver_keyword_defaults_are_the_defaults():
     from brachistochrone.solving import extremal, shooting
 
     solver = DEFAULTS["solver"]
-    functions = (api.solve, extremal.solve_tpbvp, extremal.tolerance_halving, shooting.ShootingMap)
-    for function in functions:
+    for function in (api.solve, shooting.ShootingMap):
         parameters = inspect.signature(function).parameters
         assert parameters["rtol"].default == solver["rtol"], function
         assert parameters["atol"].default == solver["atol"], function
+        assert parameters["backend"].default == solver["backend"], function
         if "n_points" in parameters:
             assert parameters["n_points"].default == solver["trajectory_points"], function
+    assert DEFAULT_SOLVER == SolverSetting.from_config(solver)
+    for function in (extremal.solve_tpbvp, extremal.tolerance_halving):
+        assert inspect.signature(function).parameters["solver"].default == DEFAULT_SOLVER
+    points = inspect.signature(extremal.solve_tpbvp).parameters["n_points"].default
+    assert points == solver["trajectory_points"]
 
 
 def test_tolerances_hold_no_config_default():

@@ -162,7 +162,7 @@ from brachistochrone.pipeline.solve import solve
 solve(case="90", code={str(code_file)!r}, model="as_printed",
       physical=dict(M=20.0, m0=10.0, k=0.4, v_r=10.0, R=0.5, g=9.80665, a=1.0),
       boundary=dict(q1_final_over_a=0.7, q2_final=0.0, q3_final_over_pi=0.5),
-      solver=dict(rtol=1e-12, atol=1e-12, trajectory_points=11),
+      solver=dict(rtol=1e-12, atol=1e-12, backend="auto"), trajectory_points=11,
       solution={str(tmp_path / "s.json")!r}, trajectory={str(tmp_path / "t.csv")!r})
 """
     loaded = loaded_modules(task)

@@ -200,7 +200,8 @@ def test_a_realization_job_imports_no_scipy(extremals, tmp_path):
     code.write_text(compiled.source)
     solve_tasks.solve(
         case="150", code=code, model="as_printed", physical=DEFAULTS["params"],
-        boundary=DEFAULTS["boundary"], solver=DEFAULTS["solver"], solution=solution,
+        boundary=DEFAULTS["boundary"], solver=DEFAULTS["solver"],
+        trajectory_points=DEFAULTS["solver"]["trajectory_points"], solution=solution,
         trajectory=tmp_path / "trajectory.csv",
     )  # fmt: skip
     paths = [str(p) for p in (solution, code, tmp_path / "r.csv", tmp_path / "r.json")]

@@ -17,6 +17,7 @@ import pytest
 
 from brachistochrone.core import catalog
 from brachistochrone.core.layouts import ArtifactError
+from brachistochrone.core.solver_setting import DEFAULT_SOLVER
 from brachistochrone.core.verdicts import FAILS, HOLDS, VERDICTS
 from brachistochrone.pipeline.deps import package_sources
 from brachistochrone.reporting import formatting
@@ -60,6 +61,7 @@ def inputs(tmp_path):
     by its catalog entry."""
     params = {"R": 0.5, "k": 0.4}
     critical = dict(t_star=0.18, F_N_min=0.0, tf=0.35, p_final=[1.0, 1.0, 4.0], params=params)
+    critical.update(DEFAULT_SOLVER.as_record("native"))
     catalog.CRITICAL_ENERGY.write(tmp_path / "c.json", {"E0c": 203.5, **critical})
     catalog.CRITICAL_ENERGY.write(tmp_path / "cv.json", {"E0c": 250.25, **critical})
     cell = ("case", "cell", "paper", "regenerated", "last_digit_units", "verdict")

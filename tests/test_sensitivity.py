@@ -10,6 +10,7 @@ import pytest
 
 from brachistochrone.api import solve
 from brachistochrone.core.params import MODELS, Params
+from brachistochrone.core.solver_setting import SolverSetting
 from brachistochrone.solving.sensitivity import OUTPUTS, PARAMETERS, solution_sensitivities
 from brachistochrone.solving.shooting import ShootingMap
 from brachistochrone.symbolic.compile import compile_model
@@ -92,8 +93,8 @@ def test_M_and_m0_enter_only_as_M_plus_2_m0(model):
 def test_scipy_backend_agrees_with_the_compiled_one():
     params, compiled = Params(), compile_model("as_printed")
     result = solve(90.0, params, compiled=compiled)
-    fast = solution_sensitivities(result, params, compiled, backend="native")
-    reference = solution_sensitivities(result, params, compiled, backend="scipy")
+    fast = solution_sensitivities(result, params, compiled, SolverSetting(backend="native"))
+    reference = solution_sensitivities(result, params, compiled, SolverSetting(backend="scipy"))
     assert fast.success and reference.success, reference.message
     np.testing.assert_allclose(reference.matrix, fast.matrix, rtol=BACKEND_REL_TOL)
 

@@ -12,6 +12,7 @@ from scipy.integrate import solve_ivp
 
 from brachistochrone import Params, SolveError, api, solve
 from brachistochrone.core import tolerances as tol
+from brachistochrone.core.solver_setting import SolverSetting
 from brachistochrone.solving.continuation import anchor, continue_to
 from brachistochrone.solving.extremal import TF_HALVING_TOL, tolerance_halving
 from brachistochrone.solving.shooting import IntegrationFailure, ShootingMap
@@ -127,7 +128,7 @@ def test_tolerance_halving_halves_the_tolerances_the_solve_used(compiled, params
 
     with pytest.MonkeyPatch.context() as mp:
         mp.setattr(ShootingMap, "__init__", spy)
-        check = tolerance_halving(res, params, compiled, rtol=1e-13, atol=1e-13)
+        check = tolerance_halving(res, params, compiled, SolverSetting(rtol=1e-13, atol=1e-13))
     assert seen == [(5e-14, 5e-14)]
     assert check["success"] and check["tf_delta"] <= TF_HALVING_TOL
 

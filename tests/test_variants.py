@@ -9,6 +9,7 @@ import sympy as sp
 
 from brachistochrone import Params, solve
 from brachistochrone.core.catalog import SOLUTION, VARIANTS
+from brachistochrone.core.solver_setting import DEFAULT_SOLVER
 from brachistochrone.pipeline.crosschecks import variants as variants_task
 from brachistochrone.symbolic.compile import compile_model
 from brachistochrone.symbolic.derivation import derive
@@ -52,7 +53,7 @@ def _record(tmp_path, name, model, case, E0, tf, p):
     record = {"case": case, "E0": E0, "tf": tf, "p_final": p, "params": {"model": model}}
     record.update(success=True, status=0, message="converged", residuals=[0.0] * 4)
     record.update(residual_norm=0.0, nit=1, nfev=1, F_N_min=1.0, t_F_N_min=0.0)
-    record.update(above_critical=False, warnings=[])
+    record.update(above_critical=False, warnings=[], **DEFAULT_SOLVER.as_record("native"))
     SOLUTION.write(path, record)
     return path
 

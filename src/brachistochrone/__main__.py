@@ -232,6 +232,7 @@ def solve_command(args, cli: Parser) -> int:
 
 
 def critical_command(args, cli: Parser) -> int:
+    from .core.solver_setting import SolverSetting
     from .numeric.native import NativeBuildError
     from .solving.critical import find_critical_energy
     from .solving.result import SolveError
@@ -252,8 +253,9 @@ def critical_command(args, cli: Parser) -> int:
     }  # fmt: skip
     try:
         found = find_critical_energy(
-            params, compiled, args.search_start, args.growth, backend=backend
-        )
+            params, compiled, args.search_start, args.growth,
+            solver=SolverSetting(backend=backend),
+        )  # fmt: skip
     except (SolveError, ArithmeticError, ValueError) as exc:
         record["message"] = first_line(exc)
     else:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from .core.defaults import DEFAULTS
 from .core.params import Params, energy
+from .core.solver_setting import SolverSetting
 from .numeric.compiled import CompiledModel
 from .solving.extremal import refusal, require_params, solve_tpbvp
 from .solving.result import ShootingResult
@@ -22,7 +23,9 @@ def solve(
     backend: str = DEFAULT_BACKEND,
 ) -> ShootingResult:
     """Solve the brachistochrone TPBVP for initial energy ``E0`` (see
-    :func:`brachistochrone.solving.extremal.solve_tpbvp`, whose parameters these are).
+    :func:`brachistochrone.solving.extremal.solve_tpbvp`, whose parameters these are;
+    ``rtol``, ``atol`` and ``backend`` make its ``solver``,
+    :class:`~brachistochrone.core.solver_setting.SolverSetting`).
 
     ``params`` defaults to the paper's (eq. 40, model ``as_printed``); without ``compiled`` the
     model is derived in this process first (about 2 s of sympy, once per process). A value that
@@ -58,7 +61,5 @@ def solve(
         compiled,
         guess=guess,
         n_points=n_points,
-        rtol=rtol,
-        atol=atol,
-        backend=backend,
+        solver=SolverSetting(rtol=rtol, atol=atol, backend=backend),
     )

@@ -17,7 +17,6 @@ rule analysis:
         "../envs/replication.yaml"
     params:
         grid=config["analysis"],
-        backend=config["solver"]["backend"],
     script:
         "../scripts/analysis.py"
 

@@ -17,6 +17,7 @@ from brachistochrone.core.cases import CRITICAL, OWN_CRITICAL, case_key, cases
 from brachistochrone.core.defaults import DEFAULTS
 from brachistochrone.core.map_grid import chunk_count, map_axes
 from brachistochrone.core.params import MODELS
+from brachistochrone.core.solver_setting import SolverSetting
 from brachistochrone.pipeline.deps import package_sources as _closure
 from brachistochrone.pipeline.summary import run_summary
 from brachistochrone.settings import validate as settings
@@ -72,6 +73,11 @@ for folder in (RESULTS, FIGURES):
     if Path(folder).exists() and not os.access(folder, os.W_OK | os.X_OK):
         sys.exit(f"{folder}/ is not writable: the run cannot write its results there.")
 PHYSICS = dict(physical=config["params"], boundary=config["boundary"])
+# The solver setting of every solve of the run (brachistochrone.core.solver_setting): the param
+# `solver` of each rule that shoots. Plain data (rtol, atol, backend), not the object, because
+# Snakemake's params trigger compares only builtin values: a changed tolerance re-runs the
+# jobs. Whatever rebuilds a stored solution takes the setting from its record instead.
+SOLVER = SolverSetting.from_config(config["solver"]).as_config()
 CASES = cases(config)
 # The cases of Figure 6. One that is not among `energies` is solved for the figure alone
 # (rules solve and analysis take any case key), so a configuration for Table 1 with other

@@ -56,7 +56,7 @@ rule sweep:
         **PHYSICS,
         model=model_of,
         grid=config["sweep"],
-        backend=config["solver"]["backend"],
+        solver=SOLVER,
     script:
         "../scripts/sweep.py"
 

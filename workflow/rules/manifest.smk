@@ -5,6 +5,7 @@ from brachistochrone.reporting.provenance import record as provenance_record
 rule provenance:
     input:
         package=package_sources("provenance.py"),
+        code=path(catalog.DERIVED_CODE, tree=RESULTS),
     output:
         provenance=path(catalog.PROVENANCE),
     log:
@@ -14,6 +15,7 @@ rule provenance:
     params:
         # Made at parse time: a new commit, version or config re-runs this rule.
         record=provenance_record(config, workflow.basedir),
+        solver=SOLVER,
     script:
         "../scripts/provenance.py"
 

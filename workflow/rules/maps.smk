@@ -21,9 +21,11 @@ localrules:
     map_curve_figure,
 
 
+# With the run's provenance: the config and the solver setting the maps were made with.
 rule maps:
     input:
         final_output(["maps"]),
+        path(catalog.PROVENANCE),
 
 
 rule map_chunk:
@@ -43,7 +45,7 @@ rule map_chunk:
         spec=lambda wildcards: MAPS[wildcards.map],
         search=config["critical"],
         chunk_points=config["maps"]["chunk_points"],
-        backend=config["solver"]["backend"],
+        solver=SOLVER,
     script:
         "../scripts/map_chunk.py"
 
@@ -100,7 +102,7 @@ rule map_curve:
         **PHYSICS,
         spec=lambda wildcards: CURVES[wildcards.curve],
         search=config["critical"],
-        backend=config["solver"]["backend"],
+        solver=SOLVER,
     script:
         "../scripts/map_curve.py"
 

@@ -45,5 +45,6 @@ rule parameter_fit:
     params:
         **PHYSICS,
         model=MODEL,
+        solver=SOLVER,
     script:
         "../scripts/parameter_fit.py"

@@ -15,7 +15,7 @@ rule critical_energy:
         **PHYSICS,
         model=model_of,
         search=config["critical"],
-        backend=config["solver"]["backend"],
+        solver=SOLVER,
     script:
         "../scripts/critical_energy.py"
 
@@ -35,6 +35,7 @@ rule solve:
     params:
         **PHYSICS,
         model=model_of,
-        solver=config["solver"],
+        solver=SOLVER,
+        trajectory_points=config["solver"]["trajectory_points"],
     script:
         "../scripts/solve.py"

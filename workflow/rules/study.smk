@@ -26,7 +26,8 @@ rule study_solve:
     params:
         **PHYSICS,
         model=MODEL,
-        solver=config["solver"],
+        solver=SOLVER,
+        trajectory_points=config["solver"]["trajectory_points"],
     script:
         "../scripts/study_solve.py"
 

@@ -33,10 +33,11 @@ import numpy as np
 
 from ..core.catalog import TABLE1_COLUMNS
 from ..core.params import Params
+from ..core.solver_setting import DEFAULT_SOLVER, SolverSetting
 from ..numeric.compiled import CompiledModel
 from ..solving.continuation import continue_to
 from ..solving.sensitivity import solution_sensitivities
-from ..solving.shooting import DEFAULT_BACKEND, ShootingMap
+from ..solving.shooting import ShootingMap
 
 #: The parameters fitted, as the configuration's keys (``E0`` is each row's printed input).
 FITTED = ("M", "m0", "k", "v_r", "R", "g", "a")
@@ -138,10 +139,10 @@ def _with(params: Params, values: np.ndarray) -> Params:
     return Params(**fields)
 
 
-def _model(params: Params, compiled, table: PrintedTable, guesses, backend):
+def _model(params: Params, compiled, table: PrintedTable, guesses, solver: SolverSetting):
     """The model's cells at ``params`` and their sensitivities, each row solved from its guess
     (the row's solution at the previous parameters)."""
-    shooting = ShootingMap(params, compiled, backend=backend)
+    shooting = ShootingMap.of(params, compiled, solver)
     values, jacobian, solved = [], [], []
     for E0, guess in zip(table.energies, guesses, strict=True):
         # one Newton step at least: a guess within the residual tolerance would be kept as it is
@@ -150,7 +151,7 @@ def _model(params: Params, compiled, table: PrintedTable, guesses, backend):
             result = continue_to(shooting, guess, E0)
         if not result.success:
             raise FitError(f"E0 = {E0:g} J did not solve at {params}: {result.message}")
-        found = solution_sensitivities(result, params, compiled, backend=backend)
+        found = solution_sensitivities(result, params, compiled, solver=solver)
         if not found.success:
             raise FitError(f"E0 = {E0:g} J: no sensitivities ({found.message})")
         values.append([result.tf, *result.p_final])
@@ -180,17 +181,17 @@ def fit(
     start: Params,
     compiled: CompiledModel,
     guesses,
-    backend: str = DEFAULT_BACKEND,
+    solver: SolverSetting = DEFAULT_SOLVER,
 ) -> Fit:
     """Fit :data:`FITTED` of ``start`` to ``table`` by damped Gauss-Newton (see the module
     docstring); a step that does not lower the sum of squares, or leaves a parameter's allowed
     range, is halved (at most :data:`HALVINGS` times).
 
     ``guesses`` are converged solutions of the table's rows at ``start`` (one per row, in
-    order), the starting points of each row's solve.
+    order), the starting points of each row's solve; ``solver`` is the setting of every shot.
     """
     params = start
-    values, jac, guesses = _model(params, compiled, table, guesses, backend)
+    values, jac, guesses = _model(params, compiled, table, guesses, solver)
     rho = ((values - table.values) / table.sigma).ravel()
     success, message, steps = False, f"no convergence in {MAX_STEPS} Gauss-Newton steps", 0
     for steps in range(MAX_STEPS + 1):
@@ -206,7 +207,7 @@ def fit(
             trial = _trial(start, theta * (1 + step / 2**halving))
             if trial is None:
                 continue
-            t_values, t_jac, t_guesses = _model(trial, compiled, table, guesses, backend)
+            t_values, t_jac, t_guesses = _model(trial, compiled, table, guesses, solver)
             t_rho = ((t_values - table.values) / table.sigma).ravel()
             if t_rho @ t_rho < rho @ rho:
                 params, values, jac, guesses, rho = trial, t_values, t_jac, t_guesses, t_rho

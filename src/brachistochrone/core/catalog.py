@@ -45,6 +45,7 @@ from .layouts import (
 )
 from .map_grid import AXES
 from .params import MODELS
+from .solver_setting import RECORD_LAYOUT as _SOLVER_KEYS
 from .state import REDUCED
 
 #: The sets of a run in which an artifact exists, each with the wildcards it is expanded over
@@ -108,6 +109,9 @@ _SOLUTION_KEYS = dict(case="text", E0="number", tf="number", p_final="list", suc
 _SOLUTION_KEYS.update(status="int", message="text", residuals="list", residual_norm="number")
 _SOLUTION_KEYS.update(nit="int", nfev="int", params="object", F_N_min="number")
 _SOLUTION_KEYS.update(t_F_N_min="number", above_critical="flag", warnings="list")
+# Every record made from a solve, or from a stored solution rebuilt, and each run's provenance
+# hold the solver setting it was made with (rtol, atol, backend, backend_used: .solver_setting).
+_SOLUTION_KEYS.update(_SOLVER_KEYS)
 
 # -- the derivation and the solved cases ----------------------------------------------------------
 
@@ -130,7 +134,7 @@ TRAJECTORY = _entry(
 CRITICAL_ENERGY = _entry(
     "critical", "{tree}/critical_energy.json",
     Record(dict(E0c="number", t_star="number", F_N_min="number", tf="number",
-                p_final="list", params="object")),
+                p_final="list", params="object", **_SOLVER_KEYS)),
     "tree", "the critical energy, min_t F_N = 0 (Table 1's row 7)",
 )  # fmt: skip
 
@@ -155,7 +159,7 @@ CENTRODES = _entry(
 CASE_SUMMARY = _entry(
     "case_summary", f"{_CASE}/summary.json",
     Record(dict(case="text", E0="number", tf="number", p_final="list", F_N_min="number",
-                t_F_N_min="number", kelley="object", grid="object"),
+                t_F_N_min="number", kelley="object", grid="object", **_SOLVER_KEYS),
            nullable=("mu_at_F_N_min", "mu_max")),
     "analysed", "the scalars of one analysed case (an unbounded friction coefficient: null)",
 )  # fmt: skip
@@ -169,7 +173,7 @@ ROLLED_MOTION = _entry(
 ROLLED_SUMMARY = _entry(
     "rolled_summary", f"{_CASE}/realization.json",
     Record(dict(model="text", case="text", E0="number", tf="number", outcome="text",
-                detaches="flag"),
+                detaches="flag", **_SOLVER_KEYS),
            nullable=("t_rolled", "rolled_minus_tf", "t_detach", "sigma_detach",
                      "mu_max_attached")),
     "realized", "the scalars of the rolled motion (a time that never comes: null)",
@@ -285,7 +289,7 @@ REALIZATION_FIGURE = _entry(
 PROVENANCE = _entry(
     "provenance", "{results}/provenance.json",
     Record(dict(config="object", config_sha256="text", package="object", git="object",
-                python="text", dependencies="object")),
+                python="text", dependencies="object", **_SOLVER_KEYS)),
     "run", "what made the run's artifacts: config, versions, commit",
 )  # fmt: skip
 MANIFEST = _entry(

@@ -5,31 +5,33 @@ from __future__ import annotations
 from ..core import catalog
 
 
-def analysis(
-    *, case, solution, code, grid: dict, backend, reactions, kelley, centrodes, summary
-) -> None:
-    """Rebuild the case from its stored solution (one shot with the shooting's ``backend``),
-    sample it finely, write tables and summary.
+def analysis(*, case, solution, code, grid: dict, reactions, kelley, centrodes, summary) -> None:
+    """Rebuild the case from its stored solution (one shot with the solver setting it was
+    solved with, from its record), sample it finely, write tables and summary (with that
+    setting).
 
     Fails (raises) if Kelley's condition does not hold at every sample of the case.
     """
     from ..core.params import Params
+    from ..core.solver_setting import SolverSetting
     from ..core.verdicts import verdict
     from ..numeric.compiled import load_model
     from ..postprocess.case_analysis import GridSettings, analyse
     from ..solving.extremal import reconstruct
+    from ..solving.shooting import solver_record
 
     record = catalog.SOLUTION.read(solution)
     if record["case"] != case:
         raise ValueError(f"{solution}: holds case {record['case']!r}, not {case!r}")
     compiled = load_model(code)
     params = Params(**record["params"])
-    result = reconstruct(record, compiled, backend)
+    result = reconstruct(record, compiled)
     data = analyse(result, compiled, params, GridSettings(**grid), case)
+    setting = solver_record(SolverSetting.from_record(record, str(solution)), compiled)
     catalog.REACTIONS.write(reactions, data.reactions)
     catalog.KELLEY.write(kelley, data.kelley)
     catalog.CENTRODES.write(centrodes, data.centrodes)
-    catalog.CASE_SUMMARY.write(summary, data.summary)
+    catalog.CASE_SUMMARY.write(summary, {**data.summary, **setting})
     s, k = data.summary, data.summary["kelley"]
     print(
         f"case E0={case}: {s['samples']} samples on [0, {s['tf']!r}] s\n"

@@ -56,9 +56,11 @@ def transversality(*, codes, solutions, trajectories, transversality) -> None:
     catalog.TRANSVERSALITY.write_rows(transversality, rows)
 
 
-def sweep(*, code, model, physical, boundary, grid, backend, critical, sweep) -> None:
-    """Sweep ``grid["points"]`` energies from ``grid["low"]`` to the critical energy."""
+def sweep(*, code, model, physical, boundary, grid, solver, critical, sweep) -> None:
+    """Sweep ``grid["points"]`` energies from ``grid["low"]`` to the critical energy, every
+    shot with the run's ``solver`` setting."""
     from ..core.params import from_sections
+    from ..core.solver_setting import SolverSetting
     from ..numeric.compiled import load_model
     from ..solving.sweep import energy_grid, sweep_energies
 
@@ -77,8 +79,12 @@ def sweep(*, code, model, physical, boundary, grid, backend, critical, sweep) ->
         )
 
     energies = energy_grid(grid["low"], E_high, grid["points"])
-    print(f"{len(energies)} energies from {grid['low']:g} J to E0c = {E_high!r} J, downwards")
-    rows = sweep_energies(energies, params, load_model(code), backend=backend, progress=progress)
+    setting = SolverSetting.from_config(solver)
+    print(
+        f"{len(energies)} energies from {grid['low']:g} J to E0c = {E_high!r} J, downwards; "
+        f"rtol {setting.rtol:g}, atol {setting.atol:g}, backend {setting.backend}"
+    )
+    rows = sweep_energies(energies, params, load_model(code), solver=setting, progress=progress)
     catalog.SWEEP.write_rows(sweep, [[r[c] for c in catalog.SWEEP.columns] for r in rows])
 
 

@@ -11,11 +11,13 @@ from ..core.map_grid import grid_chunk, map_axes
 
 
 def map_chunk(*, code, map, model, chunk, spec, physical, boundary, search, chunk_points,
-              backend, rows) -> None:  # fmt: skip
+              solver, rows) -> None:  # fmt: skip
     """Chunk ``chunk`` of map ``map`` (configuration ``spec``) for ``model``: its grid points
-    solved by continuation from each to the next, one row per point (and energy); a point
-    that fails is a row with its reason, not a failed job."""
+    solved by continuation from each to the next (every shot with the run's ``solver``
+    setting), one row per point (and energy); a point that fails is a row with its reason, not
+    a failed job."""
     from ..core.params import from_sections
+    from ..core.solver_setting import SolverSetting
     from ..numeric.compiled import load_model
     from ..solving import maps
 
@@ -37,7 +39,7 @@ def map_chunk(*, code, map, model, chunk, spec, physical, boundary, search, chun
     found = maps.map_chunk(
         from_sections(model, physical, boundary), load_model(code), axes, chunk_points, index,
         spec["quantity"], spec["energies"], search_start=search["search_start"],
-        growth=search["growth"], backend=backend, progress=progress,
+        growth=search["growth"], solver=SolverSetting.from_config(solver), progress=progress,
     )  # fmt: skip
     columns = catalog.MAP_LAYOUT.columns(list(axes), catalog.MAP_QUANTITIES[spec["quantity"]])
     catalog.MAP_CHUNK.layout.write_rows(rows, [{c: r[c] for c in columns} for r in found], columns)
@@ -73,11 +75,13 @@ def map_figure(*, map, table, spec, physical, boundary, pdf, png) -> None:
     parameter_map(list(rows), axes[0], y, point, pdf, png, quantity=spec["quantity"])
 
 
-def map_curve(*, curve, codes, spec, physical, boundary, search, backend, table) -> None:
+def map_curve(*, curve, codes, spec, physical, boundary, search, solver, table) -> None:
     """Curve ``curve``: the critical energy along ``spec["parameter"]`` for each model of
     ``spec`` (``codes``: each model's generated code, in the order of ``spec["models"]``),
-    continued on the augmented system; each model's last row says how its curve ended."""
+    continued on the augmented system (every shot with the run's ``solver`` setting); each
+    model's last row says how its curve ended."""
     from ..core.params import from_sections
+    from ..core.solver_setting import SolverSetting
     from ..numeric.compiled import load_model
     from ..solving.critical_curve import critical_curve
 
@@ -89,7 +93,7 @@ def map_curve(*, curve, codes, spec, physical, boundary, search, backend, table)
         found = critical_curve(
             from_sections(model, physical, boundary), load_model(code), name, spec["start"],
             spec["stop"], search_start=search["search_start"], growth=search["growth"],
-            backend=backend,
+            solver=SolverSetting.from_config(solver),
         )  # fmt: skip
         last = found.rows[-1][name] if found.rows else spec["start"]
         end = dict.fromkeys(columns, "")

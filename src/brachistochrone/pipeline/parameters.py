@@ -8,8 +8,10 @@ from ..core import catalog
 
 def sensitivities(*, codes, solutions, sensitivities) -> None:
     """``sensitivities.csv``: d(t_f, p(t_f))/d theta of each solution (rows in their order, one
-    per parameter), each from the generated code of its model among ``codes``."""
+    per parameter), each from the generated code of its model among ``codes``, with the solver
+    setting each was solved with (from its record)."""
     from ..core.params import Params
+    from ..core.solver_setting import SolverSetting
     from ..numeric.compiled import load_model
     from ..solving.extremal import reconstruct
     from ..solving.sensitivity import PARAMETERS, solution_sensitivities
@@ -23,7 +25,8 @@ def sensitivities(*, codes, solutions, sensitivities) -> None:
         record = catalog.SOLUTION.read(path)
         params = Params(**record["params"])
         model = compiled[params.model]
-        found = solution_sensitivities(reconstruct(record, model), params, model)
+        setting = SolverSetting.from_record(record, str(path))
+        found = solution_sensitivities(reconstruct(record, model), params, model, setting)
         if not found.success:
             raise RuntimeError(f"{path}: no sensitivities: {found.message}")
         for param in PARAMETERS:
@@ -39,22 +42,27 @@ def sensitivities(*, codes, solutions, sensitivities) -> None:
     catalog.SENSITIVITIES.write_rows(sensitivities, rows)
 
 
-def parameter_fit(*, code, paper, model, physical, boundary, fit, directions) -> None:
-    """Fit the parameters to the printed Table 1 (``paper``) from the configured ones; write the
-    estimates (``fit``) and the singular directions of the fit (``directions``)."""
+def parameter_fit(*, code, paper, model, physical, boundary, solver, fit, directions) -> None:
+    """Fit the parameters to the printed Table 1 (``paper``) from the configured ones, every
+    shot with the run's ``solver`` setting; write the estimates (``fit``) and the singular
+    directions of the fit (``directions``)."""
     from ..audit import parameter_fit as fitting
     from ..core.params import from_sections
+    from ..core.solver_setting import SolverSetting
     from ..numeric.compiled import load_model
     from ..solving.extremal import solve_tpbvp
 
     start = from_sections(model, physical, boundary)
     compiled = load_model(code)
     table = fitting.PrintedTable.from_rows(catalog.PAPER_TABLE1.read(paper))
-    guesses = [solve_tpbvp(E0, start, compiled, n_points=2) for E0 in table.energies]
+    setting = SolverSetting.from_config(solver)
+    guesses = [
+        solve_tpbvp(E0, start, compiled, n_points=2, solver=setting) for E0 in table.energies
+    ]
     failed = [g for g in guesses if not g.success]
     if failed:
         raise RuntimeError(f"the printed rows did not solve: {failed[0].message}")
-    found = fitting.fit(table, start, compiled, guesses)
+    found = fitting.fit(table, start, compiled, guesses, setting)
     if not found.success:
         raise RuntimeError(f"parameter fit: {found.message}")
     rows = [

@@ -10,21 +10,26 @@ from ..core import catalog
 
 def realization(*, case, solution, code, table, summary) -> None:
     """Roll the real disk of eq. (4) on the centrodes of one solved case; write the rolled
-    motion (``table``) and its scalars (``summary``, without wall-clock timings)."""
+    motion (``table``) and its scalars (``summary``, without wall-clock timings). The case is
+    rebuilt with the solver setting it was solved with (from its record), and rolled with that
+    backend; the summary records the setting."""
     from ..core.params import Params
+    from ..core.solver_setting import SolverSetting
     from ..numeric.compiled import load_model
     from ..postprocess.realize import realize
     from ..solving.extremal import reconstruct
+    from ..solving.shooting import solver_record
 
     record = catalog.SOLUTION.read(solution)
     if record["case"] != case:
         raise ValueError(f"{solution}: holds case {record['case']!r}, not {case!r}")
     compiled = load_model(code)
     params = Params(**record["params"])
-    rolled = realize(reconstruct(record, compiled), compiled, params, case)
+    setting = SolverSetting.from_record(record, str(solution))
+    rolled = realize(reconstruct(record, compiled), compiled, params, case, setting.backend)
     if not rolled.success:
         raise RuntimeError(f"case E0={case} ({params.model}): rolling failed: {rolled.message}")
-    s = rolled.record()
+    s = {**rolled.record(), **solver_record(setting, compiled)}
     catalog.ROLLED_MOTION.write(table, rolled.table)
     catalog.ROLLED_SUMMARY.write(summary, s)
     print(

@@ -9,21 +9,26 @@ import numpy as np
 from ..core import catalog
 from ..core.cases import COMPUTED
 from ..core.params import from_sections
+from ..core.solver_setting import SolverSetting
 
 
-def critical_energy(*, code, model, physical, boundary, search, backend, critical) -> None:
-    """Locate the critical energy (min_t F_N = 0) and write its record ``critical``."""
+def critical_energy(*, code, model, physical, boundary, search, solver, critical) -> None:
+    """Locate the critical energy (min_t F_N = 0) with the run's ``solver`` setting and write
+    its record ``critical`` (with the setting)."""
     from ..numeric.compiled import load_model
     from ..solving.critical import CRITICAL_ENERGY_XTOL, locate_critical_energy
+    from ..solving.shooting import solver_record
 
     params = from_sections(model, physical, boundary)
+    setting = SolverSetting.from_config(solver)
+    compiled = load_model(code)
     start = time.perf_counter()
     c = locate_critical_energy(
         params,
-        load_model(code),
+        compiled,
         E_start=search["search_start"],
         growth=search["growth"],
-        backend=backend,
+        solver=setting,
     )
     print(
         f"model {model}: min_t F_N(E0) = 0 by Newton on min_t F_N |v_b| from "
@@ -44,19 +49,31 @@ def critical_energy(*, code, model, physical, boundary, search, backend, critica
             "p_final": list(c.solution.p_final),
             "xtol": CRITICAL_ENERGY_XTOL,
             "params": params.as_dict(),
+            **solver_record(setting, compiled),
         },
     )
 
 
 def solve(
-    *, case, code, model, physical, boundary, solver, solution, trajectory, critical=None
+    *,
+    case,
+    code,
+    model,
+    physical,
+    boundary,
+    solver,
+    trajectory_points,
+    solution,
+    trajectory,
+    critical=None,
 ) -> None:
-    """Solve one energy case from a cold start; write trajectory and sidecar, or raise."""
+    """Solve one energy case from a cold start with the run's ``solver`` setting (tolerances
+    and backend); write trajectory and sidecar (with the setting), or raise."""
     from ..numeric.compiled import load_model
     from ..postprocess.extrema import unilateral_constraint
     from ..solving.extremal import TF_HALVING_TOL, solve_tpbvp, tolerance_halving
     from ..solving.result import SolveError
-    from ..solving.shooting import DEFAULT_BACKEND
+    from ..solving.shooting import solver_record
 
     params = from_sections(model, physical, boundary)
     compiled = load_model(code)
@@ -66,18 +83,9 @@ def solve(
     record = catalog.CRITICAL_ENERGY.read(critical) if case in COMPUTED else None
     E0 = record["E0c"] if record else float(case)
     own_critical = record is not None and record["params"]["model"] == model
-    rtol, atol = solver["rtol"], solver["atol"]
-    backend = solver.get("backend", DEFAULT_BACKEND)
+    setting = SolverSetting.from_config(solver)
     start = time.perf_counter()
-    result = solve_tpbvp(
-        E0,
-        params,
-        compiled,
-        n_points=solver["trajectory_points"],
-        rtol=rtol,
-        atol=atol,
-        backend=backend,
-    )
+    result = solve_tpbvp(E0, params, compiled, n_points=trajectory_points, solver=setting)
     print(
         f"model {model}, E0 = {E0!r} J: {result.message} after {result.nit} Newton iterations "
         f"({result.nfev} integrations in all, cold start and continuation included, "
@@ -88,7 +96,7 @@ def solve(
             f"case E0={case}: shooting failed: {result.message} "
             f"(residuals {result.residuals}, {result.nit} iterations)"
         )
-    halving = tolerance_halving(result, params, compiled, rtol=rtol, atol=atol, backend=backend)
+    halving = tolerance_halving(result, params, compiled, setting)
     if not halving["success"] or halving["tf_delta"] > TF_HALVING_TOL:
         raise SolveError(f"case E0={case}: t_f not stable under halved tolerances: {halving}")
     check = unilateral_constraint(result, compiled, params, at_critical=own_critical)
@@ -104,7 +112,12 @@ def solve(
     catalog.SOLUTION.write(
         solution,
         solution_record(
-            result, params, case, tolerance_halving=halving, rtol=rtol, atol=atol, **check
+            result,
+            params,
+            case,
+            tolerance_halving=halving,
+            **solver_record(setting, compiled),
+            **check,
         ),
     )
 

@@ -6,7 +6,9 @@ from ..core import catalog
 from .solve import solve
 
 
-def study_solve(*, case, k, code, model, physical, boundary, solver, solution, trajectory) -> None:
+def study_solve(
+    *, case, k, code, model, physical, boundary, solver, trajectory_points, solution, trajectory
+) -> None:
     """One study job: energy case ``case`` with the mass rate ``k`` in place of params.k."""
     solve(
         case=case,
@@ -15,6 +17,7 @@ def study_solve(*, case, k, code, model, physical, boundary, solver, solution, t
         physical=dict(physical, k=float(k)),
         boundary=boundary,
         solver=solver,
+        trajectory_points=trajectory_points,
         solution=solution,
         trajectory=trajectory,
     )

@@ -7,8 +7,9 @@ For every run under ``results/`` (the paper's and each ``results/runs/<run>``):
 * every artifact its manifest lists reads by the layout of its kind
   (:mod:`brachistochrone.core.catalog`: columns, numbers, keys and their types);
 * every stored solution (``solution.json`` with the generated code of its model tree) still
-  meets its boundary conditions: one backward integration from the stored unknowns gives
-  residuals at or below the shooting's tolerance.
+  meets its boundary conditions: one backward integration from the stored unknowns, with the
+  solver setting the record holds (its ``rtol``, ``atol``, ``backend``), gives residuals at or
+  below the shooting's tolerance.
 
 Prints one line per problem, naming the file, and exits non-zero if there is any.
 """
@@ -22,6 +23,7 @@ from pathlib import Path
 from ..core import catalog, integrity
 from ..core import tolerances as tol
 from ..core.layouts import ArtifactError
+from ..core.solver_setting import SolverSettingError
 
 
 def run_roots(results: Path) -> list[Path]:
@@ -57,7 +59,11 @@ def unreadable(paths) -> list[str]:
 
 
 def verify_solution(solution: Path, code: Path) -> str | None:
-    """``None`` if the stored solution meets its boundary conditions, else the problem."""
+    """``None`` if the stored solution meets its boundary conditions, else the problem.
+
+    It is rebuilt with the tolerances and backend it was solved with (its record's:
+    :func:`brachistochrone.solving.extremal.reconstruct`), so a run at other tolerances is
+    verified as itself; a record without them is a problem that says to make it again."""
     from ..numeric.compiled import load_model
     from ..solving.extremal import reconstruct
     from ..solving.result import SolveError
@@ -66,6 +72,8 @@ def verify_solution(solution: Path, code: Path) -> str | None:
         record = catalog.SOLUTION.read(solution)
         compiled = load_model(code)
         result = reconstruct(record, compiled)
+    except SolverSettingError as exc:
+        return f"{solution}: {exc}"
     except (ArtifactError, OSError, SolveError, ValueError) as exc:
         return str(exc)
     if result.residual_norm > tol.RESIDUAL_TOL:

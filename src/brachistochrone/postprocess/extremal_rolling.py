@@ -47,6 +47,7 @@ import logging
 
 import numpy as np
 
+from ..core.solver_setting import BACKENDS
 from ..core.state import REDUCED
 from ..numeric import native
 from ..numeric.compiled import CompiledModel
@@ -74,8 +75,8 @@ ROLLING_MAX_STEPS = 100_000
 #: relative): the tolerance of scipy's ``solve_ivp`` for its events, 4 ulp.
 EVENT_XTOL = 4 * float(np.finfo(float).eps)
 
-#: Backends of :func:`roll_extremal`, the default first (those of the shooting).
-BACKENDS = ("auto", "native", "scipy")
+#: Backends of :func:`roll_extremal`: those of the shooting (``BACKENDS`` of
+#: :mod:`brachistochrone.core.solver_setting`).
 
 #: Index of the rolling parameter in the rolling state: ``q4``, the extremal's time.
 SIGMA = REDUCED.index("q4")

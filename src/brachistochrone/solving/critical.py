@@ -55,6 +55,7 @@ from dataclasses import dataclass
 
 from ..core.feasibility import climbing_energy, lowest_energy
 from ..core.params import Params
+from ..core.solver_setting import DEFAULT_SOLVER, SolverSetting
 from ..numeric.compiled import CompiledModel
 from ..postprocess.extrema import (
     min_normal_numerator,
@@ -64,7 +65,7 @@ from ..postprocess.extrema import (
 from .continuation import ContinuationStall, cold_start, continue_to
 from .diagnosis import diagnose
 from .result import PHYSICALLY_INFEASIBLE, ShootingResult, SolveError
-from .shooting import DEFAULT_BACKEND, ShootingMap
+from .shooting import ShootingMap
 
 #: Critical energy: Newton stops when its correction is at most this [J], well below the
 #: paper's printed 1e-3 J (absolute); the root is then known to ~1e-12 J (quadratic
@@ -130,14 +131,14 @@ def locate_critical_energy(
     E_start: float,
     growth: float,
     E_max: float = CRITICAL_E_MAX,
-    backend: str = DEFAULT_BACKEND,
+    solver: SolverSetting = DEFAULT_SOLVER,
 ) -> CriticalEnergy:
     """Locate the critical energy by Newton's method on ``h(E0) = min_t F_N |v_b|`` from
     ``E_start`` (see the module docstring).
 
     ``E_start`` and ``growth`` are the ``critical`` section of the configuration: the start of
     the search, and the factor of the upward steps taken while ``h`` still rises with E0 (none
-    from the paper's start). ``backend`` is the shooting's (:mod:`.shooting`).
+    from the paper's start). ``solver`` is the setting of every shot (:mod:`.shooting`).
 
     Returns
     -------
@@ -153,7 +154,7 @@ def locate_critical_energy(
         If ``min_t F_N <= 0`` already at ``E_start``, a solve fails, or no root is found
         below ``E_max`` within :data:`CRITICAL_MAX_SOLVES` solves.
     """
-    shooter = ShootingMap(params, compiled, backend=backend)
+    shooter = ShootingMap.of(params, compiled, solver)
     point = _evaluate(shooter, cold_start(shooter, E_start), compiled, params)
     if point.h <= 0:
         raise SolveError(
@@ -169,7 +170,7 @@ def find_critical_energy(
     E_start: float,
     growth: float,
     E_max: float = CRITICAL_E_MAX,
-    backend: str = DEFAULT_BACKEND,
+    solver: SolverSetting = DEFAULT_SOLVER,
 ) -> CriticalEnergy:
     """:func:`locate_critical_energy` from any parameter set: where ``min_t F_N <= 0`` at
     ``E_start``, first the search for energies where it is positive (module docstring).
@@ -190,7 +191,7 @@ def find_critical_energy(
     floor = max(CRITICAL_E_MIN, lowest_energy(params), climbing_energy(params))
     floor_reason = _below(params, floor)
     E_start = max(E_start, 2 * floor) if floor > CRITICAL_E_MIN else E_start
-    shooter = ShootingMap(params, compiled, backend=backend)
+    shooter = ShootingMap.of(params, compiled, solver)
     try:
         try:
             start = cold_start(shooter, E_start)

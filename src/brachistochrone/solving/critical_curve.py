@@ -56,6 +56,7 @@ import numpy as np
 from ..core import tolerances as tol
 from ..core.map_grid import AXES
 from ..core.params import ParameterError, Params
+from ..core.solver_setting import DEFAULT_SOLVER, SolverSetting
 from ..numeric.compiled import CompiledModel
 from .critical import CRITICAL_E_MIN
 from .critical_point import (
@@ -69,7 +70,7 @@ from .critical_point import (
 )
 from .curve_events import event_tests, next_event
 from .maps import POINT_ERRORS, SEARCH
-from .shooting import DEFAULT_BACKEND, ShootingMap
+from .shooting import ShootingMap
 
 #: Steps in the scaled arclength (module docstring): the first (and the first after an
 #: event, a tenth of it), the largest (a fiftieth and a twentieth of a range along which the
@@ -135,8 +136,8 @@ class CurveContinuation:
     """The continuation of one curve (module docstring): the augmented system at each
     ``lambda``, ``dF/dlambda``, the nodes with their tangents, and the corrector."""
 
-    def __init__(self, base, compiled, name, start, stop, backend):
-        self.base, self.compiled, self.name, self.backend = base, compiled, name, backend
+    def __init__(self, base, compiled, name, start, stop, solver):
+        self.base, self.compiled, self.name, self.solver = base, compiled, name, solver
         self.start, self.stop = start, stop
         self.span = abs(stop - start)
         self.systems = {}
@@ -155,7 +156,7 @@ class CurveContinuation:
             if len(self.systems) > 8:
                 self.systems.clear()
             params = dataclasses.replace(self.base, **{self.name: lam})
-            shooter = ShootingMap(params, self.compiled, backend=self.backend)
+            shooter = ShootingMap.of(params, self.compiled, self.solver)
             self.systems[lam] = AugmentedSystem(shooter, extend=True)
         return self.systems[lam]
 
@@ -235,7 +236,7 @@ def critical_curve(
     max_points: int = CURVE_MAX_POINTS,
     search_start: float = SEARCH["search_start"],
     growth: float = SEARCH["growth"],
-    backend: str = DEFAULT_BACKEND,
+    solver: SolverSetting = DEFAULT_SOLVER,
 ) -> CriticalCurve:
     """The critical energy along ``name`` from ``start`` to ``stop`` by pseudo-arclength
     continuation of the augmented system, with its events (module docstring).
@@ -253,8 +254,9 @@ def critical_curve(
         (:func:`~.critical_point.cold_critical_point` from ``search_start``, ``growth``).
     max_points : int
         Points at most.
-    backend : {"auto", "native", "scipy"}
-        The shooting's; following ``t*`` beyond the ends of the motion needs the native one.
+    solver : SolverSetting
+        The tolerances and backend of every shot; following ``t*`` beyond the ends of the
+        motion needs the native backend.
 
     Returns
     -------
@@ -283,9 +285,9 @@ def critical_curve(
         )
     for value in (start, stop):  # a value Params does not allow is named before any solve
         dataclasses.replace(base, **{name: value})
-    curve = CurveContinuation(base, compiled, name, start, stop, backend)
+    curve = CurveContinuation(base, compiled, name, start, stop, solver)
     try:
-        first = cold_critical_point(curve.system(start), search_start, growth, backend)
+        first = cold_critical_point(curve.system(start), search_start, growth)
     except POINT_ERRORS as exc:
         return CriticalCurve([], False, f"no critical energy at {name} = {start:g}: {exc}")
     if not first.success:

@@ -311,11 +311,10 @@ def critical_point(system: AugmentedSystem, X0, case: str) -> CriticalPoint:
     )  # fmt: skip
 
 
-def cold_critical_point(
-    system: AugmentedSystem, E_start: float, growth: float, backend: str
-) -> CriticalPoint:
+def cold_critical_point(system: AugmentedSystem, E_start: float, growth: float) -> CriticalPoint:
     """The critical point of ``system``'s parameters without a predictor: the root of
-    :func:`~.critical.find_critical_energy` from ``E_start`` (``growth`` its factor), then
+    :func:`~.critical.find_critical_energy` from ``E_start`` (``growth`` its factor; its shots
+    with the setting of ``system``'s shooting map), then
     :func:`critical_point` from it in the case where its ``t*`` lies. A root that is not the
     upper critical energy (``slope >= 0``) is a failure.
 
@@ -325,7 +324,7 @@ def cold_critical_point(
         Where :func:`~.critical.find_critical_energy` finds no critical energy (its reason).
     """
     params, compiled = system.params, system.compiled
-    found = find_critical_energy(params, compiled, E_start, growth, backend=backend)
+    found = find_critical_energy(params, compiled, E_start, growth, solver=system.shooter.solver)
     X = np.array([*found.solution.z, found.E0c, found.t_star])
     tf = found.solution.tf
     case = START if found.t_star == 0.0 else END if found.t_star == tf else INTERIOR

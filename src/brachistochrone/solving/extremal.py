@@ -10,11 +10,12 @@ import numpy as np
 from ..core.defaults import DEFAULTS
 from ..core.feasibility import feasibility_problems
 from ..core.params import ParameterError, Params, energy, not_allowed
+from ..core.solver_setting import DEFAULT_SOLVER, SolverSetting
 from ..numeric.compiled import CompiledModel
 from .continuation import ContinuationStall, cold_start
 from .diagnosis import diagnose
 from .result import PHYSICALLY_INFEASIBLE, ShootingResult, SolveError
-from .shooting import DEFAULT_BACKEND, ShootingMap
+from .shooting import ShootingMap
 
 #: t_f must agree to this [s] when rtol and atol are halved (the promise of the replication).
 TF_HALVING_TOL = 1e-9
@@ -27,9 +28,7 @@ def solve_tpbvp(
     *,
     guess=None,
     n_points: int = DEFAULTS["solver"]["trajectory_points"],
-    rtol: float = DEFAULTS["solver"]["rtol"],
-    atol: float = DEFAULTS["solver"]["atol"],
-    backend: str = DEFAULT_BACKEND,
+    solver: SolverSetting = DEFAULT_SOLVER,
 ) -> ShootingResult:
     r"""Solve the brachistochrone TPBVP of the variable-mass disk for initial energy ``E0``.
 
@@ -58,10 +57,10 @@ def solve_tpbvp(
     n_points : int
         Points of the returned dense trajectory, uniform in t (integrated when the trajectory
         is first read: a caller that needs only ``tf`` and ``p_final`` never pays for it).
-    rtol, atol : float
-        Integration tolerances.
-    backend : {"auto", "native", "scipy"}
-        Integrator of the shots (see :mod:`.shooting`); both give the same ``t_f`` to ~1e-12 s.
+    solver : SolverSetting
+        Integration tolerances and backend of every shot
+        (:class:`~brachistochrone.core.solver_setting.SolverSetting`; the configuration's
+        defaults). The backends (see :mod:`.shooting`) give the same ``t_f`` to ~1e-12 s;
         ``"auto"``: native where a C compiler works (or its library is cached), else scipy.
 
     Returns
@@ -86,7 +85,7 @@ def solve_tpbvp(
     refused = refusal(E0, params)
     if refused is not None:
         return refused
-    shooting = ShootingMap(params, compiled, rtol=rtol, atol=atol, backend=backend)
+    shooting = ShootingMap.of(params, compiled, solver)
     if guess is not None:
         result = shooting.newton(np.asarray(guess, dtype=float), E0)
     else:
@@ -130,14 +129,12 @@ def tolerance_halving(
     result: ShootingResult,
     params: Params,
     compiled: CompiledModel,
-    rtol: float = DEFAULTS["solver"]["rtol"],
-    atol: float = DEFAULTS["solver"]["atol"],
-    backend: str = DEFAULT_BACKEND,
+    solver: SolverSetting = DEFAULT_SOLVER,
 ) -> dict:
     """Re-solve from ``result`` with the integration tolerances halved; report the change.
 
-    ``rtol`` and ``atol`` are the tolerances ``result`` was solved with; they are halved
-    (``backend`` as in :func:`solve_tpbvp`).
+    ``solver`` is the setting ``result`` was solved with; its tolerances are halved, its
+    backend kept (:meth:`~brachistochrone.core.solver_setting.SolverSetting.halved`).
     At least one Newton step is taken at the halved tolerances, so ``tf_delta`` measures the
     distance between the roots of the two shooting maps, not merely that ``result`` still
     passes the residual test.
@@ -145,7 +142,7 @@ def tolerance_halving(
     Returns ``{"tf_delta": |dt_f| [s], "p_final_delta": max |dp(t_f)|, "success": bool}``;
     ``tf_delta`` must stay below :data:`TF_HALVING_TOL` for a trustworthy ``t_f``.
     """
-    half = ShootingMap(params, compiled, rtol=rtol / 2, atol=atol / 2, backend=backend)
+    half = ShootingMap.of(params, compiled, solver.halved())
     again = half.newton(result.z, result.E0, min_iter=1)
     return {
         "success": bool(again.success),
@@ -154,22 +151,25 @@ def tolerance_halving(
     }
 
 
-def reconstruct(
-    record: dict, compiled: CompiledModel, backend: str = DEFAULT_BACKEND
-) -> ShootingResult:
+def reconstruct(record: dict, compiled: CompiledModel) -> ShootingResult:
     """Rebuild a converged result with its dense-output interpolant from a JSON record.
 
-    One backward integration from the stored unknowns (``backend`` as in :func:`solve_tpbvp`): lets
-    post-processing sample the solution anywhere (extrema of sharp features) without storing
-    huge grids.
+    One backward integration from the stored unknowns, with the tolerances and backend the
+    record was solved with (its keys ``rtol``, ``atol``, ``backend``:
+    :meth:`~brachistochrone.core.solver_setting.SolverSetting.from_record`), so that a run at
+    other tolerances is rebuilt as itself: lets post-processing sample the solution anywhere
+    (extrema of sharp features) without storing huge grids.
 
     Raises
     ------
     SolveError
         If the stored unknowns no longer meet the boundary conditions.
+    SolverSettingError
+        If the record holds no solver setting (written before it was recorded).
     """
     params = Params(**record["params"])
-    shooting = ShootingMap(params, compiled, backend=backend)
+    solver = SolverSetting.from_record(record, f"stored solution of case {record['case']}")
+    shooting = ShootingMap.of(params, compiled, solver)
     z = np.array([*record["p_final"], record["tf"]])
     result = shooting.newton(z, record["E0"], maxiter=0)
     if not result.success:

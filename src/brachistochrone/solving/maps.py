@@ -43,11 +43,12 @@ from collections.abc import Callable, Mapping, Sequence
 from ..core.defaults import DEFAULTS
 from ..core.map_grid import check_axes, grid_chunk
 from ..core.params import Params
+from ..core.solver_setting import DEFAULT_SOLVER, SolverSetting
 from ..numeric.compiled import CompiledModel
 from .critical_point import AugmentedSystem, cold_critical_point, critical_point
 from .extremal import refusal, solve_tpbvp
 from .result import SolveError
-from .shooting import DEFAULT_BACKEND, ShootingMap
+from .shooting import ShootingMap
 
 #: What a map can show: the critical energy, or t_f at chosen energies.
 QUANTITIES = ("E0c", "tf")
@@ -87,7 +88,7 @@ def map_points(
     *,
     search_start: float = SEARCH["search_start"],
     growth: float = SEARCH["growth"],
-    backend: str = DEFAULT_BACKEND,
+    solver: SolverSetting = DEFAULT_SOLVER,
     progress: Callable | None = None,
 ) -> list[dict]:
     """The rows of a map at ``points``, by continuation from each point to the next.
@@ -108,8 +109,8 @@ def map_points(
     search_start, growth : float
         The ``critical`` section of the configuration, for the cold starts
         (:func:`~.critical.find_critical_energy`).
-    backend : {"auto", "native", "scipy"}
-        The shooting's (:mod:`.shooting`).
+    solver : SolverSetting
+        The tolerances and backend of every shot (:mod:`.shooting`).
     progress : callable, optional
         ``progress(done, total, rows)`` after each point, with that point's rows.
 
@@ -127,7 +128,7 @@ def map_points(
     names = tuple(points[0]) if points else ()
     keys = row_keys({n: [0.0] for n in names}, quantity) if points else ()
     energies = _energies(quantity, energies)
-    walk = _Continuation(base, compiled, search_start, growth, backend)
+    walk = _Continuation(base, compiled, search_start, growth, solver)
     rows = []
     for done, point in enumerate(points, start=1):
         if tuple(point) != names:
@@ -164,7 +165,7 @@ def map_chunk(
 ) -> list[dict]:
     """The rows of chunk ``index`` of the grid ``axes`` cut into chunks of at most
     ``chunk_size`` points: :func:`map_points` on :func:`grid_chunk` (``options``: its
-    keywords ``search_start``, ``growth``, ``backend``, ``progress``)."""
+    keywords ``search_start``, ``growth``, ``solver``, ``progress``)."""
     points = grid_chunk(axes, chunk_size, index)
     return map_points(base, compiled, points, quantity, energies, **options)
 
@@ -191,8 +192,8 @@ class _Continuation:
     values visited on each line of the grid, keyed by ``(axis, the other coordinates)``.
     """
 
-    def __init__(self, base, compiled, search_start, growth, backend):
-        self.compiled, self.backend = compiled, backend
+    def __init__(self, base, compiled, search_start, growth, solver):
+        self.compiled, self.solver = compiled, solver
         self.search_start, self.growth = search_start, growth
         self.previous = None
         self.roots, self.shots, self.lines = {}, {}, {}
@@ -226,7 +227,7 @@ class _Continuation:
 
     def critical(self, coords: tuple, params: Params) -> tuple[float, float, str]:
         """``(E0c, t*, "")`` at ``coords``, or ``(nan, nan, reason)``."""
-        system = AugmentedSystem(ShootingMap(params, self.compiled, backend=self.backend))
+        system = AugmentedSystem(ShootingMap.of(params, self.compiled, self.solver))
         guess = self._predict(coords, self.roots)
         point = None
         if guess is not None:
@@ -242,7 +243,7 @@ class _Continuation:
         if point is None:
             start = self.last_E0c if self.last_E0c is not None else self.search_start
             try:
-                point = cold_critical_point(system, start, self.growth, self.backend)
+                point = cold_critical_point(system, start, self.growth)
             except POINT_ERRORS as exc:
                 return math.nan, math.nan, _one_line(exc)
             if not point.success:
@@ -262,10 +263,10 @@ class _Continuation:
             z, far = guess
             if far is not None:
                 z = z + far[1] * (z - far[0])
-            shooter = ShootingMap(params, self.compiled, backend=self.backend)
+            shooter = ShootingMap.of(params, self.compiled, self.solver)
             result = shooter.newton(z, E0, maxiter=TF_NEWTON_ITER)
         if result is None or not result.success:
-            result = solve_tpbvp(E0, params, self.compiled, backend=self.backend)
+            result = solve_tpbvp(E0, params, self.compiled, solver=self.solver)
             if not result.success:
                 return math.nan, _one_line(result.message)
         self.shots[(coords, E0)] = result.z

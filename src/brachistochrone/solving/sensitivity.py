@@ -45,12 +45,12 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..core.defaults import DEFAULTS
 from ..core.params import PARAM_NAMES, Params
+from ..core.solver_setting import DEFAULT_SOLVER, SolverSetting
 from ..numeric import native
 from ..numeric.compiled import CompiledModel
 from .result import ShootingResult
-from .shooting import DEFAULT_BACKEND, MAX_STEPS, P3_GUARD, ShootingMap, choose_backend
+from .shooting import MAX_STEPS, P3_GUARD, ShootingMap
 
 #: The parameters, named as the configuration's keys (params.* and the energy E0), in the
 #: columns of :attr:`Sensitivities.matrix`; the first six are the model's (PARAM_NAMES).
@@ -121,9 +121,7 @@ def solution_sensitivities(
     result: ShootingResult,
     params: Params,
     compiled: CompiledModel,
-    rtol: float = DEFAULTS["solver"]["rtol"],
-    atol: float = DEFAULTS["solver"]["atol"],
-    backend: str = DEFAULT_BACKEND,
+    solver: SolverSetting = DEFAULT_SOLVER,
 ) -> Sensitivities:
     """``d(t_f, p1f, p2f, p3f) / d(M, m0, k, v_r, R, g, a, E0)`` of the solved ``result``.
 
@@ -136,10 +134,9 @@ def solution_sensitivities(
     compiled : CompiledModel
         Generated code of ``params.model``; its compiled library (a C compiler, or the library
         cached by the derive job) integrates the sensitivities.
-    rtol, atol : float
-        The integration tolerances the case was solved with.
-    backend : {"auto", "native", "scipy"}
-        The integrator (see the module docstring); ``"auto"`` as the shooting's.
+    solver : SolverSetting
+        The integration tolerances and the backend the case was solved with (see the module
+        docstring); ``"auto"`` as the shooting's.
 
     Returns
     -------
@@ -154,8 +151,7 @@ def solution_sensitivities(
     """
     if not result.success:
         return _failed(1, f"not a converged solution: {result.message}")
-    backend = choose_backend(backend, compiled)
-    shooting = ShootingMap(params, compiled, rtol=rtol, atol=atol, backend=backend)
+    shooting = ShootingMap.of(params, compiled, solver)
     z, E0, a = result.z, float(result.E0), params.a
     y_final = shooting.final_state(z)
     S0 = np.zeros((9, _COLUMNS))
@@ -163,9 +159,9 @@ def solution_sensitivities(
     S0[0, 4] = params.q1_final_over_a  # q1(t_f) = q1_final_over_a * a
     p1, p2, p3, tf = (float(v) for v in z)
     S0[7, 5:] = compiled.scalar.lambda3_final_par_grad(p1, p2, p3, tf, params.physical)
-    shoot = _shoot_native if backend == "native" else _shoot_scipy
+    shoot = _shoot_native if shooting.backend == "native" else _shoot_scipy
     try:
-        y0, S = shoot(compiled, params, tf, y_final, S0, rtol, atol)
+        y0, S = shoot(compiled, params, tf, y_final, S0, solver.rtol, solver.atol)
     except ArithmeticError as exc:
         return _failed(2, str(exc))
     energy = compiled.scalar.energy(y0.tolist(), params.physical)

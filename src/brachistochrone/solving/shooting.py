@@ -26,6 +26,7 @@ import numpy as np
 from ..core import tolerances as tol
 from ..core.defaults import DEFAULTS
 from ..core.params import Params
+from ..core.solver_setting import BACKENDS, SolverSetting
 from ..numeric import native
 from ..numeric.compiled import CompiledModel
 from . import newton as _newton
@@ -51,8 +52,8 @@ MAX_NEWTON_ITER = 40
 FD_STEP = 1e-6
 FD_STEP_FLOOR = 0.1
 
-#: Backends of :class:`ShootingMap` (see the module docstring), the default first.
-BACKENDS = ("auto", "native", "scipy")
+#: Backends of :class:`ShootingMap` (see the module docstring): ``BACKENDS`` of
+#: :mod:`brachistochrone.core.solver_setting`, the default first.
 DEFAULT_BACKEND = DEFAULTS["solver"]["backend"]
 #: Cost of a solve with scipy's solve_ivp over the native integrator, quoted in the warning of
 #: the "auto" fallback: 0.32 s against 0.010 s for a cold start at 90 J with 2001 trajectory
@@ -110,6 +111,14 @@ def choose_backend(backend: str, compiled: CompiledModel) -> str:
     return "scipy"
 
 
+def solver_record(solver: SolverSetting, compiled: CompiledModel) -> dict:
+    """The keys of ``solver`` in a record made with it for ``compiled``
+    (:meth:`~brachistochrone.core.solver_setting.SolverSetting.as_record`), ``backend_used``
+    the backend its shots ran on (:func:`choose_backend`, which in one process chooses the
+    same each time)."""
+    return solver.as_record(choose_backend(solver.backend, compiled))
+
+
 class IntegrationFailure(ArithmeticError):
     """The backward integration could not reach t = 0."""
 
@@ -135,8 +144,17 @@ class Shot:
 class ShootingMap:
     """Shooting map of one model and parameter set (see the module docstring).
 
-    ``nfev`` counts the backward integrations made through this map.
+    ``nfev`` counts the backward integrations made through this map; ``solver`` is its
+    setting (:class:`~brachistochrone.core.solver_setting.SolverSetting`, the backend as
+    asked), ``backend`` the backend it runs on. The functions that solve build their maps from
+    the run's setting (:meth:`of`).
     """
+
+    @classmethod
+    def of(cls, params: Params, compiled: CompiledModel, solver: SolverSetting) -> ShootingMap:
+        """The shooting map of ``params`` integrated with the tolerances and backend of
+        ``solver``."""
+        return cls(params, compiled, rtol=solver.rtol, atol=solver.atol, backend=solver.backend)
 
     def __init__(
         self,
@@ -160,6 +178,7 @@ class ShootingMap:
         self._rhs = lambda t, y: rhs(t, y.tolist(), par)
         #: The backend used, "native" or "scipy" (what "auto" chose).
         self.backend = choose_backend(backend, compiled)
+        self.solver = SolverSetting(rtol, atol, backend)
         self._native = self.compiled.native if self.backend == "native" else None
         self._par_array = np.array(par, dtype=float)
 

@@ -22,6 +22,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..core.params import Params
+from ..core.solver_setting import DEFAULT_SOLVER, SolverSetting
 from ..numeric.compiled import CompiledModel
 from ..postprocess.extrema import (
     max_friction,
@@ -31,7 +32,7 @@ from ..postprocess.extrema import (
 )
 from .continuation import anchor, continue_to
 from .result import SolveError
-from .shooting import DEFAULT_BACKEND, ShootingMap
+from .shooting import ShootingMap
 
 
 def energy_grid(E_low: float, E_high: float, n: int) -> np.ndarray:
@@ -48,12 +49,12 @@ def sweep_energies(
     energies,
     params: Params,
     compiled: CompiledModel,
-    backend: str = DEFAULT_BACKEND,
+    solver: SolverSetting = DEFAULT_SOLVER,
     progress=None,
 ) -> list[dict]:
     """Solve at every energy of ``energies`` by continuation; one row each (the columns of
     ``sweep_energy.csv``, :data:`brachistochrone.core.catalog.SWEEP`)
-    (``backend``: the shooting's, :mod:`.shooting`).
+    (``solver``: the setting of every shot, :mod:`.shooting`).
 
     ``progress(done, total, row)``, if given, is called after each energy (for the job's log).
 
@@ -63,7 +64,7 @@ def sweep_energies(
         If the continuation stalls or a solve does not converge (the message names E0).
     """
     energies = sorted(float(e) for e in energies)
-    shooter = ShootingMap(params, compiled, backend=backend)
+    shooter = ShootingMap.of(params, compiled, solver)
     current = anchor(shooter, energies[-1])
     rows, near = [], None
     for E0 in reversed(energies):
