@@ -82,7 +82,7 @@ def test_build_folders_are_ignored(folder):
     ("task", "names"),
     [
         (direct.direct_solve, "case variant physical boundary record mesh"),
-        (direct.direct_compare, "records variants transversality codes comparison"),
+        (direct.direct_compare, "records variants transversality codes solver comparison"),
     ],
 )
 def test_direct_without_casadi_says_how_to_install_it(task, names, monkeypatch):

@@ -44,5 +44,7 @@ rule direct_compare:
         log("direct_compare"),
     conda:
         "../envs/replication.yaml"
+    params:
+        solver=SOLVER,
     script:
         "../scripts/direct_compare.py"

@@ -16,6 +16,7 @@ import casadi as ca
 import numpy as np
 
 from ..core.params import Params
+from ..core.solver_setting import DEFAULT_SOLVER, SolverSetting
 from ..core.verdicts import verdict
 from ..symbolic.export import state_equations_on
 from .collocation import MeshRefinement, MinTimeProblem, control_work, refine
@@ -114,14 +115,18 @@ def record(
     }
 
 
-def compare(direct: dict, indirect: dict, initial: dict, compiled) -> list:
+def compare(
+    direct: dict, indirect: dict, initial: dict, compiled, solver: SolverSetting = DEFAULT_SOLVER
+) -> list:
     """The row of ``direct_vs_indirect.csv`` of one direct record against the indirect extremal
     (columns: :data:`brachistochrone.core.catalog.DIRECT_COMPARISON`).
 
     ``indirect`` is the case's row of ``variants.csv``, ``initial`` the model's and case's row
     of ``transversality.csv``, ``compiled`` the generated code of the model. For a direct t_f
     shorter than the extremal's, the limit of impulsive initial controls
-    (:func:`brachistochrone.solving.impulsive.impulsive_infimum`) is computed too.
+    (:func:`brachistochrone.solving.impulsive.impulsive_infimum`) is computed too, with the
+    run's solver setting ``solver``
+    (:class:`~brachistochrone.core.solver_setting.SolverSetting`).
     """
     from ..solving.impulsive import impulsive_infimum
     from ..symbolic.export import invariant_weight_value
@@ -136,7 +141,8 @@ def compare(direct: dict, indirect: dict, initial: dict, compiled) -> list:
         outcome = "direct shorter"
         params = Params(**d["params"])
         weight = invariant_weight_value(model, params.physical)
-        limit = impulsive_infimum(d["E0"], params, compiled, (*pf_ind, tf_ind), weight)
+        z_start = (*pf_ind, tf_ind)
+        limit = impulsive_infimum(d["E0"], params, compiled, z_start, weight, solver=solver)
     else:
         outcome, limit = "direct longer", math.nan
     return [

@@ -53,10 +53,12 @@ def direct_solve(*, case, variant, physical, boundary, record, mesh, critical=No
     catalog.DIRECT_RECORD.write(record, direct_method.record(case, E0, params, problem, run))
 
 
-def direct_compare(*, records, variants, transversality, codes, comparison) -> None:
-    """Direct against indirect per case and model (rows in the order of ``records``)."""
+def direct_compare(*, records, variants, transversality, codes, solver, comparison) -> None:
+    """Direct against indirect per case and model (rows in the order of ``records``); the
+    limit of impulsive controls is shot with the run's ``solver`` setting."""
     need_casadi()
     from ..audit import direct_method
+    from ..core.solver_setting import SolverSetting
     from ..numeric.compiled import load_model
 
     compiled = {}
@@ -65,11 +67,14 @@ def direct_compare(*, records, variants, transversality, codes, comparison) -> N
         compiled[model.name] = model
     indirect = {row["case"]: row for row in catalog.VARIANTS.read(variants)}
     initial = {(r["model"], r["case"]): r for r in catalog.TRANSVERSALITY.read(transversality)}
+    setting = SolverSetting.from_config(solver)
     rows = []
     for path in records:
         d = catalog.DIRECT_RECORD.read(path)
         key = (d["model"], d["case"])
         rows.append(
-            direct_method.compare(d, indirect[d["case"]], initial[key], compiled[d["model"]])
+            direct_method.compare(
+                d, indirect[d["case"]], initial[key], compiled[d["model"]], setting
+            )
         )
     catalog.DIRECT_COMPARISON.write_rows(comparison, rows)

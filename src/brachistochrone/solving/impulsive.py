@@ -9,6 +9,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..core.params import Params
+from ..core.solver_setting import DEFAULT_SOLVER, SolverSetting
 from ..numeric.compiled import CompiledModel
 from .result import SolveError
 from .shooting import ShootingMap
@@ -16,7 +17,8 @@ from .shooting import ShootingMap
 #: Limit of impulsive initial controls: continuation in the target level K in this many steps
 #: (each a Powell hybrid root solve to IMPULSIVE_XTOL relative, accepted when every residual is
 #: at or below IMPULSIVE_RESIDUAL_TOL, a decade above the shooting's RESIDUAL_TOL since the
-#: scipy backend's forward differences are used).
+#: hybrid method's own forward-difference Jacobian is used, whichever backend integrates: the
+#: native and the scipy backend give the same limit to 2e-16 s at 10, 60 and 150 J).
 IMPULSIVE_STEPS = 8
 IMPULSIVE_XTOL = 1e-13
 IMPULSIVE_RESIDUAL_TOL = 1e-9
@@ -29,6 +31,7 @@ def impulsive_infimum(
     z_start,
     weight: float,
     steps: int = IMPULSIVE_STEPS,
+    solver: SolverSetting = DEFAULT_SOLVER,
 ) -> float:
     """``t_f`` when an impulsive control at ``t = 0+`` may first turn ``p`` on its level set of K.
 
@@ -38,7 +41,7 @@ def impulsive_infimum(
     E0 max(1, c / R^2)``. On a level set of ``K`` the singular surface gives ``v || dK/dp``,
     which is transversality there, so the limit is the extremal shot to ``q(0) = 0``, ``K(p(0))
     = K*``: reached here by continuation in the target ``K`` from the extremal ``z_start =
-    (p(t_f), t_f)`` of E0.
+    (p(t_f), t_f)`` of E0, every shot with the setting ``solver`` (the run's).
     Where ``c = R^2`` (controls conserve E) it is the extremal itself.
     """
     from scipy.optimize import root
@@ -47,7 +50,7 @@ def impulsive_infimum(
     ratio = max(1.0, c / params.R**2)
     if ratio == 1.0:
         return float(z_start[3])
-    shooter = ShootingMap(params, compiled, backend="scipy")
+    shooter = ShootingMap.of(params, compiled, solver)
     W0 = params.M + 2 * params.m0
 
     def start_state(z):
