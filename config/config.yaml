@@ -39,7 +39,10 @@ boundary:
 # centrode would have to pull (F_N < 0).
 energies: [10, 30, 60, 90, 150, 201, critical]
 
-# Shooting integration (DOP853, backward from t_f) and output sampling.
+# Shooting integration (DOP853, backward from t_f) and output sampling. rtol, atol and backend apply
+# to every solve of the run; a stored solution is rebuilt with the setting its record holds, and
+# every record made from a solve (and provenance.json) holds rtol, atol, backend and backend_used
+# (what auto resolved to).
 solver:
   rtol: 1.0e-12            # Relative tolerance of the DOP853 integration [-]
   # Absolute tolerance of the DOP853 integration (states of order 1: m, m/s, rad/s) [-]; same range

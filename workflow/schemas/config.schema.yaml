@@ -69,14 +69,18 @@ properties:
         - {type: string, const: critical}
   solver:
     type: object
-    description: Shooting integration (DOP853, backward from t_f) and output sampling.
+    description: >-
+      Shooting integration (DOP853, backward from t_f) and output sampling. rtol, atol and
+      backend apply to every solve of the run; a stored solution is rebuilt with the setting
+      its record holds, and every record made from a solve (and provenance.json) holds rtol,
+      atol, backend and backend_used (what auto resolved to).
     additionalProperties: false
     required: [rtol, atol, trajectory_points, backend]
     properties:
       rtol: {type: number, minimum: 1.0e-13, maximum: 1.0e-10, description: "Relative tolerance of the DOP853 integration [-]. Below 1e-13 DOP853 meets its floor 100 eps = 2.2e-14 (scipy clamps it); above 1e-10 t_f drifts towards the 1e-9 s that the tolerance-halving check allows (rtol 1e-9 moves t_f by 1.3e-10 s at E0 = 201 J, 1e-8 by 2.1e-9 s)."}
       atol: {type: number, minimum: 1.0e-13, maximum: 1.0e-10, description: "Absolute tolerance of the DOP853 integration (states of order 1: m, m/s, rad/s) [-]; same range as rtol."}
       trajectory_points: {type: integer, minimum: 11, maximum: 200001, description: "Points of each stored trajectory, uniform in t [-]."}
-      backend: {type: string, enum: [auto, native, scipy], description: "Integrator of the shooting: native (DOP853 in C, needs a C compiler), scipy (solve_ivp, no compiler, about 30x slower per solve), auto (native where a C compiler works or the library is cached, else scipy with a warning). It serves the shooting, the critical energy, the sweep and the analysis; native is compiled at run time ($CC or cc) unless its library is cached; scipy takes the same steps (SCIPY_SLOWDOWN of brachistochrone.solving.shooting)."}
+      backend: {type: string, enum: [auto, native, scipy], description: "Integrator of the shooting: native (DOP853 in C, needs a C compiler), scipy (solve_ivp, no compiler, about 30x slower per solve), auto (native where a C compiler works or the library is cached, else scipy with a warning). It serves every solve of the run; native is compiled at run time ($CC or cc) unless its library is cached; scipy takes the same steps (SCIPY_SLOWDOWN of brachistochrone.solving.shooting)."}
   critical:
     type: object
     description: >-
