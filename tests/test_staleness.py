@@ -147,11 +147,13 @@ def edit(repo, module: str) -> None:
 def assert_rest_is_downstream(jobs: dict, direct: set) -> None:
     """Every other planned job re-runs because an input is re-made, never on its own account,
     except the provenance record: an edit of a tracked file makes the git tree dirty, which
-    the record states (its parameters change)."""
+    the record states (its parameters change); it also reads the configured model's generated
+    code (to state the backend "auto" resolves to), so a re-derived model re-makes it too."""
     for rule in set(jobs) - direct - {"provenance"}:
         assert all("updated by another job" in r for r in jobs[rule]), (rule, jobs[rule])
     if "provenance" not in direct:
-        assert all("Params have changed" in r for r in jobs.get("provenance", [])), jobs
+        reasons = jobs.get("provenance", [])
+        assert all("Params have changed" in r or "updated by another job" in r for r in reasons)
 
 
 # That the finished run itself plans nothing is test_integrity's
