@@ -102,6 +102,9 @@ def main(argv=None) -> int:
             solved += problem is None
             if problem:
                 problems.append(problem)
+    # A solution.json that does not read by its layout (one written before its solver setting
+    # was recorded) is found by both checks, with the same line: say it once.
+    problems = list(dict.fromkeys(problems))
     for line in problems:
         print(line, file=sys.stderr)
     if not checked and not solved:
