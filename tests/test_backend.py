@@ -174,5 +174,6 @@ def test_a_machine_without_a_compiler_solves_a_case(
     assert "native integrator not built here" in derive_log
     assert not list((tmp_path / "cache").glob("shoot_*.so"))  # no integrator was built
     record = json.loads((repo / target).read_text())
+    assert (record["backend"], record["backend_used"]) == ("auto", "scipy")  # what auto chose
     reference = solve(90.0, params, compiled=compiled, n_points=3, backend="native")
     assert abs(record["tf"] - reference.tf) <= BACKEND_AGREEMENT_TOL
