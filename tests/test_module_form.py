@@ -46,11 +46,11 @@ def tree_state(root: Path) -> dict[str, tuple[int, int]]:
 
 @pytest.fixture(scope="module")
 def deployed(tmp_path_factory):
-    """The README's Snakefile and config in an empty folder beside a clone, run for the
+    """The README's Snakefile and config in an empty folder with a clone in it, run for the
     targets; returns the user's folder, the clone's files before and after, the run."""
     base = tmp_path_factory.mktemp("module")
-    clone = sandbox.copy_repo(base / "brachistochrone")
     user = base / "my-analysis"
+    clone = sandbox.copy_repo(user / "replication")
     blocks = readme_blocks(SECTION)
     (user / "config").mkdir(parents=True)
     (user / "Snakefile").write_text(blocks["snakemake"])
@@ -70,9 +70,9 @@ def deployed(tmp_path_factory):
 
 def test_readme_section_has_the_module_block_and_overrides_only():
     blocks = readme_blocks(SECTION)
-    assert "module brachistochrone:" in blocks["snakemake"]
-    assert '"../brachistochrone/Snakefile"' in blocks["snakemake"]
-    assert "use rule * from brachistochrone" in blocks["snakemake"]
+    assert "module replication:" in blocks["snakemake"]
+    assert '"replication/Snakefile"' in blocks["snakemake"]
+    assert "use rule * from replication" in blocks["snakemake"]
     assert "energies" not in blocks["yaml"]  # the paper's seven cases come from the defaults
 
 

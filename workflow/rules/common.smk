@@ -160,7 +160,8 @@ def log(name, where=RESULTS):
 def summary(failed=False):
     """The closing lines of this run (brachistochrone.pipeline.summary), from what is on disk:
     the root Snakefile's onsuccess and onerror print them, and so can a Snakefile that uses
-    the workflow as a module (``brachistochrone.summary()``; a module's are not run)."""
+    the workflow as a module (``replication.summary()``, the module named so; Snakemake runs
+    no module's handlers)."""
     return run_summary(RUN, PLAN, failed=failed)
 
 
