@@ -68,16 +68,18 @@ def _solve_linear(equations, unknowns) -> tuple:
     return tuple(sp.cancel(s) for s in solution)
 
 
-def derive(name: str = "as_printed") -> Derivation:
-    """Derive the reduced singular-arc TPBVP of model variant ``name``.
+def derive(name: str | SymbolicModel = "as_printed") -> Derivation:
+    """Derive the reduced singular-arc TPBVP of model variant ``name`` (or of the
+    :class:`~.model.SymbolicModel` given instead of a name).
 
     Raises
     ------
     ValueError
         If the model is not of the structure the method needs: ``{H^1, H^2}`` not identically
-        zero, or the switching conditions not linear in the costates.
+        zero (the controls are not first-order singular, eq. 26), or the switching conditions
+        not linear in the costates.
     """
-    model = build(name)
+    model = build(name) if isinstance(name, str) else name
     x, psi, u = model.x, model.costate, model.u
     lam1, lam2, lam3, lam4, v1, v2, v3 = psi
     H = model.hamiltonian
@@ -88,7 +90,10 @@ def derive(name: str = "as_printed") -> Derivation:
 
     bracket_12 = sp.simplify(poisson(Ha[0], Ha[1], x, psi))
     if bracket_12 != 0:
-        raise ValueError(f"{{H^1, H^2}} = {bracket_12} is not identically zero")
+        raise ValueError(
+            "the controls are not first-order singular (eq. 26): "
+            f"{{H^1, H^2}} = {bracket_12} is not identically zero"
+        )
 
     Ha_dot = tuple(poisson(h, H0, x, psi) for h in Ha)
     drift = tuple(poisson(h, H0, x, psi) for h in Ha_dot)
