@@ -367,3 +367,21 @@ def test_the_evaluator():
 def test_a_formula_without_a_finite_value_at_the_start():
     message = refusal(variant(lambda d: d["points"][0].update(mass="m0*log(t)")))
     assert "points[0].mass: 'm0*log(t)' has no finite value at t = 0, q = 0" in message
+
+
+# -- the format's README ---------------------------------------------------------------------
+
+
+def readme_block(language: str) -> str:
+    text = (SYSTEMS / "README.md").read_text()
+    return text.split(f"```{language}\n", 1)[1].split("```", 1)[0]
+
+
+def test_the_readme_example_is_the_example():
+    assert yaml.safe_load(readme_block("yaml")) == BASE
+
+
+def test_the_readme_refusal_is_the_one_given():
+    text = (SYSTEMS / "README.md").read_text()
+    shown = next(line.strip() for line in text.splitlines() if "os.system(1)" in line)
+    assert refusal(variant(lambda d: d["points"][0].update(mass="os.system(1)"))) == shown

@@ -300,3 +300,11 @@ def test_controls_that_are_not_first_order_singular_are_refused():
     model = SymbolicModel("synthetic", x, costate, u, par, f, p1**2 + p2**2, hamiltonian)
     with pytest.raises(ValueError, match=r"the controls are not first-order singular \(eq\. 26\)"):
         derive(model)
+
+
+def test_the_readme_code_runs():
+    text = (SYSTEMS / "README.md").read_text()
+    code = text.split("```python\n", 1)[1].split("```", 1)[0]
+    scope: dict = {}
+    exec(compile(code, "config/systems/README.md", "exec"), scope)  # the docs' own code
+    assert [s.name for s in scope["model"].par] == ["M", "m0", "tau", "v_r", "R", "g"]

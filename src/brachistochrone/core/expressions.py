@@ -145,7 +145,7 @@ def parse(value, *, key: str, parameters, variables=(), note: str = "") -> Expre
     variables : sequence of str
         The variables this key may use besides the parameters (``t``, ``q1`` ...).
     note : str
-        Said after the reason of a refusal, e.g. why the key may not use ``q1``.
+        Said after the refusal of a name the key may not use, e.g. why not ``q1``.
 
     Raises
     ------
@@ -156,9 +156,9 @@ def parse(value, *, key: str, parameters, variables=(), note: str = "") -> Expre
     parameters = tuple(parameters)
     variables = tuple(variables)
 
-    def refuse(reason: str):
+    def refuse(reason: str, noted: bool = False):
         raise DescriptionError(
-            f"{key}: {_show(value)} {reason}{' ' + note if note else ''}; "
+            f"{key}: {_show(value)} {reason}{' ' + note if noted and note else ''}; "
             + allowed_words(parameters, variables)
         )
 
@@ -195,8 +195,8 @@ def parse(value, *, key: str, parameters, variables=(), note: str = "") -> Expre
                 refuse(f"uses the function {name} without calling it")
             if name not in allowed_names:
                 if name == TIME or name in COORDINATES:
-                    refuse(f"uses {name}, which this key may not depend on")
-                refuse(f"uses the unknown symbol {name!r}")
+                    refuse(f"uses {name}, which this key may not depend on", noted=True)
+                refuse(f"uses the unknown symbol {name!r}", noted=True)
             names.add(name)
             return ("sym", name)
         if isinstance(node, ast.BinOp):
