@@ -308,3 +308,32 @@ def test_the_readme_code_runs():
     scope: dict = {}
     exec(compile(code, "config/systems/README.md", "exec"), scope)  # the docs' own code
     assert [s.name for s in scope["model"].par] == ["M", "m0", "tau", "v_r", "R", "g"]
+
+
+@pytest.mark.parametrize("path", FILES, ids=lambda p: p.stem)
+def test_c_is_eq_17_as_written(path):
+    """c^d = -a^id (d_t a_ij) p^j - Gamma^d_kr p^k p^r + a^id (-d_i Pi + Q^w_i + Q^var_i), with
+    the Christoffel symbols of the second kind formed in full, at random states."""
+    from brachistochrone.symbolic.system import christoffel
+
+    desc = load(path)
+    mech = mechanics(desc)
+    gamma, inv, p = christoffel(mech), mech.inverse, mech.p
+    literal = []
+    for dd in range(3):
+        term = -sum(inv[i][dd] * mech.metric_dt[i][j] * p[j] for i in range(3) for j in range(3))
+        term -= sum(gamma[dd][k][r] * p[k] * p[r] for k in range(3) for r in range(3))
+        term += sum(
+            inv[i][dd] * (-sp.diff(mech.potential, mech.q[i]) + mech.q_w[i] + mech.q_var[i])
+            for i in range(3)
+        )
+        literal.append(term)
+    x, _costate, u, _par = symbols()
+    args = [*x, *u, *mech.par.values()]
+    pairs = [(numeric(a, args), numeric(b, args)) for a, b in zip(literal, mech.c, strict=True)]
+    with mpmath.workdps(DIGITS):
+        for q, t, pp, uu, values in random_states(desc, 10, seed=3):
+            point = [mpmath.mpf(v) for v in (*q, t, *pp, *uu, *values.values())]
+            for fa, fb in pairs:
+                va, vb = fa(*point), fb(*point)
+                assert abs(va - vb) <= AGREEMENT * max(1, abs(va))
