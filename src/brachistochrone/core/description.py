@@ -36,6 +36,9 @@ they expel particles at the relative velocity ``v_l^rel`` (eq. 2). The coordinat
 Formulas are checked by :mod:`.expressions` and evaluated only by its small evaluator. A file
 that is not allowed is refused by :func:`load` with one line (:class:`DescriptionError`) that
 names the key, the value and what is allowed, before anything else runs.
+
+The module is ~500 lines: the format's keys, their checks and the words of every refusal are
+kept in one place, so that the README's list of refusals has one source.
 """
 
 from __future__ import annotations

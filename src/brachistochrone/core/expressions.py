@@ -26,6 +26,9 @@ is allowed. What is returned is a plain-data tree of nested tuples::
 from which :mod:`brachistochrone.symbolic.system` builds sympy expressions node by node (no
 text is ever given to ``sympify``), and which :func:`evaluate` computes with :mod:`math` for
 the checks of a description.
+
+The module is ~300 lines: the whitelist, the words of each refused construct and the
+evaluator belong together (a construct allowed here must be computable there).
 """
 
 from __future__ import annotations

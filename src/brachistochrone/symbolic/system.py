@@ -50,6 +50,9 @@ is a plain ``Symbol``. The state, costate and control symbols are those of
 :func:`.model.symbols`; an equation parameter whose ``sign`` is ``positive`` or
 ``nonnegative`` is a positive symbol (as every parameter of :func:`.model.symbols`), any other
 a real one.
+
+The module is ~350 lines, most of them the math above and the one function that forms each
+quantity of eqs. (3)-(17) in turn; splitting it would split the chain of one derivation.
 """
 
 from __future__ import annotations
