@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import ast
 import json
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -128,7 +129,13 @@ def loaded_modules(code: str) -> set[str]:
     out = subprocess.run(
         [sys.executable, "-c", code + "\nimport sys, json; print(json.dumps(sorted(sys.modules)))"],
         cwd=ROOT,
-        env={"PYTHONPATH": str(ROOT / "src"), "PATH": ""},
+        # No PATH (no compiler): the job must find its integrator in the session's cache,
+        # where the fixtures built it, as a solve job finds the one its derive job built.
+        env={
+            "PYTHONPATH": str(ROOT / "src"),
+            "PATH": "",
+            "BRACHISTOCHRONE_CACHE": os.environ["BRACHISTOCHRONE_CACHE"],
+        },
         capture_output=True,
         text=True,
         check=True,
@@ -150,6 +157,11 @@ def test_workflow_parse_imports_no_heavy_library():
 
 @pytest.fixture(scope="module")
 def code_file(compiled, tmp_path_factory):
+    """The generated code of the solve job, its native integrator built in the session's cache
+    (else the job, without a compiler, would shoot with scipy, which loads scipy.optimize)."""
+    from brachistochrone.numeric import native
+
+    native.build(compiled._c_model())
     path = tmp_path_factory.mktemp("code") / "reduced.py"
     path.write_text(compiled.source)
     return path
