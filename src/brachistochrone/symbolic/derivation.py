@@ -1,9 +1,10 @@
 """Automated derivation of the singular-arc TPBVP (eqs. 20-39) from the state equations.
 
 Nothing here is typed in per model: every formula is obtained from the state equations of
-:mod:`.model` with sympy, by Poisson brackets of the Hamilton-Pontryagin function
-``H = H0 + H^a u_a`` (eqs. 20, 22, 23). With ``x`` the state and ``psi`` its costate,
-``{A, B} = sum_i dA/dx_i dB/dpsi_i - dA/dpsi_i dB/dx_i`` so that ``dA/dt = {A, H}``.
+:mod:`.model` (or of a described system, :mod:`.system`) with sympy, by Poisson brackets of
+the Hamilton-Pontryagin function ``H = H0 + H^a u_a`` (eqs. 20, 22, 23). With ``x`` the state
+and ``psi`` its costate, ``{A, B} = sum_i dA/dx_i dB/dpsi_i - dA/dpsi_i dB/dx_i`` so that
+``dA/dt = {A, H}``.
 
 The chain is staged, so that no expression is ever substituted into another symbolically
 (which would make them explode); the generated code evaluates the stages in order:
@@ -16,14 +17,39 @@ The chain is staged, so that no expression is ever substituted into another symb
    ``u = -K^{-1} b`` (eq. 38).
 4. The reduced TPBVP has the nine unknowns ``y = (q1, q2, q3, q4, p1, p2, p3, lambda3, v3)``:
    ``x' = f(x, u)``, ``lambda3' = -dH/dq3``, ``v3' = -dH/dp3`` (eq. 21), all evaluated with the
-   stage values above. ``lambda4`` never enters (``H`` is affine in it with coefficient 1), and
-   ``lambda1, lambda2`` are constants of the motion (``H`` does not depend on ``q1, q2``).
+   stage values above. ``lambda4`` never enters (``H`` is affine in it with coefficient 1).
+   ``lambda1, lambda2`` are not integrated: eq. (31) gives them at every instant, and the flow
+   of eq. (21) with the control of eq. (38) keeps ``H^a = 0`` and ``{H^a, H0} = 0``, so they
+   are ``lambda1, lambda2`` of eq. (21) whether or not those are constants of the motion. (They
+   are, where ``H`` does not depend on ``q1, q2``: the paper's models and every described system
+   whose forces ``Q^w`` do not; the reduction does not need it.)
 5. Terminal conditions: ``v(t_f) = 0`` and ``lambda4(t_f) = 0`` (eq. 36) put into stage 2 and
-   ``H(t_f) = 0`` (eq. 35) give ``lambda3(t_f)`` as a function of ``p(t_f)`` (eq. 37).
+   ``H(t_f) = 0`` (eq. 35) give ``lambda3(t_f)`` as a function of ``p(t_f)``, ``t_f`` and, where
+   the metric is not diagonal, of the final position ``q(t_f)`` (eq. 37).
+
+The linear systems of stages 1 and 2 are 2x2; they are solved by one of two routes:
+
+closed form
+    ``sp.cancel`` of the solution, so that ``v_a`` and ``lambda_a`` are small rational
+    functions (the document prints them, the tests compare them with the paper). It is taken
+    where the coefficients of ``v`` in ``H^a`` form a diagonal matrix (a diagonal metric,
+    ``a^{13} = a^{23} = 0``) and the state equations are rational in ``t``: the paper's models
+    (eq. 18) and a described system with linear mass laws, where cancelling takes ~1 s.
+staged
+    everywhere else (a non-diagonal metric, mass laws such as ``exp(-t/tau)``, where cancelling
+    takes from seconds to more than minutes): the entries of the 2x2 system ``S w + r = 0``
+    and its right-hand side become symbols of their own, evaluated as a stage before the
+    solution ``w = -S^{-1} r`` by Cramer's rule on those symbols (:attr:`Derivation.v_stage`,
+    :attr:`Derivation.lambda_stage`); nothing is cancelled, factored or simplified.
+
+``{H^1, H^2} = 0`` is checked numerically, at random points with 30 digits (an analytic
+function that vanishes there to 20 digits relative to its terms is taken as zero), and
+symbolically only where those points tell nothing (a value not finite or not real).
 """
 
 from __future__ import annotations
 
+import random
 from dataclasses import dataclass
 
 import sympy as sp
@@ -48,7 +74,13 @@ class Derivation:
     drift: tuple  # b_a = {{H^a, H0}, H0}
     kelley: tuple  # K_ab = {{H^a, H0}, H^b}, eq. (39); 2x2 as nested tuples
     costate_rhs: tuple  # -dH/dx for all seven costates, eq. (21)
-    lambda3_final: sp.Expr  # eq. (37), in terms of p(t_f) and t_f
+    lambda3_final: sp.Expr  # eq. (37), in terms of p(t_f), t_f (and q(t_f) if staged)
+    #: Staged route (module docstring): ``(symbol, expr)`` pairs of the entries of the 2x2
+    #: system of eq. (30), evaluated before ``v_alpha`` (empty in the closed-form route).
+    v_stage: tuple = ()
+    #: The same for eq. (31), evaluated after ``v_alpha`` (its entries use ``v1, v2``) and
+    #: before ``lambda_alpha``, which is then in ``x, lambda3, v`` and these symbols.
+    lambda_stage: tuple = ()
 
 
 def poisson(A: sp.Expr, B: sp.Expr, x, costate) -> sp.Expr:
@@ -68,6 +100,88 @@ def _solve_linear(equations, unknowns) -> tuple:
     return tuple(sp.cancel(s) for s in solution)
 
 
+def _linear_system(equations, unknowns) -> tuple[list, list]:
+    """``(S, r)`` with ``equations = S unknowns + r``, by differentiation (nothing expanded);
+    fail loudly if the equations are not affine in ``unknowns``."""
+    S = [[sp.diff(e, w) for w in unknowns] for e in equations]
+    if any(entry.has(*unknowns) for row in S for entry in row):
+        raise ValueError(f"equations are not linear in {unknowns}")
+    r = [e.xreplace(dict.fromkeys(unknowns, sp.Integer(0))) for e in equations]
+    return S, r
+
+
+def _cramer(S, r) -> tuple:
+    """``w = -S^{-1} r`` of the 2x2 system ``S w + r = 0``, by Cramer's rule, unexpanded."""
+    det = S[0][0] * S[1][1] - S[0][1] * S[1][0]
+    return ((S[0][1] * r[1] - S[1][1] * r[0]) / det, (S[1][0] * r[0] - S[0][0] * r[1]) / det)
+
+
+def _staged_solve(equations, unknowns, tag: str) -> tuple[tuple, tuple]:
+    """The staged route (module docstring): ``(stage, solution)``, the entries of ``S`` and
+    ``r`` as ``(symbol, expr)`` pairs named ``_S{tag}ij``, ``_r{tag}i``, and ``w`` by Cramer's
+    rule on those symbols."""
+    S, r = _linear_system(equations, unknowns)
+    S_sym = [[sp.Symbol(f"_S{tag}{i + 1}{j + 1}", real=True) for j in range(2)] for i in range(2)]
+    r_sym = [sp.Symbol(f"_r{tag}{i + 1}", real=True) for i in range(2)]
+    stage = [(S_sym[i][j], S[i][j]) for i in range(2) for j in range(2)]
+    stage += [(r_sym[i], r[i]) for i in range(2)]
+    return tuple(stage), _cramer(S_sym, r_sym)
+
+
+def _closed_form(model: SymbolicModel, Ha) -> bool:
+    """Whether the closed-form route is taken (module docstring): the coefficients of ``v1,
+    v2`` in ``H^a`` are a diagonal matrix and the state equations are rational in ``t``."""
+    v1, v2 = model.costate[4:6]
+    diagonal = sp.diff(Ha[0], v2) == 0 and sp.diff(Ha[1], v1) == 0
+    return diagonal and all(fi.is_rational_function(model.x[3]) for fi in model.f)
+
+
+#: The numerical zero test of ``{H^1, H^2}`` (module docstring): points, digits of the
+#: arithmetic, and the relative size below which a value is zero (10 digits of margin for the
+#: cancellation among its terms).
+CHECK_POINTS = 3
+CHECK_DIGITS = 30
+CHECK_ZERO = 1e-20
+
+
+def random_point(symbols, seed: int) -> dict:
+    """Values in [0.5, 1.5) for ``symbols`` (positive, as the parameters must be), as
+    40-digit Floats, from a seeded generator (the same points in every run)."""
+    rng = random.Random(seed)
+    ordered = sorted(symbols, key=lambda s: s.name)
+    return {s: sp.Float(sp.Rational(rng.randrange(500, 1500), 1000), 40) for s in ordered}
+
+
+def _vanishes(expr: sp.Expr) -> bool | None:
+    """``True`` if ``expr`` is zero at :data:`CHECK_POINTS` random points, ``False`` if not,
+    ``None`` if a value there is not a finite real number (the points tell nothing)."""
+    for seed in range(CHECK_POINTS):
+        point = random_point(expr.free_symbols, seed)
+        terms = [sp.N(t.xreplace(point), CHECK_DIGITS) for t in sp.Add.make_args(expr)]
+        if not all(t.is_number and t.is_extended_real and t.is_finite for t in terms):
+            return None
+        if abs(sum(terms)) > CHECK_ZERO * sum(abs(t) for t in terms):
+            return False
+    return True
+
+
+def _first_order_singular(Ha, x, psi) -> sp.Expr:
+    """``{H^1, H^2}``, which must vanish identically (eq. 26): ``0`` where it does, else
+    :class:`ValueError` naming it."""
+    bracket = poisson(Ha[0], Ha[1], x, psi)
+    zero = _vanishes(bracket)
+    if zero is None:
+        bracket = sp.simplify(bracket)
+        zero = bracket == 0
+    if not zero:
+        shown = bracket if sp.count_ops(bracket) < 100 else "an expression"
+        raise ValueError(
+            "the controls are not first-order singular (eq. 26): "
+            f"{{H^1, H^2}} = {shown} is not identically zero"
+        )
+    return sp.Integer(0)
+
+
 def derive(name: str | SymbolicModel = "as_printed") -> Derivation:
     """Derive the reduced singular-arc TPBVP of model variant ``name`` (or of the
     :class:`~.model.SymbolicModel` given instead of a name).
@@ -85,31 +199,38 @@ def derive(name: str | SymbolicModel = "as_printed") -> Derivation:
     H = model.hamiltonian
     H0 = H.subs({ui: 0 for ui in u})
     Ha = tuple(sp.diff(H, ui) for ui in u)
-    if any(sp.simplify(sp.diff(h, ui)) != 0 for h in Ha for ui in u):
+    second = (sp.diff(h, ui) for h in Ha for ui in u)
+    if any(e != 0 and sp.simplify(e) != 0 for e in second):
         raise ValueError("the Hamiltonian is not affine in the controls")
 
-    bracket_12 = sp.simplify(poisson(Ha[0], Ha[1], x, psi))
-    if bracket_12 != 0:
-        raise ValueError(
-            "the controls are not first-order singular (eq. 26): "
-            f"{{H^1, H^2}} = {bracket_12} is not identically zero"
-        )
+    bracket_12 = _first_order_singular(Ha, x, psi)
 
     Ha_dot = tuple(poisson(h, H0, x, psi) for h in Ha)
     drift = tuple(poisson(h, H0, x, psi) for h in Ha_dot)
     kelley = tuple(tuple(poisson(h, hb, x, psi) for hb in Ha) for h in Ha_dot)
-
-    v_alpha = _solve_linear(Ha, (v1, v2))
-    on_v = dict(zip((v1, v2), v_alpha, strict=True))
-    lambda_alpha = _solve_linear([e.subs(on_v) for e in Ha_dot], (lam1, lam2))
-
     costate_rhs = tuple(-sp.diff(H, xi) for xi in x)
-
-    # Terminal lambda3: v = 0, lambda4 = 0 (eq. 36), stage 2, then H = 0 (eq. 35).
     at_final = {v1: 0, v2: 0, v3: 0, lam4: 0}
-    lam_f = {lam: e.subs(at_final) for lam, e in zip((lam1, lam2), lambda_alpha, strict=True)}
-    h_final = H0.subs(at_final).subs(lam_f)
-    (lambda3_final,) = _solve_linear([h_final], (lam3,))
+
+    if _closed_form(model, Ha):
+        v_alpha = _solve_linear(Ha, (v1, v2))
+        on_v = dict(zip((v1, v2), v_alpha, strict=True))
+        lambda_alpha = _solve_linear([e.subs(on_v) for e in Ha_dot], (lam1, lam2))
+        # Terminal lambda3: v = 0, lambda4 = 0 (eq. 36), stage 2, then H = 0 (eq. 35).
+        lam_f = {lam: e.subs(at_final) for lam, e in zip((lam1, lam2), lambda_alpha, strict=True)}
+        h_final = H0.subs(at_final).subs(lam_f)
+        (lambda3_final,) = _solve_linear([h_final], (lam3,))
+        lambda3_final = sp.factor(lambda3_final)
+        v_stage = lambda_stage = ()
+    else:
+        v_stage, v_alpha = _staged_solve(Ha, (v1, v2), "v")
+        lambda_stage, lambda_alpha = _staged_solve(Ha_dot, (lam1, lam2), "l")
+        # Terminal lambda3 as above, with the (small) entries at v = 0 put in, not staged.
+        final_dot = [e.xreplace(at_final) for e in Ha_dot]
+        lam_f_values = _cramer(*_linear_system(final_dot, (lam1, lam2)))
+        lam_f = dict(zip((lam1, lam2), lam_f_values, strict=True))
+        h_final = H0.xreplace(at_final).xreplace(lam_f)
+        ((c3,),), (rest,) = _linear_system([h_final], (lam3,))
+        lambda3_final = -rest / c3
 
     return Derivation(
         model=model,
@@ -121,5 +242,7 @@ def derive(name: str | SymbolicModel = "as_printed") -> Derivation:
         drift=drift,
         kelley=kelley,
         costate_rhs=costate_rhs,
-        lambda3_final=sp.factor(lambda3_final),
+        lambda3_final=lambda3_final,
+        v_stage=v_stage,
+        lambda_stage=lambda_stage,
     )
