@@ -85,9 +85,13 @@ class Derivation:
 
 def poisson(A: sp.Expr, B: sp.Expr, x, costate) -> sp.Expr:
     """Poisson bracket ``{A, B}`` with ``dA/dt = {A, H}`` along the canonical flow."""
-    return sum(
-        sp.diff(A, xi) * sp.diff(B, pi) - sp.diff(A, pi) * sp.diff(B, xi)
-        for xi, pi in zip(x, costate, strict=True)
+    # One Add of all terms: the same expression as sum() gives, without re-flattening the
+    # growing sum at each of the 14 terms (seconds for the brackets of a non-diagonal metric).
+    return sp.Add(
+        *(
+            sp.diff(A, xi) * sp.diff(B, pi) - sp.diff(A, pi) * sp.diff(B, xi)
+            for xi, pi in zip(x, costate, strict=True)
+        )
     )
 
 
