@@ -12,6 +12,7 @@ from types import ModuleType
 
 import numpy as np
 
+from ..core.params import MODELS
 from .native import NativeBuildError, NativeIntegrator
 from .native_rolling import NativeRolling
 
@@ -62,7 +63,13 @@ class CompiledModel:
 
     @functools.cached_property
     def rolling(self) -> NativeRolling:
-        """The rolling of the real disk on the centrodes in C (see :mod:`.native_rolling`)."""
+        """The rolling of the real disk on the centrodes in C (see :mod:`.native_rolling`):
+        the paper's disk of eq. (4), so for the paper's models only."""
+        if self.name not in MODELS:
+            raise NativeBuildError(
+                "the rolling (rolling.c) is the paper's disk of eq. (4), W = M + 2 (m0 - k t): "
+                f"model {self.name!r} is not one of {', '.join(MODELS)}"
+            )
         return NativeRolling(self._c_model())
 
     def _c_model(self) -> str:
@@ -79,7 +86,8 @@ class CompiledModel:
 def load(source: str, name: str = "generated") -> tuple[ModuleType, ModuleType]:
     """Execute generated ``source`` twice: with :mod:`math` (scalar) and :mod:`numpy` (vector).
 
-    The generated code uses only the bare names ``sin, cos, sqrt, pi`` (see :mod:`.codegen`).
+    The generated code uses only the bare names ``sin, cos, sqrt, pi`` and, for a described
+    system, :data:`FUNCTIONS` and ``abs`` (see :mod:`.codegen`).
     Loading needs neither sympy nor scipy, so a job that only evaluates a model starts fast.
 
     Returns
@@ -90,10 +98,19 @@ def load(source: str, name: str = "generated") -> tuple[ModuleType, ModuleType]:
     return _execute(source, f"{name}_math", math), _execute(source, f"{name}_numpy", np)
 
 
+#: The further functions a described system's generated code may call (``abs`` is Python's
+#: own), supplied from the same library as ``sin, cos, sqrt``; numpy spells three otherwise.
+FUNCTIONS = ("exp", "log", "tan", "asin", "acos", "atan", "sinh", "cosh", "tanh")
+NUMPY_NAMES = {"asin": "arcsin", "acos": "arccos", "atan": "arctan"}
+
+
 def _execute(source: str, name: str, lib) -> ModuleType:
-    """The generated ``source`` run as module ``name`` with ``lib``'s ``sin, cos, sqrt``."""
+    """The generated ``source`` run as module ``name`` with ``lib``'s ``sin, cos, sqrt`` (and
+    :data:`FUNCTIONS`)."""
     module = types.ModuleType(name)
     module.__dict__.update(sin=lib.sin, cos=lib.cos, sqrt=lib.sqrt, pi=math.pi)
+    spelled = NUMPY_NAMES if lib is np else {}
+    module.__dict__.update({f: getattr(lib, spelled.get(f, f)) for f in FUNCTIONS})
     exec(compile(source, f"<{name}>", "exec"), module.__dict__)
     return module
 

@@ -13,6 +13,9 @@
  * The centrodes' jets (b, b', b'', r, r', r'') are arithmetic on y, y' = f(y) and
  * y'' = (df/dy) f, the generated forward-mode tangent with one direction (NDIR = 1).
  * The system is not autonomous: W = M + 2 (m0 - k t) in the rolling time t.
+ * It is the paper's disk: its parameters are the paper's six (PAR_*), so it is used for the
+ * paper's models only (CompiledModel.rolling refuses any other; the unit is compiled into
+ * every model's library all the same, where it is not called).
  */
 #include <math.h>
 #include <string.h>

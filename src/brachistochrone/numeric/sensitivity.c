@@ -2,34 +2,41 @@
  * with respect to the unknowns and the parameters, for the implicit-function theorem on the
  * shooting residual (brachistochrone/solving/sensitivity.py).
  *
- * The NDIR = 11 columns of S are dy/d(p1, p2, p3, t_f) (as the shooting's), dy/da and
- * dy/d(M, m0, k, v_r, R, g). A parameter is a constant of the flow, so its column obeys
- * S' = (df/dy) S + df/dpar: the generated rhs_tangent_par with the constant seeds P (the unit
- * vectors of the parameters in their columns, zero in the others). The steps are the shooting's
+ * The NDIR = 5 + MODEL_NPAR columns of S are dy/d(p1, p2, p3, t_f) (as the shooting's), dy/da
+ * and dy/d(par) (the paper's M, m0, k, v_r, R, g: 11 columns). A parameter is a constant of
+ * the flow, so its column obeys S' = (df/dy) S + df/dpar: the generated rhs_tangent_par with
+ * the constant seeds P (the unit vectors of the parameters in their columns, zero in the
+ * others). The steps are the shooting's
  * (the sensitivities take no part in the error control), so S is the derivative of the discrete
  * flow map of the very shot whose end the residual measures.
  */
 #include <math.h>
 #include <string.h>
 
-#define NDIR 11
+#define FIRST_PARAMETER 5 /* columns 0-3: the unknowns z, 4: a, 5-: the model's parameters */
+/* One column per parameter of the model (MODEL_NPAR, defined by model.h; a macro is expanded
+ * where it is used, after the include): 11 for the paper's six (M, m0, k, v_r, R, g). */
+#define NDIR (FIRST_PARAMETER + MODEL_NPAR)
 #define MODEL_PARAMETER_TANGENT
 #include "model.h"
 
 #define NSTATE MODEL_NSTATE
 #define NSENS NDIR
 #define SYSTEM(name) sensitivity_##name
-#define FIRST_PARAMETER 5 /* columns 0-3: the unknowns z, 4: a, 5-10: the model's parameters */
 
-#if MODEL_NPAR != 6
-#error "the seeds below are those of six parameters (M, m0, k, v_r, R, g)"
-#endif
-/* The seeds of the parameters: P[i][FIRST_PARAMETER + i] = 1, (MODEL_NPAR, NDIR) row-major. */
-static const double P_SEEDS[MODEL_NPAR * NDIR] = {
-    [0 * NDIR + FIRST_PARAMETER + 0] = 1.0, [1 * NDIR + FIRST_PARAMETER + 1] = 1.0,
-    [2 * NDIR + FIRST_PARAMETER + 2] = 1.0, [3 * NDIR + FIRST_PARAMETER + 3] = 1.0,
-    [4 * NDIR + FIRST_PARAMETER + 4] = 1.0, [5 * NDIR + FIRST_PARAMETER + 5] = 1.0,
-};
+/* The seeds of the parameters: P[i][FIRST_PARAMETER + i] = 1, (MODEL_NPAR, NDIR) row-major,
+ * set on first use (the same values for every call). */
+static double P_SEEDS[MODEL_NPAR * NDIR];
+static int p_seeds_set = 0;
+
+static const double *p_seeds(void)
+{
+    if (!p_seeds_set) {
+        for (int i = 0; i < MODEL_NPAR; i++) P_SEEDS[i * NDIR + FIRST_PARAMETER + i] = 1.0;
+        p_seeds_set = 1;
+    }
+    return P_SEEDS;
+}
 
 static void system_rhs(double t, const double *y, const double *par, const double *S, double *f,
                        double *fS)
@@ -39,7 +46,7 @@ static void system_rhs(double t, const double *y, const double *par, const doubl
         rhs(y, par, f);
         return;
     }
-    rhs_tangent_par(y, par, S, P_SEEDS, f, fS);
+    rhs_tangent_par(y, par, S, p_seeds(), f, fS);
 }
 
 /* The shooting's guard: stop when |y[index]| crosses value, or y[index] changes sign. */

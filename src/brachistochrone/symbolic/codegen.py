@@ -53,6 +53,9 @@ last bit (up to the last bits of the C library's ``exp``, ``log``... and Python'
 A staged derivation (:mod:`.derivation`) adds its stages to the program: the entries of the
 2x2 systems of eqs. (30) and (31) (``_Sv11 ... _rv2``, ``_Sl11 ... _rl2``) before ``v1, v2``
 and ``lambda1, lambda2``, each with its own common subexpressions.
+
+The module is ~330 lines: the one program, printed in Python and C with its tangents, and the
+thirteen functions built from it; splitting it would split the staging they share.
 """
 
 from __future__ import annotations

@@ -11,6 +11,38 @@ def _eq(lhs: str, expr) -> str:
     return f"$$ {lhs} = {sp.latex(expr)} $$\n"
 
 
+#: A staged derivation's formula longer than this (operations) is named, not printed.
+LONGEST = 300
+
+
+def _eq_or_size(lhs: str, expr) -> str:
+    n = sp.count_ops(expr)
+    if n <= LONGEST:
+        return _eq(lhs, expr)
+    return f"$ {lhs} $: {n} operations, evaluated in stages (not printed).\n"
+
+
+def _staged(d: Derivation) -> list[str]:
+    """The sections (30)-(39) of a staged derivation: the stages, not their closed forms."""
+    out = ["## Costates on the singular surface (30)-(31), in stages\n"]
+    out += [_eq_or_size(sp.latex(s), e) for s, e in d.v_stage]
+    out += [_eq(f"v_{a + 1}", e) for a, e in enumerate(d.v_alpha)]
+    out += [_eq_or_size(sp.latex(s), e) for s, e in d.lambda_stage]
+    out += [_eq(f"\\lambda_{a + 1}", e) for a, e in enumerate(d.lambda_alpha)]
+    out += [
+        "## Kelley matrix (39) and singular control (38)\n",
+        "$K_{\\alpha\\beta} = \\{\\{H^\\alpha,H_0\\},H^\\beta\\}$, "
+        "$b_\\alpha = \\{\\{H^\\alpha, H_0\\}, H_0\\}$ and $u = -K^{-1} b$, "
+        "evaluated numerically in stages.\n",
+        "## Reduced costate equations (21)\n",
+        _eq_or_size("\\dot\\lambda_3", d.costate_rhs[2]),
+        _eq_or_size("\\dot v_3", d.costate_rhs[6]),
+        "## Terminal condition (37)\n",
+        _eq_or_size("\\lambda_3(t_f)", d.lambda3_final),
+    ]
+    return out
+
+
 def markdown(d: Derivation) -> str:
     """Render derivation ``d`` (equation numbers are the paper's)."""
     m = d.model
@@ -40,7 +72,10 @@ def markdown(d: Derivation) -> str:
         "## Switching functions (23)\n",
     ]
     out += [_eq(f"H^{a + 1}", h) for a, h in enumerate(d.switching)]
-    out += [_eq("\\{H^1, H^2\\}", d.bracket_12), "## Costates on the singular surface (30)-(31)\n"]
+    out.append(_eq("\\{H^1, H^2\\}", d.bracket_12))
+    if d.v_stage or d.lambda_stage:
+        return "\n".join(out + _staged(d))
+    out.append("## Costates on the singular surface (30)-(31)\n")
     out += [_eq(f"v_{a + 1}", e) for a, e in enumerate(d.v_alpha)]
     out += [_eq(f"\\lambda_{a + 1}", e) for a, e in enumerate(d.lambda_alpha)]
     out += [
