@@ -41,6 +41,16 @@ and ``W0 = M + 2 m0``.
    ``w0^2/2 + (k v_r sqrt(2 + c/R^2) / M)(w0 tau + A tau^2/2) >= g q2_final``: ``E0`` at
    least :func:`climbing_energy` (``W0 g q2_final`` for the consistent model without thrust).
 
+A described system (:class:`~.system.System`)
+---------------------------------------------
+The bounds above are proved for the paper's disk, so a system that is that disk (or is solved
+as eq. 18 as printed: :attr:`~.system.System.paper`) is checked by them, line for line. Any
+other system is checked by what holds for every body (:func:`system_problems`): the energy
+(12) at the start is ``T + Pi(q0)`` with ``T >= 0``, so ``E0 > Pi(q0)`` (``T = 0`` is no motion:
+the controls (15) need ``q3' != 0``); and no point's mass may be spent at the start. Where a
+point's mass runs out during the motion, the shooting refuses a ``t_f`` past it and the
+continuation says so where it stops (:mod:`brachistochrone.solving.diagnosis`).
+
 When these hold the motion may still be impossible (the extremal's own ``t_f`` may exceed
 ``m0/k``, or the family of extremals may end); the solver then says so where its continuation
 stops (:mod:`brachistochrone.solving.diagnosis`).
@@ -58,6 +68,7 @@ import math
 from collections.abc import Iterable
 
 from .params import Params, not_allowed
+from .system import System
 
 #: Weight ``c`` of ``p3^2`` in the form the controls conserve, per model, as a function of R
 #: (``symbolic.export.invariant_weight``, which numpy-only code cannot call;
@@ -89,9 +100,12 @@ def fastest_arrival(params: Params, E0: float) -> float:
     return 2 * L / (w0 + math.sqrt(w0**2 + 2 * A * L))
 
 
-def lowest_energy(params: Params) -> float:
+def lowest_energy(params: Params | System) -> float:
     """The smallest ``E0`` [J] with :func:`fastest_arrival` ``<= m0/k`` (0 if every energy
-    passes): below it the points' mass runs out before any motion can arrive."""
+    passes): below it the points' mass runs out before any motion can arrive (0 for a
+    described system that is not the paper's disk: no bound is known)."""
+    if isinstance(params, System):
+        return 0.0 if params.paper is None else lowest_energy(params.paper)
     tau = params.mass_depletion_time
     L, A, kappa, _ = _bounds(params)
     if math.isinf(tau) or L <= A * tau**2 / 2:
@@ -99,9 +113,14 @@ def lowest_energy(params: Params) -> float:
     return _energy(params, (L - A * tau**2 / 2) / tau, kappa)
 
 
-def climbing_energy(params: Params) -> float:
+def climbing_energy(params: Params | System) -> float:
     """The smallest ``E0`` [J] that condition 2 allows (0 if the final position is not above
-    the start): below it no motion reaches ``q2_final``."""
+    the start): below it no motion reaches ``q2_final``. For a described system that is not
+    the paper's disk, ``Pi(q0)`` where it is positive (below it no motion starts), else 0."""
+    if isinstance(params, System):
+        if params.paper is not None:
+            return climbing_energy(params.paper)
+        return max(params.initial_potential, 0.0)
     lift = params.g * params.q2_final
     if lift <= 0:
         return 0.0
@@ -149,13 +168,16 @@ def height_problem(params: Params, E0, key: str = "E0") -> str | None:
     return not_allowed(key, E0, f"a number >= {needed:.3g}", why)
 
 
-def feasibility_problems(params: Params, energies: Iterable[tuple[str, object]]) -> list[str]:
+def feasibility_problems(
+    params: Params | System, energies: Iterable[tuple[str, object]]
+) -> list[str]:
     """Every necessary condition that ``params`` and the energies break, one line each.
 
     Parameters
     ----------
-    params : Params
-        The parameter set (its values already allowed one by one).
+    params : Params or System
+        The parameter set (its values already allowed one by one), or a described system
+        (:func:`system_problems` unless it is the paper's disk).
     energies : iterable of (key, E0)
         Each initial energy [J] to be solved, with the key that names it in messages
         (``"E0"``, ``"energies[2]"``, ``"sweep.low"``); a value that is not a positive number
@@ -176,11 +198,49 @@ def feasibility_problems(params: Params, energies: Iterable[tuple[str, object]])
     params.k = 5 (no motion: the points' mass m0 - k t runs out at t = m0/k = 0.02 s, before
     the fastest possible arrival (>= 0.356 s at E0 = 10 J))
     """
+    if isinstance(params, System):
+        if params.paper is None:
+            return system_problems(params, energies)
+        params = params.paper
     problems = []
     for key, E0 in energies:
         if isinstance(E0, (int, float)) and not isinstance(E0, bool) and E0 > 0:
             for check in (mass_problem, height_problem):
                 problem = check(params, E0, key)
+                if problem:
+                    problems.append(problem)
+    return problems
+
+
+def potential_problem(system: System, E0, key: str = "E0") -> str | None:
+    """The line refusing ``E0`` (named ``key``) at or below the potential energy of the
+    start, ``Pi(q0)`` (eq. 12 with ``T >= 0``)."""
+    floor = system.initial_potential
+    if E0 > floor:
+        return None
+    why = (
+        f"no motion: E0 ≤ Π(q0) = {floor:.6g} J, the potential energy (5) of system "
+        f"{system.name} at the start, leaves no kinetic energy (eq. 12)"
+    )
+    return not_allowed(key, E0, f"a number > {floor:.6g}", why)
+
+
+def depletion_problem(system: System, E0, key: str = "E0") -> str | None:
+    """The line refusing every ``E0`` of a system whose first point is spent at the start."""
+    if system.mass_depletion_time > 0:
+        return None
+    why = f"no motion: point {system.depleted_point}'s mass runs out at t = 0 s (eq. 1)"
+    return not_allowed(key, E0, "none for these parameters", why)
+
+
+def system_problems(system: System, energies: Iterable[tuple[str, object]]) -> list[str]:
+    """:func:`feasibility_problems` of a described system that is not the paper's disk: the
+    conditions that hold for every body (module docstring), one line each."""
+    problems = []
+    for key, E0 in energies:
+        if isinstance(E0, (int, float)) and not isinstance(E0, bool) and E0 > 0:
+            for check in (potential_problem, depletion_problem):
+                problem = check(system, E0, key)
                 if problem:
                     problems.append(problem)
     return problems

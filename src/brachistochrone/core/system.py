@@ -1,0 +1,319 @@
+r"""A described system as the solver asks it: one variant of its equations at given values.
+
+:class:`System` pairs a checked description (:mod:`.description`) with a variant of its
+equations (``derived``, eqs. 3-17, or one the file declares, ``as_printed``) and answers what
+the solving layer needs, numpy-free and without the equations themselves:
+
+``physical``
+    the parameter vector ``par`` of the generated code: the equation parameters
+    (:meth:`~.description.SystemDescription.equation_parameters`) in declaration order;
+    parameters used only by ``final`` stay out of it and enter the final position only, as
+    the paper's ``a`` does;
+``q_final``, ``a``
+    the final position (eq. 13) and the length that scales its residual (below);
+``initial_metric``, ``initial_potential``, ``initial_mass``, ``gravity``
+    ``a_ij(q0, t0)`` of eq. (3), ``Pi(q0, t0)`` of eq. (5) (need not be 0), the total mass at
+    ``t0`` and ``g``: the energy (12) at the start is ``1/2 p.a(q0, t0) p + Pi(q0, t0)``;
+``mass_depletion_time``, ``depleted_point``
+    the first time a point's mass law (eq. 1) reaches zero, and that point's name.
+
+The paper's disk
+----------------
+A description whose equations are those of the paper's disk, formula for formula (the body
+``{M, M*R**2}``, the points ``A``, ``B`` at ``(-R, 0)``, ``(R, 0)`` with ``m0 - k*t`` and
+``(-v_r, 0)``, ``(0, -v_r)``, gravity ``g``, no forces: ``config/systems/paper.yaml``), or
+any description solved with the variant ``as_printed`` (which *is* eq. 18 of that disk), is
+the problem of :class:`~.params.Params`; :attr:`System.paper` is that ``Params`` (model
+``consistent`` for the derived variant, whose equations are the consistent model's, and
+``as_printed``), and every quantity above is read from it. So the paper's system keeps every
+number of today's paths: the necessary conditions of :mod:`.feasibility` (proved for that
+disk), ``m0/k``, the metric ``W diag(1, 1, R^2)``, the scale ``a``.
+
+Any other system
+----------------
+The quantities are evaluated from the description (:func:`.expressions.evaluate`): the metric
+of a rigid body carrying points at ``q = 0`` (``a_11 = a_22 = m``, ``a_12 = 0``,
+``(a_13, a_23) = J S = (-S_eta, S_xi)`` with ``S = sum_l m_l s_l`` the first moment about
+``C``, ``a_33 = I_C + sum_l m_l |s_l|^2``, as :mod:`brachistochrone.symbolic.system` derives
+it), ``Pi(q0) = g sum_l m_l(0) eta_l`` (``y_l = eta_l`` at ``q = 0``), the residual scale
+``a`` the chord of the centre's displacement (1 m where the centre returns to its start), and
+the time each point's mass runs out by a scan of its law on :data:`DEPLETION_GRID` followed by
+bisection (where the law turns negative).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from functools import cached_property
+
+import numpy as np
+
+from .description import DERIVED, SystemDescription, load, with_values
+from .expressions import TIME, evaluate, parse
+from .params import PARAM_NAMES, ParameterError, Params, not_allowed, one_of
+
+#: The times [s] at which the mass laws are scanned for the first zero: 0, then 200 per
+#: decade from 1e-6 s to 1e6 s (1.2 % apart; a law that dips below zero and back between
+#: two of them is not seen). Past 1e6 s (11.6 days) no motion of a described system is sought.
+DEPLETION_GRID = np.concatenate([[0.0], np.geomspace(1e-6, 1e6, 2401)])
+
+#: Bisection of a zero of a mass law between two grid times, to the resolution of a double.
+DEPLETION_BISECTIONS = 200
+
+#: The formulas of the paper's disk (eqs. 1, 2, 4, 18; ``config/systems/paper.yaml``), in the
+#: parameters (M, m0, k, v_r, R, g) of :data:`~.params.PARAM_NAMES`.
+PAPER_BODY = ("M", "M*R**2")
+PAPER_POINTS = (
+    ("-R", "0", "m0 - k*t", "-v_r", "0"),
+    ("R", "0", "m0 - k*t", "0", "-v_r"),
+)
+#: The paper's final position written with its boundary keys (eq. 13, ``paper.yaml``).
+PAPER_FINAL = ("q1_final_over_a*a", "q2_final", "q3_final_over_pi*pi")
+
+
+def _tree(text: str, names) -> tuple:
+    return parse(text, key="", parameters=tuple(names), variables=(TIME,)).tree
+
+
+def is_paper_disk(desc: SystemDescription) -> bool:
+    """Whether the equations of ``desc`` are the paper's disk formula for formula (the
+    module docstring)."""
+    if desc.equation_parameters() != PARAM_NAMES or len(desc.points) != 2:
+        return False
+    names = desc.parameters
+    body = (desc.body.mass.tree, desc.body.inertia.tree)
+    if body != tuple(_tree(t, names) for t in PAPER_BODY):
+        return False
+    for point, texts in zip(desc.points, PAPER_POINTS, strict=True):
+        found = (*point.at, point.mass, *point.v_rel)
+        if tuple(e.tree for e in found) != tuple(_tree(t, names) for t in texts):
+            return False
+    zero = _tree("0", names)
+    return desc.gravity.tree == _tree("g", names) and all(f.tree == zero for f in desc.forces)
+
+
+def paper_params(desc: SystemDescription, model: str) -> Params:
+    """The :class:`Params` of the paper's disk at the values of ``desc`` with model ``model``:
+    the boundary keys of ``paper.yaml`` where the final position is written with them, else
+    ``a = 1`` and the final position as it is."""
+    values = desc.values()
+    physical = {name: values[name] for name in PARAM_NAMES}
+    names = desc.parameters
+    if all(n in names for n in ("a", "q1_final_over_a", "q2_final", "q3_final_over_pi")) and (
+        tuple(e.tree for e in desc.final) == tuple(_tree(t, names) for t in PAPER_FINAL)
+    ):
+        boundary = {n: values[n] for n in ("a", "q1_final_over_a", "q2_final", "q3_final_over_pi")}
+    else:
+        q1, q2, q3 = desc.final_values()
+        boundary = {
+            "a": 1.0,
+            "q1_final_over_a": q1,
+            "q2_final": q2,
+            "q3_final_over_pi": q3 / math.pi,
+        }
+    return Params(model=model, **physical, **boundary)
+
+
+def model_name(desc: SystemDescription, variant: str) -> str:
+    """The name of the generated code of ``variant`` of ``desc`` (its ``MODEL``): the
+    system's name (letters, digits and ``_.+-`` kept, others ``_``) and ``-derived`` for the
+    derived equations; ``as_printed`` for eq. (18) as printed (the paper's model, whatever
+    the file)."""
+    if variant != DERIVED:
+        return variant
+    safe = "".join(c if c.isalnum() or c in "_.+-" else "_" for c in desc.name)
+    return f"{safe}-{DERIVED}"
+
+
+@dataclass(frozen=True, eq=False)
+class System:
+    """A described system at given values, with the variant of its equations to solve (see
+    the module docstring). Make one with :func:`system`."""
+
+    description: SystemDescription
+    variant: str = DERIVED
+
+    def __post_init__(self):
+        if self.variant not in self.description.model_variants:
+            raise ParameterError(
+                [
+                    not_allowed(
+                        "model",
+                        self.variant,
+                        one_of(self.description.model_variants),
+                        f"the variants of system {self.description.name}",
+                    )
+                ]
+            )
+
+    # -- what the generated code is and takes -------------------------------------------
+
+    @property
+    def name(self) -> str:
+        return self.description.name
+
+    @property
+    def model(self) -> str:
+        """The ``MODEL`` of the generated code this system is solved with."""
+        return model_name(self.description, self.variant)
+
+    @cached_property
+    def physical(self) -> tuple:
+        """The parameter vector ``par``: the equation parameters in declaration order."""
+        values = self.description.values()
+        return tuple(float(values[n]) for n in self.description.equation_parameters())
+
+    @cached_property
+    def paper(self) -> Params | None:
+        """The :class:`Params` of the same problem where the system is the paper's disk (or
+        solved as eq. 18 as printed), else ``None`` (module docstring)."""
+        if self.variant == "as_printed":
+            return paper_params(self.description, "as_printed")
+        if is_paper_disk(self.description):
+            return paper_params(self.description, "consistent")
+        return None
+
+    # -- the boundary conditions (12)-(13) ----------------------------------------------
+
+    @cached_property
+    def q_final(self) -> tuple:
+        if self.paper is not None:
+            return self.paper.q_final
+        return tuple(float(v) for v in self.description.final_values())
+
+    @property
+    def q2_final(self) -> float:
+        return self.q_final[1]
+
+    @cached_property
+    def a(self) -> float:
+        """The length [m] that scales the position residuals of the shooting (eq. 13)."""
+        if self.paper is not None:
+            return self.paper.a
+        chord = math.hypot(self.q_final[0], self.q_final[1])
+        return chord if chord > 0 else 1.0
+
+    # -- the start: metric, potential, masses -------------------------------------------
+
+    def _at_start(self) -> dict:
+        return {**self.description.values(), TIME: 0.0}
+
+    @cached_property
+    def _masses(self) -> tuple:
+        values = self._at_start()
+        return tuple(evaluate(p.mass.tree, values) for p in self.description.points)
+
+    @cached_property
+    def initial_mass(self) -> float:
+        """The total mass at ``t0`` [kg]."""
+        if self.paper is not None:
+            return self.paper.initial_mass
+        body = evaluate(self.description.body.mass.tree, self._at_start())
+        return body + sum(self._masses)
+
+    @cached_property
+    def gravity(self) -> float:
+        if self.paper is not None:
+            return self.paper.gravity
+        return evaluate(self.description.gravity.tree, self._at_start())
+
+    @cached_property
+    def initial_metric(self) -> tuple:
+        """``a_ij(q0, t0)`` of eq. (3), rows of three [kg, kg m, kg m^2]."""
+        if self.paper is not None:
+            return self.paper.initial_metric
+        values = self._at_start()
+        total = self.initial_mass
+        inertia = evaluate(self.description.body.inertia.tree, values)
+        s_xi = s_eta = 0.0
+        rotational = inertia
+        for point, m in zip(self.description.points, self._masses, strict=True):
+            xi, eta = (evaluate(e.tree, values) for e in point.at)
+            s_xi, s_eta = s_xi + m * xi, s_eta + m * eta
+            rotational += m * (xi**2 + eta**2)
+        a13, a23 = -s_eta, s_xi
+        return ((total, 0.0, a13), (0.0, total, a23), (a13, a23, rotational))
+
+    @cached_property
+    def initial_potential(self) -> float:
+        """``Pi(q0, t0)`` of eq. (5) [J]: ``g sum_l m_l(0) eta_l``."""
+        if self.paper is not None:
+            return self.paper.initial_potential
+        values = self._at_start()
+        heights = (evaluate(p.at[1].tree, values) for p in self.description.points)
+        return self.gravity * sum(m * h for m, h in zip(self._masses, heights, strict=True))
+
+    # -- the mass laws (eq. 1) ----------------------------------------------------------
+
+    @cached_property
+    def _depletion(self) -> tuple[float, str | None]:
+        if self.paper is not None:
+            return self.paper.mass_depletion_time, None
+        found = (math.inf, None)
+        for point in self.description.points:
+            tau = depletion_time(point.mass.tree, self.description.values())
+            if tau < found[0]:
+                found = (tau, point.name)
+        return found
+
+    @property
+    def mass_depletion_time(self) -> float:
+        """The first time [s] a point's mass reaches zero (inf if none does)."""
+        return self._depletion[0]
+
+    @property
+    def depleted_point(self) -> str | None:
+        """The name of the point whose mass runs out first (``None`` for the paper's disk,
+        whose points run out together, or where none does)."""
+        return self._depletion[1]
+
+    def as_record(self) -> dict:
+        """``{name, sha256, parameters}``: the system and its effective values."""
+        return {
+            "name": self.name,
+            "sha256": self.description.sha256,
+            "parameters": self.description.values(),
+        }
+
+
+def depletion_time(tree: tuple, values: dict) -> float:
+    """The first ``t > 0`` [s] where the mass law ``tree`` crosses zero (where it turns
+    negative: a law that underflows to 0, as ``exp(-t/tau)`` past ~745 tau, is not spent; one
+    without a value there is), ``inf`` if it does not on :data:`DEPLETION_GRID`."""
+
+    def spent(t: float) -> bool:
+        m = evaluate(tree, {**values, TIME: t})
+        return math.isnan(m) or m < 0
+
+    previous = 0.0
+    for t in DEPLETION_GRID[1:]:
+        if spent(float(t)):
+            if previous == 0.0 and not evaluate(tree, {**values, TIME: 0.0}) > 0:
+                return 0.0  # empty at the start and spent at once
+            lo, hi = previous, float(t)
+            for _ in range(DEPLETION_BISECTIONS):
+                mid = 0.5 * (lo + hi)
+                if mid in (lo, hi):
+                    break
+                lo, hi = (lo, mid) if spent(mid) else (mid, hi)
+            return hi
+        previous = float(t)
+    return math.inf
+
+
+def system(path_or_desc, values: dict | None = None, variant: str = DERIVED) -> System:
+    """The :class:`System` of a description file (or a loaded description), with the
+    parameters ``values`` (name -> number) set and checked again, solved as ``variant``.
+
+    Raises
+    ------
+    DescriptionError
+        A file, a name or a value that is not allowed (one line).
+    ParameterError
+        A variant the file does not declare.
+    """
+    desc = path_or_desc if isinstance(path_or_desc, SystemDescription) else load(path_or_desc)
+    if values:
+        desc = with_values(desc, values)
+    return System(desc, variant)
