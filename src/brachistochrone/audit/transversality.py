@@ -15,6 +15,11 @@ parallel to the energy gradient ``grad_p E = a_ij p^i`` (eq. 34 claims it does).
 * the paper's claim (34), ``v_j = (v_d a^{3d} / p^3) a_ij p^i`` with the metric of eq. (4),
   as the ratio of each side's components.
 
+For a described system (:class:`~brachistochrone.core.system.System`) that is not the paper's
+disk, ``g = a_ij(q0, t0) p^i`` and the claim (34) are formed with the system's own metric at
+the start (:attr:`~brachistochrone.core.system.System.initial_metric`; eqs. 33-34), which need
+not be diagonal; the paper's disk is checked as above.
+
 The claim holds when the residual is below :data:`PARALLEL_TOL`;
 the ``verdict`` column says so in the words of :mod:`brachistochrone.core.verdicts`.
 """
@@ -26,6 +31,7 @@ import math
 import numpy as np
 
 from ..core.params import Params
+from ..core.system import System
 from ..core.verdicts import verdict
 from ..numeric.compiled import CompiledModel
 from ..symbolic.export import energy_gradient
@@ -64,13 +70,20 @@ def check_initial(y0, compiled: CompiledModel, params: Params) -> dict:
     par = params.physical
     _, _, v1, v2 = compiled.scalar.costates(y0, par)
     v = np.array([v1, v2, y0[8]])
-    g = np.array(energy_gradient(params.model)(y0[:7], par), dtype=float)
+    if isinstance(params, System) and params.paper is not None:
+        params = params.paper  # the paper's disk: eq. (4)
+    if isinstance(params, System):
+        a = np.array(params.initial_metric)
+        g = a @ np.array(y0[4:7])  # eq. (33): a_ij(q0, t0) p^i
+        claim = (v @ np.linalg.inv(a)[:, 2]) / y0[6] * g  # eq. (34)
+    else:
+        g = np.array(energy_gradient(params.model)(y0[:7], par), dtype=float)
+        claim = metric_claim(y0, params)
     tangential = v - (v @ g) / (g @ g) * g
     residual = float(np.linalg.norm(tangential) / np.linalg.norm(v))
     # atan2(|v x g|, v.g), not acos of the cosine: near 0 the cosine is 1 - angle^2/2, so acos
     # cannot resolve an angle below sqrt(2 ulp) = 2.1e-8 rad (1.2e-6 degrees).
     angle = math.atan2(float(np.linalg.norm(np.cross(v, g))), float(v @ g))
-    claim = metric_claim(y0, params)
     return {
         "p1_0": y0[4],
         "p2_0": y0[5],

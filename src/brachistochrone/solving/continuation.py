@@ -23,6 +23,7 @@ import math
 import numpy as np
 
 from ..core.params import Params
+from ..core.system import System
 from .result import ShootingResult, SolveError
 from .shooting import ShootingMap
 
@@ -74,21 +75,31 @@ class ContinuationStall(SolveError):
         return self.path[-1]
 
 
-def physical_guess(params: Params, E0: float) -> np.ndarray:
+def physical_guess(params: Params | System, E0: float) -> np.ndarray:
     """Crude unknowns ``(p(t_f), t_f)`` from E0 alone: straight-line uniform motion.
 
-    All of ``E0`` is taken as translational kinetic energy, ``t_f`` is the chord of the
-    displacement over that speed, and the final velocities are the average ones. Without a
-    displacement (the centre returns to its start) all of ``E0`` is taken as rotation instead:
-    ``t_f`` is the turn over the angular speed ``sqrt(2 E0 / (W0 R^2))``.
+    The kinetic energy of the start, ``T0 = E0 - Pi(q0)`` (eq. 12), is taken as translation
+    along the chord of the displacement, ``T0 = 1/2 a_ee v^2`` with ``a_ee = e.a(q0, t0) e``
+    the metric along the chord's direction ``e`` (the total mass: ``W0 = M + 2 m0`` for the
+    disk); ``t_f`` is the chord over that speed, and the final velocities are the average
+    ones. Without a displacement (the centre returns to its start) ``T0`` is taken as rotation
+    instead: ``t_f`` is the turn over the angular speed ``sqrt(2 T0 / a_33)`` (``a_33 = W0
+    R^2`` for the disk). The energy and metric are the system's
+    (:attr:`~brachistochrone.core.system.System.initial_metric`).
     """
-    W0 = params.M + 2 * params.m0
+    metric = params.initial_metric
+    kinetic = E0 - params.initial_potential
     dq = np.array(params.q_final)
     chord = math.hypot(dq[0], dq[1])
     if chord > 0:
-        tf = chord / math.sqrt(2 * E0 / W0)
+        if metric[0][1] == 0 and metric[0][0] == metric[1][1]:
+            along = metric[0][0]  # the total mass, whatever the direction (|e| = 1)
+        else:
+            e0, e1 = dq[0] / chord, dq[1] / chord
+            along = e0 * e0 * metric[0][0] + 2 * e0 * e1 * metric[0][1] + e1 * e1 * metric[1][1]
+        tf = chord / math.sqrt(2 * kinetic / along)
     else:
-        tf = abs(dq[2]) / math.sqrt(2 * E0 / (W0 * params.R**2))
+        tf = abs(dq[2]) / math.sqrt(2 * kinetic / metric[2][2])
     return np.array([*(dq / tf), tf])
 
 

@@ -56,6 +56,7 @@ from dataclasses import dataclass
 from ..core.feasibility import climbing_energy, lowest_energy
 from ..core.params import Params
 from ..core.solver_setting import DEFAULT_SOLVER, SolverSetting
+from ..core.system import System
 from ..numeric.compiled import CompiledModel
 from ..postprocess.extrema import (
     min_normal_numerator,
@@ -269,8 +270,12 @@ def _window(shooter, point, floor: float, floor_reason: str, E_max: float):
     return point, evaluations, above
 
 
-def _below(params: Params, floor: float) -> str:
+def _below(params: Params | System, floor: float) -> str:
     """Why the search goes no lower than ``floor`` [J], in words."""
+    if isinstance(params, System) and params.paper is None:
+        if floor == climbing_energy(params):
+            return f"below which E0 ≤ Π(q0) = {floor:.6g} J leaves no motion"
+        return f"the lowest energy searched (CRITICAL_E_MIN = {CRITICAL_E_MIN:g} J)"
     if floor == lowest_energy(params):
         return "below which the points' mass m0 - k t runs out before any motion can arrive"
     if floor == climbing_energy(params):

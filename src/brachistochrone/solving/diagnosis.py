@@ -97,12 +97,20 @@ def diagnose(shooting: ShootingMap, stall: ContinuationStall) -> Diagnosis:
     )
     tau = params.mass_depletion_time
     if last.tf >= (1 - MASS_END_FRACTION) * tau:
-        return Diagnosis(
-            PHYSICALLY_INFEASIBLE,
-            f"{where}, its t_f grows to m0/k = {tau:.6g} s, when the points' mass m0 - k t "
-            f"runs out, at E0 = {last.E0:.6g} J: beyond, the extremal would need the points "
-            f"after their mass is spent",
-        )
+        point = getattr(params, "depleted_point", None)
+        if point is None:  # the paper's disk: both points run out at m0/k
+            message = (
+                f"{where}, its t_f grows to m0/k = {tau:.6g} s, when the points' mass m0 - k t "
+                f"runs out, at E0 = {last.E0:.6g} J: beyond, the extremal would need the "
+                f"points after their mass is spent"
+            )
+        else:
+            message = (
+                f"{where}, its t_f grows to {tau:.6g} s at E0 = {last.E0:.6g} J: point "
+                f"{point}'s mass runs out at t = {tau:.6g} s, and beyond, the extremal would "
+                f"need the point after its mass is spent"
+            )
+        return Diagnosis(PHYSICALLY_INFEASIBLE, message)
     shooting.trajectory(last, DIAGNOSIS_POINTS)
     y = last.y
     unresolved = resolution(shooting, last, stall.target)

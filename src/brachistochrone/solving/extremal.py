@@ -11,6 +11,7 @@ from ..core.defaults import DEFAULTS
 from ..core.feasibility import feasibility_problems
 from ..core.params import ParameterError, Params, energy, not_allowed
 from ..core.solver_setting import DEFAULT_SOLVER, SolverSetting
+from ..core.system import System
 from ..numeric.compiled import CompiledModel
 from .continuation import ContinuationStall, cold_start
 from .diagnosis import diagnose
@@ -45,11 +46,13 @@ def solve_tpbvp(
     ----------
     E0 : float
         Initial mechanical energy [J], > 0.
-    params : Params
-        Parameters and model variant.
+    params : Params or System
+        Parameters and model variant, or a described system and the variant of its
+        equations (:mod:`brachistochrone.core.system`).
     compiled : CompiledModel
         Generated code of ``params.model`` (from the ``derive`` rule, or
-        :func:`brachistochrone.symbolic.compile.compile_model`).
+        :func:`brachistochrone.symbolic.compile.compile_model`; for a system
+        :func:`~brachistochrone.symbolic.compile.compile_system`).
     guess : array_like of 4 floats, optional
         Starting unknowns. Without one, a cold start is made: a crude straight-line guess
         (:func:`~.continuation.physical_guess`) at an anchor energy, then continuation in E0
@@ -119,9 +122,12 @@ def failed(E0: float, status: int, message: str, nfev: int) -> ShootingResult:
 
 
 def require_params(params) -> None:
-    """Raise :class:`ParameterError` unless ``params`` is a :class:`Params` (checked values)."""
-    if not isinstance(params, Params):
-        problem = not_allowed("params", params, "a brachistochrone.Params")
+    """Raise :class:`ParameterError` unless ``params`` is a :class:`Params` or a described
+    :class:`~brachistochrone.core.system.System` (checked values)."""
+    if not isinstance(params, (Params, System)):
+        problem = not_allowed(
+            "params", params, "a brachistochrone.Params or a brachistochrone.core.system.System"
+        )
         raise ParameterError([problem])
 
 

@@ -51,13 +51,13 @@ def impulsive_infimum(
     if ratio == 1.0:
         return float(z_start[3])
     shooter = ShootingMap.of(params, compiled, solver)
-    W0 = params.M + 2 * params.m0
+    W0 = params.initial_mass
 
     def start_state(z):
         return shooter.integrate(z).y[:, -1]
 
     def K(y):
-        return W0 * (y[4] ** 2 + y[5] ** 2 + c * y[6] ** 2) / 2 + W0 * params.g * y[1]
+        return W0 * (y[4] ** 2 + y[5] ** 2 + c * y[6] ** 2) / 2 + W0 * params.gravity * y[1]
 
     z = np.asarray(z_start, dtype=float)
     K_first = K(start_state(z))

@@ -33,11 +33,13 @@ COMPLEX_STEP = 1e-20
 
 
 def references(params) -> tuple[float, float]:
-    """``(N_ref, N_t_ref)``: the weight ``(M + 2 m0) g`` times the speed ``sqrt(g a)`` [N m/s]
-    and that over the time ``sqrt(a/g)``: the scales of N and N_t."""
-    weight = (params.M + 2 * params.m0) * params.g
-    N_ref = weight * math.sqrt(params.g * params.a)
-    return N_ref, N_ref / math.sqrt(params.a / params.g)
+    """``(N_ref, N_t_ref)``: the weight ``(M + 2 m0) g`` (a system's total mass at ``t0``
+    times its ``g``) times the speed ``sqrt(g a)`` [N m/s] and that over the time
+    ``sqrt(a/g)``: the scales of N and N_t."""
+    g = params.gravity
+    weight = params.initial_mass * g
+    N_ref = weight * math.sqrt(g * params.a)
+    return N_ref, N_ref / math.sqrt(params.a / g)
 
 
 def state_columns(compiled, function: str, y, par) -> np.ndarray:

@@ -27,6 +27,7 @@ from ..core import tolerances as tol
 from ..core.defaults import DEFAULTS
 from ..core.params import Params
 from ..core.solver_setting import BACKENDS, SolverSetting
+from ..core.system import System
 from ..numeric import native
 from ..numeric.compiled import CompiledModel
 from . import newton as _newton
@@ -119,6 +120,13 @@ def solver_record(solver: SolverSetting, compiled: CompiledModel) -> dict:
     return solver.as_record(choose_backend(solver.backend, compiled))
 
 
+def depletion_words(params) -> str:
+    """What the end of the points' mass is called: ``m0/k`` for the paper's disk, ``the end
+    of point A's mass`` for a described system."""
+    point = getattr(params, "depleted_point", None)
+    return "m0/k" if point is None else f"the end of point {point}'s mass"
+
+
 class IntegrationFailure(ArithmeticError):
     """The backward integration could not reach t = 0."""
 
@@ -142,7 +150,9 @@ class Shot:
 
 
 class ShootingMap:
-    """Shooting map of one model and parameter set (see the module docstring).
+    """Shooting map of one model and parameter set, or of one described system (a
+    :class:`~brachistochrone.core.system.System`: its ``physical``, ``q_final``, ``a`` and
+    ``mass_depletion_time`` are asked as those of a ``Params``; see the module docstring).
 
     ``nfev`` counts the backward integrations made through this map; ``solver`` is its
     setting (:class:`~brachistochrone.core.solver_setting.SolverSetting`, the backend as
@@ -151,14 +161,16 @@ class ShootingMap:
     """
 
     @classmethod
-    def of(cls, params: Params, compiled: CompiledModel, solver: SolverSetting) -> ShootingMap:
+    def of(
+        cls, params: Params | System, compiled: CompiledModel, solver: SolverSetting
+    ) -> ShootingMap:
         """The shooting map of ``params`` integrated with the tolerances and backend of
         ``solver``."""
         return cls(params, compiled, rtol=solver.rtol, atol=solver.atol, backend=solver.backend)
 
     def __init__(
         self,
-        params: Params,
+        params: Params | System,
         compiled: CompiledModel,
         rtol: float = DEFAULTS["solver"]["rtol"],
         atol: float = DEFAULTS["solver"]["atol"],
@@ -212,7 +224,8 @@ class ShootingMap:
         tf = float(z[3])
         if not (0.0 < tf < self.params.mass_depletion_time):
             raise IntegrationFailure(
-                f"t_f = {tf:.6g} s is outside (0, m0/k = {self.params.mass_depletion_time:.6g} s)"
+                f"t_f = {tf:.6g} s is outside (0, {depletion_words(self.params)} = "
+                f"{self.params.mass_depletion_time:.6g} s)"
             )
         if abs(z[2]) <= P3_GUARD:
             raise IntegrationFailure(f"p3(t_f) = {z[2]:.3g} is on the p3 = 0 guard")
