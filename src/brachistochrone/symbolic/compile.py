@@ -13,6 +13,16 @@ a complete one). An entry is used only if its record is there, both hashes match
 source compiles. A damaged one (garbage appended by an interrupted write, a file truncated or
 deleted) is named (by the ``derive`` job, or on the logger ``brachistochrone``), discarded and
 derived anew, so the same run repairs it.
+
+A described system (:mod:`brachistochrone.core.system`) is a model too: a description and a
+variant. Its derived equations (:func:`brachistochrone.symbolic.system.state_equations`) are
+cached under a key that adds to the above the description's bytes (their SHA-256), the
+variant and the sources that read and derive a description (:data:`SYSTEM_SOURCES`); the
+parameter values, those of the file and those set with ``--set``
+(:func:`~brachistochrone.core.description.with_values`), never enter it: they are the
+runtime vector ``par``. The variant ``as_printed`` is eq. (18) as printed whatever the file
+(the file only declares that its parameters are the paper's), so it is the model
+``as_printed`` itself (:func:`compile_model`), derived once for every system.
 """
 
 from __future__ import annotations
@@ -27,6 +37,8 @@ import tempfile
 from pathlib import Path
 from typing import NamedTuple
 
+from ..core.description import DERIVED, SystemDescription
+from ..core.system import System, model_name
 from ..numeric.compiled import CompiledModel, from_source
 from ..numeric.native import cache_dir
 
@@ -41,13 +53,27 @@ SOURCES = (
     "core/state.py",
 )
 DISTRIBUTIONS = ("sympy", "mpmath")
+#: The further sources of a described system's derivation (its key only).
+SYSTEM_SOURCES = (
+    "symbolic/system.py",
+    "core/description.py",
+    "core/expressions.py",
+    "core/system.py",
+)
 
 
-def _key(name: str) -> str:
+def _key(name: str, extra: tuple = ()) -> str:
     package = Path(__file__).resolve().parents[1]
     parts = [name, *(importlib.metadata.version(d) for d in DISTRIBUTIONS)]
     parts += [(package / source).read_text() for source in SOURCES]
+    parts += list(extra)
     return hashlib.sha256("\0".join(parts).encode()).hexdigest()[:24]
+
+
+def _system_key(desc: SystemDescription, variant: str) -> str:
+    package = Path(__file__).resolve().parents[1]
+    sources = [(package / source).read_text() for source in SYSTEM_SOURCES]
+    return _key(model_name(desc, variant), (variant, desc.sha256, *sources))
 
 
 def _store(path: Path, text: str) -> None:
@@ -105,7 +131,12 @@ def derived(name: str) -> Derived:
     From the cache when a whole entry of an earlier derivation of the same sources is there,
     else derived with sympy (seconds) and cached.
     """
-    base = cache_entry(name)
+    return _derived(cache_entry(name), lambda: name)
+
+
+def _derived(base: Path, model) -> Derived:
+    """The entry ``base`` from the cache, or derived from ``model()`` (a model's name or a
+    :class:`~.model.SymbolicModel`, made only when deriving) and cached."""
     cached = _cached(base)
     if isinstance(cached, tuple):
         return Derived(*cached, cached=True)
@@ -113,7 +144,7 @@ def derived(name: str) -> Derived:
     from .derivation import derive
     from .document import markdown
 
-    d = derive(name)
+    d = derive(model())
     source, document = generate_source(d), markdown(d)
     _store(base.with_suffix(".py"), source)
     _store(base.with_suffix(".md"), document)
@@ -122,6 +153,37 @@ def derived(name: str) -> Derived:
         base.with_suffix(".sha256"), json.dumps({"py": _sha256(source), "md": _sha256(document)})
     )
     return Derived(source, document, cached=False, discarded=cached)
+
+
+def system_cache_entry(desc: SystemDescription, variant: str = DERIVED) -> Path:
+    """Where the cache entry of ``variant`` of the system ``desc`` lives (as
+    :func:`cache_entry`; ``as_printed`` is the model ``as_printed``'s entry)."""
+    if variant != DERIVED:
+        return cache_entry(variant)
+    return (
+        cache_dir() / "models" / f"system-{model_name(desc, variant)}-{_system_key(desc, variant)}"
+    )
+
+
+def system_cached(desc: SystemDescription, variant: str = DERIVED) -> bool:
+    """Whether the derivation of ``variant`` of ``desc`` is in the cache (a whole entry)."""
+    return isinstance(_cached(system_cache_entry(desc, variant)), tuple)
+
+
+def derived_system(desc: SystemDescription, variant: str = DERIVED) -> Derived:
+    """The generated source and document of ``variant`` of the system ``desc``: from the
+    cache, or derived (eqs. 3-17, then 20-39) and cached."""
+    if variant != DERIVED:
+        return derived(variant)
+
+    def model():
+        import dataclasses
+
+        from .system import state_equations
+
+        return dataclasses.replace(state_equations(desc), name=model_name(desc, variant))
+
+    return _derived(system_cache_entry(desc, variant), model)
 
 
 def generated_source(name: str) -> str:
@@ -136,3 +198,26 @@ def generated_source(name: str) -> str:
 def compile_model(name: str = "as_printed") -> CompiledModel:
     """The generated code of model ``name``, loaded (cached per process and on disk)."""
     return from_source(generated_source(name))
+
+
+#: Loaded systems of this process, by (description SHA-256, variant).
+_systems: dict = {}
+
+
+def compile_system(system: System | SystemDescription, variant: str | None = None) -> CompiledModel:
+    """The generated code of a described system (a :class:`~brachistochrone.core.system.System`,
+    or a description and ``variant``, default ``derived``), loaded (cached per process and on
+    disk; the parameter values are not part of it)."""
+    if isinstance(system, System):
+        desc, variant = system.description, system.variant if variant is None else variant
+    else:
+        desc, variant = system, DERIVED if variant is None else variant
+    if variant != DERIVED:
+        return compile_model(variant)
+    key = (desc.sha256, variant)
+    if key not in _systems:
+        found = derived_system(desc, variant)
+        if found.discarded:
+            logging.getLogger("brachistochrone").warning("%s", found.discarded)
+        _systems[key] = from_source(found.source)
+    return _systems[key]
