@@ -2,6 +2,8 @@
 
     python -m brachistochrone solve 90 --k 0.2
     python -m brachistochrone critical --k 0.2 --R 0.6
+    python -m brachistochrone solve 90 --system config/systems/paper.yaml --set k=0.2
+    python -m brachistochrone derive --system config/systems/paper.yaml
     python -m brachistochrone solve --help
     python -m brachistochrone --version
 
@@ -13,6 +15,18 @@ never a traceback. A parameter set with no motion at E0 fails (status 1) with th
 reason as that line, naming the parameter and the bound it breaks (before the model is derived
 where the parameters alone show it); so does one without a critical energy (the disk detaches
 at every energy, or never below the search's highest energy).
+
+With ``--system FILE`` (a description, ``config/systems/README.md``) ``solve`` and
+``critical`` solve that system instead: its derived equations (eqs. 3-17), or with
+``--model as_printed`` eq. (18) as printed where the file declares it; ``--set NAME=VALUE``
+sets a parameter of the file (a number, checked again as the file's values are), and the
+options of the paper's parameters (``--M`` ...) are refused. The JSON adds
+``system: {name, sha256, parameters}`` (the values used). A description that is not allowed
+exits 2 with its one line before anything runs; the first solve of a system says on stderr
+that it derives and compiles it (seconds, then cached). ``derive --system FILE`` checks the
+file and writes the derivation of each variant to ``--out`` (default
+``results/systems/<name>/``): ``<variant>.md`` (the derived formulas, eqs. 16-39) and
+``<variant>.py`` (the generated code).
 """
 
 from __future__ import annotations
@@ -25,6 +39,7 @@ import math
 import sys
 
 from .core.defaults import DEFAULTS
+from .core.description import DERIVED
 from .core.params import MODELS, Params
 
 PROG = "python -m brachistochrone"
@@ -67,6 +82,22 @@ def finite(text: str) -> float:
     if not math.isfinite(value):
         raise argparse.ArgumentTypeError(f"{text!r} is not a finite number")
     return value
+
+
+def assignment(text: str) -> tuple[str, float]:
+    """``NAME=VALUE`` with a finite number (argparse type of ``--set``)."""
+    name, sep, value = text.partition("=")
+    if not sep or not name.strip():
+        raise argparse.ArgumentTypeError(f"{text!r} is not NAME=VALUE")
+    try:
+        number = float(value)
+    except ValueError:
+        raise argparse.ArgumentTypeError(
+            f"{text!r}: {value!r} is not a number (--set takes numbers only)"
+        ) from None
+    if not math.isfinite(number):
+        raise argparse.ArgumentTypeError(f"{text!r}: {value!r} is not a finite number")
+    return name.strip(), number
 
 
 def version() -> str:
@@ -112,6 +143,22 @@ def parser() -> Parser:
         allow_abbrev=False,
     )
     add_parameters(critical)
+    derive = commands.add_parser(
+        "derive",
+        help="check a system description and write its derived equations",
+        description="Check the system description FILE (config/systems/README.md), derive "
+        "the singular-arc TPBVP of each of its variants (eqs. 3-17, then 20-39; seconds of "
+        "sympy, then cached) and write, for each, <variant>.md (the derived formulas) and "
+        "<variant>.py (the generated code) to --out; print the files written as JSON.",
+        allow_abbrev=False,
+    )
+    derive.add_argument("--system", required=True, metavar="FILE", help="system description")
+    derive.add_argument(
+        "--out",
+        metavar="DIR",
+        default=None,
+        help="folder of the documents (default: results/systems/<name>/)",
+    )
     search = DEFAULTS["critical"]
     critical.add_argument(
         "--search_start",
@@ -141,16 +188,33 @@ def add_parameters(command: Parser) -> None:
         command.add_argument(
             f"--{name}",
             type=finite,
-            default=getattr(defaults, name),
+            default=None,  # told apart from a value given, which --system refuses
             metavar=unit if unit != "-" else "X",
-            help=f"{what} [{unit}]{bound} (default: %(default)s)",
+            help=f"{what} [{unit}]{bound} (default: {getattr(defaults, name)})",
         )
     command.add_argument(
         "--model",
-        choices=MODELS,
-        default=defaults.model,
+        choices=(*MODELS, DERIVED),
+        default=None,
         help="model variant: as_printed is eq. (18) as printed (Table 1's), consistent lets "
-        "the control moment act through (M + 2m) R^2 (default: %(default)s)",
+        "the control moment act through (M + 2m) R^2 (default: as_printed); with --system: "
+        "derived (the default: the equations derived from the file) or a variant the file "
+        "declares",
+    )
+    command.add_argument(
+        "--system",
+        metavar="FILE",
+        default=None,
+        help="solve the system of this description (config/systems/README.md) instead of the "
+        "paper's disk",
+    )
+    command.add_argument(
+        "--set",
+        type=assignment,
+        action="append",
+        default=[],
+        metavar="NAME=VALUE",
+        help="with --system: set the parameter NAME of the file to the number VALUE (repeatable)",
     )
     command.add_argument(
         "--backend",
@@ -162,8 +226,10 @@ def add_parameters(command: Parser) -> None:
     )
 
 
-def check(args, cli: Parser) -> Params:
-    """The parameters of ``args``; a value that is not allowed ends with a one-line error."""
+def check(args, cli: Parser):
+    """The parameters of ``args`` (a :class:`Params`, or with ``--system`` a
+    :class:`~brachistochrone.core.system.System`); a value that is not allowed ends with a
+    one-line error (status 2) before anything runs."""
     if args.command == "solve":
         if not args.E0 > 0:
             cli.error(f"E0 = {args.E0!r} J is not allowed; allowed: a number > 0")
@@ -176,11 +242,72 @@ def check(args, cli: Parser) -> Params:
             )
         if not args.growth > 1:
             cli.error(f"--growth = {args.growth!r} is not allowed; allowed: a number > 1")
+    if args.system is not None:
+        return check_system(args, cli)
+    if args.set:
+        cli.error("--set is not allowed without --system; allowed: the options --M ... --a")
+    if args.model == DERIVED:
+        cli.error(
+            "--model derived is not allowed without --system; allowed: one of " + ", ".join(MODELS)
+        )
+    defaults = Params()
     for name, (unit, _what, allowed) in FIELDS.items():
         value = getattr(args, name)
-        if not ALLOWED[allowed](value):
+        if value is None:
+            setattr(args, name, getattr(defaults, name))
+        elif not ALLOWED[allowed](value):
             cli.error(f"--{name} = {value!r} [{unit}] is not allowed; allowed: a number {allowed}")
-    return Params(model=args.model, **{name: getattr(args, name) for name in FIELDS})
+    model = defaults.model if args.model is None else args.model
+    return Params(model=model, **{name: getattr(args, name) for name in FIELDS})
+
+
+def check_system(args, cli: Parser):
+    """The :class:`~brachistochrone.core.system.System` of ``--system``, ``--set`` and
+    ``--model``; a description, a name or a value that is not allowed ends with one line."""
+    from .core.description import DescriptionError
+    from .core.params import ParameterError
+    from .core.system import system
+
+    given = [f"--{name}" for name in FIELDS if getattr(args, name) is not None]
+    if given:
+        cli.error(
+            f"{given[0]} is not allowed with --system; allowed: --set NAME=VALUE for a "
+            "parameter of the system's file"
+        )
+    values = dict(args.set)
+    try:
+        return system(args.system, values, DERIVED if args.model is None else args.model)
+    except OSError as exc:
+        cli.error(f"--system {args.system}: {exc.strerror}")
+    except (DescriptionError, ParameterError) as exc:
+        cli.error(first_line(exc))
+
+
+def compile_for(params, cli: Parser):
+    """The generated code of ``params`` (a system's derived and compiled on first use, which
+    is said on stderr: it takes seconds)."""
+    from .core.system import System
+    from .symbolic.compile import compile_model, compile_system, system_cached
+
+    if not isinstance(params, System):
+        return compile_model(params.model)
+    if not system_cached(params.description, params.variant):
+        print(
+            f"{cli.prog}: deriving and compiling the equations of system {params.name} "
+            f"(variant {params.variant}): seconds, once (then cached)",
+            file=sys.stderr,
+        )
+    return compile_system(params)
+
+
+def parameters_record(params) -> dict:
+    """The ``params`` of the JSON (and, for a system, its ``system``)."""
+    from .core.system import System
+
+    if not isinstance(params, System):
+        return {"params": dataclasses.asdict(params)}
+    values = params.description.values()
+    return {"params": {**values, "model": params.variant}, "system": params.as_record()}
 
 
 def as_json(value):
@@ -200,13 +327,12 @@ def solve_command(args, cli: Parser) -> int:
     from .solving.extremal import refusal
     from .solving.result import PHYSICALLY_INFEASIBLE, SolveError
     from .solving.shooting import choose_backend
-    from .symbolic.compile import compile_model
 
     params = check(args, cli)
     result, backend = refusal(args.E0, params), args.backend
     try:
         if result is None:
-            compiled = compile_model(params.model)
+            compiled = compile_for(params, cli)
             backend = choose_backend(args.backend, compiled)
             result = solve(
                 args.E0, params, compiled=compiled, n_points=args.points, backend=backend
@@ -217,7 +343,7 @@ def solve_command(args, cli: Parser) -> int:
         return 1
     fields = ("E0", "tf", "p_final", "success", "status", "message", "residuals", "nit", "nfev")
     record = {name: getattr(result, name) for name in fields}
-    record.update(params=dataclasses.asdict(params), backend=backend)
+    record.update(**parameters_record(params), backend=backend)
     print(json.dumps(as_json(record), indent=2, allow_nan=False))
     if result.status == PHYSICALLY_INFEASIBLE:
         print(f"{cli.prog}: error: {result.message}", file=sys.stderr)
@@ -237,11 +363,10 @@ def critical_command(args, cli: Parser) -> int:
     from .solving.critical import find_critical_energy
     from .solving.result import SolveError
     from .solving.shooting import choose_backend
-    from .symbolic.compile import compile_model
 
     params = check(args, cli)
     try:
-        compiled = compile_model(params.model)
+        compiled = compile_for(params, cli)
         backend = choose_backend(args.backend, compiled)
     except (NativeBuildError, ValueError) as exc:
         print(f"{cli.prog}: error: {first_line(exc)}", file=sys.stderr)
@@ -264,7 +389,7 @@ def critical_command(args, cli: Parser) -> int:
             p_final=list(found.solution.p_final), bracket=list(found.bracket),
             evaluations=found.evaluations, success=True, message="converged",
         )  # fmt: skip
-    record.update(params=dataclasses.asdict(params), backend=backend)
+    record.update(**parameters_record(params), backend=backend)
     print(json.dumps(as_json(record), indent=2, allow_nan=False))
     if not record["success"]:
         print(f"{cli.prog}: error: {record['message']}", file=sys.stderr)
@@ -278,9 +403,37 @@ def first_line(exc: BaseException) -> str:
     return text.splitlines()[0] if text else type(exc).__name__
 
 
+def derive_command(args, cli: Parser) -> int:
+    from pathlib import Path
+
+    from .core.description import DescriptionError, load
+    from .symbolic.compile import derived_system
+
+    try:
+        desc = load(args.system)
+    except OSError as exc:
+        cli.error(f"--system {args.system}: {exc.strerror}")
+    except DescriptionError as exc:
+        cli.error(first_line(exc))
+    out = Path(args.out) if args.out is not None else Path("results", "systems", desc.name)
+    written = {}
+    for variant in desc.model_variants:
+        found = derived_system(desc, variant)
+        out.mkdir(parents=True, exist_ok=True)
+        paths = (out / f"{variant}.md", out / f"{variant}.py")
+        paths[0].write_text(found.document)
+        paths[1].write_text(found.source)
+        written[variant] = [str(path) for path in paths]
+    record = {"system": {"name": desc.name, "sha256": desc.sha256}, "written": written}
+    print(json.dumps(record, indent=2))
+    return 0
+
+
 def main(argv=None) -> int:
     cli = parser()
     args = cli.parse_args(argv)
+    if args.command == "derive":
+        return derive_command(args, cli)
     if args.command == "critical":
         return critical_command(args, cli)
     return solve_command(args, cli)
