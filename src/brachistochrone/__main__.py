@@ -264,7 +264,7 @@ def check(args, cli: Parser):
 def check_system(args, cli: Parser):
     """The :class:`~brachistochrone.core.system.System` of ``--system``, ``--set`` and
     ``--model``; a description, a name or a value that is not allowed ends with one line."""
-    from .core.description import DescriptionError
+    from .core.description import DescriptionError, load
     from .core.params import ParameterError
     from .core.system import system
 
@@ -274,13 +274,18 @@ def check_system(args, cli: Parser):
             f"{given[0]} is not allowed with --system; allowed: --set NAME=VALUE for a "
             "parameter of the system's file"
         )
-    values = dict(args.set)
     try:
-        return system(args.system, values, DERIVED if args.model is None else args.model)
+        desc = load(args.system)
     except OSError as exc:
         cli.error(f"--system {args.system}: {exc.strerror}")
-    except (DescriptionError, ParameterError) as exc:
-        cli.error(first_line(exc))
+    except DescriptionError as exc:
+        cli.error(f"--system {first_line(exc)}")
+    try:
+        return system(desc, dict(args.set), DERIVED if args.model is None else args.model)
+    except DescriptionError as exc:
+        cli.error(f"--set: {first_line(exc)}")
+    except ParameterError as exc:
+        cli.error(f"--model: {first_line(exc)}")
 
 
 def compile_for(params, cli: Parser):
@@ -414,7 +419,7 @@ def derive_command(args, cli: Parser) -> int:
     except OSError as exc:
         cli.error(f"--system {args.system}: {exc.strerror}")
     except DescriptionError as exc:
-        cli.error(first_line(exc))
+        cli.error(f"--system {first_line(exc)}")
     out = Path(args.out) if args.out is not None else Path("results", "systems", desc.name)
     written = {}
     for variant in desc.model_variants:
