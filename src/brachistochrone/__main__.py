@@ -27,6 +27,9 @@ that it derives and compiles it (seconds, then cached). ``derive --system FILE``
 file and writes the derivation of each variant to ``--out`` (default
 ``results/systems/<name>/``): ``<variant>.md`` (the derived formulas, eqs. 16-39) and
 ``<variant>.py`` (the generated code).
+
+The module is ~450 lines: the three subcommands' options, their checks and the one-line
+refusals of each are kept together, so that ``--help`` and the refusals have one source.
 """
 
 from __future__ import annotations

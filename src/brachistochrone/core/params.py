@@ -166,26 +166,20 @@ class Params:
         """Final position ``(q1, q2, q3)`` of eq. (13)."""
         return (self.q1_final_over_a * self.a, self.q2_final, self.q3_final_over_pi * math.pi)
 
+    #: What the solver asks of a system (:mod:`.system`): g, and Pi(q0, t0) = W0 g q2(0) = 0.
+    gravity = property(lambda self: self.g)
+    initial_potential = property(lambda self: 0.0)
+
     @property
     def initial_mass(self) -> float:
         """The total mass ``W0 = M + 2 m0`` at ``t0`` [kg] (eq. 4)."""
         return self.M + 2 * self.m0
 
     @property
-    def gravity(self) -> float:
-        return self.g
-
-    @property
     def initial_metric(self) -> tuple:
-        """``a_ij(q0, t0) = W0 diag(1, 1, R^2)`` of eq. (4), the metric of the energy (12) of
-        both models."""
+        """``a_ij(q0, t0) = W0 diag(1, 1, R^2)`` of eq. (4) (the energy (12) of both models)."""
         W0 = self.initial_mass
         return ((W0, 0.0, 0.0), (0.0, W0, 0.0), (0.0, 0.0, W0 * self.R**2))
-
-    @property
-    def initial_potential(self) -> float:
-        """``Pi(q0, t0) = W0 g q2(0) = 0`` [J] (eq. 12)."""
-        return 0.0
 
     @property
     def mass_depletion_time(self) -> float:

@@ -2,7 +2,7 @@ r"""A described system as the solver asks it: one variant of its equations at gi
 
 :class:`System` pairs a checked description (:mod:`.description`) with a variant of its
 equations (``derived``, eqs. 3-17, or one the file declares, ``as_printed``) and answers what
-the solving layer needs, numpy-free and without the equations themselves:
+the solving layer needs, without sympy and without the equations themselves:
 
 ``physical``
     the parameter vector ``par`` of the generated code: the equation parameters
@@ -39,6 +39,9 @@ it), ``Pi(q0) = g sum_l m_l(0) eta_l`` (``y_l = eta_l`` at ``q = 0``), the resid
 ``a`` the chord of the centre's displacement (1 m where the centre returns to its start), and
 the time each point's mass runs out by a scan of its law on :data:`DEPLETION_GRID` followed by
 bisection (where the law turns negative).
+
+The module is ~320 lines: each quantity the solver asks has its two answers, the paper's disk's
+and any system's, side by side, so that they cannot drift apart.
 """
 
 from __future__ import annotations
