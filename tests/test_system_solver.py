@@ -18,7 +18,13 @@ from brachistochrone.core.description import loads
 from brachistochrone.core.expressions import parse
 from brachistochrone.core.feasibility import climbing_energy, feasibility_problems, lowest_energy
 from brachistochrone.core.params import PARAM_NAMES
-from brachistochrone.core.system import depletion_time, is_paper_disk, system
+from brachistochrone.core.system import (
+    depletion_time,
+    is_paper_disk,
+    model_name,
+    safe_name,
+    system,
+)
 from brachistochrone.postprocess.kelley import check as kelley_check
 from brachistochrone.postprocess.kelley import kelley_matrix
 from brachistochrone.solving.continuation import physical_guess
@@ -183,3 +189,9 @@ def test_a_paper_yaml_solution_meets_its_boundary_conditions_with_the_other_back
     residual = ShootingMap(s, compiled, backend="scipy").residual(native.z, 90.0)
     assert np.max(np.abs(residual)) <= OTHER_BACKEND_TOL
     assert PARAM_NAMES == tuple(s.description.equation_parameters())
+
+
+def test_a_systems_name_is_safe_in_generated_code_and_paths():
+    desc = described(PAPER.read_text().replace("name: paper", 'name: ../a "b"'))
+    assert safe_name(desc) == "_._a__b_" and model_name(desc, "derived") == "_._a__b_-derived"
+    assert model_name(desc, "as_printed") == "as_printed"

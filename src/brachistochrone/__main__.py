@@ -415,6 +415,7 @@ def derive_command(args, cli: Parser) -> int:
     from pathlib import Path
 
     from .core.description import DescriptionError, load
+    from .core.system import safe_name
     from .symbolic.compile import derived_system
 
     try:
@@ -423,7 +424,7 @@ def derive_command(args, cli: Parser) -> int:
         cli.error(f"--system {args.system}: {exc.strerror}")
     except DescriptionError as exc:
         cli.error(f"--system {first_line(exc)}")
-    out = Path(args.out) if args.out is not None else Path("results", "systems", desc.name)
+    out = Path(args.out) if args.out is not None else Path("results", "systems", safe_name(desc))
     written = {}
     for variant in desc.model_variants:
         found = derived_system(desc, variant)

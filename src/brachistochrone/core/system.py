@@ -125,8 +125,14 @@ def model_name(desc: SystemDescription, variant: str) -> str:
     the file)."""
     if variant != DERIVED:
         return variant
+    return f"{safe_name(desc)}-{DERIVED}"
+
+
+def safe_name(desc: SystemDescription) -> str:
+    """The system's name with letters, digits and ``_.+-`` kept, any other character ``_``
+    (for a file name or a string of generated code; a leading ``.`` too)."""
     safe = "".join(c if c.isalnum() or c in "_.+-" else "_" for c in desc.name)
-    return f"{safe}-{DERIVED}"
+    return "_" + safe[1:] if safe.startswith(".") else safe
 
 
 @dataclass(frozen=True, eq=False)
