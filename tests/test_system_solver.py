@@ -195,3 +195,20 @@ def test_a_systems_name_is_safe_in_generated_code_and_paths():
     desc = described(PAPER.read_text().replace("name: paper", 'name: ../a "b"'))
     assert safe_name(desc) == "_._a__b_" and model_name(desc, "derived") == "_._a__b_-derived"
     assert model_name(desc, "as_printed") == "as_printed"
+
+
+def test_sensitivities_of_paper_yaml_are_the_consistent_models():
+    from brachistochrone.solving.sensitivity import solution_sensitivities
+
+    s = system(PAPER)
+    compiled, consistent = compile_system(s), compile_model("consistent")
+    solved = solve(90.0, s, compiled=compiled, n_points=3)
+    ours = solution_sensitivities(solved, s, compiled)
+    params = Params(model="consistent")
+    theirs = solution_sensitivities(
+        solve(90.0, params, compiled=consistent, n_points=3), params, consistent
+    )
+    assert ours.success and theirs.success
+    np.testing.assert_allclose(ours.matrix, theirs.matrix, rtol=1e-7, atol=1e-9)
+    with pytest.raises(ValueError, match="sensitivities of system offset-centre"):
+        solution_sensitivities(solved, system(SYSTEMS / "offset-centre.yaml"), compiled)

@@ -47,6 +47,7 @@ import numpy as np
 
 from ..core.params import PARAM_NAMES, Params
 from ..core.solver_setting import DEFAULT_SOLVER, SolverSetting
+from ..core.system import System
 from ..numeric import native
 from ..numeric.compiled import CompiledModel
 from .result import ShootingResult
@@ -119,7 +120,7 @@ def _failed(status: int, message: str, residuals=(np.nan,) * 4) -> Sensitivities
 
 def solution_sensitivities(
     result: ShootingResult,
-    params: Params,
+    params: Params | System,
     compiled: CompiledModel,
     solver: SolverSetting = DEFAULT_SOLVER,
 ) -> Sensitivities:
@@ -129,8 +130,10 @@ def solution_sensitivities(
     ----------
     result : ShootingResult
         A converged solve of ``params`` (its unknowns ``result.z`` and energy ``result.E0``).
-    params : Params
-        The parameters and the model it was solved with.
+    params : Params or System
+        The parameters and the model it was solved with, or a described system that is the
+        paper's disk (:attr:`~brachistochrone.core.system.System.paper`; any other raises
+        ``ValueError``: its final-only parameters have no seeds in ``sensitivity.c`` yet).
     compiled : CompiledModel
         Generated code of ``params.model``; its compiled library (a C compiler, or the library
         cached by the derive job) integrates the sensitivities.
@@ -149,14 +152,23 @@ def solution_sensitivities(
     NativeBuildError
         If the compiled library can be neither loaded nor built.
     """
+    if isinstance(params, System):
+        if params.paper is None:
+            raise ValueError(
+                f"sensitivities of system {params.name}: only the paper's disk has them yet "
+                f"(sensitivity.c seeds the parameters {', '.join(PARAM_NAMES)} and the one "
+                "final-position direction of a)"
+            )
+    # the paper's disk: its par, a and final position are its Params' (core/system.py)
+    paper = params.paper if isinstance(params, System) else params
     if not result.success:
         return _failed(1, f"not a converged solution: {result.message}")
     shooting = ShootingMap.of(params, compiled, solver)
-    z, E0, a = result.z, float(result.E0), params.a
+    z, E0, a = result.z, float(result.E0), paper.a
     y_final = shooting.final_state(z)
     S0 = np.zeros((9, _COLUMNS))
     S0[:, :4] = shooting.final_sensitivity(z, y_final)
-    S0[0, 4] = params.q1_final_over_a  # q1(t_f) = q1_final_over_a * a
+    S0[0, 4] = paper.q1_final_over_a  # q1(t_f) = q1_final_over_a * a
     p1, p2, p3, tf = (float(v) for v in z)
     S0[7, 5:] = compiled.scalar.lambda3_final_par_grad(p1, p2, p3, tf, params.physical)
     shoot = _shoot_native if shooting.backend == "native" else _shoot_scipy
