@@ -225,3 +225,13 @@ def test_a_point_spent_at_the_start_is_refused_before_compiling(tmp_path):
     assert proc.returncode == 1 and json.loads(proc.stdout)["status"] == 4
     assert "point A's mass runs out at t = 0 s" in one_line(proc)
     assert not (tmp_path / "c").exists()
+
+
+def test_critical_of_a_point_spent_at_the_start_is_refused_before_compiling(tmp_path):
+    text = (ROOT / "config/systems/uniform-exponential.yaml").read_text()
+    path = tmp_path / "spent.yaml"
+    path.write_text(text.replace("mass: m0*exp(-t/tau),", "mass: m0*exp(-t/tau) - m0,", 1))
+    proc = cli("critical", "--system", str(path), BRACHISTOCHRONE_CACHE=str(tmp_path / "c"))
+    assert proc.returncode == 1 and json.loads(proc.stdout)["success"] is False
+    assert one_line(proc) == PROG + "no motion at any energy: point A's mass runs out at t = 0 s"
+    assert not (tmp_path / "c").exists()

@@ -308,6 +308,16 @@ def compile_for(params, cli: Parser):
     return compile_system(params)
 
 
+def spent_at_start(params) -> str | None:
+    """Why a described system has no motion at any energy (a point spent at the start), or
+    ``None``."""
+    from .core.system import System
+
+    if isinstance(params, System) and params.mass_depletion_time == 0:
+        return f"no motion at any energy: point {params.depleted_point}'s mass runs out at t = 0 s"
+    return None
+
+
 def parameters_record(params) -> dict:
     """The ``params`` of the JSON (and, for a system, its ``system``)."""
     from .core.system import System
@@ -373,17 +383,23 @@ def critical_command(args, cli: Parser) -> int:
     from .solving.shooting import choose_backend
 
     params = check(args, cli)
+    nan = math.nan
+    record = {
+        "E0c": nan, "t_star": nan, "F_N_min": nan, "tf": nan, "p_final": [nan] * 3,
+        "bracket": [nan, nan], "evaluations": 0, "success": False, "message": "",
+    }  # fmt: skip
+    spent = spent_at_start(params)
+    if spent:  # no energy has a motion: said before the system is derived
+        record.update(message=spent, **parameters_record(params), backend=args.backend)
+        print(json.dumps(as_json(record), indent=2, allow_nan=False))
+        print(f"{cli.prog}: error: {spent}", file=sys.stderr)
+        return 1
     try:
         compiled = compile_for(params, cli)
         backend = choose_backend(args.backend, compiled)
     except (NativeBuildError, ValueError) as exc:
         print(f"{cli.prog}: error: {first_line(exc)}", file=sys.stderr)
         return 1
-    nan = math.nan
-    record = {
-        "E0c": nan, "t_star": nan, "F_N_min": nan, "tf": nan, "p_final": [nan] * 3,
-        "bracket": [nan, nan], "evaluations": 0, "success": False, "message": "",
-    }  # fmt: skip
     try:
         found = find_critical_energy(
             params, compiled, args.search_start, args.growth,
