@@ -235,3 +235,13 @@ def test_critical_of_a_point_spent_at_the_start_is_refused_before_compiling(tmp_
     assert proc.returncode == 1 and json.loads(proc.stdout)["success"] is False
     assert one_line(proc) == PROG + "no motion at any energy: point A's mass runs out at t = 0 s"
     assert not (tmp_path / "c").exists()
+
+
+@pytest.mark.parametrize("command", [["critical"], ["derive"]])
+def test_every_command_refuses_a_bad_description_alike(tmp_path, command):
+    cache = tmp_path / "cache"
+    bad = edited(tmp_path, *BAD[0][:2])
+    proc = cli(*command, "--system", bad, BRACHISTOCHRONE_CACHE=str(cache))
+    assert proc.returncode == 2 and proc.stdout == ""
+    assert one_line(proc).startswith(PROG + "--system bad.yaml: points[0].mass: ")
+    assert "'kk'" in proc.stderr and not cache.exists()
