@@ -212,3 +212,15 @@ def test_sensitivities_of_paper_yaml_are_the_consistent_models():
     np.testing.assert_allclose(ours.matrix, theirs.matrix, rtol=1e-7, atol=1e-9)
     with pytest.raises(ValueError, match="sensitivities of system offset-centre"):
         solution_sensitivities(solved, system(SYSTEMS / "offset-centre.yaml"), compiled)
+
+
+def test_a_mass_that_runs_out_during_the_motion_is_named(rewritten):
+    """The generic route's refusal where the extremal needs a point after its mass is spent
+    (m0/k = 0.5 s before the extremal of 10 J arrives, as test_cli's paper case)."""
+    s, compiled = rewritten
+    spent = system(s.description, {"m0": 0.2})
+    assert spent.paper is None and spent.mass_depletion_time == pytest.approx(0.5, rel=1e-15)
+    result = solve(10.0, spent, compiled=compiled, n_points=3)
+    assert not result.success and result.status == 4
+    assert result.message.startswith("no motion at E0 = 10 J: ")
+    assert "point A's mass runs out at t = 0.5 s" in result.message
