@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import cmath
 import functools
+import inspect
 import math
 import types
 from dataclasses import dataclass
@@ -42,6 +43,18 @@ class CompiledModel:
         args = (0.0, y, par) if function in ("rhs", "full_rhs") else (y, par)
         y = np.asarray(y, dtype=float)
         return np.array(np.broadcast_arrays(*fn(*args), y[0]))[:-1]
+
+    @functools.cached_property
+    def lambda3_takes_final_position(self) -> bool:
+        """Whether the generated ``lambda3_final`` (eq. 37) takes the final position
+        ``q1, q2, q3`` after ``par``: where the metric depends on ``q`` (the centre of mass off
+        C), ``lambda3(t_f) = (a p)_3 / (p^T a p)`` does (see ``symbolic.codegen``)."""
+        return len(inspect.signature(self.scalar.lambda3_final).parameters) == 8
+
+    def lambda3_final_args(self, p1, p2, p3, tf, par, q_final) -> tuple:
+        """The arguments of the generated ``lambda3_final`` and its gradients."""
+        args = (p1, p2, p3, tf, par)
+        return args + tuple(q_final) if self.lambda3_takes_final_position else args
 
     @functools.cached_property
     def complex(self) -> ModuleType:

@@ -197,7 +197,8 @@ class ShootingMap:
     def final_state(self, z) -> list:
         p1, p2, p3, tf = (float(v) for v in z)
         q1, q2, q3 = self.params.q_final
-        lam3 = self.compiled.scalar.lambda3_final(p1, p2, p3, tf, self._par)
+        args = self.compiled.lambda3_final_args(p1, p2, p3, tf, self._par, (q1, q2, q3))
+        lam3 = self.compiled.scalar.lambda3_final(*args)
         return [q1, q2, q3, tf, p1, p2, p3, lam3, 0.0]
 
     def final_sensitivity(self, z, y_final) -> np.ndarray:
@@ -208,7 +209,8 @@ class ShootingMap:
         (``d/dt0 phi(0; t0, y) = -(d phi/dy) f(y)``).
         """
         p1, p2, p3, tf = (float(v) for v in z)
-        grad = self.compiled.scalar.lambda3_final_grad(p1, p2, p3, tf, self._par)
+        args = self.compiled.lambda3_final_args(p1, p2, p3, tf, self._par, self.params.q_final)
+        grad = self.compiled.scalar.lambda3_final_grad(*args)
         S = np.zeros((9, 4))
         S[4, 0] = S[5, 1] = S[6, 2] = S[3, 3] = 1.0
         S[7, :] = grad
