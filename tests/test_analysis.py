@@ -7,7 +7,12 @@ import pytest
 
 from brachistochrone.api import solve
 from brachistochrone.core.catalog import CENTRODES, KELLEY, REACTIONS
-from brachistochrone.postprocess.case_analysis import GridSettings, analyse
+from brachistochrone.postprocess.case_analysis import (
+    F_N_ZERO,
+    GridSettings,
+    analyse,
+    monitored_log_mu,
+)
 from brachistochrone.postprocess.extrema import locate_maximum
 from brachistochrone.postprocess.kinematics import fixed_centrode_velocity
 from brachistochrone.postprocess.sampling import refine
@@ -34,6 +39,29 @@ def test_refine_ignores_non_finite_values_and_stops_at_max_rounds():
     assert refine(t0, lambda t: np.array([np.where(t > 0.5, np.inf, 0.0)]), [0.1], 30).size == 11
     jump = refine(t0, lambda t: np.array([np.where(t > 0.55, 1.0, 0.0)]), [0.1], 5)
     assert jump.size == 11 + 5  # one interval bisected per round
+
+
+def test_refinement_ends_where_F_N_is_zero_to_rounding():
+    """At the critical energy F_N touches zero; where its minimum comes out a rounding error
+    above zero, log10 |F_T|/F_N follows the noise of F_N and asked for bisection without end
+    (an analysis job was killed at 24 GiB). Below F_N_ZERO of max |u| it asks for none."""
+    u_scale, F_T = 770.0, 770.0
+    rng = np.random.default_rng(0)
+
+    def F_N(t):  # a parabola touching +1e-10 N, with noise of 1e-12 of max |u| on top
+        return 1e-10 + 1e3 * (t - 0.5) ** 2 + 1e-12 * u_scale * rng.standard_normal(t.shape)
+
+    def monitored(t):
+        return np.array([monitored_log_mu(F_T, F_N(t), u_scale, 0.01)])
+
+    t = refine(np.linspace(0.0, 1.0, 2001), monitored, [0.02], max_rounds=40, extra=[0.5])
+    assert t.size < 20_000
+    # where F_N is resolved the friction coefficient is still monitored to its step
+    resolved = np.abs(F_N(t)) > 10 * F_N_ZERO * u_scale
+    log_mu = monitored(t)[0]
+    assert np.isfinite(log_mu[resolved]).all() and np.isnan(monitored_log_mu(F_T, 0.0, 1, 0.01))
+    assert not np.isfinite(monitored_log_mu(F_T, -1.0, 1.0, 0.01))
+    assert monitored_log_mu(F_T, 1.0, 1.0, 0.01) == pytest.approx(np.log10(770.0))
 
 
 def test_locate_maximum_between_samples():

@@ -41,6 +41,13 @@ from .sampling import refine
 
 _GRID = DEFAULTS["analysis"]
 
+#: ``F_N`` within this fraction of ``max |u|`` of zero is zero to rounding: the friction
+#: coefficient is not monitored there (its logarithm would follow the noise of ``F_N``, about
+#: 1e-12 of ``max |u|`` at the critical energy, and the bisection would never end: 24 GiB and an
+#: out-of-memory kill in the analysis of a critical case whose ``F_N`` minimum came out
+#: +5e-10 N instead of -1e-10 N). 1e-10 leaves a factor 100 above that noise.
+F_N_ZERO = 1e-10
+
 
 @dataclass(frozen=True)
 class GridSettings:
@@ -94,6 +101,16 @@ def _reactions(compiled, par, y):
     return u, F_T, F_N, xb_dot, yb_dot
 
 
+def monitored_log_mu(F_T, F_N, u_scale: float, mu_floor: float) -> np.ndarray:
+    """``log10 max(|F_T| / F_N, mu_floor)``, the friction coefficient as the refinement sees
+    it: not finite (so asking for no bisection) where ``F_N <= 0`` or where ``F_N`` is zero to
+    rounding (:data:`F_N_ZERO` of ``u_scale``, the largest ``|u|`` of the case)."""
+    resolved = np.abs(F_N) > F_N_ZERO * u_scale
+    with np.errstate(invalid="ignore"):
+        mu = np.where(resolved, friction_coefficient(F_T, F_N), np.nan)
+        return np.log10(np.maximum(mu, mu_floor))
+
+
 def refined_grid(result, compiled, params: Params, settings: GridSettings, t_star: float):
     """Uniform grid on ``[0, t_f]`` refined until reactions and tangent vary slowly."""
     par = params.physical
@@ -104,7 +121,7 @@ def refined_grid(result, compiled, params: Params, settings: GridSettings, t_sta
     def monitored(t):
         _u, F_T, F_N, xb_dot, yb_dot = _reactions(compiled, par, _state(result, t))
         speed = np.hypot(xb_dot, yb_dot)
-        log_mu = np.log10(np.maximum(friction_coefficient(F_T, F_N), settings.mu_floor))
+        log_mu = monitored_log_mu(F_T, F_N, u_scale, settings.mu_floor)
         return np.array([xb_dot / speed, yb_dot / speed, F_T / u_scale, F_N / u_scale, log_mu])
 
     chord = 2 * np.sin(np.radians(settings.max_turn_deg) / 2)
