@@ -20,6 +20,8 @@ order of :data:`SECTIONS`:
 
 solve
     ``bench_solve``: the shooting, cold and warm, native and scipy; the critical energy.
+derive
+    ``bench_derive``: deriving each system of ``config/systems/`` from its description.
 direct
     ``solve_vs_collocation``: :func:`brachistochrone.solve` against a direct-collocation
     baseline (CasADi + IPOPT, Hermite-Simpson, N = 200) at the same energies.
@@ -62,6 +64,7 @@ from brachistochrone.reporting.readme import RUN_ITEM
 #: Every section and its module, in the order they run (and their rows are kept).
 SECTIONS = {
     "solve": "bench_solve",
+    "derive": "bench_derive",
     "direct": "solve_vs_collocation",
     "pipeline": "bench_pipeline",
     "targets": "bench_targets",
