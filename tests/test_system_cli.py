@@ -184,6 +184,20 @@ def test_bad_options_with_a_system_are_one_line(tmp_path, args, message):
     assert not cache.exists()
 
 
+@pytest.mark.parametrize("below", ["", "sub"])
+def test_derive_refuses_an_out_that_cannot_be_a_folder(tmp_path, below):
+    taken = tmp_path / "a-file"
+    taken.write_text("not a folder")
+    out = taken / below if below else taken
+    cache = tmp_path / "cache"
+    proc = cli(
+        "derive", "--system", str(PAPER), "--out", str(out), BRACHISTOCHRONE_CACHE=str(cache)
+    )
+    assert proc.returncode == 2 and proc.stdout == ""
+    assert one_line(proc).startswith(f"{PROG}--out {out}: ")
+    assert taken.read_text() == "not a folder" and not cache.exists()  # nothing derived
+
+
 def test_set_without_a_system_is_refused():
     proc = cli("solve", "90", "--set", "k=1")
     assert proc.returncode == 2

@@ -441,10 +441,13 @@ def derive_command(args, cli: Parser) -> int:
     except DescriptionError as exc:
         cli.error(f"--system {first_line(exc)}")
     out = Path(args.out) if args.out is not None else Path("results", "systems", safe_name(desc))
+    try:  # before deriving, so that a folder it cannot make costs nothing
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        cli.error(f"--out {out}: {exc.strerror} (a folder is needed, made where missing)")
     written = {}
     for variant in desc.model_variants:
         found = derived_system(desc, variant)
-        out.mkdir(parents=True, exist_ok=True)
         paths = (out / f"{variant}.md", out / f"{variant}.py")
         paths[0].write_text(found.document)
         paths[1].write_text(found.source)
