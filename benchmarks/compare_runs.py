@@ -2,7 +2,7 @@
 
 Usage, from the repository root, after the same ``snakemake -j2`` in two checkouts::
 
-    .venv/bin/python benchmarks/compare_runs.py BASELINE_CHECKOUT [THIS_CHECKOUT]
+    .venv/bin/python benchmarks/compare_runs.py BASELINE_CHECKOUT [THIS_CHECKOUT] [--limit N]
 
 It walks ``results/`` and ``paper_figures/`` of both, and compares each CSV, JSON and
 Markdown file that both hold: CSV cell by cell, JSON key by key, Markdown number by number (in
@@ -19,6 +19,7 @@ numbers, and every disagreement; it exits 1 if any number or text disagrees.
 
 from __future__ import annotations
 
+import argparse
 import csv
 import json
 import math
@@ -149,8 +150,12 @@ def files(root: Path) -> dict[str, Path]:
 
 
 def main(argv: list[str]) -> int:
-    base = Path(argv[0])
-    this = Path(argv[1]) if len(argv) > 1 else Path(".")
+    cli = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    cli.add_argument("base", type=Path, help="the checkout of the main this change starts from")
+    cli.add_argument("this", type=Path, nargs="?", default=Path("."), help="default: here")
+    cli.add_argument("--limit", type=int, default=20, help="disagreements shown per file")
+    args = cli.parse_args(argv)
+    base, this = args.base, args.this
     fa, fb = files(base), files(this)
     bad = 0
     for name in sorted(set(fa) - set(fb)):
@@ -176,7 +181,7 @@ def main(argv: list[str]) -> int:
         )
         for line in diff.added:
             print(f"    added: {line}")
-        for line in diff.problems[:20]:
+        for line in diff.problems[: args.limit]:
             print(f"    {line}")
         bad += bool(diff.problems)
     print(f"{identical} files byte-identical; {bad} with numbers or text that disagree")
