@@ -134,9 +134,10 @@ def derived(name: str) -> Derived:
     return _derived(cache_entry(name), lambda: name)
 
 
-def _derived(base: Path, model) -> Derived:
+def _derived(base: Path, model, steps=None) -> Derived:
     """The entry ``base`` from the cache, or derived from ``model()`` (a model's name or a
-    :class:`~.model.SymbolicModel`, made only when deriving) and cached."""
+    :class:`~.model.SymbolicModel`, made only when deriving) and cached; ``steps()``, if
+    given, are the document's lines before the state equations (called after ``model()``)."""
     cached = _cached(base)
     if isinstance(cached, tuple):
         return Derived(*cached, cached=True)
@@ -145,7 +146,7 @@ def _derived(base: Path, model) -> Derived:
     from .document import markdown
 
     d = derive(model())
-    source, document = generate_source(d), markdown(d)
+    source, document = generate_source(d), markdown(d, steps()) if steps else markdown(d)
     _store(base.with_suffix(".py"), source)
     _store(base.with_suffix(".md"), document)
     # last: a recorded entry is a complete one
@@ -172,18 +173,26 @@ def system_cached(desc: SystemDescription, variant: str = DERIVED) -> bool:
 
 def derived_system(desc: SystemDescription, variant: str = DERIVED) -> Derived:
     """The generated source and document of ``variant`` of the system ``desc``: from the
-    cache, or derived (eqs. 3-17, then 20-39) and cached."""
+    cache, or derived (eqs. 3-17, then 20-39) and cached; the document shows the steps of
+    eqs. (3)-(17) (:func:`.document.system_steps`)."""
     if variant != DERIVED:
         return derived(variant)
+    made = {}
 
     def model():
         import dataclasses
 
-        from .system import state_equations
+        from .system import mechanics, state_equations
 
-        return dataclasses.replace(state_equations(desc), name=model_name(desc, variant))
+        made["mechanics"] = mech = mechanics(desc)
+        return dataclasses.replace(state_equations(desc, mech), name=model_name(desc, variant))
 
-    return _derived(system_cache_entry(desc, variant), model)
+    def steps():
+        from .document import system_steps
+
+        return system_steps(desc.name, made["mechanics"])
+
+    return _derived(system_cache_entry(desc, variant), model, steps)
 
 
 def generated_source(name: str) -> str:

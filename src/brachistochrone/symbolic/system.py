@@ -51,7 +51,11 @@ is a plain ``Symbol``. The state, costate and control symbols are those of
 ``nonnegative`` is a positive symbol (as every parameter of :func:`.model.symbols`), any other
 a real one.
 
-The module is ~350 lines, most of them the math above and the one function that forms each
+:func:`mechanics` returns every quantity above, and the points' positions, mass laws and
+kinetic energies, so that the derivation document prints each step from ``T`` to eq. (17)
+as it was derived (:func:`.document.system_steps`).
+
+The module is ~400 lines, most of them the math above and the one function that forms each
 quantity of eqs. (3)-(17) in turn; splitting it would split the chain of one derivation.
 """
 
@@ -163,6 +167,10 @@ class _Vector:
             + _dot2(self.body, other.body)
         )
 
+    def x(self, angle) -> sp.Expr:
+        """The ``x`` component in the fixed frame."""
+        return self.fixed[0] + sp.cos(angle) * self.body[0] - sp.sin(angle) * self.body[1]
+
     def y(self, angle) -> sp.Expr:
         """The ``y`` component in the fixed frame."""
         return self.fixed[1] + sp.sin(angle) * self.body[0] + sp.cos(angle) * self.body[1]
@@ -177,6 +185,20 @@ def _zero_or(expr: sp.Expr) -> sp.Expr:
     as it is (so that an entry such as ``R sin q3 m - R sin q3 m`` written in two forms is
     an exact zero)."""
     return sp.Integer(0) if sp.expand_mul(expr) == 0 else expr
+
+
+@dataclass(frozen=True)
+class MassPoint:
+    """One point of the description as :func:`mechanics` uses it; vectors are ``(x, y)`` in
+    the fixed frame (what the derivation document prints, :func:`.document.system_steps`)."""
+
+    name: str
+    at: tuple  # (xi_l, eta_l), body frame
+    position: tuple  # r_l = r_C + Rot(q3) s_l
+    mass: sp.Expr  # m_l(t)
+    rate: sp.Expr  # m_l'
+    v_rel: tuple  # v_l^rel = Rot(q3) w_l
+    kinetic: sp.Expr  # 1/2 m_l |v_l|^2
 
 
 @dataclass(frozen=True)
@@ -207,6 +229,8 @@ class Mechanics:
     c: tuple  # eq. (17)
     d: tuple  # eq. (17)
     u3: sp.Expr  # eq. (15)
+    body_kinetic: sp.Expr  # 1/2 M_b |v_C|^2 + 1/2 I_C q3'^2
+    points: tuple  # MassPoint of each point
 
 
 def mechanics(desc: SystemDescription) -> Mechanics:
@@ -300,6 +324,11 @@ def mechanics(desc: SystemDescription) -> Mechanics:
     c = tuple(sum(inv[k][i] * covariant[i] for i in range(3)) for k in range(3))
     d = tuple(tuple(inv[al][k] - inv[2][k] * p[al] / p[2] for k in range(3)) for al in range(2))
     u3 = -(u[0] * p[0] + u[1] * p[1]) / p[2]
+
+    def kinetic_of(pt):  # 1/2 m_l |v_l|^2, the 1/2 not distributed over m_l
+        v = velocity(pt)
+        return sp.Mul(sp.Rational(1, 2), pt["mass"], v.dot(v, phi))
+
     return Mechanics(
         q=q,
         p=p,
@@ -321,6 +350,20 @@ def mechanics(desc: SystemDescription) -> Mechanics:
         c=c,
         d=d,
         u3=u3,
+        body_kinetic=sp.Rational(1, 2) * body_mass * (p[0] ** 2 + p[1] ** 2)
+        + sp.Rational(1, 2) * inertia * p[2] ** 2,
+        points=tuple(
+            MassPoint(
+                name=point.name,
+                at=pt["s"],
+                position=(pt["at"].x(phi), pt["at"].y(phi)),
+                mass=pt["mass"],
+                rate=sp.diff(pt["mass"], t),
+                v_rel=(pt["v_rel"].x(phi), pt["v_rel"].y(phi)),
+                kinetic=kinetic_of(pt),
+            )
+            for point, pt in zip(desc.points, points, strict=True)
+        ),
     )
 
 
@@ -337,15 +380,16 @@ def christoffel(mech: Mechanics) -> tuple:
     )
 
 
-def state_equations(desc: SystemDescription) -> SymbolicModel:
+def state_equations(desc: SystemDescription, mech: Mechanics | None = None) -> SymbolicModel:
     """The derived model of ``desc``: ``x' = f(x, u)`` of eq. (16) with eq. (17).
 
     ``par`` holds the equation parameters (:meth:`SystemDescription.equation_parameters`) in
     declaration order; ``energy`` is ``T + Pi``; ``hamiltonian`` is ``-1 + costate . f``
-    (eq. 20), as in :func:`.model.build`.
+    (eq. 20), as in :func:`.model.build`. ``mech`` is :func:`mechanics` of ``desc`` where the
+    caller has it already.
     """
     x, costate, u, _par = symbols()
-    mech = mechanics(desc)
+    mech = mechanics(desc) if mech is None else mech
     p = mech.p
     f = (
         *p,
