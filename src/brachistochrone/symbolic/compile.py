@@ -47,6 +47,7 @@ from ..numeric.native import cache_dir
 SOURCES = (
     "symbolic/model.py",
     "symbolic/derivation.py",
+    "symbolic/differentiation.py",
     "symbolic/codegen.py",
     "symbolic/document.py",
     "core/params.py",

@@ -54,6 +54,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
+from .differentiation import Differentiator
 from .model import SymbolicModel, build
 
 
@@ -83,13 +84,25 @@ class Derivation:
     lambda_stage: tuple = ()
 
 
-def poisson(A: sp.Expr, B: sp.Expr, x, costate) -> sp.Expr:
-    """Poisson bracket ``{A, B}`` with ``dA/dt = {A, H}`` along the canonical flow."""
+def poisson(A: sp.Expr, B: sp.Expr, x, costate, diff=None) -> sp.Expr:
+    """Poisson bracket ``{A, B}`` with ``dA/dt = {A, H}`` along the canonical flow.
+
+    ``diff`` is the :class:`Differentiator` to take the derivatives with (one that has
+    already taken some of them saves their time), a new one if not given.
+    """
+    d = Differentiator() if diff is None else diff
+    zero = sp.S.Zero
+
+    def product(a, b):  # a * b, without forming 0 * b or a * 0 where that is 0
+        if (a is zero and d.tame(b)) or (b is zero and d.tame(a)):
+            return zero
+        return a * b
+
     # One Add of all terms: the same expression as sum() gives, without re-flattening the
     # growing sum at each of the 14 terms (seconds for the brackets of a non-diagonal metric).
     return sp.Add(
         *(
-            sp.diff(A, xi) * sp.diff(B, pi) - sp.diff(A, pi) * sp.diff(B, xi)
+            product(d(A, xi), d(B, pi)) - product(d(A, pi), d(B, xi))
             for xi, pi in zip(x, costate, strict=True)
         )
     )
@@ -104,10 +117,12 @@ def _solve_linear(equations, unknowns) -> tuple:
     return tuple(sp.cancel(s) for s in solution)
 
 
-def _linear_system(equations, unknowns) -> tuple[list, list]:
+def _linear_system(equations, unknowns, diff=None) -> tuple[list, list]:
     """``(S, r)`` with ``equations = S unknowns + r``, by differentiation (nothing expanded);
-    fail loudly if the equations are not affine in ``unknowns``."""
-    S = [[sp.diff(e, w) for w in unknowns] for e in equations]
+    fail loudly if the equations are not affine in ``unknowns``. ``diff`` as for
+    :func:`poisson`."""
+    d = Differentiator() if diff is None else diff
+    S = [[d(e, w) for w in unknowns] for e in equations]
     if any(entry.has(*unknowns) for row in S for entry in row):
         raise ValueError(f"equations are not linear in {unknowns}")
     r = [e.xreplace(dict.fromkeys(unknowns, sp.Integer(0))) for e in equations]
@@ -120,11 +135,11 @@ def _cramer(S, r) -> tuple:
     return ((S[0][1] * r[1] - S[1][1] * r[0]) / det, (S[1][0] * r[0] - S[0][0] * r[1]) / det)
 
 
-def _staged_solve(equations, unknowns, tag: str) -> tuple[tuple, tuple]:
+def _staged_solve(equations, unknowns, tag: str, diff=None) -> tuple[tuple, tuple]:
     """The staged route (module docstring): ``(stage, solution)``, the entries of ``S`` and
     ``r`` as ``(symbol, expr)`` pairs named ``_S{tag}ij``, ``_r{tag}i``, and ``w`` by Cramer's
-    rule on those symbols."""
-    S, r = _linear_system(equations, unknowns)
+    rule on those symbols. ``diff`` as for :func:`poisson`."""
+    S, r = _linear_system(equations, unknowns, diff)
     S_sym = [[sp.Symbol(f"_S{tag}{i + 1}{j + 1}", real=True) for j in range(2)] for i in range(2)]
     r_sym = [sp.Symbol(f"_r{tag}{i + 1}", real=True) for i in range(2)]
     stage = [(S_sym[i][j], S[i][j]) for i in range(2) for j in range(2)]
@@ -132,11 +147,11 @@ def _staged_solve(equations, unknowns, tag: str) -> tuple[tuple, tuple]:
     return tuple(stage), _cramer(S_sym, r_sym)
 
 
-def _closed_form(model: SymbolicModel, Ha) -> bool:
+def _closed_form(model: SymbolicModel, Ha, diff) -> bool:
     """Whether the closed-form route is taken (module docstring): the coefficients of ``v1,
     v2`` in ``H^a`` are a diagonal matrix and the state equations are rational in ``t``."""
     v1, v2 = model.costate[4:6]
-    diagonal = sp.diff(Ha[0], v2) == 0 and sp.diff(Ha[1], v1) == 0
+    diagonal = diff(Ha[0], v2) == 0 and diff(Ha[1], v1) == 0
     return diagonal and all(fi.is_rational_function(model.x[3]) for fi in model.f)
 
 
@@ -169,10 +184,10 @@ def _vanishes(expr: sp.Expr) -> bool | None:
     return True
 
 
-def _first_order_singular(Ha, x, psi) -> sp.Expr:
+def _first_order_singular(Ha, x, psi, diff=None) -> sp.Expr:
     """``{H^1, H^2}``, which must vanish identically (eq. 26): ``0`` where it does, else
     :class:`ValueError` naming it."""
-    bracket = poisson(Ha[0], Ha[1], x, psi)
+    bracket = poisson(Ha[0], Ha[1], x, psi, diff)
     zero = _vanishes(bracket)
     if zero is None:
         bracket = sp.simplify(bracket)
@@ -202,20 +217,21 @@ def derive(name: str | SymbolicModel = "as_printed") -> Derivation:
     lam1, lam2, lam3, lam4, v1, v2, v3 = psi
     H = model.hamiltonian
     H0 = H.subs({ui: 0 for ui in u})
-    Ha = tuple(sp.diff(H, ui) for ui in u)
-    second = (sp.diff(h, ui) for h in Ha for ui in u)
+    diff = Differentiator()  # one for all: the brackets share the derivatives of H0
+    Ha = tuple(diff(H, ui) for ui in u)
+    second = (diff(h, ui) for h in Ha for ui in u)
     if any(e != 0 and sp.simplify(e) != 0 for e in second):
         raise ValueError("the Hamiltonian is not affine in the controls")
 
-    bracket_12 = _first_order_singular(Ha, x, psi)
+    bracket_12 = _first_order_singular(Ha, x, psi, diff)
 
-    Ha_dot = tuple(poisson(h, H0, x, psi) for h in Ha)
-    drift = tuple(poisson(h, H0, x, psi) for h in Ha_dot)
-    kelley = tuple(tuple(poisson(h, hb, x, psi) for hb in Ha) for h in Ha_dot)
-    costate_rhs = tuple(-sp.diff(H, xi) for xi in x)
+    Ha_dot = tuple(poisson(h, H0, x, psi, diff) for h in Ha)
+    drift = tuple(poisson(h, H0, x, psi, diff) for h in Ha_dot)
+    kelley = tuple(tuple(poisson(h, hb, x, psi, diff) for hb in Ha) for h in Ha_dot)
+    costate_rhs = tuple(-diff(H, xi) for xi in x)
     at_final = {v1: 0, v2: 0, v3: 0, lam4: 0}
 
-    if _closed_form(model, Ha):
+    if _closed_form(model, Ha, diff):
         v_alpha = _solve_linear(Ha, (v1, v2))
         on_v = dict(zip((v1, v2), v_alpha, strict=True))
         lambda_alpha = _solve_linear([e.subs(on_v) for e in Ha_dot], (lam1, lam2))
@@ -226,14 +242,14 @@ def derive(name: str | SymbolicModel = "as_printed") -> Derivation:
         lambda3_final = sp.factor(lambda3_final)
         v_stage = lambda_stage = ()
     else:
-        v_stage, v_alpha = _staged_solve(Ha, (v1, v2), "v")
-        lambda_stage, lambda_alpha = _staged_solve(Ha_dot, (lam1, lam2), "l")
+        v_stage, v_alpha = _staged_solve(Ha, (v1, v2), "v", diff)
+        lambda_stage, lambda_alpha = _staged_solve(Ha_dot, (lam1, lam2), "l", diff)
         # Terminal lambda3 as above, with the (small) entries at v = 0 put in, not staged.
         final_dot = [e.xreplace(at_final) for e in Ha_dot]
-        lam_f_values = _cramer(*_linear_system(final_dot, (lam1, lam2)))
+        lam_f_values = _cramer(*_linear_system(final_dot, (lam1, lam2), diff))
         lam_f = dict(zip((lam1, lam2), lam_f_values, strict=True))
         h_final = H0.xreplace(at_final).xreplace(lam_f)
-        ((c3,),), (rest,) = _linear_system([h_final], (lam3,))
+        ((c3,),), (rest,) = _linear_system([h_final], (lam3,), diff)
         lambda3_final = -rest / c3
 
     return Derivation(
