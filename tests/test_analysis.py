@@ -11,6 +11,7 @@ from brachistochrone.postprocess.case_analysis import (
     F_N_ZERO,
     GridSettings,
     analyse,
+    friction,
     monitored_log_mu,
 )
 from brachistochrone.postprocess.extrema import locate_maximum
@@ -59,9 +60,19 @@ def test_refinement_ends_where_F_N_is_zero_to_rounding():
     # where F_N is resolved the friction coefficient is still monitored to its step
     resolved = np.abs(F_N(t)) > 10 * F_N_ZERO * u_scale
     log_mu = monitored(t)[0]
-    assert np.isfinite(log_mu[resolved]).all() and np.isnan(monitored_log_mu(F_T, 0.0, 1, 0.01))
+    assert np.isfinite(log_mu[resolved]).all()
+    assert not np.isfinite(monitored_log_mu(F_T, 0.0, 1.0, 0.01))
     assert not np.isfinite(monitored_log_mu(F_T, -1.0, 1.0, 0.01))
     assert monitored_log_mu(F_T, 1.0, 1.0, 0.01) == pytest.approx(np.log10(770.0))
+
+
+def test_friction_is_unbounded_where_F_N_is_zero_to_rounding():
+    """Whether a case at the critical energy reads "unbounded" must not hang on the sign of
+    F_N's rounding error: +1.4e-10 N and -1.0e-10 N of a max |u| of 770 N are both zero."""
+    F_N = np.array([-1.0e-10, 1.4e-10, F_N_ZERO * 770.0, 2 * F_N_ZERO * 770.0, 10.0])
+    mu = friction(770.0, F_N, 770.0)
+    assert np.isinf(mu[:3]).all()
+    assert mu[3:] == pytest.approx(770.0 / F_N[3:], rel=1e-15)
 
 
 def test_locate_maximum_between_samples():

@@ -41,11 +41,13 @@ from .sampling import refine
 
 _GRID = DEFAULTS["analysis"]
 
-#: ``F_N`` within this fraction of ``max |u|`` of zero is zero to rounding: the friction
-#: coefficient is not monitored there (its logarithm would follow the noise of ``F_N``, about
-#: 1e-12 of ``max |u|`` at the critical energy, and the bisection would never end: 24 GiB and an
-#: out-of-memory kill in the analysis of a critical case whose ``F_N`` minimum came out
-#: +5e-10 N instead of -1e-10 N). 1e-10 leaves a factor 100 above that noise.
+#: ``F_N`` within this fraction of ``max |u|`` of zero is zero to rounding (its noise is about
+#: 1e-12 of ``max |u|`` at the critical energy; 1e-10 leaves a factor 100). There the friction
+#: coefficient is unbounded (``inf``, as where ``F_N < 0``), not a quotient of noise whose
+#: sign decides whether the case reads "unbounded": at the critical energy, where the minimum
+#: of ``F_N`` is zero, another order of the same floating-point sums gave +1.4e-10 N instead
+#: of -1.0e-10 N. Nor is it monitored by the refinement: its logarithm would follow the noise
+#: and the bisection never end (an analysis job was killed at 24 GiB).
 F_N_ZERO = 1e-10
 
 
@@ -101,22 +103,33 @@ def _reactions(compiled, par, y):
     return u, F_T, F_N, xb_dot, yb_dot
 
 
+def friction(F_T, F_N, u_scale: float) -> np.ndarray:
+    """``|F_T| / F_N``, the friction coefficient rolling without slipping needs; ``inf`` where
+    ``F_N <= 0`` or where ``F_N`` is zero to rounding (:data:`F_N_ZERO` of ``u_scale``, the
+    largest ``|u|`` of the case)."""
+    F_N = np.asarray(F_N, dtype=float)
+    return np.where(F_N > F_N_ZERO * u_scale, friction_coefficient(F_T, F_N), np.inf)
+
+
 def monitored_log_mu(F_T, F_N, u_scale: float, mu_floor: float) -> np.ndarray:
     """``log10 max(|F_T| / F_N, mu_floor)``, the friction coefficient as the refinement sees
-    it: not finite (so asking for no bisection) where ``F_N <= 0`` or where ``F_N`` is zero to
-    rounding (:data:`F_N_ZERO` of ``u_scale``, the largest ``|u|`` of the case)."""
-    resolved = np.abs(F_N) > F_N_ZERO * u_scale
+    it: not finite (so asking for no bisection) where :func:`friction` is unbounded."""
     with np.errstate(invalid="ignore"):
-        mu = np.where(resolved, friction_coefficient(F_T, F_N), np.nan)
-        return np.log10(np.maximum(mu, mu_floor))
+        return np.log10(np.maximum(friction(F_T, F_N, u_scale), mu_floor))
+
+
+def control_scale(result, compiled, params: Params, settings: GridSettings) -> float:
+    """``max |(u1, u2)|`` of the case on the uniform base grid: the scale of the reactions."""
+    t0 = np.linspace(0.0, result.tf, settings.grid_points)
+    y0 = _state(result, t0)
+    return float(np.max(np.hypot(*compiled.along("control", y0, params.physical))))
 
 
 def refined_grid(result, compiled, params: Params, settings: GridSettings, t_star: float):
     """Uniform grid on ``[0, t_f]`` refined until reactions and tangent vary slowly."""
     par = params.physical
     t0 = np.linspace(0.0, result.tf, settings.grid_points)
-    y0 = _state(result, t0)
-    u_scale = float(np.max(np.hypot(*compiled.along("control", y0, par))))
+    u_scale = control_scale(result, compiled, params, settings)
 
     def monitored(t):
         _u, F_T, F_N, xb_dot, yb_dot = _reactions(compiled, par, _state(result, t))
@@ -154,7 +167,8 @@ def analyse(result, compiled, params: Params, settings: GridSettings, case: str)
             "eq. (44) points into the disk only where p3 > 0"
         )
     u3 = -(u[0] * p1 + u[1] * p2) / p3
-    mu = friction_coefficient(F_T, F_N)
+    u_scale = control_scale(result, compiled, params, settings)
+    mu = friction(F_T, F_N, u_scale)
     speed = np.hypot(xb_dot, yb_dot)
 
     K = kelley.kelley_matrix(compiled, y, par)
@@ -170,7 +184,7 @@ def analyse(result, compiled, params: Params, settings: GridSettings, case: str)
 
     def mu_at(s):
         _u, F_T_s, F_N_s, _x, _y = _reactions(compiled, par, _state(result, s))
-        return float(friction_coefficient(F_T_s, F_N_s)[0])
+        return float(friction(F_T_s, F_N_s, u_scale)[0])
 
     F_T_star = float(_reactions(compiled, par, _state(result, t_star))[1][0])
     t_mu_max, mu_max = locate_maximum(mu_at, t, mu, T_STAR_XTOL)
@@ -185,11 +199,11 @@ def analyse(result, compiled, params: Params, settings: GridSettings, case: str)
         "F_N_min": F_N_star,
         "t_F_N_min": t_star,
         "F_T_at_F_N_min": F_T_star,
-        "mu_at_F_N_min": float(friction_coefficient(F_T_star, F_N_star)),
+        "mu_at_F_N_min": float(friction(F_T_star, F_N_star, u_scale)),
         "F_N_max": float(F_N[i_max]),
         "t_F_N_max": float(t[i_max]),
         "F_N_mean": float(np.trapezoid(F_N, t) / result.tf),
-        "mu_max": float(mu_max),  # inf where F_N <= 0: null in summary.json
+        "mu_max": float(mu_max),  # inf where F_N <= 0 to rounding: null in summary.json
         "mu_unbounded": bool(not np.isfinite(mu_max)),
         "t_mu_max": t_mu_max,
         "base_speed_min": float(speed[i_speed]),
