@@ -176,6 +176,16 @@ wildcard_constraints:
     case=r"[^/]+",
 
 
+#: The description whose derived equations are the model ``consistent`` (issue 25).
+PAPER_SYSTEM = "config/systems/paper.yaml"
+
+
+def system_of(wildcards):
+    """The system description a tree's equations are derived from: the paper's for the
+    model consistent, none for as_printed (eq. 18 as printed, typed in)."""
+    return own(PAPER_SYSTEM) if TREES[wildcards.tree] == "consistent" else []
+
+
 def model_of(wildcards):
     """The model whose results live in the tree of a job."""
     return TREES[wildcards.tree]

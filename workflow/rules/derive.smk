@@ -10,6 +10,9 @@ localrules:
 rule derive:
     input:
         package=package_sources("derive.py"),
+        # The consistent model's equations are derived from the paper's system description
+        # (eqs. 3-17); eq. (18) as printed is typed in (symbolic/model.py), so its tree has none.
+        system=system_of,
     output:
         code=path(catalog.DERIVED_CODE),
         doc=path(catalog.DERIVATION),

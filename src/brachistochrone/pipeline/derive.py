@@ -7,28 +7,39 @@ import time
 from pathlib import Path
 
 
-def derive(*, model: str, code, doc) -> None:
+def derive(*, model: str, code, doc, system=None) -> None:
     """Derive the reduced TPBVP of ``model``; write its generated code and its document.
+
+    With ``system`` (a description, ``config/systems/paper.yaml`` for the model
+    ``consistent``), the state equations are derived from the description by eqs. (3)-(17)
+    and named ``model``; without it, they are the typed-in ones of ``symbolic.model``
+    (``as_printed``: eq. 18 as printed, the one set of equations not derived).
 
     Where a C compiler works, also build the compiled integrator of the shooting around the
     generated model into the cache of the jobs (see :mod:`.jobs`), so that the jobs that shoot
     load it even where no compiler is (the nodes of a cluster).
     """
-    from ..symbolic.compile import derived
+    from ..symbolic.compile import derived, derived_as
 
     start = time.perf_counter()
-    source, document, cached, discarded = derived(model)
+    if system:
+        from ..core.description import load
+
+        source, document, cached, discarded = derived_as(load(system), model)
+    else:
+        source, document, cached, discarded = derived(model)
     if discarded:
         print(f"model {model}: {discarded}")
     Path(code).write_text(source)
     Path(doc).write_text(document)
+    origin = f"state equations derived from {system} by eqs. (3)-(17); " if system else ""
     how = (
         "taken from the cache of an earlier derivation of the same sources (sympy "
         f"{importlib.metadata.version('sympy')})"
         if cached
-        else "derived by Poisson brackets: H^a, {H^1, H^2} = 0 (checked), v_a, lambda_a, b, K, "
-        "u = -K^-1 b, the costate equations and lambda3(t_f); code generated with common "
-        "subexpressions eliminated, in Python and C"
+        else origin + "derived by Poisson brackets: H^a, {H^1, H^2} = 0 (checked), v_a, "
+        "lambda_a, b, K, u = -K^-1 b, the costate equations and lambda3(t_f); code generated "
+        "with common subexpressions eliminated, in Python and C"
     )
     print(f"model {model}: {how}, in {time.perf_counter() - start:.2f} s")
     prebuild(source)

@@ -72,9 +72,7 @@ def _key(name: str, extra: tuple = ()) -> str:
 
 
 def _system_key(desc: SystemDescription, variant: str) -> str:
-    package = Path(__file__).resolve().parents[1]
-    sources = [(package / source).read_text() for source in SYSTEM_SOURCES]
-    return _key(model_name(desc, variant), (variant, desc.sha256, *sources))
+    return _key(model_name(desc, variant), (variant, desc.sha256, *_system_sources()))
 
 
 def _store(path: Path, text: str) -> None:
@@ -178,6 +176,21 @@ def derived_system(desc: SystemDescription, variant: str = DERIVED) -> Derived:
     eqs. (3)-(17) (:func:`.document.system_steps`)."""
     if variant != DERIVED:
         return derived(variant)
+    name = model_name(desc, variant)
+    return _derived_from(desc, name, system_cache_entry(desc, variant))
+
+
+def derived_as(desc: SystemDescription, name: str) -> Derived:
+    """The derived equations of ``desc`` under the model name ``name``: the paper's system
+    (``config/systems/paper.yaml``) derived from eqs. (3)-(17) is the model ``consistent`` of
+    the default run, whose tree the workflow's ``derive`` job makes this way. Cached as
+    :func:`derived_system` (the key adds ``name``)."""
+    key = _key(name, (DERIVED, desc.sha256, name, *_system_sources()))
+    return _derived_from(desc, name, cache_dir() / "models" / f"system-as-{name}-{key}")
+
+
+def _derived_from(desc: SystemDescription, name: str, base: Path) -> Derived:
+    """The equations of ``desc`` derived by eqs. (3)-(17), named ``name``, at entry ``base``."""
     made = {}
 
     def model():
@@ -186,14 +199,19 @@ def derived_system(desc: SystemDescription, variant: str = DERIVED) -> Derived:
         from .system import mechanics, state_equations
 
         made["mechanics"] = mech = mechanics(desc)
-        return dataclasses.replace(state_equations(desc, mech), name=model_name(desc, variant))
+        return dataclasses.replace(state_equations(desc, mech), name=name)
 
     def steps():
         from .document import system_steps
 
         return system_steps(desc.name, made["mechanics"])
 
-    return _derived(system_cache_entry(desc, variant), model, steps)
+    return _derived(base, model, steps)
+
+
+def _system_sources() -> list[str]:
+    package = Path(__file__).resolve().parents[1]
+    return [(package / source).read_text() for source in SYSTEM_SOURCES]
 
 
 def generated_source(name: str) -> str:
