@@ -284,9 +284,9 @@ def main(argv: list[str]) -> int:
         else:
             compare_md(a, b, diff)
         verdict = "DIFFERS" if diff.problems else "agrees"
-        print(
-            f"{name}: bytes moved; {diff.count} numbers, worst relative {diff.worst:.1e}: {verdict}"
-        )
+        kinds = ", ".join(f"{kind} {worst:.1e}" for kind, worst in sorted(diff.kinds.items()))
+        rows = f", {diff.located} rows at a located time" if diff.located else ""
+        print(f"{name}: bytes moved; {diff.count} numbers{rows}; worst ({kinds}): {verdict}")
         for line in diff.added:
             print(f"    added: {line}")
         for line in diff.problems[: args.limit]:
