@@ -23,6 +23,7 @@ from pathlib import Path
 
 import pytest
 from sandbox import (
+    ROOT,
     SHARED_CACHE,
     SMALL_CONFIG,
     TEST_CONFIGS,
@@ -107,11 +108,21 @@ def cells() -> dict[str, str]:
 CACHE_DAMAGES = {"as_printed": "garbage row", "consistent": "truncated"}
 
 
+def workflow_entry(model, cache_entry, system_as_entry, load) -> Path:
+    """The cached code the workflow's derive job reads for ``model``: the typed model's entry
+    for as_printed, the entry of the paper's description derived as ``consistent``."""
+    if model == "consistent":
+        paper = load(ROOT / "config" / "systems" / "paper.yaml")
+        return system_as_entry(paper, model).with_suffix(".py")
+    return cache_entry(model).with_suffix(".py")
+
+
 @pytest.fixture(scope="module")
 def repaired(small_run, tmp_path_factory):
     """A damaged copy of the small run, rerun once with a damaged copy of the derivation cache:
     (repo, process)."""
-    from brachistochrone.symbolic.compile import cache_entry
+    from brachistochrone.core.description import load
+    from brachistochrone.symbolic.compile import cache_entry, system_as_entry
 
     repo = clone(small_run, tmp_path_factory.mktemp("damaged"))
     for path, how in cells().items():
@@ -121,7 +132,7 @@ def repaired(small_run, tmp_path_factory):
     with pytest.MonkeyPatch.context() as patch:
         patch.setenv("BRACHISTOCHRONE_CACHE", str(cache))
         for model, how in CACHE_DAMAGES.items():
-            damage(cache_entry(model).with_suffix(".py"), how)
+            damage(workflow_entry(model, cache_entry, system_as_entry, load), how)
     return repo, snakemake(repo, "--configfile", "test.yaml", cache=cache)
 
 
@@ -318,7 +329,8 @@ def test_a_damaged_derivation_cache_is_repaired_by_a_plain_rerun(small_run, repa
     repo, proc = repaired
     assert proc.returncode == 0, (proc.stdout + proc.stderr)[-3000:]
     for model in CACHE_DAMAGES:
-        assert f"model {model}: cached derivation {model}-" in proc.stdout + proc.stderr
+        entry = "system-as-consistent-" if model == "consistent" else f"{model}-"
+        assert f"model {model}: cached derivation {entry}" in proc.stdout + proc.stderr
     assert "discarded, derived anew" in (repo / "results" / "logs" / "derive.log").read_text()
     clean = (small_run / "results" / "MANIFEST.sha256").read_bytes()
     assert (repo / "results" / "MANIFEST.sha256").read_bytes() == clean

@@ -185,8 +185,13 @@ def derived_as(desc: SystemDescription, name: str) -> Derived:
     (``config/systems/paper.yaml``) derived from eqs. (3)-(17) is the model ``consistent`` of
     the default run, whose tree the workflow's ``derive`` job makes this way. Cached as
     :func:`derived_system` (the key adds ``name``)."""
+    return _derived_from(desc, name, system_as_entry(desc, name))
+
+
+def system_as_entry(desc: SystemDescription, name: str) -> Path:
+    """Where the cache entry of :func:`derived_as` lives (as :func:`cache_entry`)."""
     key = _key(name, (DERIVED, desc.sha256, name, *_system_sources()))
-    return _derived_from(desc, name, cache_dir() / "models" / f"system-as-{name}-{key}")
+    return cache_dir() / "models" / f"system-as-{name}-{key}"
 
 
 def _derived_from(desc: SystemDescription, name: str, base: Path) -> Derived:
