@@ -101,6 +101,14 @@ sweep:
   low: 1.0              # Lowest energy of the sweep [J], eq. (12); below the critical energy
   points: 100           # Grid points, both ends included [-]
 
+# The independent direct method (workflow/rules/direct.smk, target `direct`; not part of rule all):
+# each case of both models by Radau collocation + IPOPT with mesh refinement, and its multistart,
+# which solves each case again from random smooth paths on the refined mesh and on it bisected, and
+# says whether any start finds a t_f below the extremal's.
+direct:
+  # The multistart: starts per model and case, drawn from one seed, solved chunk starts per job
+  multistart: {seed: 27, starts: 12, chunk: 4, max_iter: 500}
+
 # Maps over the design parameters (workflow/rules/maps.smk, target `maps`; not part of rule all):
 # the critical energy E0c, or t_f at chosen energies, over a grid of one or two of the parameters of
 # eq. (40), the others as in params, for each chosen model. Each map is solved by continuation along

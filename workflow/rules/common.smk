@@ -125,6 +125,9 @@ OTHER_MODEL = [m for m in MODELS if m != MODEL][0]
 VARIANT = f"{RESULTS}/variants/{OTHER_MODEL}"
 TREES = {RESULTS: MODEL, VARIANT: OTHER_MODEL}
 
+# The direct method's multistart (target direct): its starts, seed, chunk and iteration cap.
+MULTISTART = config["direct"]["multistart"]
+
 # What the run makes (brachistochrone.core.catalog): every path of every rule is an entry of
 # the catalog expanded for this run; the default target and the manifest are the catalog's
 # list of the run's artifacts. The diff against the printed Table 1 is meaningful for the
@@ -139,6 +142,7 @@ PLAN = catalog.RunPlan(
     study_k=tuple(case_key(k) for k in config["study"]["k"]),
     study_cases=tuple(case_key(e) for e in config["study"]["energies"]),
     direct_models=tuple(sorted({MODEL, OTHER_MODEL})),
+    direct_chunks=-(-MULTISTART["starts"] // MULTISTART["chunk"]),
     maps={
         name: (
             tuple(spec["models"]),
@@ -288,6 +292,13 @@ def direct_inputs(wildcards):
     if all(Path(p).is_file() for p in records):
         return {"direct": path(catalog.DIRECT_COMPARISON)}
     return {}
+
+
+def extremal_trajectory(wildcards):
+    """The indirect extremal of the job's model (``{variant}``) and case: the trajectory in the
+    model's tree, solved at the same energy as the direct method's case."""
+    tree = next(tree for tree, m in TREES.items() if m == wildcards.variant)
+    return path(catalog.TRAJECTORY, tree=tree, case=wildcards.case)
 
 
 # The maps of config["maps"] (workflow/rules/maps.smk): each chunk's and curve's generated code.

@@ -48,3 +48,54 @@ rule direct_compare:
         solver=SOLVER,
     script:
         "../scripts/direct_compare.py"
+
+
+# The multistart (audit.multistart): each case of each model solved again from random starts,
+# config["direct"]["multistart"]["chunk"] of them per job, on the mesh of the case's direct
+# solve; the verdicts gather the chunks.
+rule direct_multistart:
+    input:
+        package=package_sources("direct_multistart.py"),
+        record=path(catalog.DIRECT_RECORD),
+        trajectory=extremal_trajectory,
+    output:
+        table=path(catalog.DIRECT_MULTISTART_CHUNK),
+    log:
+        log("direct_multistart_{variant}_E0={case}_chunk_{chunk}"),
+    wildcard_constraints:
+        variant="|".join(MODELS),
+        chunk=r"[0-9]+",
+    conda:
+        "../envs/replication.yaml"
+    params:
+        multistart=MULTISTART,
+    script:
+        "../scripts/direct_multistart.py"
+
+
+rule direct_multistart_verdicts:
+    input:
+        package=package_sources("direct_multistart_verdicts.py"),
+        chunks=PLAN.multistart_chunks(),
+        variants=path(catalog.VARIANTS),
+        codes=paths(catalog.DERIVED_CODE, tree=TREES),
+    output:
+        multistart_table=report(
+            path(catalog.DIRECT_MULTISTART),
+            caption="../report/direct_multistart.rst",
+            category="Audit",
+        ),
+        verdicts=report(
+            path(catalog.DIRECT_MULTISTART_VERDICTS),
+            caption="../report/direct_multistart_verdicts.rst",
+            category="Audit",
+        ),
+    log:
+        log("direct_multistart_verdicts"),
+    conda:
+        "../envs/replication.yaml"
+    params:
+        **PHYSICS,
+        solver=SOLVER,
+    script:
+        "../scripts/direct_multistart_verdicts.py"

@@ -12,7 +12,7 @@ description: >-
   in such a line and the comment of the key in config/config.yaml.
 type: object
 additionalProperties: false
-required: [run, model, params, boundary, energies, solver, critical, analysis, figures, study, sweep, maps]
+required: [run, model, params, boundary, energies, solver, critical, analysis, figures, study, sweep, direct, maps]
 properties:
   run:
     type: string
@@ -158,6 +158,26 @@ properties:
     properties:
       low: {type: number, exclusiveMinimum: 0, description: "Lowest energy of the sweep [J], eq. (12); below the critical energy."}
       points: {type: integer, minimum: 2, maximum: 100000, description: "Grid points, both ends included [-]."}
+  direct:
+    type: object
+    description: >-
+      The independent direct method (workflow/rules/direct.smk, target `direct`; not part of
+      rule all): each case of both models by Radau collocation + IPOPT with mesh refinement, and
+      its multistart, which solves each case again from random smooth paths on the refined mesh
+      and on it bisected, and says whether any start finds a t_f below the extremal's.
+    additionalProperties: false
+    required: [multistart]
+    properties:
+      multistart:
+        type: object
+        description: "The multistart: starts per model and case, drawn from one seed, solved chunk starts per job."
+        additionalProperties: false
+        required: [seed, starts, chunk, max_iter]
+        properties:
+          seed: {type: integer, minimum: 0, description: "Seed of the random starts [-]; the same seed gives the same starts, however they are chunked."}
+          starts: {type: integer, minimum: 1, maximum: 10000, description: "Random starts per model and case [-]: straight line plus low-order sine modes from q = 0 to q_f, t_f log-uniform in [0.25, 4] times the straight-line guess's."}
+          chunk: {type: integer, minimum: 1, maximum: 10000, description: "Starts per job, at most [-]; the job builds one NLP per mesh and solves its starts on it."}
+          max_iter: {type: integer, minimum: 1, maximum: 100000, description: "IPOPT iterations per start and mesh, at most [-]; a start that needs more fails (and changes no verdict)."}
   maps:
     type: object
     description: >-

@@ -196,81 +196,106 @@ def _node_times(mesh, tau) -> np.ndarray:
     return np.concatenate([[mesh[0]], inner])
 
 
+class TranscribedNLP:
+    """The NLP of ``problem`` on one ``mesh`` with the homotopy's ``penalty`` weight, built once
+    (one ``casadi.nlpsol``) and solved from any number of guesses (:meth:`solve`), as the starts
+    of a multistart are (:mod:`.multistart`). ``max_iter`` caps IPOPT's iterations per solve; ``options`` are further
+    IPOPT options (``{"acceptable_tol": 1e-8}``)."""
+
+    def __init__(
+        self,
+        problem: MinTimeProblem,
+        mesh,
+        penalty: float = 0.0,
+        max_iter: int = DIRECT_NLP_MAX_ITER,
+        options: dict | None = None,
+    ):
+        tau, C = radau(DIRECT_DEGREE)
+        d = DIRECT_DEGREE
+        self.problem, self.tau = problem, tau
+        self.mesh = mesh = np.asarray(mesh, dtype=float)
+        N = mesh.size - 1
+        n_x, n_u, n_f = problem.n_x, problem.n_u, problem.n_free
+        n_a = n_u - n_f
+        _check_affine(problem)
+        widths = np.diff(mesh)
+        X = ca.SX.sym("X", n_x, N * d + 1)
+        Uf = ca.SX.sym("Uf", n_f, N)
+        Ua = ca.SX.sym("Ua", n_a, N * d)
+        tf = ca.SX.sym("tf")
+        U = ca.vertcat(ca.repmat(Uf, d, 1).reshape((n_f, N * d)), Ua)
+        nodes = X[:, 1:]
+        rates = problem.dynamics.map(N * d)(nodes, U)
+        defects = []
+        for k in range(N):
+            block = X[:, k * d : (k + 1) * d + 1]
+            slopes = ca.mtimes(block, ca.DM(C[:, 1:]))
+            defects.append(slopes - widths[k] * tf * rates[:, k * d : (k + 1) * d])
+        g = ca.vertcat(
+            ca.vec(ca.horzcat(*defects)),
+            ca.vec(problem.path.map(N * d)(nodes, U)),
+            problem.initial(X[:, 0]),
+            problem.final(X[:, -1]),
+        )
+        w = ca.vertcat(ca.vec(X), ca.vec(Uf), ca.vec(Ua), tf)
+        self.lbw = np.full(w.shape[0], -np.inf)
+        self.ubw = np.full(w.shape[0], np.inf)
+        self.lbw[-1], self.ubw[-1] = problem.tf_bounds
+        # Penalty of the homotopy: int |u / u_ref|^2 dt / t_f with piecewise-constant controls.
+        effort = ca.mtimes(ca.sum1((Uf / problem.control_scale) ** 2), ca.DM(widths))
+        self.solver = ca.nlpsol(
+            "direct",
+            "ipopt",
+            {"x": w, "f": tf + penalty * tf * effort, "g": g},
+            {
+                "print_time": False,
+                "ipopt.print_level": 0,
+                "ipopt.sb": "yes",
+                "ipopt.tol": DIRECT_NLP_TOL,
+                "ipopt.max_iter": int(max_iter),
+                **{f"ipopt.{k}": v for k, v in (options or {}).items()},
+            },
+        )
+        self.shape = (n_x, n_f, n_a, N, d)
+
+    def solve(self, x_guess, u_free_guess, u_alg_guess, tf_guess):
+        """One IPOPT solve from the guess; a :class:`DirectSolution`."""
+        n_x, n_f, n_a, N, d = self.shape
+        w0 = np.concatenate(
+            [
+                np.asarray(x_guess, float).ravel(order="F"),
+                np.asarray(u_free_guess, float).ravel(order="F"),
+                np.asarray(u_alg_guess, float).ravel(order="F"),
+                [tf_guess],
+            ]
+        )
+        start = time.perf_counter()
+        out = self.solver(x0=w0, lbx=self.lbw, ubx=self.ubw, lbg=0.0, ubg=0.0)
+        seconds = time.perf_counter() - start
+        stats = self.solver.stats()
+        wopt = np.asarray(out["x"]).ravel()
+        nX, nF = n_x * (N * d + 1), n_f * N
+        tf_opt = float(wopt[-1])
+        return DirectSolution(
+            tf=tf_opt,
+            mesh=self.mesh,
+            t=tf_opt * _node_times(self.mesh, self.tau),
+            x=wopt[:nX].reshape((n_x, N * d + 1), order="F"),
+            u_free=wopt[nX : nX + nF].reshape((n_f, N), order="F"),
+            u_alg=wopt[nX + nF : -1].reshape((n_a, N * d), order="F"),
+            status=stats["return_status"],
+            success=stats["return_status"] == "Solve_Succeeded",
+            iterations=int(stats["iter_count"]),
+            seconds=seconds,
+        )
+
+
 def transcribe(
     problem: MinTimeProblem, mesh, x_guess, u_free_guess, u_alg_guess, tf_guess, penalty=0.0
 ):
     """Build and solve the NLP of ``problem`` on ``mesh``; return a :class:`DirectSolution`."""
-    tau, C = radau(DIRECT_DEGREE)
-    d = DIRECT_DEGREE
-    mesh = np.asarray(mesh, dtype=float)
-    N = mesh.size - 1
-    n_x, n_u, n_f = problem.n_x, problem.n_u, problem.n_free
-    n_a = n_u - n_f
-    _check_affine(problem)
-    widths = np.diff(mesh)
-    X = ca.SX.sym("X", n_x, N * d + 1)
-    Uf = ca.SX.sym("Uf", n_f, N)
-    Ua = ca.SX.sym("Ua", n_a, N * d)
-    tf = ca.SX.sym("tf")
-    U = ca.vertcat(ca.repmat(Uf, d, 1).reshape((n_f, N * d)), Ua)
-    nodes = X[:, 1:]
-    rates = problem.dynamics.map(N * d)(nodes, U)
-    defects = []
-    for k in range(N):
-        block = X[:, k * d : (k + 1) * d + 1]
-        slopes = ca.mtimes(block, ca.DM(C[:, 1:]))
-        defects.append(slopes - widths[k] * tf * rates[:, k * d : (k + 1) * d])
-    g = ca.vertcat(
-        ca.vec(ca.horzcat(*defects)),
-        ca.vec(problem.path.map(N * d)(nodes, U)),
-        problem.initial(X[:, 0]),
-        problem.final(X[:, -1]),
-    )
-    w = ca.vertcat(ca.vec(X), ca.vec(Uf), ca.vec(Ua), tf)
-    lbw = np.full(w.shape[0], -np.inf)
-    ubw = np.full(w.shape[0], np.inf)
-    lbw[-1], ubw[-1] = problem.tf_bounds
-    w0 = np.concatenate(
-        [
-            np.asarray(x_guess, float).ravel(order="F"),
-            np.asarray(u_free_guess, float).ravel(order="F"),
-            np.asarray(u_alg_guess, float).ravel(order="F"),
-            [tf_guess],
-        ]
-    )
-    # Penalty of the homotopy: int |u / u_ref|^2 dt / t_f with piecewise-constant free controls.
-    effort = ca.mtimes(ca.sum1((Uf / problem.control_scale) ** 2), ca.DM(widths))
-    solver = ca.nlpsol(
-        "direct",
-        "ipopt",
-        {"x": w, "f": tf + penalty * tf * effort, "g": g},
-        {
-            "print_time": False,
-            "ipopt.print_level": 0,
-            "ipopt.sb": "yes",
-            "ipopt.tol": DIRECT_NLP_TOL,
-            "ipopt.max_iter": DIRECT_NLP_MAX_ITER,
-        },
-    )
-    start = time.perf_counter()
-    out = solver(x0=w0, lbx=lbw, ubx=ubw, lbg=0.0, ubg=0.0)
-    seconds = time.perf_counter() - start
-    stats = solver.stats()
-    wopt = np.asarray(out["x"]).ravel()
-    nX, nF = n_x * (N * d + 1), n_f * N
-    tf_opt = float(wopt[-1])
-    return DirectSolution(
-        tf=tf_opt,
-        mesh=mesh,
-        t=tf_opt * _node_times(mesh, tau),
-        x=wopt[:nX].reshape((n_x, N * d + 1), order="F"),
-        u_free=wopt[nX : nX + nF].reshape((n_f, N), order="F"),
-        u_alg=wopt[nX + nF : -1].reshape((n_a, N * d), order="F"),
-        status=stats["return_status"],
-        success=stats["return_status"] == "Solve_Succeeded",
-        iterations=int(stats["iter_count"]),
-        seconds=seconds,
-    )
+    nlp = TranscribedNLP(problem, mesh, penalty=penalty)
+    return nlp.solve(x_guess, u_free_guess, u_alg_guess, tf_guess)
 
 
 def _check_affine(problem: MinTimeProblem) -> None:
@@ -333,6 +358,32 @@ def _interpolate(sol: DirectSolution, mesh):
         ua[:, i] = sol.u_alg[:, k * d : (k + 1) * d] @ np.array([b(local) for b in nodes_only])
     new_owner = np.clip(np.searchsorted(old, mesh[:-1], side="right") - 1, 0, old.size - 2)
     return x, sol.u_free[:, new_owner], ua[:, 1:]
+
+
+def bisected(mesh) -> np.ndarray:
+    """``mesh`` with every interval cut in two: ``2N`` intervals nested in its ``N``."""
+    mesh = np.asarray(mesh, dtype=float)
+    return np.sort(np.concatenate([mesh, (mesh[:-1] + mesh[1:]) / 2]))
+
+
+def warm_start(sol: DirectSolution, mesh) -> tuple:
+    """The guess ``(x, u_free, u_alg, t_f)`` of :meth:`TranscribedNLP.solve` on a ``mesh``
+    nested in ``sol.mesh``, from ``sol``'s polynomials (as each refinement level starts)."""
+    return (*_interpolate(sol, mesh), sol.tf)
+
+
+def states_at(sol: DirectSolution, tau) -> np.ndarray:
+    """The states of ``sol`` at the normalised times ``tau`` in [0, 1] (``(n_x, len(tau))``),
+    each from its interval's state polynomial."""
+    nodes, _ = radau(DIRECT_DEGREE)
+    d = DIRECT_DEGREE
+    basis = [_lagrange(nodes, r) for r in range(d + 1)]
+    tau = np.asarray(tau, dtype=float)
+    owner = np.clip(np.searchsorted(sol.mesh, tau, side="right") - 1, 0, sol.mesh.size - 2)
+    local = (tau - sol.mesh[owner]) / np.diff(sol.mesh)[owner]
+    values = np.array([b(local) for b in basis])  # (d + 1, len(tau))
+    blocks = np.stack([sol.x[:, k * d : (k + 1) * d + 1] for k in owner])  # (n, n_x, d + 1)
+    return np.einsum("nxr,rn->xn", blocks, values)
 
 
 def refine(

@@ -104,6 +104,8 @@ def record(
         "message": run.message,
         "levels": len(run.levels),
         "intervals": sol.n_intervals,
+        # the finest mesh (interval boundaries in tau), on which the multistart solves each start
+        "mesh": [float(v) for v in sol.mesh],
         "p_initial": [float(v) for v in p0],
         "spin_share_initial": float(R2p3 / (p0[0] ** 2 + p0[1] ** 2 + R2p3)),
         "p_final": [float(v) for v in sol.x[4:, -1]],

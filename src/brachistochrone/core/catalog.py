@@ -332,7 +332,7 @@ MANIFEST = _entry(
 DIRECT_RECORD = _entry(
     "direct_record", "{results}/direct/{variant}/E0={case}.json",
     Record(dict(case="text", model="text", E0="number", tf="number", converged="flag",
-                p_initial="list", p_final="list", params="object")),
+                p_initial="list", p_final="list", mesh="list", params="object")),
     "direct", "one direct solve (Radau collocation + IPOPT, mesh refinement)",
 )  # fmt: skip
 #: The mesh refinement of one direct solve. The wall time of a level is not among its columns: it
@@ -362,6 +362,43 @@ DIRECT_COMPARISON = _entry(
                         intervals=INTEGER, verdict=VERDICT, outcome=TEXT),
              nan=("tf_impulsive_limit",)),
     "direct", "the direct method against the indirect extremals",
+)  # fmt: skip
+#: The multistart of the direct method (audit.multistart): one row per start of one chunk of
+#: starts of one model and case. ``mesh``: the intervals N of the mesh the direct solve's
+#: refinement ended on; ``tf`` on it, ``tf_fine`` on it bisected (2N), ``mesh_error`` their
+#: difference; ``distance_to_extremal``: max over tau in [0, 1] of |q - q_extremal| over the
+#: three coordinates (m for q1, q2, rad for q3). A failed start (``status`` failed, IPOPT's
+#: statuses in ``ipopt``) has NaN numbers.
+_MULTISTART_LAYOUT = RowTable(
+    ("model", "case", "start", "tf0", "mesh", "status", "tf", "tf_fine", "mesh_error",
+     "distance_to_extremal", "iterations", "ipopt"),
+    kinds=dict(model=TEXT, case=TEXT, start=INTEGER, mesh=INTEGER, status=TEXT,
+               iterations=INTEGER, ipopt=TEXT),
+    nan=("tf", "tf_fine", "mesh_error", "distance_to_extremal"),
+)  # fmt: skip
+DIRECT_MULTISTART_CHUNK = _entry(
+    "direct_multistart_chunk", "{results}/direct/multistart/{variant}/E0={case}/chunk_{chunk}.csv",
+    _MULTISTART_LAYOUT, "direct",
+    "one chunk of the multistart of one model and case, solved in one job",
+)  # fmt: skip
+DIRECT_MULTISTART = _entry(
+    "direct_multistart", "{results}/direct/multistart.csv", _MULTISTART_LAYOUT, "direct",
+    "every start of the multistart of the direct method, both models, every case",
+)  # fmt: skip
+#: One row per model and case: the starts, how many failed, the best start (the lowest t_f of
+#: those lower than the extremal's beyond their mesh error, else of the solved ones; -1 where
+#: none solved), ``bound`` (by how much its t_f is below the extremal's, 0 if not), the limit
+#: of impulsive controls where a start is lower (else NaN), the ``outcome`` and the sentence.
+DIRECT_MULTISTART_VERDICTS = _entry(
+    "direct_multistart_verdicts", "{results}/direct/multistart_verdicts.csv",
+    RowTable(("model", "case", "E0", "tf_extremal", "starts", "failed", "best_start", "best_tf",
+              "best_mesh_error", "best_distance", "bound", "tf_impulsive_limit", "outcome",
+              "verdict"),
+             kinds=dict(model=TEXT, case=TEXT, starts=INTEGER, failed=INTEGER,
+                        best_start=INTEGER, outcome=TEXT, verdict=TEXT),
+             nan=("best_tf", "best_mesh_error", "best_distance", "bound",
+                  "tf_impulsive_limit")),
+    "direct", "the multistart's verdict per model and case: is the extremal the minimum?",
 )  # fmt: skip
 REPLICATION = _entry(
     "replication", "{figures}/REPLICATION.md", TextFile(), "compared",
@@ -476,6 +513,8 @@ class RunPlan:
     study_k: tuple = ()
     study_cases: tuple = ()
     direct_models: tuple = field(default=MODELS)
+    #: Chunks of starts of the direct method's multistart, per model and case.
+    direct_chunks: int = 0
     #: The maps of the run: ``{name: (models, chunks)}``, each map solved for each of its
     #: models in ``chunks`` chunks.
     maps: dict = field(default_factory=dict)
@@ -547,9 +586,21 @@ class RunPlan:
         return by_scope[entry.scope]() if entry.scope in by_scope else []
 
     def _direct(self, entry):
+        if "chunk" in entry.wildcards:
+            return self.multistart_chunks()
         if "variant" in entry.wildcards:
             return self.paths(entry, variant=self.direct_models, case=self.cases)
         return self.paths(entry)
+
+    def multistart_chunks(self, variants=None, cases=None) -> list[str]:
+        """The chunks of the multistart (of ``variants`` and ``cases``, by default all), model
+        by model, case by case, in chunk order."""
+        return self.paths(
+            DIRECT_MULTISTART_CHUNK,
+            variant=self.direct_models if variants is None else variants,
+            case=self.cases if cases is None else cases,
+            chunk=range(self.direct_chunks),
+        )
 
     def _study(self, entry):
         if "k" in entry.wildcards:

@@ -71,6 +71,16 @@ DEFAULTS = {
         "low": 1.0,  # [J], eq. (12)
         "points": 100,  # grid points, both ends included
     },
+    # The direct method (target `direct`): its multistart, the evidence that the extremal is the
+    # minimum (audit.multistart): 12 random starts per model and case, 4 per job.
+    "direct": {
+        "multistart": {
+            "seed": 27,  # issue 27
+            "starts": 12,
+            "chunk": 4,  # three jobs per model and case
+            "max_iter": 500,  # a solved start takes 20-400 iterations
+        },
+    },
     # Maps over the design parameters (target `maps`): the critical energy over k x R, 441
     # points with the paper's (k = 0.4 kg/s, R = 0.5 m), for both models, and its curves along
     # one parameter; config/maps.yaml adds a map of 10^4 points for a cluster.

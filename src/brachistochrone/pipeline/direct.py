@@ -4,6 +4,7 @@ both models, its comparison with the indirect extremals, and the replication rep
 from __future__ import annotations
 
 import importlib.util
+import math
 import sys
 import time
 
@@ -78,3 +79,92 @@ def direct_compare(*, records, variants, transversality, codes, solver, comparis
             )
         )
     catalog.DIRECT_COMPARISON.write_rows(comparison, rows)
+
+
+def direct_multistart(*, case, variant, chunk, record, trajectory, multistart, table) -> None:
+    """Solve one chunk of the multistart of one model and case (:mod:`..audit.multistart`):
+    the starts ``chunk * multistart["chunk"]`` onwards, on the mesh of the case's direct
+    ``record``, measured against the indirect extremal's ``trajectory``.
+
+    Each start is printed as it is solved, with its wall time, and the chunk's at the end."""
+    need_casadi()
+    from ..audit import direct_method
+    from ..audit import multistart as ms
+    from ..core.params import Params
+
+    d = catalog.DIRECT_RECORD.read(record)
+    params = Params(**d["params"])
+    problem = direct_method.disk_problem(d["E0"], params)
+    guesses = ms.random_guesses(
+        params.q_final, ms.straight_line_tf(problem), multistart["seed"], multistart["starts"]
+    )
+    size = multistart["chunk"]
+    mine = guesses[int(chunk) * size : (int(chunk) + 1) * size]
+    path = catalog.TRAJECTORY.read(trajectory)
+    extremal = ms.Extremal(path["t"], [path[q] for q in ("q1", "q2", "q3")])
+    print(
+        f"model {variant}, E0 = {d['E0']!r} J: starts {mine[0].start} to {mine[-1].start} of "
+        f"{len(guesses)} (seed {multistart['seed']}), mesh of {len(d['mesh']) - 1} intervals "
+        f"and its bisection, at most {multistart['max_iter']} IPOPT iterations each"
+    )
+
+    def progress(row):
+        print(
+            f"start {row['start']}: t_f0 = {row['tf0']:.4g} s -> {row['status']}, "
+            f"t_f = {row['tf']:.10g} s, mesh error {row['mesh_error']:.3g} s, distance "
+            f"{row['distance_to_extremal']:.3g}, IPOPT {row['ipopt']} in {row['iterations']} "
+            f"iterations ({row['seconds']:.2f} s)",
+            flush=True,
+        )
+
+    start = time.perf_counter()
+    rows = ms.solve_starts(problem, d["mesh"], mine, extremal, multistart["max_iter"], progress)
+    seconds = time.perf_counter() - start
+    print(f"{variant} E0={case} chunk {chunk}: {len(rows)} starts in {seconds:.1f} s")
+    catalog.DIRECT_MULTISTART_CHUNK.write_rows(
+        table, [{"model": variant, "case": case, **row} for row in rows]
+    )
+
+
+def direct_multistart_verdicts(
+    *, chunks, variants, codes, physical, boundary, solver, multistart_table, verdicts
+) -> None:
+    """Gather the multistart's ``chunks`` into one table and decide each model's and case's
+    verdict (:func:`..audit.multistart.verdict`) against the extremal's t_f of ``variants``;
+    where a start is lower, the limit of impulsive controls is shot with the run's ``solver``."""
+    need_casadi()
+    from ..audit import multistart as ms
+    from ..core.solver_setting import SolverSetting
+    from ..numeric.compiled import load_model
+    from ..solving.impulsive import impulsive_infimum
+    from ..symbolic.export import invariant_weight_value
+
+    compiled = {}
+    for path in codes:
+        model = load_model(path)
+        compiled[model.name] = model
+    indirect = {row["case"]: row for row in catalog.VARIANTS.read(variants)}
+    setting = SolverSetting.from_config(solver)
+    rows, groups = [], {}
+    for path in chunks:
+        for row in catalog.DIRECT_MULTISTART_CHUNK.read(path):
+            rows.append(row)
+            groups.setdefault((row["model"], row["case"]), []).append(row)
+    catalog.DIRECT_MULTISTART.write_rows(multistart_table, rows)
+    out = []
+    for (model, case), mine in groups.items():
+        ext = indirect[case]
+        tf_ext = float(ext[f"tf_{model}"])
+        E0 = float(ext["E0"])
+        limit = math.nan
+        if any(ms.is_lower(r, tf_ext) for r in mine):
+            params = from_sections(model, physical, boundary)
+            pf = [float(ext[f"{q}_{model}"]) for q in ("p1f", "p2f", "p3f")]
+            weight = invariant_weight_value(model, params.physical)
+            limit = impulsive_infimum(
+                E0, params, compiled[model], (*pf, tf_ext), weight, solver=setting
+            )
+        result = ms.verdict(mine, tf_ext, limit)
+        print(f"{model} E0={case}: {result['verdict']}")
+        out.append({"model": model, "case": case, "E0": E0, **result})
+    catalog.DIRECT_MULTISTART_VERDICTS.write_rows(verdicts, out)
