@@ -25,6 +25,9 @@ derive
 direct
     ``solve_vs_collocation``: :func:`brachistochrone.solve` against a direct-collocation
     baseline (CasADi + IPOPT, Hermite-Simpson, N = 200) at the same energies.
+multistart
+    ``bench_multistart``: the direct method's multistart per start and per case, and the
+    target ``direct`` from clean (minutes; not a default section).
 pipeline
     ``bench_pipeline``: ``snakemake -j2`` from clean, the no-op rerun, the paper's artifacts.
 targets
@@ -66,6 +69,7 @@ SECTIONS = {
     "solve": "bench_solve",
     "derive": "bench_derive",
     "direct": "solve_vs_collocation",
+    "multistart": "bench_multistart",
     "pipeline": "bench_pipeline",
     "targets": "bench_targets",
     "jobs": "bench_jobs",
@@ -75,8 +79,9 @@ SECTIONS = {
     "maps": "bench_maps",
     "tests": "bench_tests",
 }
-#: Sections run only when asked for (``tests`` runs the test suite: minutes).
-ON_REQUEST = ("tests",)
+#: Sections run only when asked for (``tests`` runs the test suite, ``multistart`` the target
+#: ``direct``: minutes each).
+ON_REQUEST = ("tests", "multistart")
 FIGURE_CASES = (1, 10, 100)
 
 

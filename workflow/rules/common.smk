@@ -301,6 +301,13 @@ def extremal_trajectory(wildcards):
     return path(catalog.TRAJECTORY, tree=tree, case=wildcards.case)
 
 
+def multistart_inputs(wildcards):
+    """The multistart's verdicts, if this run has made every chunk of its starts."""
+    if all(Path(p).is_file() for p in PLAN.multistart_chunks()):
+        return {"multistart": path(catalog.DIRECT_MULTISTART_VERDICTS)}
+    return {}
+
+
 # The maps of config["maps"] (workflow/rules/maps.smk): each chunk's and curve's generated code.
 MAPS = config["maps"]["grids"]
 CURVES = config["maps"]["curves"]

@@ -17,6 +17,7 @@ REPORT_CAPTIONS = [own(f"workflow/report/{Path(f).stem}.rst") for f in REPORT_FI
 rule replication_report:
     input:
         unpack(direct_inputs),
+        unpack(multistart_inputs),
         package=package_sources("replication_report.py"),
         table1_vs_paper=path(catalog.TABLE1_VS_PAPER),
         critical=path(catalog.CRITICAL_ENERGY, tree=RESULTS),

@@ -199,8 +199,8 @@ def _node_times(mesh, tau) -> np.ndarray:
 class TranscribedNLP:
     """The NLP of ``problem`` on one ``mesh`` with the homotopy's ``penalty`` weight, built once
     (one ``casadi.nlpsol``) and solved from any number of guesses (:meth:`solve`), as the starts
-    of a multistart are (:mod:`.multistart`). ``max_iter`` caps IPOPT's iterations per solve; ``options`` are further
-    IPOPT options (``{"acceptable_tol": 1e-8}``)."""
+    of a multistart are (:mod:`.multistart`). ``max_iter`` caps IPOPT's iterations per solve;
+    ``options`` are further IPOPT options (``{"acceptable_tol": 1e-8}``)."""
 
     def __init__(
         self,

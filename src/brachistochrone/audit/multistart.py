@@ -7,7 +7,8 @@ from ``q = 0`` to ``q_f`` (:func:`random_guesses`, drawn from one seed),
 .. math::
 
     q_i(\tau) = q_{f,i} \tau + \sum_{k=1}^{K} c_{ik} \sin(k \pi \tau), \qquad
-    c_{ik} \sim U(-1, 1)\, A\, s_i / k, \qquad t_{f0} = t_{f,\mathrm{line}}\, e^{U(\ln 1/4,\,\ln 4)},
+    c_{ik} \sim U(-1, 1)\, A\, s_i / k, \qquad
+    t_{f0} = t_{f,\mathrm{line}}\, e^{U(\ln 1/4,\,\ln 4)},
 
 (``K`` = :data:`MULTISTART_MODES`, ``A`` = :data:`MULTISTART_AMPLITUDE`, ``s_i`` the size of
 the displacement in the coordinate's unit: the planar distance for ``q1, q2``, ``|q3_f|`` for
@@ -247,8 +248,10 @@ def verdict(rows, tf_extremal: float, limit: float = math.nan) -> dict:
         )
         return {**out, "outcome": NO_LOWER, "verdict": text}
     gap = tf_extremal - limit
-    if math.isfinite(limit) and gap > MULTISTART_LOWER_TOL and (
-        best["tf"] - limit <= IMPULSIVE_APPROACH_FRACTION * gap
+    if (
+        math.isfinite(limit)
+        and gap > MULTISTART_LOWER_TOL
+        and (best["tf"] - limit <= IMPULSIVE_APPROACH_FRACTION * gap)
     ):
         text = (
             f"no minimum: a lower t_f approaches the impulsive limit {limit:.9f} s "

@@ -34,15 +34,16 @@ INPUTS = {
     "variants": catalog.VARIANTS,
     "transversality": catalog.TRANSVERSALITY,
     "direct": catalog.DIRECT_COMPARISON,
+    "multistart": catalog.DIRECT_MULTISTART_VERDICTS,
     "claims": catalog.CLAIMS,
     "sweep": catalog.SWEEP,
     "realization": catalog.REALIZATION,
     "parameter_fit": catalog.PARAMETER_FIT,
     "parameter_directions": catalog.PARAMETER_DIRECTIONS,
 }
-#: Inputs the report can do without: the direct method (an optional extra, target ``direct``);
-#: its section then says that it was not evaluated and how to run it.
-OPTIONAL = ("direct",)
+#: Inputs the report can do without: the direct method and its multistart (an optional extra,
+#: target ``direct``); its section then says that it was not evaluated and how to run it.
+OPTIONAL = ("direct", "multistart")
 #: The other value of g the fit is asked about [m/s^2]: 9.81, the rounding of standard gravity
 #: (9.80665, eq. 40) that tables are often computed with; the printed digits decide between them.
 G_ROUNDED = 9.81
@@ -379,6 +380,33 @@ def units(critical: dict, cells, columns: dict) -> dict:
     }
 
 
+def multistart(rows) -> dict:
+    """The multistart's verdicts, per model and case, with their counts per model."""
+    keys = ("model", "case", "starts", "failed", "outcome", "verdict")
+    by_model = []
+    for model in MODELS:
+        mine = [r for r in rows if r["model"] == model]
+        if mine:
+            by_model.append(
+                {
+                    "model": model,
+                    "cases": len(mine),
+                    "starts": sum(r["starts"] for r in mine),
+                    "failed": sum(r["failed"] for r in mine),
+                    "outcomes": {
+                        o: sum(r["outcome"] == o for r in mine)
+                        for o in dict.fromkeys(r["outcome"] for r in mine)
+                    },
+                }
+            )
+    return {
+        "source": rows.path,
+        "table": str(Path(rows.path).with_name("multistart.csv")),
+        "rows": [{k: r[k] for k in keys} for r in rows],
+        "models": by_model,
+    }
+
+
 def collect(inputs: dict, figure_paths: list, captions: list) -> dict:
     """Every number (and every text cell) ``REPLICATION.md`` states, JSON-ready.
 
@@ -416,6 +444,7 @@ def collect(inputs: dict, figure_paths: list, captions: list) -> dict:
         "variants": variants(read["variants"], read["critical"], read["critical_variant"], inputs),
         "transversality": transversality(read["transversality"]),
         "direct": direct(read["direct"]) if "direct" in read else None,
+        "multistart": multistart(read["multistart"]) if "multistart" in read else None,
         "claims": claims(read["claims"]),
         "sweep": sweep(read["sweep"], inputs["sweep"]),
         "realization": realization(read["realization"]),
