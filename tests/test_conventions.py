@@ -83,6 +83,11 @@ def test_build_folders_are_ignored(folder):
     [
         (direct.direct_solve, "case variant physical boundary record mesh"),
         (direct.direct_compare, "records variants transversality codes solver comparison"),
+        (direct.direct_multistart, "case variant chunk record trajectory multistart table"),
+        (
+            direct.direct_multistart_verdicts,
+            "chunks variants codes physical boundary solver multistart_table verdicts",
+        ),
     ],
 )
 def test_direct_without_casadi_says_how_to_install_it(task, names, monkeypatch):

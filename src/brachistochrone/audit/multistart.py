@@ -63,18 +63,34 @@ MULTISTART_LOWER_TOL = DIRECT_AGREE_TOL
 #: part of the gap above L, not within its last 5 %.
 IMPULSIVE_APPROACH_FRACTION = 0.05
 
-#: IPOPT's "acceptable" point, tightened: its defaults accept a constraint violation of 1e-2 and
-#: any dual infeasibility, which no t_f here could be trusted with; at these a point is feasible
-#: to 1e-10 (states of order 1, far below MULTISTART_LOWER_TOL's effect on t_f) and near
-#: stationary. The singular arcs make the scaled KKT error stall above DIRECT_NLP_TOL = 1e-10 on
-#: most warm-started bisected meshes (seen on every start of the consistent model at 150 J);
-#: such a point counts as solved, and the start's mesh error holds what it leaves of t_f.
-MULTISTART_ACCEPTABLE = {
-    "acceptable_tol": 1e-8,
+#: IPOPT's convergence tolerance (scaled NLP error) of a start, on either mesh: its share of
+#: t_f is far below MULTISTART_LOWER_TOL (at 201 J the consistent model's starts end within
+#: 1e-15 s of t_f solved to the direct method's DIRECT_NLP_TOL = 1e-10), and the warm-started
+#: bisected mesh meets it in ~5 iterations where 1e-10 takes ~100 (a third of the target's time).
+MULTISTART_NLP_TOL = 1e-8
+#: IPOPT's options of a start: the tolerance above, and its "acceptable" point tightened. The
+#: defaults accept a constraint violation of 1e-2 and any dual infeasibility, which no t_f here
+#: could be trusted with; at these a point is feasible to 1e-10 (states of order 1, far below
+#: MULTISTART_LOWER_TOL's effect on t_f) and near stationary. The singular arcs can make the
+#: scaled KKT error stall above the tolerance (at 1e-10, on every warm-started bisected mesh of
+#: the consistent model at 150 J); such a point counts as solved, and the start's mesh error
+#: holds what it leaves of t_f.
+MULTISTART_IPOPT = {
+    "tol": MULTISTART_NLP_TOL,
+    "acceptable_tol": 1e-6,
     "acceptable_constr_viol_tol": 1e-10,
     "acceptable_dual_inf_tol": 1e-6,
     "acceptable_compl_inf_tol": 1e-10,
+    # A guard, not a limit a solve meets: 500 iterations take 4-25 s here (2 shared cores);
+    # once MUMPS's factorisation ran for over 7 min inside one IPOPT solve (consistent model,
+    # 10 J, tolerance 1e-10). A start stopped by it fails (IPOPT's status says so): the one
+    # outcome that could depend on the machine.
+    "max_cpu_time": 120.0,
 }
+#: IPOPT iterations at most on the bisected mesh, warm-started from the start's solution on N:
+#: it converges in ~5; one that needs more than this has left the start's basin, and a mesh
+#: error measured against another minimum would not be the start's (the start fails).
+MULTISTART_FINE_MAX_ITER = 100
 #: IPOPT's statuses of a solved start (the other statuses fail it).
 IPOPT_SOLVED = ("Solve_Succeeded", "Solved_To_Acceptable_Level")
 #: Status of a start in the multistart table.
@@ -153,14 +169,15 @@ def solve_starts(
     its ``.tau`` the times at which the distance is measured. Row keys: ``start``, ``tf0``,
     ``mesh`` (intervals N), ``status`` (:data:`SOLVED` where IPOPT solved both meshes, else
     :data:`FAILED`), ``tf`` (on N), ``tf_fine`` (on 2N), ``mesh_error``,
-    ``distance_to_extremal``, ``iterations`` (on N), ``ipopt`` (IPOPT's statuses) and
-    ``seconds`` (wall time of the start, for the log; not an artifact's).
+    ``distance_to_extremal``, ``iterations`` (on N), ``iterations_fine`` (on 2N), ``ipopt``
+    (IPOPT's statuses) and ``seconds`` (wall time of the start, for the log; not an artifact's).
     """
     tau_nodes, _ = radau(DIRECT_DEGREE)
     mesh = np.asarray(mesh, dtype=float)
     fine_mesh = bisected(mesh)
-    coarse = TranscribedNLP(problem, mesh, max_iter=max_iter, options=MULTISTART_ACCEPTABLE)
-    fine = TranscribedNLP(problem, fine_mesh, max_iter=max_iter, options=MULTISTART_ACCEPTABLE)
+    coarse = TranscribedNLP(problem, mesh, max_iter=max_iter, options=MULTISTART_IPOPT)
+    fine_iter = min(max_iter, MULTISTART_FINE_MAX_ITER)
+    fine = TranscribedNLP(problem, fine_mesh, max_iter=fine_iter, options=MULTISTART_IPOPT)
     nodes = _node_times(mesh, tau_nodes)
     n = mesh.size - 1
     zeros_free = np.zeros((problem.n_free, n))

@@ -113,7 +113,7 @@ def direct_multistart(*, case, variant, chunk, record, trajectory, multistart, t
             f"start {row['start']}: t_f0 = {row['tf0']:.4g} s -> {row['status']}, "
             f"t_f = {row['tf']:.10g} s, mesh error {row['mesh_error']:.3g} s, distance "
             f"{row['distance_to_extremal']:.3g}, IPOPT {row['ipopt']} in {row['iterations']} "
-            f"iterations ({row['seconds']:.2f} s)",
+            f"+ {row['iterations_fine']} iterations ({row['seconds']:.2f} s)",
             flush=True,
         )
 
