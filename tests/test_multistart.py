@@ -122,17 +122,17 @@ def test_a_start_reproduces_the_single_direct_solve():
     assert ms.verdict([row], indirect.tf)["outcome"] == ms.NO_LOWER
 
 
-#: Two cases, two starts each, one per job: 8 multistart jobs besides the direct solves.
-MULTISTART_CONFIG = sandbox.SMALL_CONFIG + (
-    "direct: {multistart: {seed: 27, starts: 2, chunk: 1, max_iter: 300}}\n"
-)
+#: Two cases (small.yaml), two starts each, one per job: 8 multistart jobs besides the direct
+#: solves.
+MULTISTART_CONFIG = (sandbox.TEST_CONFIGS / "multistart.yaml").read_text()
 
 
 @pytest.mark.workflow
 def test_target_direct_builds_the_multistart_tables(snapshot, tmp_path):
     repo = sandbox.clone(snapshot, tmp_path / "repo")
-    config = sandbox.write_config(repo, MULTISTART_CONFIG)
-    proc = sandbox.snakemake(repo, "--configfile", config, "direct")
+    small = sandbox.write_config(repo, sandbox.SMALL_CONFIG)
+    multistart = sandbox.write_config(repo, MULTISTART_CONFIG, "multistart.yaml")
+    proc = sandbox.snakemake(repo, "direct", "--configfile", small, multistart)
     assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
     table = catalog.DIRECT_MULTISTART.read(repo / "results/direct/multistart.csv")
     verdicts = catalog.DIRECT_MULTISTART_VERDICTS.read(

@@ -115,6 +115,36 @@ def inputs(tmp_path):
         "direct": _rows(
             catalog.DIRECT_COMPARISON, tmp_path / "d.csv", DIRECT_SHORTER, DIRECT_AGREES
         ),
+        "multistart": _rows(
+            catalog.DIRECT_MULTISTART_VERDICTS,
+            tmp_path / "ms.csv",
+            dict(
+                model="as_printed",
+                case="10",
+                E0=10.0,
+                tf_extremal=0.8721,
+                starts=12,
+                failed=3,
+                best_start=4,
+                best_tf=0.7532,
+                bound=0.1189,
+                outcome="no minimum",
+                verdict="no minimum: a lower t_f approaches the impulsive limit 0.753100000 s",
+            ),
+            dict(
+                model="consistent",
+                case="10",
+                E0=10.0,
+                tf_extremal=0.67,
+                starts=12,
+                failed=0,
+                best_start=0,
+                best_tf=0.67,
+                outcome="no lower t_f",
+                verdict="no start found a lower t_f than the extremal beyond the mesh error "
+                "(bound 0 s)",
+            ),
+        ),  # fmt: skip
         "claims": _rows(
             catalog.CLAIMS,
             tmp_path / "cl.csv",
@@ -231,6 +261,17 @@ def test_report_states_the_numbers(inputs, tmp_path):
     assert "computed with g = 9.80665, not 9.81 (1290 standard errors away)" in flat
 
 
+def test_report_states_the_multistart_verdicts(inputs, tmp_path):
+    text, numbers = _write(inputs, tmp_path)
+    assert "### Multistart: is the extremal the minimum?" in text
+    assert (
+        "| as_printed | 10 | 12 | 3 | no minimum: a lower t_f approaches the impulsive limit "
+        "0.753100000 s |"
+    ) in text
+    assert "- `consistent`: 12 starts over 1 cases, 0 failed; no lower t_f in 1." in _flat(text)
+    assert numbers["multistart"]["models"][0]["failed"] == 3
+
+
 def test_verdicts_are_the_words_of_core_verdicts(inputs, tmp_path):
     text, _ = _write(inputs, tmp_path)
     for old in ("PASSED", "FAILED", "| yes |", "| no |", "True", "False"):
@@ -285,6 +326,7 @@ def test_direct_section_without_a_shorter_case(inputs, tmp_path):
     """Only agreeing direct solves: no impulsive-limit table, every section still there."""
     files, _, _ = inputs
     _rows(catalog.DIRECT_COMPARISON, Path(files["direct"]), DIRECT_AGREES)
+    del files["multistart"]  # its verdicts name the impulsive limit too
     text, numbers = _write(inputs, tmp_path)
     assert numbers["direct"]["shorter"] == [] and numbers["direct"]["max_tf_above_limit"] is None
     assert "impulsive limit" not in text
