@@ -50,6 +50,7 @@ def per_case(model: str) -> list[dict]:
     failed = sum(r["status"] == ms.FAILED for r in rows)
     case = f"{model} E0={ENERGY:g}"
     verdict = ms.verdict(rows, indirect.tf)
+    lower = sum(ms.is_lower(r, indirect.tf) for r in rows)
     return [
         row(
             SECTION,
@@ -67,7 +68,8 @@ def per_case(model: str) -> list[dict]:
             (seconds,) * 3,
             tf=verdict["best_tf"],
             tf_minus_shooting=verdict["best_tf"] - indirect.tf,
-            detail=f"outcome against the extremal (limit not computed): {verdict['outcome']}",
+            detail=f"{lower} of {len(rows) - failed} solved starts below the extremal's t_f "
+            "beyond their mesh error; tf: the lowest start's",
         ),
     ]
 
