@@ -175,9 +175,9 @@ properties:
         required: [seed, starts, chunk, max_iter]
         properties:
           seed: {type: integer, minimum: 0, description: "Seed of the random starts [-]; the same seed gives the same starts, however they are chunked."}
-          starts: {type: integer, minimum: 1, maximum: 10000, description: "Random starts per model and case [-]: straight line plus low-order sine modes from q = 0 to q_f, t_f log-uniform in [0.25, 4] times the straight-line guess's."}
+          starts: {type: integer, minimum: 1, maximum: 10000, description: "Random starts per model and case [-]. Each the straight line plus low-order sine modes from q = 0 to q_f, with t_f log-uniform in 0.25 to 4 times the straight-line guess's."}
           chunk: {type: integer, minimum: 1, maximum: 10000, description: "Starts per job, at most [-]; the job builds one NLP per mesh and solves its starts on it."}
-          max_iter: {type: integer, minimum: 1, maximum: 100000, description: "IPOPT iterations per start and mesh, at most [-]; a start that needs more fails (and changes no verdict)."}
+          max_iter: {type: integer, minimum: 1, maximum: 100000, description: "IPOPT iterations per start on the refined mesh, at most [-]; on the bisected mesh, warm-started, at most this and 100. A start that needs more fails (and changes no verdict)."}
   maps:
     type: object
     description: >-

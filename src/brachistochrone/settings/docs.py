@@ -223,6 +223,17 @@ def _nested_rows(key: str, schema: dict, placeholder: str = "<map>") -> str:
     return rows
 
 
+def _fixed_rows(key: str, schema: dict, default) -> str:
+    """Rows of the keys of an object with keys of its own inside a section (the direct
+    method's ``multistart``), each with its default."""
+    if schema.get("type") != "object" or "properties" not in schema:
+        return ""
+    return "".join(
+        "\n" + _row(f"{key}.{k}", s, default[k]) + _fixed_rows(f"{key}.{k}", s, default[k])
+        for k, s in schema["properties"].items()
+    )
+
+
 def readme(defaults: dict = DEFAULTS, schema: dict | None = None) -> str:
     """The text of ``config/README.md``: the prose and one table row per key."""
     schema = schema if schema is not None else load_schema()
@@ -234,7 +245,10 @@ def readme(defaults: dict = DEFAULTS, schema: dict | None = None) -> str:
         if sub.get("type") != "object":
             continue
         rows = "".join(
-            "\n" + _row(f"{key}.{k}", s, defaults[key][k]) + _nested_rows(f"{key}.{k}", s)
+            "\n"
+            + _row(f"{key}.{k}", s, defaults[key][k])
+            + _nested_rows(f"{key}.{k}", s)
+            + _fixed_rows(f"{key}.{k}", s, defaults[key][k])
             for k, s in sub["properties"].items()
         )
         parts += [f"### `{key}`", _cell(sub.get("description", "")), head + rows]
