@@ -168,7 +168,8 @@ def solve_starts(
     ``extremal(tau)`` gives the extremal's positions ``(3, len(tau))`` at normalised times, and
     its ``.tau`` the times at which the distance is measured. Row keys: ``start``, ``tf0``,
     ``mesh`` (intervals N), ``status`` (:data:`SOLVED` where IPOPT solved both meshes, else
-    :data:`FAILED`), ``tf`` (on N), ``tf_fine`` (on 2N), ``mesh_error``,
+    :data:`FAILED`), ``tf`` (on N; of a failed start too where IPOPT solved N, for the record:
+    no verdict reads it), ``tf_fine`` (on 2N), ``mesh_error``,
     ``distance_to_extremal``, ``iterations`` (on N), ``iterations_fine`` (on 2N), ``ipopt``
     (IPOPT's statuses) and ``seconds`` (wall time of the start, for the log; not an artifact's).
     """
@@ -192,7 +193,7 @@ def solve_starts(
             statuses.append(refined.status)
         solved = refined is not None and refined.status in IPOPT_SOLVED
         distance = math.nan
-        if solved:
+        if refined is not None:
             tau = extremal.tau
             distance = float(np.max(np.abs(states_at(sol, tau)[:3] - extremal(tau))))
         row = {
@@ -200,7 +201,7 @@ def solve_starts(
             "tf0": guess.tf,
             "mesh": n,
             "status": SOLVED if solved else FAILED,
-            "tf": sol.tf if solved else math.nan,
+            "tf": sol.tf if refined is not None else math.nan,
             "tf_fine": refined.tf if solved else math.nan,
             "mesh_error": abs(sol.tf - refined.tf) if solved else math.nan,
             "distance_to_extremal": distance,

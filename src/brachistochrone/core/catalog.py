@@ -368,7 +368,8 @@ DIRECT_COMPARISON = _entry(
 #: refinement ended on; ``tf`` on it, ``tf_fine`` on it bisected (2N), ``mesh_error`` their
 #: difference; ``distance_to_extremal``: max over tau in [0, 1] of |q - q_extremal| over the
 #: three coordinates (m for q1, q2, rad for q3). A failed start (``status`` failed, IPOPT's
-#: statuses in ``ipopt``) has NaN numbers.
+#: statuses in ``ipopt``) has NaN numbers, but for ``tf`` and the distance where only the
+#: bisected mesh failed (for the record; no verdict reads them).
 _MULTISTART_LAYOUT = RowTable(
     ("model", "case", "start", "tf0", "mesh", "status", "tf", "tf_fine", "mesh_error",
      "distance_to_extremal", "iterations", "ipopt"),
