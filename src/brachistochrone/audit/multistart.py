@@ -96,12 +96,8 @@ IPOPT_SOLVED = ("Solve_Succeeded", "Solved_To_Acceptable_Level")
 #: Status of a start in the multistart table.
 SOLVED, FAILED = "solved", "failed"
 #: Outcomes of a case's verdict.
-NO_LOWER, LOWER_OPTIMUM, NO_MINIMUM, NONE_SOLVED = (
-    "no lower t_f",
-    "lower optimum",
-    "no minimum",
-    "no start solved",
-)
+NO_LOWER, LOWER_OPTIMUM = "no lower t_f", "lower optimum"
+NO_MINIMUM, NONE_SOLVED = "no minimum", "no start solved"
 
 
 @dataclass(frozen=True)

@@ -224,14 +224,11 @@ def _nested_rows(key: str, schema: dict, placeholder: str = "<map>") -> str:
 
 
 def _fixed_rows(key: str, schema: dict, default) -> str:
-    """Rows of the keys of an object with keys of its own inside a section (the direct
-    method's ``multistart``), each with its default."""
-    if schema.get("type") != "object" or "properties" not in schema:
-        return ""
-    return "".join(
-        "\n" + _row(f"{key}.{k}", s, default[k]) + _fixed_rows(f"{key}.{k}", s, default[k])
-        for k, s in schema["properties"].items()
-    )
+    """Rows of the keys of an object inside a section (``direct.multistart``), with defaults."""
+    inner = schema.get("properties", {}) if schema.get("type") == "object" else {}
+    rows = [_row(f"{key}.{k}", s, default[k]) + _fixed_rows(f"{key}.{k}", s, default[k])
+            for k, s in inner.items()]  # fmt: skip
+    return "".join("\n" + r for r in rows)
 
 
 def readme(defaults: dict = DEFAULTS, schema: dict | None = None) -> str:
