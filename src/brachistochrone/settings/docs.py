@@ -223,6 +223,14 @@ def _nested_rows(key: str, schema: dict, placeholder: str = "<map>") -> str:
     return rows
 
 
+def _fixed_rows(key: str, schema: dict, default) -> str:
+    """Rows of the keys of an object inside a section (``direct.multistart``), with defaults."""
+    inner = schema.get("properties", {}) if schema.get("type") == "object" else {}
+    rows = [_row(f"{key}.{k}", s, default[k]) + _fixed_rows(f"{key}.{k}", s, default[k])
+            for k, s in inner.items()]  # fmt: skip
+    return "".join("\n" + r for r in rows)
+
+
 def readme(defaults: dict = DEFAULTS, schema: dict | None = None) -> str:
     """The text of ``config/README.md``: the prose and one table row per key."""
     schema = schema if schema is not None else load_schema()
@@ -234,7 +242,10 @@ def readme(defaults: dict = DEFAULTS, schema: dict | None = None) -> str:
         if sub.get("type") != "object":
             continue
         rows = "".join(
-            "\n" + _row(f"{key}.{k}", s, defaults[key][k]) + _nested_rows(f"{key}.{k}", s)
+            "\n"
+            + _row(f"{key}.{k}", s, defaults[key][k])
+            + _nested_rows(f"{key}.{k}", s)
+            + _fixed_rows(f"{key}.{k}", s, defaults[key][k])
             for k, s in sub["properties"].items()
         )
         parts += [f"### `{key}`", _cell(sub.get("description", "")), head + rows]
