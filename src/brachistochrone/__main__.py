@@ -267,7 +267,7 @@ def check(args, cli: Parser):
 def check_system(args, cli: Parser):
     """The :class:`~brachistochrone.core.system.System` of ``--system``, ``--set`` and
     ``--model``; a description, a name or a value that is not allowed ends with one line."""
-    from .core.description import DescriptionError, load
+    from .core.description import DescriptionError
     from .core.params import ParameterError
     from .core.system import system
 
@@ -277,12 +277,7 @@ def check_system(args, cli: Parser):
             f"{given[0]} is not allowed with --system; allowed: --set NAME=VALUE for a "
             "parameter of the system's file"
         )
-    try:
-        desc = load(args.system)
-    except OSError as exc:
-        cli.error(f"--system {args.system}: {exc.strerror}")
-    except DescriptionError as exc:
-        cli.error(f"--system {first_line(exc)}")
+    desc = load_system(args.system, cli)
     try:
         return system(desc, dict(args.set), DERIVED if args.model is None else args.model)
     except DescriptionError as exc:
@@ -421,6 +416,18 @@ def critical_command(args, cli: Parser) -> int:
     return 0
 
 
+def load_system(path: str, cli: Parser):
+    """The description at ``path``, or the parser's one-line error (status 2) naming it."""
+    from .core.description import DescriptionError, load
+
+    try:
+        return load(path)
+    except OSError as exc:
+        cli.error(f"--system {path}: {exc.strerror}")
+    except DescriptionError as exc:
+        cli.error(f"--system {first_line(exc)}")
+
+
 def first_line(exc: BaseException) -> str:
     """The first line of an error's message (its type where it has none)."""
     text = str(exc).strip()
@@ -430,16 +437,10 @@ def first_line(exc: BaseException) -> str:
 def derive_command(args, cli: Parser) -> int:
     from pathlib import Path
 
-    from .core.description import DescriptionError, load
     from .core.system import safe_name
     from .symbolic.compile import derived_system
 
-    try:
-        desc = load(args.system)
-    except OSError as exc:
-        cli.error(f"--system {args.system}: {exc.strerror}")
-    except DescriptionError as exc:
-        cli.error(f"--system {first_line(exc)}")
+    desc = load_system(args.system, cli)
     out = Path(args.out) if args.out is not None else Path("results", "systems", safe_name(desc))
     try:  # before deriving, so that a folder it cannot make costs nothing
         out.mkdir(parents=True, exist_ok=True)

@@ -249,32 +249,54 @@ def evaluate(tree: tuple, values: dict) -> float:
 
 
 def _evaluate(tree: tuple, values: dict) -> float:
-    kind = tree[0]
-    if kind == "num":
-        return float(tree[1])
-    if kind == "sym":
-        return float(values[tree[1]])
-    if kind == "pi":
-        return math.pi
-    if kind == "neg":
-        return -_evaluate(tree[1], values)
-    if kind == "call":
-        return float(FUNCTIONS[tree[1]](_evaluate(tree[2], values)))
-    a, b = _evaluate(tree[1], values), _evaluate(tree[2], values)
-    if kind == "add":
-        return a + b
-    if kind == "sub":
-        return a - b
-    if kind == "mul":
-        return a * b
-    if kind == "div":
-        return a / b
-    if kind == "pow":
+    def power(a, b):
         result = a**b
         if isinstance(result, complex):
             raise ValueError("complex power")
         return result
-    raise ValueError(f"unknown node {kind!r}")
+
+    return fold(
+        tree,
+        number=float,
+        symbol=lambda name: float(values[name]),
+        pi=math.pi,
+        call=lambda name, arg: float(FUNCTIONS[name](arg)),
+        power=power,
+    )
+
+
+def fold(tree: tuple, *, number, symbol, pi, call, power):
+    """The value of a checked tree, node by node: ``number(n)``, ``symbol(name)``, ``pi``,
+    ``call(name, argument)`` and ``power(a, b)`` say what the leaves, the calls and ``**``
+    are; + - * / and negation are the operators of the values (floats here, sympy
+    expressions in :func:`brachistochrone.symbolic.system.to_sympy`)."""
+
+    def value(node):
+        kind = node[0]
+        if kind == "num":
+            return number(node[1])
+        if kind == "sym":
+            return symbol(node[1])
+        if kind == "pi":
+            return pi
+        if kind == "neg":
+            return -value(node[1])
+        if kind == "call":
+            return call(node[1], value(node[2]))
+        a, b = value(node[1]), value(node[2])
+        if kind == "add":
+            return a + b
+        if kind == "sub":
+            return a - b
+        if kind == "mul":
+            return a * b
+        if kind == "div":
+            return a / b
+        if kind == "pow":
+            return power(a, b)
+        raise ValueError(f"unknown node {kind!r}")
+
+    return value(tree)
 
 
 def valid_name(name) -> str | None:

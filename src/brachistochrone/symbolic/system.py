@@ -66,7 +66,7 @@ from dataclasses import dataclass
 import sympy as sp
 
 from ..core.description import SystemDescription
-from ..core.expressions import COORDINATES, TIME
+from ..core.expressions import COORDINATES, TIME, fold
 from .model import SymbolicModel, build, symbols
 
 _FUNCTIONS = {
@@ -91,32 +91,20 @@ def to_sympy(tree: tuple, names: dict) -> sp.Expr:
     ``names`` maps every name the tree uses to its sympy object. An integer is an
     ``Integer``; a decimal with an integral value (``2.0``) too, else a ``Float``.
     """
-    kind = tree[0]
-    if kind == "num":
-        value = tree[1]
+
+    def number(value):
         if isinstance(value, float):
             return sp.Integer(int(value)) if value.is_integer() else sp.Float(value)
         return sp.Integer(value)
-    if kind == "sym":
-        return names[tree[1]]
-    if kind == "pi":
-        return sp.pi
-    if kind == "neg":
-        return -to_sympy(tree[1], names)
-    if kind == "call":
-        return _FUNCTIONS[tree[1]](to_sympy(tree[2], names))
-    a, b = to_sympy(tree[1], names), to_sympy(tree[2], names)
-    if kind == "add":
-        return a + b
-    if kind == "sub":
-        return a - b
-    if kind == "mul":
-        return a * b
-    if kind == "div":
-        return a / b
-    if kind == "pow":
-        return a**b
-    raise ValueError(f"unknown node {kind!r}")
+
+    return fold(
+        tree,
+        number=number,
+        symbol=names.__getitem__,
+        pi=sp.pi,
+        call=lambda name, arg: _FUNCTIONS[name](arg),
+        power=lambda a, b: a**b,
+    )
 
 
 def parameter_symbols(desc: SystemDescription) -> dict:
