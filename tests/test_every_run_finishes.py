@@ -194,3 +194,17 @@ def test_symbols_become_mathtext_once():
     assert as_math("E0c falls below 0.01 J at R = 0.1") == "$E_{0c}$ falls below 0.01 J at R = 0.1"
     assert as_math("min_t F_N < 0 near E0 = 12 J") == r"$\mathrm{min}_t\,F_N$ < 0 near $E_0$ = 12 J"
     assert as_math("$E_{0c}$ and E0_x") == "$E_{0c}$ and E0_x"  # set already, or another word
+
+
+def test_the_summary_names_what_needs_the_direct_method(workdir):
+    """casadi is an extra: a run without it says which findings need make direct, until
+    both the comparison and the multistart verdicts are there."""
+    results = Path("results")
+    assert summary._direct(results) == [summary.WITHOUT_DIRECT]
+    assert "ERRATUM entry 4" in summary.WITHOUT_DIRECT and "make direct" in summary.WITHOUT_DIRECT
+    for entry in (catalog.DIRECT_COMPARISON, catalog.DIRECT_MULTISTART_VERDICTS):
+        path = Path(entry.pattern.format(results=results))
+        assert summary._direct(results) == [summary.WITHOUT_DIRECT], path
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text("made\n")
+    assert summary._direct(results) == []

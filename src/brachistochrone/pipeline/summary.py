@@ -113,6 +113,24 @@ def _table1(results: Path) -> list[str]:
     ]
 
 
+#: What a run without the direct method lacks, and how to get it (casadi stays an extra: it
+#: adds half the replicate venv's size and the target takes ~4.5 min, six times a run).
+WITHOUT_DIRECT = (
+    "not in this run: the direct method's findings (ERRATUM entry 4, direct against indirect "
+    "t_f; the multistart verdicts of REPLICATION.md) need casadi: make direct (about 5 min "
+    "on 2 cores)"
+)
+
+
+def _direct(results: Path) -> list[str]:
+    """One line naming the findings that need ``make direct``, if this run has not made them."""
+    made = [
+        Path(entry.pattern.format(results=results)).is_file()
+        for entry in (catalog.DIRECT_COMPARISON, catalog.DIRECT_MULTISTART_VERDICTS)
+    ]
+    return [] if all(made) else [WITHOUT_DIRECT]
+
+
 def run_summary(run: str, plan, failed: bool = False) -> str:
     """The closing lines of a run: warnings by model, reports, and Table 1's verdict last.
 
@@ -125,6 +143,7 @@ def run_summary(run: str, plan, failed: bool = False) -> str:
     for tree in plan.trees:
         lines += _above_critical(plan, tree)
     lines += _realization(results)
+    lines += _direct(results)
     report = figures / "REPLICATION.md"
     if report.is_file():
         lines.append(f"replication report, every finding with its number: {report}")
