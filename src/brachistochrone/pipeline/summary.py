@@ -117,8 +117,8 @@ def _table1(results: Path) -> list[str]:
 #: adds half the replicate venv's size and the target takes ~4.5 min, six times a run).
 WITHOUT_DIRECT = (
     "not in this run: the direct method's findings (ERRATUM entry 4, direct against indirect "
-    "t_f; the multistart verdicts of REPLICATION.md) need casadi: make direct (about 5 min "
-    "on 2 cores)"
+    "t_f; the multistart verdicts of REPLICATION.md) need its target: make direct (installs "
+    "casadi, then about 5 min on 2 cores)"
 )
 
 
