@@ -197,6 +197,18 @@ def write_config(repo: Path, text: str, name: str = "test.yaml") -> str:
     return name
 
 
+def cli(*args: str, **env: str) -> subprocess.CompletedProcess:
+    """``python -m brachistochrone ARGS`` on this checkout's sources, ``env`` added."""
+    return subprocess.run(
+        [sys.executable, "-m", "brachistochrone", *args],
+        cwd=ROOT,
+        env={**os.environ, "PYTHONPATH": str(ROOT / "src"), **env},
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+
+
 def planned_jobs(output: str) -> dict[str, list[str]]:
     """Rule name -> the ``reason:`` lines of its jobs, from ``snakemake -n`` output."""
     jobs: dict[str, list[str]] = {}

@@ -4,30 +4,16 @@ from __future__ import annotations
 
 import dataclasses
 import json
-import os
-import subprocess
-import sys
 
 import pytest
 import yaml
-from sandbox import ROOT, seed_derivations
+from sandbox import ROOT, cli, seed_derivations
 from shared_tolerances import BACKEND_AGREEMENT_TOL
 
 from brachistochrone import Params, __version__, solve
 from brachistochrone.__main__ import FIELDS
 
 KEYS = {"E0", "tf", "p_final", "success", "status", "message", "residuals", "nit", "nfev"}
-
-
-def cli(*args: str, **env: str) -> subprocess.CompletedProcess:
-    return subprocess.run(
-        [sys.executable, "-m", "brachistochrone", *args],
-        cwd=ROOT,
-        env={**os.environ, "PYTHONPATH": str(ROOT / "src"), **env},
-        capture_output=True,
-        text=True,
-        timeout=300,
-    )
 
 
 @pytest.fixture(scope="module")

@@ -7,12 +7,9 @@ from __future__ import annotations
 
 import dataclasses
 import json
-import os
-import subprocess
-import sys
 
 import pytest
-from sandbox import ROOT
+from sandbox import cli
 from scipy.optimize import brentq
 
 from brachistochrone import Params
@@ -39,17 +36,6 @@ ELSEWHERE = [
     ("as_printed", {"k": 0.8, "R": 0.75}),
     ("consistent", {"k": 0.4, "R": 0.25}),
 ]
-
-
-def cli(*args: str) -> subprocess.CompletedProcess:
-    return subprocess.run(
-        [sys.executable, "-m", "brachistochrone", *args],
-        cwd=ROOT,
-        env={**os.environ, "PYTHONPATH": str(ROOT / "src")},
-        capture_output=True,
-        text=True,
-        timeout=300,
-    )
 
 
 def run(*args):

@@ -21,7 +21,6 @@ import json
 import math
 import os
 import subprocess
-import sys
 from dataclasses import dataclass
 from functools import cached_property
 from pathlib import Path
@@ -29,7 +28,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
-from sandbox import ROOT
+from sandbox import cli
 from scipy.integrate import solve_ivp
 
 from brachistochrone import solve
@@ -161,17 +160,6 @@ def written(tmp_path_factory, name: str) -> Path:
     return path
 
 
-def cli(*args: str, cache: Path) -> subprocess.CompletedProcess:
-    return subprocess.run(
-        [sys.executable, "-m", "brachistochrone", *args],
-        cwd=ROOT,
-        env={**os.environ, "PYTHONPATH": str(ROOT / "src"), "BRACHISTOCHRONE_CACHE": str(cache)},
-        capture_output=True,
-        text=True,
-        timeout=300,
-    )
-
-
 @pytest.fixture(scope="module")
 def cache(tmp_path_factory):
     """One cache for the command line and this process: each system is derived and compiled
@@ -205,8 +193,8 @@ def case(request, tmp_path_factory, cache) -> Case:
     name, own = request.param, SYSTEMS[request.param]
     path = written(tmp_path_factory, name)
     solved = cli("solve", repr(own.E0), "--system", str(path), "--points", "3",
-                 "--backend", own.backend, cache=cache)  # fmt: skip
-    critical = cli("critical", "--system", str(path), cache=cache)
+                 "--backend", own.backend, BRACHISTOCHRONE_CACHE=str(cache))  # fmt: skip
+    critical = cli("critical", "--system", str(path), BRACHISTOCHRONE_CACHE=str(cache))
     return Case(name, own, path, solved, critical)
 
 
@@ -328,7 +316,7 @@ def test_the_couple_of_the_rim_jets_turns_the_ring_the_way_it_goes(case):
     tf = {}
     for v_r in (6.0, 0.0, -6.0):
         proc = cli("solve", repr(case.own.E0), "--system", str(case.path), "--points", "3",
-                   "--set", f"v_r={v_r}", cache=cache)  # fmt: skip
+                   "--set", f"v_r={v_r}", BRACHISTOCHRONE_CACHE=str(cache))  # fmt: skip
         assert proc.returncode == 0, proc.stderr
         tf[v_r] = json.loads(proc.stdout)["tf"]
     assert tf[6.0] == json.loads(case.solved.stdout)["tf"]

@@ -4,12 +4,9 @@
 from __future__ import annotations
 
 import json
-import os
-import subprocess
-import sys
 
 import pytest
-from sandbox import ROOT
+from sandbox import ROOT, cli
 
 from brachistochrone import Params, solve
 from brachistochrone.core.defaults import DEFAULTS
@@ -25,17 +22,6 @@ PROG = "python -m brachistochrone: error: "
 #: another form by sympy, so their generated code differs in round-off only: t_f agrees to
 #: ~1e-16 relative at 90 J (measured); 1e-11 is the issue's promise.
 DERIVED_AGREEMENT_RTOL = 1e-11
-
-
-def cli(*args: str, **env: str) -> subprocess.CompletedProcess:
-    return subprocess.run(
-        [sys.executable, "-m", "brachistochrone", *args],
-        cwd=ROOT,
-        env={**os.environ, "PYTHONPATH": str(ROOT / "src"), **env},
-        capture_output=True,
-        text=True,
-        timeout=300,
-    )
 
 
 def one_line(proc) -> str:

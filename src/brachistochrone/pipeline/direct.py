@@ -54,18 +54,21 @@ def direct_solve(*, case, variant, physical, boundary, record, mesh, critical=No
     catalog.DIRECT_RECORD.write(record, direct_method.record(case, E0, params, problem, run))
 
 
+def _compiled_by_name(codes) -> dict:
+    """The generated code of each model tree of the run, loaded, by its model's name."""
+    from ..numeric.compiled import load_model
+
+    return {model.name: model for model in map(load_model, codes)}
+
+
 def direct_compare(*, records, variants, transversality, codes, solver, comparison) -> None:
     """Direct against indirect per case and model (rows in the order of ``records``); the
     limit of impulsive controls is shot with the run's ``solver`` setting."""
     need_casadi()
     from ..audit import direct_method
     from ..core.solver_setting import SolverSetting
-    from ..numeric.compiled import load_model
 
-    compiled = {}
-    for path in codes:
-        model = load_model(path)
-        compiled[model.name] = model
+    compiled = _compiled_by_name(codes)
     indirect = {row["case"]: row for row in catalog.VARIANTS.read(variants)}
     initial = {(r["model"], r["case"]): r for r in catalog.TRANSVERSALITY.read(transversality)}
     setting = SolverSetting.from_config(solver)
@@ -135,14 +138,10 @@ def direct_multistart_verdicts(
     need_casadi()
     from ..audit import multistart as ms
     from ..core.solver_setting import SolverSetting
-    from ..numeric.compiled import load_model
     from ..solving.impulsive import impulsive_infimum
     from ..symbolic.export import invariant_weight_value
 
-    compiled = {}
-    for path in codes:
-        model = load_model(path)
-        compiled[model.name] = model
+    compiled = _compiled_by_name(codes)
     indirect = {row["case"]: row for row in catalog.VARIANTS.read(variants)}
     setting = SolverSetting.from_config(solver)
     rows, groups = [], {}
