@@ -25,7 +25,7 @@ from common import SNAKEMAKE, clean, copy_repo, measure, repo_env, row
 from brachistochrone.core.defaults import DEFAULTS
 from brachistochrone.core.map_grid import linear_axis
 from brachistochrone.core.params import Params
-from brachistochrone.solving.critical_curve import critical_curve
+from brachistochrone.solving.critical.curve import critical_curve
 from brachistochrone.solving.maps import map_points
 from brachistochrone.symbolic.compile import compile_model
 

@@ -1,6 +1,6 @@
 """Section ``solve``: the shooting solve of every default case, in one process.
 
-* the critical-energy search (``solving.critical.locate_critical_energy`` with the defaults'
+* the critical-energy search (``solving.critical.energy.locate_critical_energy`` with the defaults'
   search settings: Newton on min_t F_N |v_b| with its exact derivative);
 * :func:`brachistochrone.solve` from a cold start (Newton and the 2001-point dense trajectory,
   as the ``solve`` rule does it) with the native backend, and with the scipy reference backend
@@ -23,7 +23,7 @@ from brachistochrone.core.cases import CRITICAL, case_key
 from brachistochrone.core.defaults import DEFAULTS
 from brachistochrone.reporting.readme import SOLVE_ITEMS
 from brachistochrone.solving.continuation import continue_to
-from brachistochrone.solving.critical import locate_critical_energy
+from brachistochrone.solving.critical.energy import locate_critical_energy
 from brachistochrone.solving.shooting import ShootingMap
 
 SECTION = "solve"

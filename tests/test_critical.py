@@ -13,7 +13,7 @@ from brachistochrone.core.defaults import DEFAULTS
 from brachistochrone.core.params import MODELS
 from brachistochrone.postprocess.extrema import min_normal_numerator, min_normal_reaction
 from brachistochrone.solving.continuation import cold_start, continue_to
-from brachistochrone.solving.critical import CRITICAL_ENERGY_XTOL, locate_critical_energy
+from brachistochrone.solving.critical.energy import CRITICAL_ENERGY_XTOL, locate_critical_energy
 from brachistochrone.solving.shooting import ShootingMap
 from brachistochrone.symbolic.compile import compile_model
 
@@ -74,7 +74,7 @@ def test_min_F_N_changes_sign_at_the_root(located, model):
 def test_envelope_derivative_is_the_difference_quotient(located, model):
     """dh/dE0 from the shooting tangent and the envelope theorem, against solves at
     E0 +- PROBE_STEP (h = min_t F_N |v_b|)."""
-    from brachistochrone.solving import critical
+    from brachistochrone.solving.critical import energy as critical
 
     params, compiled, found = located[model]
     shooter = ShootingMap(params, compiled)

@@ -17,7 +17,7 @@ from brachistochrone.core.defaults import DEFAULTS
 from brachistochrone.core.params import MODELS
 from brachistochrone.postprocess.extrema import min_normal_reaction
 from brachistochrone.solving.continuation import cold_start, continue_to
-from brachistochrone.solving.critical import CRITICAL_ENERGY_XTOL, locate_critical_energy
+from brachistochrone.solving.critical.energy import CRITICAL_ENERGY_XTOL, locate_critical_energy
 from brachistochrone.solving.shooting import ShootingMap
 from brachistochrone.symbolic.compile import compile_model
 

@@ -9,10 +9,10 @@ import numpy as np
 import pytest
 
 from brachistochrone import Params
-from brachistochrone.solving import critical_point as cp
 from brachistochrone.solving import maps
-from brachistochrone.solving.critical import find_critical_energy
-from brachistochrone.solving.critical_curve import critical_curve
+from brachistochrone.solving.critical import point as cp
+from brachistochrone.solving.critical.curve import critical_curve
+from brachistochrone.solving.critical.energy import find_critical_energy
 from brachistochrone.solving.result import SolveError
 from brachistochrone.solving.shooting import ShootingMap
 from brachistochrone.symbolic.compile import compile_model

@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 
 from brachistochrone import Params
-from brachistochrone.solving import critical_point as cp
-from brachistochrone.solving.critical import find_critical_energy
+from brachistochrone.solving.critical import point as cp
+from brachistochrone.solving.critical.energy import find_critical_energy
 from brachistochrone.solving.shooting import ShootingMap
 
 #: Central differences of F with steps 1e-6 relative: ~1e-8 relative to the largest entry of

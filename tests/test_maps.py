@@ -17,7 +17,7 @@ from sandbox import ROOT
 from brachistochrone import Params
 from brachistochrone.core import map_grid as grid
 from brachistochrone.solving import maps
-from brachistochrone.solving.critical import find_critical_energy
+from brachistochrone.solving.critical.energy import find_critical_energy
 from brachistochrone.symbolic.compile import compile_model
 
 #: The issue's agreement of a continuation map with cold starts, in E0c [J] and t_f [s]: both

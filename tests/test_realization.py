@@ -34,7 +34,7 @@ from brachistochrone.postprocess.kinematics import (
     fixed_centrode_velocity,
     moving_centrode,
 )
-from brachistochrone.solving.critical import locate_critical_energy
+from brachistochrone.solving.critical.energy import locate_critical_energy
 from brachistochrone.symbolic import rolling_equation
 from brachistochrone.symbolic.compile import compile_model
 

@@ -219,7 +219,7 @@ def test_small_map_runs_on_slurm(study):
                                                 ("0.4", "0.6")]  # fmt: skip
     assert all(r["success"] == "True" for r in rows)
     # The cluster's E0c at the paper's point: the in-process search's (see test_maps_workflow).
-    from brachistochrone.solving.critical import locate_critical_energy
+    from brachistochrone.solving.critical.energy import locate_critical_energy
     from brachistochrone.symbolic.compile import compile_model
 
     found = locate_critical_energy(Params(), compile_model("as_printed"), 100.0, 1.05)

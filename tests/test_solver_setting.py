@@ -36,8 +36,10 @@ from brachistochrone.core.solver_setting import (
 from brachistochrone.pipeline import crosschecks, maps, parameters, verify
 from brachistochrone.pipeline import solve as solve_tasks
 from brachistochrone.pipeline.solve import solution_record
-from brachistochrone.solving import critical, critical_curve, extremal, impulsive, sensitivity
+from brachistochrone.solving import extremal, impulsive, sensitivity
 from brachistochrone.solving import maps as solving_maps
+from brachistochrone.solving.critical import curve as critical_curve
+from brachistochrone.solving.critical import energy as critical
 from brachistochrone.solving.shooting import ShootingMap, solver_record
 from brachistochrone.solving.sweep import sweep_energies
 

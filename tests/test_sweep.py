@@ -16,7 +16,7 @@ from brachistochrone.postprocess.extrema import (
     tracked_extrema,
 )
 from brachistochrone.solving.continuation import cold_start, continue_to
-from brachistochrone.solving.critical import locate_critical_energy
+from brachistochrone.solving.critical.energy import locate_critical_energy
 from brachistochrone.solving.shooting import ShootingMap
 from brachistochrone.solving.sweep import energy_grid, sweep_energies
 from brachistochrone.symbolic.compile import compile_model

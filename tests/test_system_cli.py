@@ -11,7 +11,7 @@ from sandbox import ROOT, cli
 from brachistochrone import Params, solve
 from brachistochrone.core.defaults import DEFAULTS
 from brachistochrone.core.description import load
-from brachistochrone.solving.critical import find_critical_energy
+from brachistochrone.solving.critical.energy import find_critical_energy
 from brachistochrone.symbolic.compile import compile_model
 
 PAPER = ROOT / "config/systems/paper.yaml"

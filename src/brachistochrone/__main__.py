@@ -373,7 +373,7 @@ def solve_command(args, cli: Parser) -> int:
 def critical_command(args, cli: Parser) -> int:
     from .core.solver_setting import SolverSetting
     from .numeric.native import NativeBuildError
-    from .solving.critical import find_critical_energy
+    from .solving.critical.energy import find_critical_energy
     from .solving.result import SolveError
     from .solving.shooting import choose_backend
 

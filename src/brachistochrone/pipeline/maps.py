@@ -83,7 +83,7 @@ def map_curve(*, curve, codes, spec, physical, boundary, search, solver, table) 
     from ..core.params import from_sections
     from ..core.solver_setting import SolverSetting
     from ..numeric.compiled import load_model
-    from ..solving.critical_curve import critical_curve
+    from ..solving.critical.curve import critical_curve
 
     name = spec["parameter"]
     columns = catalog.CURVE_LAYOUT.columns([name], 0)

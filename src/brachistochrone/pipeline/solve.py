@@ -16,7 +16,7 @@ def critical_energy(*, code, model, physical, boundary, search, solver, critical
     """Locate the critical energy (min_t F_N = 0) with the run's ``solver`` setting and write
     its record ``critical`` (with the setting)."""
     from ..numeric.compiled import load_model
-    from ..solving.critical import CRITICAL_ENERGY_XTOL, locate_critical_energy
+    from ..solving.critical.energy import CRITICAL_ENERGY_XTOL, locate_critical_energy
     from ..solving.shooting import solver_record
 
     params = from_sections(model, physical, boundary)

@@ -10,7 +10,7 @@ The continuation inside a chunk (:func:`map_points`)
     point, extrapolated linearly along the axis that changed through the point of the same
     line beyond it that was solved last (within the chunk; on the serpentine, its neighbour
     on that line), else the previous point as it is. The critical energy is the root of the
-    augmented system (:mod:`.critical_point`) from that predictor: the extremal, E0c and the
+    augmented system (:mod:`.critical.point`) from that predictor: the extremal, E0c and the
     time t* of the zero of F_N together. A value of t_f at an energy E0 is the shooting's
     Newton from the predicted unknowns at that energy. Where the
     previous point failed, or Newton does not converge from the predictor, or converges to a
@@ -45,7 +45,7 @@ from ..core.map_grid import check_axes, grid_chunk
 from ..core.params import Params
 from ..core.solver_setting import DEFAULT_SOLVER, SolverSetting
 from ..numeric.compiled import CompiledModel
-from .critical_point import AugmentedSystem, cold_critical_point, critical_point
+from .critical.point import AugmentedSystem, cold_critical_point, critical_point
 from .extremal import refusal, solve_tpbvp
 from .result import SolveError
 from .shooting import ShootingMap

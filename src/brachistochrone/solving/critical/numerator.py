@@ -3,7 +3,7 @@ its derivatives along the state, for the augmented system of the critical point.
 
 ``N`` is an explicit function of the state ``y`` (the controls and the right-hand side of the
 generated code, :mod:`brachistochrone.postprocess.kinematics`); the augmented system
-(:mod:`.critical_point`) needs, at one state, ``N``, its gradient, its rate along the flow
+(:mod:`.point`) needs, at one state, ``N``, its gradient, its rate along the flow
 ``N_t = grad N . f`` (the reduced system is autonomous, ``q4 = t``), the gradient of that rate
 and ``N_tt = grad N_t . f``:
 
@@ -24,8 +24,8 @@ import math
 
 import numpy as np
 
-from ..postprocess.extrema import NUMERATOR_FD_STEP
-from ..postprocess.kinematics import fixed_centrode_velocity
+from ...postprocess.extrema import NUMERATOR_FD_STEP
+from ...postprocess.kinematics import fixed_centrode_velocity
 
 #: Complex step of grad N: Im N(y + i h e_j) / h is exact to round-off for any h far below
 #: the scale of y (truncation ~h^2), and 1e-20 has no subtraction (no round-off lost).

@@ -1,4 +1,4 @@
-"""The events of a critical-energy curve (:mod:`.critical_curve`): their test functions at a
+"""The events of a critical-energy curve (:mod:`.curve`): their test functions at a
 node, their location along the arc, and the switch of the minimum's case after them.
 
 Each test function is positive on the side of the arc where its event has not happened (the
@@ -28,9 +28,9 @@ import math
 
 import numpy as np
 
-from ..postprocess.extrema import NUMERATOR_GRID
-from .critical_point import END, INTERIOR, START, CriticalPoint, critical_point
+from ...postprocess.extrema import NUMERATOR_GRID
 from .numerator import numerator_columns, numerator_derivatives
+from .point import END, INTERIOR, START, CriticalPoint, critical_point
 
 #: An event is located when its test function is at most EVENT_TOL (scaled: the tangent's
 #: component, t*/t_f, N/N_ref, N_t/N_t_ref) or its bracket in arclength has shrunk to

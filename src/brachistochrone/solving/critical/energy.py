@@ -53,20 +53,20 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from ..core.feasibility import climbing_energy, lowest_energy
-from ..core.params import Params
-from ..core.solver_setting import DEFAULT_SOLVER, SolverSetting
-from ..core.system import System
-from ..numeric.compiled import CompiledModel
-from ..postprocess.extrema import (
+from ...core.feasibility import climbing_energy, lowest_energy
+from ...core.params import Params
+from ...core.solver_setting import DEFAULT_SOLVER, SolverSetting
+from ...core.system import System
+from ...numeric.compiled import CompiledModel
+from ...postprocess.extrema import (
     min_normal_numerator,
     min_normal_reaction,
     normal_numerator_gradient,
 )
-from .continuation import ContinuationStall, cold_start, continue_to
-from .diagnosis import diagnose
-from .result import PHYSICALLY_INFEASIBLE, ShootingResult, SolveError
-from .shooting import ShootingMap
+from ..continuation import ContinuationStall, cold_start, continue_to
+from ..diagnosis import diagnose
+from ..result import PHYSICALLY_INFEASIBLE, ShootingResult, SolveError
+from ..shooting import ShootingMap
 
 #: Critical energy: Newton stops when its correction is at most this [J], well below the
 #: paper's printed 1e-3 J (absolute); the root is then known to ~1e-12 J (quadratic

@@ -2,7 +2,7 @@ r"""The critical energy along one parameter: a curve continued on the augmented 
 its turns and the jumps of the minimum located.
 
 Along a parameter ``lambda`` (a field of :class:`~brachistochrone.core.params.Params`) the
-roots of the augmented system ``F(X; lambda) = 0`` of :mod:`.critical_point`, ``X = (p(t_f),
+roots of the augmented system ``F(X; lambda) = 0`` of :mod:`.point`, ``X = (p(t_f),
 t_f, E0, t*)``, form a curve in ``(X, lambda)``. It is followed by *pseudo-arclength
 continuation* (Keller; the predictor-corrector of AUTO and BifurcationKit): with ``Y = (X,
 lambda)`` scaled by ``W`` (each unknown over its size at the start, ``lambda`` over the length
@@ -12,15 +12,16 @@ predictor is ``Y + ds tau``, the corrector Newton's iteration on
 .. math:: F(X; \lambda) = 0, \qquad \tau^T W^2 (Y - Y_{k}) = ds,
 
 whose Jacobian ``[[F_X, F_lambda], [tau^T W^2]]`` stays regular where the curve turns in
-``lambda`` (``F_X`` singular). ``F_X`` is the augmented system's own (:mod:`.critical_point`),
+``lambda`` (``F_X`` singular). ``F_X`` is the augmented system's own (:mod:`.point`),
 ``F_lambda`` central differences of ``F`` in ``lambda`` (:data:`CURVE_FD_STEP`), refreshed at
 every point; the root of each corrector is the exact root of ``F``, so the curve's E0c are
-the grid's (:mod:`.maps`) at the same parameter, to the solves' round-off. ``ds`` grows after
-easy steps and is halved after failed ones (:data:`CURVE_GROWTH`, :data:`CURVE_MIN_STEP`).
+the grid's (:mod:`brachistochrone.solving.maps`) at the same parameter, to the solves'
+round-off. ``ds`` grows after easy steps and is halved after failed ones (:data:`CURVE_GROWTH`,
+:data:`CURVE_MIN_STEP`).
 
 Events, each located by the secant (the Illinois variant of regula falsi) on a test function
 along the arc between the two points where it changes sign, every trial point a corrector
-solve, as continuation tools locate theirs (:mod:`.curve_events`):
+solve, as continuation tools locate theirs (:mod:`.events`):
 
 ``turn``
     The tangent's ``lambda`` component changes sign: the curve turns back in ``lambda``
@@ -42,7 +43,7 @@ exactly), after :data:`CURVE_MAX_POINTS`, or where the corrector fails below the
 step (the reason: the augmented system's, or where the extremals end).
 
 One concept, the continuation with its step control and the case changes at its events (the
-events' location is :mod:`.curve_events`), hence its ~360 lines.
+events' location is :mod:`.events`), hence its ~360 lines.
 """
 
 from __future__ import annotations
@@ -53,13 +54,16 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..core import tolerances as tol
-from ..core.map_grid import AXES
-from ..core.params import ParameterError, Params
-from ..core.solver_setting import DEFAULT_SOLVER, SolverSetting
-from ..numeric.compiled import CompiledModel
-from .critical import CRITICAL_E_MIN
-from .critical_point import (
+from ...core import tolerances as tol
+from ...core.map_grid import AXES
+from ...core.params import ParameterError, Params
+from ...core.solver_setting import DEFAULT_SOLVER, SolverSetting
+from ...numeric.compiled import CompiledModel
+from ..maps import POINT_ERRORS, SEARCH
+from ..shooting import ShootingMap
+from .energy import CRITICAL_E_MIN
+from .events import event_tests, next_event
+from .point import (
     END,
     POINT_XTOL,
     START,
@@ -68,9 +72,6 @@ from .critical_point import (
     cold_critical_point,
     critical_point,
 )
-from .curve_events import event_tests, next_event
-from .maps import POINT_ERRORS, SEARCH
-from .shooting import ShootingMap
 
 #: Steps in the scaled arclength (module docstring): the first (and the first after an
 #: event, a tenth of it), the largest (a fiftieth and a twentieth of a range along which the

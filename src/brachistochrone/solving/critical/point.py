@@ -1,7 +1,7 @@
 r"""The critical point as one root: the extremal, its energy and the time where F_N vanishes.
 
 The critical energy is where ``h(E0) = min_t N(t; E0)`` reaches zero, ``N = F_N |v_b|``
-(:mod:`.critical`). Instead of nesting a minimisation over ``t`` inside a root search over
+(:mod:`.energy`). Instead of nesting a minimisation over ``t`` inside a root search over
 ``E0``, the conditions are one square system, as continuation tools continue fold curves
 (the minimally augmented systems of BifurcationKit, AUTO's fold continuation): the unknowns
 ``X = (p1(t_f), p2(t_f), p3(t_f), t_f, E0, t*)`` solve
@@ -23,9 +23,9 @@ in ``d y(t*) / dz`` (:meth:`~.shooting.ShootingMap.state_sensitivity`); ``d y(t*
 f(y(t*))``; ``grad N`` is a complex step of the generated code (exact to round-off), ``N_t`` is
 ``grad N . f`` and ``grad N_t`` central differences of complex steps, ~1e-10 relative
 (:mod:`.numerator`). Newton's iteration from a predictor (a
-neighbour's root, :mod:`.maps`, :mod:`.critical_curve`) stops when its correction is below
-:data:`POINT_XTOL`, relative to each unknown's scale; it converges quadratically, so the root
-is then known to round-off.
+neighbour's root, :mod:`brachistochrone.solving.maps`, :mod:`.curve`) stops when its
+correction is below :data:`POINT_XTOL`, relative to each unknown's scale; it converges
+quadratically, so the root is then known to round-off.
 
 A root of the system is a local statement; the critical energy needs the *global* minimum of
 ``N``: after convergence ``N`` is sampled on the grid of
@@ -47,13 +47,13 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..core import tolerances as tol
-from ..postprocess.extrema import NUMERATOR_GRID
-from .critical import find_critical_energy
-from .newton import CONVERGED, EVALUATION_FAILED, ITERATION_LIMIT, NO_DESCENT
+from ...core import tolerances as tol
+from ...postprocess.extrema import NUMERATOR_GRID
+from ..newton import CONVERGED, EVALUATION_FAILED, ITERATION_LIMIT, NO_DESCENT
+from ..result import ShootingResult
+from ..shooting import IntegrationFailure, ShootingMap
+from .energy import find_critical_energy
 from .numerator import numerator_columns, numerator_derivatives, references, state_columns
-from .result import ShootingResult
-from .shooting import IntegrationFailure, ShootingMap
 
 #: Cases of the minimum of N (module docstring), in the order of the check's preference.
 INTERIOR, START, END = "interior", "start", "end"
@@ -128,7 +128,7 @@ class AugmentedSystem:
 
     With ``extend`` (the native backend only) ``t*`` of the interior case may leave
     ``[0, t_f]``: the flow is integrated on beyond the motion's ends, so that a minimum of N
-    that leaves through an end is followed smoothly across it (:mod:`.critical_curve` locates
+    that leaves through an end is followed smoothly across it (:mod:`.curve` locates
     where it crosses); otherwise such a ``t*`` fails.
     """
 
