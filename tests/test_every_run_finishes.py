@@ -11,7 +11,7 @@ from pathlib import Path
 import pytest
 
 from brachistochrone.audit import table1 as table
-from brachistochrone.core import catalog, integrity
+from brachistochrone.core import catalog, integrity, run_plan
 from brachistochrone.core.layouts import REMEDY, UNRECORDED_REMEDY, ArtifactError
 from brachistochrone.core.verdicts import NO_PRINTED_ROW, NOT_EVALUATED
 from brachistochrone.pipeline import summary, verify
@@ -106,7 +106,7 @@ def _solution(tree: Path, case: str, E0: float, above: bool) -> None:
 
 def _plan(cases, centrode_cases=()):
     trees = {"results": "as_printed", "results/variants/consistent": "consistent"}
-    return catalog.RunPlan(
+    return run_plan.RunPlan(
         "results", "paper_figures", trees, cases=tuple(cases), centrode_cases=centrode_cases
     )
 

@@ -11,7 +11,7 @@ import subprocess
 import pytest
 import sandbox
 
-from brachistochrone.core import catalog
+from brachistochrone.core import catalog, run_plan
 
 pytestmark = pytest.mark.workflow
 
@@ -60,11 +60,11 @@ def reported(repo) -> list[str]:
     """Every table and figure of the run that the report must show: the run's CSV tables and
     PNG figures of the catalog (not the per-case tables behind them), and its two reports."""
     trees = {"results": "as_printed", "results/variants/consistent": "consistent"}
-    plan = catalog.RunPlan("results", "paper_figures", trees, cases=())
+    plan = run_plan.RunPlan("results", "paper_figures", trees, cases=())
     reports = {plan.path(catalog.REPLICATION), plan.path(catalog.ERRATUM)}
     return [
         p
-        for p in catalog.artifacts(plan, ("run", "compared", "tree", "figtree"))
+        for p in run_plan.artifacts(plan, ("run", "compared", "tree", "figtree"))
         if (p.endswith((".csv", ".png")) or p in reports) and (repo / p).is_file()
     ]
 

@@ -14,7 +14,7 @@ import yaml
 from snakemake.utils import update_config
 
 from brachistochrone.core import integrity
-from brachistochrone.core import catalog
+from brachistochrone.core import catalog, run_plan
 from brachistochrone.core.cases import CRITICAL, OWN_CRITICAL, case_key, cases
 from brachistochrone.core.defaults import DEFAULTS
 from brachistochrone.core.map_grid import chunk_count, map_axes
@@ -132,7 +132,7 @@ MULTISTART = config["direct"]["multistart"]
 # the catalog expanded for this run; the default target and the manifest are the catalog's
 # list of the run's artifacts. The diff against the printed Table 1 is meaningful for the
 # paper's physics only.
-PLAN = catalog.RunPlan(
+PLAN = run_plan.RunPlan(
     results=RESULTS,
     figures=FIGURES,
     trees=TREES,
@@ -171,7 +171,7 @@ def summary(failed=False):
 
 def final_output(scopes=catalog.DEFAULT_SCOPES):
     """Every artifact of the run in ``scopes`` (the default target's), from the catalog."""
-    return catalog.artifacts(PLAN, scopes)
+    return run_plan.artifacts(PLAN, scopes)
 
 
 wildcard_constraints:

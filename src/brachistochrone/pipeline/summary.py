@@ -134,7 +134,7 @@ def _direct(results: Path) -> list[str]:
 def run_summary(run: str, plan, failed: bool = False) -> str:
     """The closing lines of a run: warnings by model, reports, and Table 1's verdict last.
 
-    ``plan`` is the run's :class:`~brachistochrone.core.catalog.RunPlan`: the summary reads
+    ``plan`` is the run's :class:`~brachistochrone.core.run_plan.RunPlan`: the summary reads
     only its cases and its jobs' logs, never a case folder an earlier run left.
     """
     results, figures = Path(plan.results), Path(plan.figures)

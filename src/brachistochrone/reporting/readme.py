@@ -25,7 +25,7 @@ import math
 import sys
 from pathlib import Path
 
-from ..core import catalog
+from ..core import catalog, run_plan
 from ..core.layouts import ArtifactError
 from . import numbers as report
 from .rendering import environment, unwrap
@@ -71,7 +71,7 @@ TABLES = {
 
 def numbers(results) -> dict:
     """What the findings state, read off the artifacts of a run in ``results``."""
-    plan = catalog.RunPlan(
+    plan = run_plan.RunPlan(
         results=str(results),
         figures="",
         trees={str(results): "as_printed", f"{results}/variants/consistent": "consistent"},
