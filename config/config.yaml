@@ -9,6 +9,13 @@
 # its own run, which then writes under results/runs/<run>/ and paper_figures/runs/<run>/
 run: paper
 
+# System description file (config/systems/README.md): the paper's disk by default. Another system
+# (one of config/systems/ or a file of your own) is a run of its own (name it with run); its
+# parameters are its file's, those set under params replacing them by name, and its model is its
+# derived equations (or a variant its file declares); the keys boundary and the comparison with the
+# printed paper are the paper's only.
+system: "config/systems/paper.yaml"
+
 # Model variant of eq. (18). The variant as_printed is eq. (18) exactly as printed (Table 1 was
 # computed with it); consistent lets the control moment act through the inertia (M + 2m) R^2 of eq.
 # (4).

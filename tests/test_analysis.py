@@ -7,6 +7,8 @@ import pytest
 
 from brachistochrone.api import solve
 from brachistochrone.core.catalog import CENTRODES, KELLEY, REACTIONS
+from brachistochrone.core.description import load
+from brachistochrone.core.system import body_points
 from brachistochrone.postprocess.case_analysis import (
     F_N_ZERO,
     GridSettings,
@@ -92,14 +94,20 @@ def case(request, compiled, params):
     result = solve(request.param, params, compiled=compiled, n_points=201)
     assert result.success, result.message
     settings = GridSettings(grid_points=201)
-    return result, analyse(result, compiled, params, settings, f"{request.param:g}"), settings
+    points = body_points(load("config/systems/paper.yaml"))  # A and B, from the description
+    return (
+        result,
+        analyse(result, compiled, params, settings, f"{request.param:g}", points),
+        settings,
+    )
 
 
 def test_tables_share_one_grid_with_the_located_minimum(case):
     result, a, _ = case
     assert tuple(a.reactions) == REACTIONS.columns
     assert tuple(a.kelley) == KELLEY.columns
-    assert tuple(a.centrodes) == CENTRODES.columns
+    assert tuple(a.centrodes) == CENTRODES.columns_for(a.centrodes)
+    assert tuple(a.centrodes)[3:7] == ("x_A", "y_A", "x_B", "y_B")
     t = a.reactions["t"]
     assert t[0] == 0.0 and t[-1] == result.tf and np.all(np.diff(t) > 0)
     assert a.kelley["t"] is t and a.centrodes["t"] is t

@@ -6,6 +6,7 @@ rule analysis:
         package=package_sources("analysis.py"),
         code=path(catalog.DERIVED_CODE),
         solution=path(catalog.SOLUTION),
+        system=SYSTEM_INPUT,
     output:
         reactions=path(catalog.REACTIONS),
         kelley=path(catalog.KELLEY),
@@ -17,6 +18,8 @@ rule analysis:
         "../envs/replication.yaml"
     params:
         grid=config["analysis"],
+        # The body's points whose paths the centrodes' table holds (the paper's A and B).
+        points=SYSTEM.points(),
     script:
         "../scripts/analysis.py"
 

@@ -18,11 +18,11 @@ from brachistochrone.core import catalog, run_plan
 from brachistochrone.core.cases import CRITICAL, OWN_CRITICAL, case_key, cases
 from brachistochrone.core.defaults import DEFAULTS
 from brachistochrone.core.map_grid import chunk_count, map_axes
-from brachistochrone.core.params import MODELS
 from brachistochrone.core.solver_setting import SolverSetting
 from brachistochrone.pipeline.deps import package_sources as _closure
 from brachistochrone.pipeline.summary import run_summary
 from brachistochrone.settings import validate as settings
+from brachistochrone.settings.system import run_system
 
 #: The repository of this workflow, two folders above this file, found as the file is parsed:
 #: what the workflow reads of its own (its defaults, the schema, the package sources, the
@@ -55,20 +55,40 @@ def _with_defaults(given):
     return merged
 
 
+#: What the user set, in a config file or on the command line (in a module: the module's
+#: config too), apart from the defaults: a system's parameters are the description's, with
+#: only these in their place (brachistochrone.settings.system).
+GIVEN = copy.deepcopy(dict(workflow.config_settings.overwrite_config))
+if Path(str(workflow.basedir)).resolve() != HOME.resolve():
+    _module_config = copy.deepcopy(config)
+    update_config(_module_config, GIVEN)
+    GIVEN = _module_config
 config = _with_defaults(config)
 # Lists and mappings given on the command line (--config energies=[45,120]) are read as a
 # config file would read them (Snakemake splits them into strings).
 settings.read_command_line(config, workflow.config_settings.config)
+settings.read_command_line(GIVEN, workflow.config_settings.config)
 try:
-    settings.check(config, yaml.safe_load(SCHEMA.read_text()))
+    # The system of the run (key `system`): the paper's, or a description of the user's,
+    # whose parameters, model and energies are checked against the description.
+    SYSTEM = run_system(config, GIVEN, HOME, own)
+    SYSTEM.fill(config, GIVEN)
+    settings.check(
+        config if SYSTEM.paper else SYSTEM.schema_view(config),
+        yaml.safe_load(SCHEMA.read_text()),
+        problem=None if SYSTEM.paper else SYSTEM.problem(),
+    )
 except settings.ConfigError as error:
     sys.exit(settings.report(error))
 
-MODEL = config["model"]
+MODEL = SYSTEM.main
 
 
 def _departures(config):
-    """The keys of params, boundary and model where the configuration is not the paper's."""
+    """The keys of system, params, boundary and model where the configuration is not the
+    paper's."""
+    if not SYSTEM.paper:
+        return [("system", config["system"], DEFAULTS["system"])]
     found = []
     for section in ("params", "boundary"):
         found += [
@@ -105,7 +125,14 @@ FIGURES = "paper_figures" if RUN == "paper" else f"paper_figures/runs/{RUN}"
 for folder in (RESULTS, FIGURES):
     if Path(folder).exists() and not os.access(folder, os.W_OK | os.X_OK):
         sys.exit(f"{folder}/ is not writable: the run cannot write its results there.")
-PHYSICS = dict(physical=config["params"], boundary=config["boundary"])
+# The physics of every job that solves: the paper's params and boundary, or a system's
+# values by name (with its description as the job's input `system`, system_input).
+PHYSICS = (
+    dict(physical=config["params"], boundary=config["boundary"])
+    if SYSTEM.paper
+    else dict(values=SYSTEM.as_params())
+)
+
 # The solver setting of every solve of the run (brachistochrone.core.solver_setting): the param
 # `solver` of each rule that shoots. Plain data (rtol, atol, backend), not the object, because
 # Snakemake's params trigger compares only builtin values: a changed tolerance re-runs the
@@ -118,12 +145,15 @@ CASES = cases(config)
 CENTRODE_CASES = [case_key(e) for e in config["figures"]["centrode_energies"]]
 
 # The results of each model live in a tree of their own: the configured model's in RESULTS,
-# the other one's (solved at the same energies, for the audit) in RESULTS/variants/<model>.
+# each other one's (solved at the same energies, for the audit) in RESULTS/variants/<model>.
 # Rules that make the same kind of output for either model take the tree as the wildcard
-# {tree} and read the model off it (model_of).
-OTHER_MODEL = [m for m in MODELS if m != MODEL][0]
-VARIANT = f"{RESULTS}/variants/{OTHER_MODEL}"
-TREES = {RESULTS: MODEL, VARIANT: OTHER_MODEL}
+# {tree} and read the model off it (model_of). The paper's system has two models
+# (as_printed, consistent); a system of the user's has its variants (its derived equations
+# and those its file declares), often one.
+TREES = {RESULTS: MODEL}
+TREES.update({f"{RESULTS}/variants/{m}": m for m in SYSTEM.models[1:]})
+OTHER_MODEL = SYSTEM.models[1] if len(SYSTEM.models) > 1 else None
+VARIANT = f"{RESULTS}/variants/{OTHER_MODEL}" if OTHER_MODEL else None
 
 # The direct method's multistart (target direct): its starts, seed, chunk and iteration cap.
 MULTISTART = config["direct"]["multistart"]
@@ -139,9 +169,10 @@ PLAN = run_plan.RunPlan(
     cases=tuple(CASES),
     centrode_cases=tuple(CENTRODE_CASES),
     compare=not DEPARTURES,
+    paper_system=SYSTEM.paper,
     study_k=tuple(case_key(k) for k in config["study"]["k"]),
     study_cases=tuple(case_key(e) for e in config["study"]["energies"]),
-    direct_models=tuple(sorted({MODEL, OTHER_MODEL})),
+    direct_models=tuple(sorted(SYSTEM.models)),
     direct_chunks=-(-MULTISTART["starts"] // MULTISTART["chunk"]),
     maps={
         name: (
@@ -180,14 +211,17 @@ wildcard_constraints:
     case=r"[^/]+",
 
 
-#: The description whose derived equations are the model ``consistent`` (issue 25).
-PAPER_SYSTEM = "config/systems/paper.yaml"
-
-
 def system_of(wildcards):
-    """The system description a tree's equations are derived from: the paper's for the
-    model consistent, none for as_printed (eq. 18 as printed, typed in)."""
-    return own(PAPER_SYSTEM) if TREES[wildcards.tree] == "consistent" else []
+    """The system description a tree's equations are derived from: the run's system for its
+    derived equations (the paper's: the model consistent), none for as_printed (eq. 18 as
+    printed, typed in)."""
+    return [] if TREES[wildcards.tree] == "as_printed" else SYSTEM.file
+
+
+#: The description of a system of the user's, an input of every job that solves it (its
+#: parameters and equations come from it); none in the paper's run, whose jobs take params
+#: and boundary.
+SYSTEM_INPUT = [] if SYSTEM.paper else SYSTEM.file
 
 
 def model_of(wildcards):

@@ -18,7 +18,7 @@ rule direct_solve:
     log:
         log("direct_{variant}_E0={case}"),
     wildcard_constraints:
-        variant="|".join(MODELS),
+        variant="|".join(SYSTEM.models),
     conda:
         "../envs/replication.yaml"
     params:
@@ -63,7 +63,7 @@ rule direct_multistart:
     log:
         log("direct_multistart_{variant}_E0={case}_chunk_{chunk}"),
     wildcard_constraints:
-        variant="|".join(MODELS),
+        variant="|".join(SYSTEM.models),
         chunk=r"[0-9]+",
     conda:
         "../envs/replication.yaml"

@@ -100,6 +100,6 @@ rule fig6_centrodes:
     conda:
         "../envs/replication.yaml"
     params:
-        R=config["params"]["R"],
+        points=SYSTEM.points(),
     script:
         "../scripts/fig6_centrodes.py"

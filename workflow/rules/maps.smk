@@ -37,7 +37,7 @@ rule map_chunk:
     log:
         log("map_{map}_{model}_chunk_{chunk}", f"{RESULTS}/maps"),
     wildcard_constraints:
-        model="|".join(MODELS),
+        model="|".join(SYSTEM.models),
     conda:
         "../envs/replication.yaml"
     params:

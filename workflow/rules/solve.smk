@@ -5,6 +5,7 @@ rule critical_energy:
     input:
         package=package_sources("critical_energy.py"),
         code=path(catalog.DERIVED_CODE),
+        system=SYSTEM_INPUT,
     output:
         critical=path(catalog.CRITICAL_ENERGY),
     log:
@@ -25,6 +26,7 @@ rule solve:
         unpack(solve_extra_inputs),
         package=package_sources("solve.py"),
         code=path(catalog.DERIVED_CODE),
+        system=SYSTEM_INPUT,
     output:
         solution=path(catalog.SOLUTION),
         trajectory=path(catalog.TRAJECTORY),

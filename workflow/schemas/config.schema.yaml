@@ -12,7 +12,7 @@ description: >-
   in such a line and the comment of the key in config/config.yaml.
 type: object
 additionalProperties: false
-required: [run, model, params, boundary, energies, solver, critical, analysis, figures, study, sweep, direct, maps]
+required: [run, system, model, params, boundary, energies, solver, critical, analysis, figures, study, sweep, direct, maps]
 properties:
   run:
     type: string
@@ -22,6 +22,15 @@ properties:
       paper_figures/); a configuration whose params, boundary or model differ from the paper's
       must name its own run, which then writes under results/runs/<run>/ and
       paper_figures/runs/<run>/
+  system:
+    type: string
+    minLength: 1
+    description: >-
+      System description file (config/systems/README.md): the paper's disk by default. Another
+      system (one of config/systems/ or a file of your own) is a run of its own (name it with
+      run); its parameters are its file's, those set under params replacing them by name, and
+      its model is its derived equations (or a variant its file declares); the keys boundary
+      and the comparison with the printed paper are the paper's only.
   model:
     type: string
     enum: [as_printed, consistent]

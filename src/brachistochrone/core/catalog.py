@@ -55,13 +55,16 @@ from .state import REDUCED
 #: (:class:`.run_plan.RunPlan` says which cases each tree has): ``tree`` each model tree;
 #: ``figtree`` each model's figure folder (its paper: Table 1, Figures 2-6); ``solved``,
 #: ``analysed``, ``realized`` each case of each tree solved, analysed for the figures, rolled on its
-#: centrodes; ``run`` once per run; ``compared`` once per run with the paper's physics (the
-#: diff against the printed Table 1 and the reports built on it); ``direct`` and ``study`` the
+#: centrodes; ``run`` once per run; ``paper_system`` once per run of the paper's system (its
+#: two models side by side, and the paper's claims); ``compared`` once per run with the
+#: paper's physics (the diff against the printed Table 1 and the reports built on it);
+#: ``direct`` and ``study`` the
 #: ``maps`` the targets of the same names; ``input`` and ``benchmark`` no run's.
-SCOPES = ("tree", "figtree", "solved", "analysed", "realized", "run", "compared", "direct")
-SCOPES += ("study", "maps", "input", "benchmark")
+SCOPES = ("tree", "figtree", "solved", "analysed", "realized", "run", "paper_system")
+SCOPES += ("compared", "direct", "study", "maps", "input", "benchmark")
 #: The scopes of a run's default target (rule ``all``) and of its manifest.
-DEFAULT_SCOPES = ("tree", "figtree", "solved", "analysed", "realized", "run", "compared")
+DEFAULT_SCOPES = ("tree", "figtree", "solved", "analysed", "realized", "run", "paper_system")
+DEFAULT_SCOPES += ("compared",)
 
 
 @dataclass(frozen=True)
@@ -113,6 +116,11 @@ class Artifact:
     @property
     def columns(self) -> tuple:
         return self.layout.columns
+
+    def columns_for(self, names) -> tuple:
+        """The columns a table of this kind with the header ``names`` must have (those of
+        the system's points included, where the layout has them)."""
+        return self.layout.columns_for(names)
 
     @property
     def wildcards(self) -> tuple:
@@ -178,9 +186,10 @@ KELLEY = _entry(
 )  # fmt: skip
 CENTRODES = _entry(
     "centrodes", f"{_CASE}/centrodes.csv",
-    NumericTable(("t", "x_C", "y_C", "x_A", "y_A", "x_B", "y_B", "x_b", "y_b", "xi_r", "eta_r",
-                  "x_r0", "y_r0", "x_rf", "y_rf")),
-    "analysed", "paths of C, A, B; fixed (42) and moving (43) centrodes",
+    NumericTable(("t", "x_C", "y_C", "x_b", "y_b", "xi_r", "eta_r", "x_r0", "y_r0", "x_rf",
+                  "y_rf"), points_at=3),
+    "analysed", "paths of C and of the system's points (the paper's A, B); fixed (42) and "
+    "moving (43) centrodes",
 )  # fmt: skip
 CASE_SUMMARY = _entry(
     "case_summary", f"{_CASE}/summary.json",
@@ -233,14 +242,14 @@ CLAIMS = _entry(
     RowTable(("claim", "paper", "evidence", "verdict", "where"),
              kinds=dict(claim=TEXT, paper=TEXT, evidence=TEXT, verdict=VERDICT, where=TEXT),
              empty=("where",)),
-    "run", "the paper's textual claims, checked",
+    "paper_system", "the paper's textual claims, checked",
 )  # fmt: skip
 _QUANTITIES = ("tf", "p1f", "p2f", "p3f")
 VARIANTS = _entry(
     "variants", "{results}/variants.csv",
     RowTable(("case", "E0") + tuple(f"{q}_{s}" for q in _QUANTITIES for s in (*MODELS, "rel_diff")),
              kinds=dict(case=TEXT)),
-    "run", "t_f and final velocities of both models per case",
+    "paper_system", "t_f and final velocities of both models per case",
 )  # fmt: skip
 TRANSVERSALITY = _entry(
     "transversality", "{results}/transversality.csv",
@@ -305,7 +314,8 @@ SWEEP_FIGURE = _entry(
 )
 PRINTED_VS_CORRECTED = _entry(
     "printed_vs_corrected", "{figures}/printed_vs_corrected.{ext}",
-    about="the printed model against the consistent one over E0", **_FIGURE,
+    about="the printed model against the consistent one over E0",
+    **{**_FIGURE, "scope": "paper_system"},
 )  # fmt: skip
 #: In the configured model's folder with the other model's cases beside its own, for comparison.
 REALIZATION_FIGURE = _entry(

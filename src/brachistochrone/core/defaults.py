@@ -17,6 +17,8 @@ from __future__ import annotations
 DEFAULTS = {
     # The paper's configuration is the run "paper" (results/, paper_figures/).
     "run": "paper",
+    # The paper's system (section 1, eqs. 1-4, 13, 40), described in a file of its own.
+    "system": "config/systems/paper.yaml",
     # Eq. (18) exactly as printed: Table 1 was computed with it.
     "model": "as_printed",
     "params": {

@@ -153,35 +153,62 @@ class NumericTable:
     columns: tuple
     infinite: tuple = ()
     rising: bool = True
+    #: Where the columns of a system's points stand, if the table has them: ``x_<name>,
+    #: y_<name>`` for each point of the description, in its order, between
+    #: ``columns[:points_at]`` and ``columns[points_at:]`` (the paper's disk: ``x_A, y_A,
+    #: x_B, y_B``). ``None``: the table has exactly :attr:`columns`.
+    points_at: int | None = None
+
+    def columns_for(self, names) -> tuple:
+        """The columns a table with the header ``names`` must have: :attr:`columns`, with the
+        points' pairs where :attr:`points_at` says (those of ``names`` where they are pairs
+        of point names, else none, so that a wrong header is named against the fixed ones)."""
+        if self.points_at is None:
+            return self.columns
+        names = tuple(names)
+        head, tail = self.columns[: self.points_at], self.columns[self.points_at :]
+        middle = names[len(head) : len(names) - len(tail)]
+        pairs = len(middle) % 2 == 0 and all(
+            x.startswith("x_") and len(x) > 2 and y == "y_" + x[2:] and x[2:] not in self.columns
+            for x, y in zip(middle[::2], middle[1::2], strict=True)
+        )
+        fits = names[: len(head)] == head and names[len(names) - len(tail) :] == tail
+        return head + middle + tail if pairs and fits else self.columns
 
     def write(self, path, columns: dict) -> None:
         """``columns`` (name -> equal-length sequences, exactly :attr:`columns`) as CSV."""
-        if tuple(columns) != self.columns:
-            raise ValueError(f"{path}: columns {tuple(columns)}, expected {self.columns}")
-        self.write_rows(path, zip(*(columns[n] for n in self.columns), strict=True))
+        names = self.columns_for(columns)
+        if tuple(columns) != names:
+            raise ValueError(f"{path}: columns {tuple(columns)}, expected {names}")
+        self.write_rows(path, zip(*(columns[n] for n in names), strict=True), names)
 
-    def write_rows(self, path, rows) -> None:
-        """Rows (sequences in the order of :attr:`columns`, or dicts) as CSV, checked by the
-        NaN rule."""
-        rows = [[r[c] for c in self.columns] if isinstance(r, dict) else list(r) for r in rows]
+    def write_rows(self, path, rows, names=None) -> None:
+        """Rows (sequences in the order of :attr:`columns`, or of ``names`` where the table
+        has points; or dicts) as CSV, checked by the NaN rule."""
+        names = self.columns if names is None else tuple(names)
+        rows = [[r[c] for c in names] if isinstance(r, dict) else list(r) for r in rows]
         for row in rows:
-            for name, value in zip(self.columns, row, strict=True):
+            for name, value in zip(names, row, strict=True):
                 if not math.isfinite(value) and not (name in self.infinite and math.isinf(value)):
                     raise ValueError(f"{path}: {name} = {value!r} is not allowed in this table")
-        _write_text(path, _table_lines(self.columns, rows))
+        _write_text(path, _table_lines(names, rows))
 
     def read(self, path) -> dict:
         """``name -> array``, checked whole (columns, numbers, the NaN rule, rising)."""
         import numpy as np
 
-        rows = _split(path, self.columns)
-        data = np.empty((len(rows), len(self.columns)))
+        names = self.columns
+        if self.points_at is not None:
+            header = _text(path).split("\n", 1)[0]
+            names = self.columns_for(header.split(","))
+        rows = _split(path, names)
+        data = np.empty((len(rows), len(names)))
         for i, cells in enumerate(rows):
             try:
                 data[i] = [float(c) for c in cells]
             except ValueError as exc:
                 raise ArtifactError(path, f"line {i + 2} is not numeric ({exc})") from exc
-        for j, name in enumerate(self.columns):
+        for j, name in enumerate(names):
             column = data[:, j]
             bad = np.isnan(column) | (np.isinf(column) & (name not in self.infinite))
             if bad.any():
@@ -189,8 +216,8 @@ class NumericTable:
                 raise ArtifactError(path, f"line {i + 2}: {name} = {column[i]!r} is not finite")
         if self.rising and data.shape[0] > 1 and not np.all(np.diff(data[:, 0]) > 0):
             i = int(np.argmax(np.diff(data[:, 0]) <= 0))
-            raise ArtifactError(path, f"{self.columns[0]} does not rise at line {i + 3}")
-        return dict(zip(self.columns, data.T, strict=True))
+            raise ArtifactError(path, f"{names[0]} does not rise at line {i + 3}")
+        return dict(zip(names, data.T, strict=True))
 
 
 #: The kinds of cell of a :class:`RowTable` column.

@@ -34,6 +34,8 @@ class RunPlan:
     cases: tuple
     centrode_cases: tuple = ()
     compare: bool = True
+    #: Whether the run's system is the paper's (its two models, the paper's claims).
+    paper_system: bool = True
     study_k: tuple = ()
     study_cases: tuple = ()
     direct_models: tuple = field(default=MODELS)
@@ -102,6 +104,7 @@ class RunPlan:
             "analysed": lambda: self.per_tree(entry, self.analysed),
             "realized": lambda: self.per_tree(entry, self.realized),
             "run": lambda: self.paths(entry, **exts),
+            "paper_system": lambda: self.paths(entry, **exts) if self.paper_system else [],
             "compared": lambda: self.paths(entry) if self.compare else [],
             "direct": lambda: self._direct(entry),
             "study": lambda: self._study(entry),

@@ -54,7 +54,7 @@ import numpy as np
 
 from .description import DERIVED, SystemDescription, load, with_values
 from .expressions import TIME, evaluate, parse
-from .params import PARAM_NAMES, ParameterError, Params, not_allowed, one_of
+from .params import PARAM_NAMES, ParameterError, Params, from_sections, not_allowed, one_of
 
 #: The times [s] at which the mass laws are scanned for the first zero: 0, then 200 per
 #: decade from 1e-6 s to 1e6 s (1.2 % apart; a law that dips below zero and back between
@@ -284,6 +284,60 @@ class System:
             "sha256": self.description.sha256,
             "parameters": self.description.values(),
         }
+
+    def as_dict(self) -> dict:
+        """The ``params`` of a record: every parameter's value by name and the variant as
+        ``model`` (as :meth:`.params.Params.as_dict` for the paper's disk)."""
+        return {**self.description.values(), "model": self.variant}
+
+    def points(self) -> tuple:
+        """``(name, xi, eta)`` of each point in the body frame [m], at the values."""
+        return body_points(self.description)
+
+
+def body_points(desc: SystemDescription) -> tuple:
+    """``(name, xi, eta)`` of each point of ``desc`` in the body frame [m], at its values."""
+    values = {**desc.values(), TIME: 0.0}
+    return tuple((p.name, *(float(evaluate(e.tree, values)) for e in p.at)) for p in desc.points)
+
+
+def job_problem(model, physical=None, boundary=None, system=None, values=None):
+    """The problem of a workflow job: the paper's :class:`Params` of the run's ``model``,
+    ``physical`` (params) and ``boundary``, or, where the job names a ``system`` description
+    (a run of a system of the user's), that system with ``values`` set, solved as the variant
+    ``model``."""
+    if not system:
+        return from_sections(model, physical, boundary)
+    return System(with_values(load(system), values or {}), model)
+
+
+def problem_of(record: dict, path) -> System | Params:
+    """The problem a record of a solve was made for: the described system at ``path`` with
+    the record's values and variant where the record names a system (its ``system``, whose
+    SHA-256 must be the file's), else the paper's :class:`Params` of its ``params``.
+
+    Raises
+    ------
+    ValueError
+        The file is not the description the record was made from.
+    """
+    if "system" not in record:
+        return Params(**record["params"])
+    desc = load(path)
+    if desc.sha256 != record["system"]["sha256"]:
+        raise ValueError(
+            f"{path}: is not the description the record was made from (its SHA-256 "
+            f"{desc.sha256[:12]}..., the record's {record['system']['sha256'][:12]}...)"
+        )
+    return System(with_values(desc, record["system"]["parameters"]), record["params"]["model"])
+
+
+def problem_record(problem: System | Params) -> dict:
+    """The keys of a record that name its problem: ``params`` (values by name and the model),
+    and for a described system ``system`` (:meth:`System.as_record`)."""
+    if isinstance(problem, System):
+        return {"params": problem.as_dict(), "system": problem.as_record()}
+    return {"params": problem.as_dict()}
 
 
 def depletion_time(tree: tuple, values: dict) -> float:

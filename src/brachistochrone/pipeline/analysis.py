@@ -5,15 +5,20 @@ from __future__ import annotations
 from ..core import catalog
 
 
-def analysis(*, case, solution, code, grid: dict, reactions, kelley, centrodes, summary) -> None:
+def analysis(
+    *, case, solution, code, grid: dict, points, reactions, kelley, centrodes, summary,
+    system=None,
+) -> None:  # fmt: skip
     """Rebuild the case from its stored solution (one shot with the solver setting it was
     solved with, from its record), sample it finely, write tables and summary (with that
-    setting).
+    setting). ``points`` are the body's points ``[name, xi, eta]`` of the run's system (the
+    paper's A and B of ``paper.yaml``), whose paths the centrodes' table holds; ``system``
+    the description of a system of the user's (none for the paper's disk).
 
     Fails (raises) if Kelley's condition does not hold at every sample of the case.
     """
-    from ..core.params import Params
     from ..core.solver_setting import SolverSetting
+    from ..core.system import problem_of
     from ..core.verdicts import verdict
     from ..numeric.compiled import load_model
     from ..postprocess.case_analysis import GridSettings, analyse
@@ -24,9 +29,10 @@ def analysis(*, case, solution, code, grid: dict, reactions, kelley, centrodes, 
     if record["case"] != case:
         raise ValueError(f"{solution}: holds case {record['case']!r}, not {case!r}")
     compiled = load_model(code)
-    params = Params(**record["params"])
-    result = reconstruct(record, compiled)
-    data = analyse(result, compiled, params, GridSettings(**grid), case)
+    params = problem_of(record, system)
+    result = reconstruct(record, compiled, params)
+    points = tuple(tuple(point) for point in points)
+    data = analyse(result, compiled, params, GridSettings(**grid), case, points)
     setting = solver_record(SolverSetting.from_record(record, str(solution)), compiled)
     catalog.REACTIONS.write(reactions, data.reactions)
     catalog.KELLEY.write(kelley, data.kelley)

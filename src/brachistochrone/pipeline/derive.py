@@ -12,20 +12,25 @@ def derive(*, model: str, code, doc, system=None) -> None:
 
     With ``system`` (a description, ``config/systems/paper.yaml`` for the model
     ``consistent``), the state equations are derived from the description by eqs. (3)-(17)
-    and named ``model``; without it, they are the typed-in ones of ``symbolic.model``
-    (``as_printed``: eq. 18 as printed, the one set of equations not derived).
+    and named ``model`` (a system's variant ``derived``: named as its ``System`` solves it);
+    without it, they are the typed-in ones of ``symbolic.model`` (``as_printed``: eq. 18 as
+    printed, the one set of equations not derived).
 
     Where a C compiler works, also build the compiled integrator of the shooting around the
     generated model into the cache of the jobs (see :mod:`.jobs`), so that the jobs that shoot
     load it even where no compiler is (the nodes of a cluster).
     """
-    from ..symbolic.compile import derived, derived_as
+    from ..symbolic.compile import derived, derived_as, derived_system
 
     start = time.perf_counter()
     if system:
-        from ..core.description import load
+        from ..core.description import DERIVED, load
 
-        source, document, cached, discarded = derived_as(load(system), model)
+        desc = load(system)
+        # A system's derived equations are named as its System solves them (its name and
+        # -derived); the paper's are the model consistent of the default run.
+        found = derived_system(desc) if model == DERIVED else derived_as(desc, model)
+        source, document, cached, discarded = found
     else:
         source, document, cached, discarded = derived(model)
     if discarded:

@@ -38,8 +38,9 @@ def fig5_kelley(*, summaries, tables, pdf, png) -> None:
     draw.fig5_kelley(*_read(summaries, tables, catalog.KELLEY), pdf, png)
 
 
-def fig6_centrodes(*, summaries, tables, R, pdf, png) -> None:
-    """Figure 6: the centrodes and the paths of A, B and C."""
+def fig6_centrodes(*, summaries, tables, points, pdf, png) -> None:
+    """Figure 6: the centrodes and the paths of C and of the body's ``points`` (``[name, xi,
+    eta]``: the paper's A and B)."""
     from ..reporting import draw
 
-    draw.fig6_centrodes(*_read(summaries, tables, catalog.CENTRODES), R, pdf, png)
+    draw.fig6_centrodes(*_read(summaries, tables, catalog.CENTRODES), points, pdf, png)

@@ -8,18 +8,23 @@ import numpy as np
 
 from ..core import catalog
 from ..core.cases import COMPUTED
-from ..core.params import from_sections
 from ..core.solver_setting import SolverSetting
+from ..core.system import job_problem, problem_record
 
 
-def critical_energy(*, code, model, physical, boundary, search, solver, critical) -> None:
+def critical_energy(
+    *, code, model, search, solver, critical, physical=None, boundary=None, system=None,
+    values=None,
+) -> None:  # fmt: skip
     """Locate the critical energy (min_t F_N = 0) with the run's ``solver`` setting and write
-    its record ``critical`` (with the setting)."""
+    its record ``critical`` (with the setting). The problem is the paper's (``physical``,
+    ``boundary``) or the ``system`` description's with ``values``
+    (:func:`~brachistochrone.core.system.job_problem`)."""
     from ..numeric.compiled import load_model
     from ..solving.critical.energy import CRITICAL_ENERGY_XTOL, locate_critical_energy
     from ..solving.shooting import solver_record
 
-    params = from_sections(model, physical, boundary)
+    params = job_problem(model, physical, boundary, system, values)
     setting = SolverSetting.from_config(solver)
     compiled = load_model(code)
     start = time.perf_counter()
@@ -48,7 +53,7 @@ def critical_energy(*, code, model, physical, boundary, search, solver, critical
             "tf": c.solution.tf,
             "p_final": list(c.solution.p_final),
             "xtol": CRITICAL_ENERGY_XTOL,
-            "params": params.as_dict(),
+            **problem_record(params),
             **solver_record(setting, compiled),
         },
     )
@@ -59,13 +64,15 @@ def solve(
     case,
     code,
     model,
-    physical,
-    boundary,
     solver,
     trajectory_points,
     solution,
     trajectory,
     critical=None,
+    physical=None,
+    boundary=None,
+    system=None,
+    values=None,
 ) -> None:
     """Solve one energy case from a cold start with the run's ``solver`` setting (tolerances
     and backend); write trajectory and sidecar (with the setting), or raise."""
@@ -75,7 +82,7 @@ def solve(
     from ..solving.result import SolveError
     from ..solving.shooting import solver_record
 
-    params = from_sections(model, physical, boundary)
+    params = job_problem(model, physical, boundary, system, values)
     compiled = load_model(code)
     # The case "critical" of a model is solved at the critical energy of the configured model
     # (the audit compares both models at the same energies): it is that model's own critical
@@ -136,6 +143,6 @@ def solution_record(result, params, case: str, **extra) -> dict:
         "residual_norm": result.residual_norm,
         "nit": result.nit,
         "nfev": result.nfev,
-        "params": params.as_dict(),
+        **problem_record(params),
         **extra,
     }

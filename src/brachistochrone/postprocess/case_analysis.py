@@ -34,8 +34,8 @@ from .kinematics import (
     fixed_centrode_velocity,
     friction_coefficient,
     moving_centrode,
+    point_paths,
     reactions,
-    rim_points,
 )
 from .sampling import refine
 
@@ -143,8 +143,12 @@ def refined_grid(result, compiled, params: Params, settings: GridSettings, t_sta
     return refine(t0, monitored, steps, settings.max_rounds, extra=(t_star,))
 
 
-def analyse(result, compiled, params: Params, settings: GridSettings, case: str) -> CaseAnalysis:
-    """Tables and summary of converged ``result`` (with dense output ``result.sol``).
+def analyse(
+    result, compiled, params: Params, settings: GridSettings, case: str, points: tuple
+) -> CaseAnalysis:
+    """Tables and summary of converged ``result`` (with dense output ``result.sol``);
+    ``points`` are the body's points ``(name, xi, eta)`` whose paths the centrodes' table
+    holds (:func:`brachistochrone.core.system.body_points`).
 
     Raises
     ------
@@ -178,7 +182,7 @@ def analyse(result, compiled, params: Params, settings: GridSettings, case: str)
 
     xb, yb = fixed_centrode(y)
     xi, eta = moving_centrode(y)
-    bodies = rim_points(y, params.R)
+    bodies = point_paths(y, points)
     x_r0, y_r0 = body_to_fixed(y[:, 0], xi, eta)
     x_rf, y_rf = body_to_fixed(y[:, -1], xi, eta)
 
@@ -226,13 +230,18 @@ def analyse(result, compiled, params: Params, settings: GridSettings, case: str)
                 strict=True,
             )
         ),
-        centrodes=dict(
-            zip(
-                CENTRODES.columns,
-                (t, *bodies["C"], *bodies["A"], *bodies["B"], xb, yb, xi, eta)
-                + (x_r0, y_r0, x_rf, y_rf),
-                strict=True,
-            )
-        ),
+        centrodes={
+            "t": t,
+            "x_C": bodies["C"][0],
+            "y_C": bodies["C"][1],
+            **{
+                f"{axis}_{name}": v
+                for name, *_at in points
+                for axis, v in zip("xy", bodies[name], strict=True)
+            },
+            **dict(
+                zip(CENTRODES.columns[3:], (xb, yb, xi, eta, x_r0, y_r0, x_rf, y_rf), strict=True)
+            ),
+        },
         summary=summary,
     )

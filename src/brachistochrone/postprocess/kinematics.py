@@ -61,6 +61,28 @@ def rim_points(y, R: float) -> dict:
     }
 
 
+def point_paths(y, points) -> dict:
+    """Fixed-frame positions of C and of each body point on states ``y`` (shape ``(9, n)`` or
+    ``(9,)``): ``points`` are ``(name, xi, eta)`` in the body frame ``C xi eta`` [m] (a
+    description's points, :func:`brachistochrone.core.system.body_points`).
+
+    Returns a dict ``{"C": (x, y), name: (x, y), ...}`` of arrays [m]. A coordinate that is 0
+    adds no term, so a point on an axis (the paper's A and B) is ``C -/+ R (cos, sin)`` to
+    the last bit.
+    """
+    q1, q2, q3 = y[0], y[1], y[2]
+    c, s = np.cos(q3), np.sin(q3)
+    found = {"C": (q1, q2)}
+    for name, xi, eta in points:
+        x, z = q1, q2
+        if xi != 0:
+            x, z = x + xi * c, z + xi * s
+        if eta != 0:
+            x, z = x - eta * s, z + eta * c
+        found[name] = (x, z)
+    return found
+
+
 def fixed_centrode(y):
     """Base ``(x_b, y_b)`` of eq. (42)."""
     q1, q2, p1, p2, p3 = y[0], y[1], y[4], y[5], y[6]

@@ -11,6 +11,7 @@ share this module's constants, which is why it is longer than the house's ~300 l
 
 from __future__ import annotations
 
+import itertools
 import math
 
 import numpy as np
@@ -175,30 +176,41 @@ def _extent(values) -> tuple:
     return low - pad, high + pad
 
 
-def _drawing(d, R: float):
+#: The colours of the body's points in Figure 6, in the description's order (the paper's A
+#: blue, B red), then again.
+POINT_COLOURS = ("tab:blue", "tab:red", "tab:olive", "tab:cyan", "tab:brown", "tab:pink")
+
+
+def _drawing(d, names, R: float):
     """``(xs, ys)``: every coordinate Figure 6 draws of one case (the disks by their boxes)."""
-    xs = [d[f"x_{name}"] for name in ("C", "A", "B", "b", "r0", "rf")]
-    ys = [d[f"y_{name}"] for name in ("C", "A", "B", "b", "r0", "rf")]
+    xs = [d[f"x_{name}"] for name in ("C", *names, "b", "r0", "rf")]
+    ys = [d[f"y_{name}"] for name in ("C", *names, "b", "r0", "rf")]
     for j in (0, -1):
         xs.append(d["x_C"][j] + R * np.array([-1.0, 1.0]))
         ys.append(d["y_C"][j] + R * np.array([-1.0, 1.0]))
     return xs, ys
 
 
-def fig6_centrodes(summaries, centrodes, R: float, pdf, png) -> None:
-    """Figure 6: paths of A, B, C, the fixed centrode and the moving one at t = 0 and t_f.
+def fig6_centrodes(summaries, centrodes, body_points, pdf, png) -> None:
+    """Figure 6: paths of C and of the body's points (``body_points``: ``(name, xi, eta)``,
+    the paper's A and B), the fixed centrode and the moving one at t = 0 and t_f; the disk
+    drawn at t = 0 and t_f is the circle about C through the farthest point (the paper's
+    rim).
 
     One panel per case, stacked, on one x range and one scale (equal aspect); each panel is as
     tall as its own drawing, and the figure height follows, so no panel space is left blank.
     """
     ring = np.linspace(0.0, 2 * np.pi, 361)
-    points = (("C", "k"), ("A", "tab:blue"), ("B", "tab:red"))
+    names = [name for name, _xi, _eta in body_points]
+    R = max(math.hypot(xi, eta) for _name, xi, eta in body_points)
+    colours = itertools.cycle(POINT_COLOURS)
+    points = (("C", "k"), *((name, next(colours)) for name in names))
     curves = (
         ("b", {"color": "tab:green", "linewidth": 1.6}, "fixed centrode"),
         ("r0", {"color": "tab:purple", "linestyle": DASHED}, "moving, $t=0$"),
         ("rf", {"color": "tab:orange", "linestyle": DOTTED}, "moving, $t=t_f$"),
     )
-    drawings = [_drawing(d, R) for d in centrodes]
+    drawings = [_drawing(d, names, R) for d in centrodes]
     xlim = _extent([x for xs, _ys in drawings for x in xs])
     ylims = [_extent(ys) for _xs, ys in drawings]
     spans = [high - low for low, high in ylims]

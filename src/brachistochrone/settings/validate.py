@@ -52,15 +52,18 @@ class ConfigError(ValueError):
         super().__init__("\n".join(self.problems))
 
 
-def check(config: dict, schema: dict | None = None) -> None:
+def check(config: dict, schema: dict | None = None, problem=None) -> None:
     """Validate ``config``; raise :class:`ConfigError` listing every violation.
 
     The schema (a JSON schema as a dict, draft 2020-12) is checked first; the semantic
     checks run only on a configuration the schema accepts, since they rely on its types.
+    ``problem`` is the run's described system (:class:`brachistochrone.core.system.System`)
+    where it is not the paper's: the energies are then checked against it, not against the
+    paper's params.
     """
     problems = schema_problems(config, schema) if schema is not None else []
     if not problems:
-        problems = semantic_problems(config, schema or {})
+        problems = semantic_problems(config, schema or {}, problem)
     if problems:
         raise ConfigError(problems)
 
@@ -274,7 +277,7 @@ def _hint(value) -> str:
 # -- semantic checks -------------------------------------------------------------------------
 
 
-def semantic_problems(config: dict, schema: dict | None = None) -> list[str]:
+def semantic_problems(config: dict, schema: dict | None = None, problem=None) -> list[str]:
     """Violations a schema cannot express, on a configuration of the schema's types."""
     schema = schema or {}
     problems = [
@@ -294,7 +297,7 @@ def semantic_problems(config: dict, schema: dict | None = None) -> list[str]:
         problems.append(not_allowed(rule.key, q3, "a number other than 0", Q3_NONZERO))
     problems += map_problems(config.get("maps", {}))
     if not problems:
-        problems += physical_problems(config)
+        problems += physical_problems(config, problem)
     return problems
 
 
@@ -347,19 +350,23 @@ def map_problems(maps: dict) -> list[str]:
     return problems
 
 
-def physical_problems(config: dict) -> list[str]:
+def physical_problems(config: dict, problem=None) -> list[str]:
     """The necessary physical conditions (:mod:`brachistochrone.core.feasibility`) that the
     configured parameters break at an energy the default run solves: each configured energy,
     Figure 6's, the sweep's lowest and the critical energy's search start. The same lines as
     the solver's refusal (``brachistochrone.solve``, the CLI), before any job runs. (The
-    parameter study's energies are checked by its own jobs: its k replaces params.k.)"""
+    parameter study's energies are checked by its own jobs: its k replaces params.k.)
+    ``problem``: a described system checked instead of the paper's params."""
     sections = ("model", "params", "boundary")
-    if not all(s in config for s in sections):
+    if problem is not None:
+        params = problem
+    elif not all(s in config for s in sections):
         return []
-    try:
-        params = from_sections(*(config[s] for s in sections))
-    except ParameterError:
-        return []  # the values themselves are refused above, one by one
+    else:
+        try:
+            params = from_sections(*(config[s] for s in sections))
+        except ParameterError:
+            return []  # the values themselves are refused above, one by one
     energies = [(f"energies[{i}]", e) for i, e in enumerate(config.get("energies", []))]
     figures = config.get("figures", {}).get("centrode_energies", [])
     energies += [(f"figures.centrode_energies[{i}]", e) for i, e in enumerate(figures)]

@@ -157,8 +157,10 @@ def tolerance_halving(
     }
 
 
-def reconstruct(record: dict, compiled: CompiledModel) -> ShootingResult:
-    """Rebuild a converged result with its dense-output interpolant from a JSON record.
+def reconstruct(record: dict, compiled: CompiledModel, params=None) -> ShootingResult:
+    """Rebuild a converged result with its dense-output interpolant from a JSON record, for
+    ``params`` (a described system's :class:`~brachistochrone.core.system.System`; default:
+    the paper's :class:`Params` of the record's ``params``).
 
     One backward integration from the stored unknowns, with the tolerances and backend the
     record was solved with (its keys ``rtol``, ``atol``, ``backend``:
@@ -173,7 +175,7 @@ def reconstruct(record: dict, compiled: CompiledModel) -> ShootingResult:
     SolverSettingError
         If the record holds no solver setting (written before it was recorded).
     """
-    params = Params(**record["params"])
+    params = Params(**record["params"]) if params is None else params
     solver = SolverSetting.from_record(record, f"stored solution of case {record['case']}")
     shooting = ShootingMap.of(params, compiled, solver)
     z = np.array([*record["p_final"], record["tf"]])

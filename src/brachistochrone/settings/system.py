@@ -1,0 +1,176 @@
+"""The system of a run: which description the configuration's key ``system`` names, with the
+parameter values the user set, and the variants of its equations that the run solves.
+
+The paper's run is the system ``config/systems/paper.yaml`` (the default): its parameters are
+the configuration's ``params`` and ``boundary`` as they always were, and its two variants are
+the models ``as_printed`` (the main tree) and ``consistent``. Any other description is *a
+system of the user's*: its parameters are the description's values with those the user set
+under ``params`` (by the description's names) in their place, the main tree solves the
+variant the user set as ``model`` (default: the derived equations, ``derived``), and every
+other variant the file declares lives in a tree of its own. Whether a description is the
+paper's is decided by its bytes (the SHA-256 of ``paper.yaml``): a copy is the paper's too.
+
+A description that is not allowed, a parameter it does not have or a value it refuses, and a
+``model`` that is not one of its variants are refused here, with the CLI's one-line messages
+(:func:`brachistochrone.core.description.load`), before any job; :func:`run_system` raises
+:class:`~.validate.ConfigError`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from ..core.description import DERIVED, DescriptionError, SystemDescription, load, with_values
+from ..core.params import MODELS
+from .validate import ConfigError
+
+#: The paper's system, relative to the workflow's repository.
+PAPER_SYSTEM = "config/systems/paper.yaml"
+#: Where a system's energy sweep starts when no energy of the run is a number: this far [J]
+#: above the potential energy of the start (below it there is no motion, eq. 12).
+SWEEP_ABOVE_POTENTIAL = 1.0
+
+
+@dataclass(frozen=True)
+class RunSystem:
+    """The system of one run (module docstring).
+
+    ``file`` is the description as the rules name it (an input of each job that derives or
+    solves), ``description`` the description with ``values`` set, ``paper`` whether it is
+    the paper's system, ``models`` the run's variants, the main tree's first.
+    """
+
+    file: str
+    description: SystemDescription
+    values: dict = field(default_factory=dict)
+    paper: bool = True
+    models: tuple = MODELS
+
+    @property
+    def name(self) -> str:
+        return self.description.name
+
+    @property
+    def main(self) -> str:
+        return self.models[0]
+
+    def problem(self, model: str | None = None):
+        """The :class:`~brachistochrone.core.system.System` of ``model`` (default: the main
+        tree's) at the run's values (a system of the user's)."""
+        from ..core.system import System
+
+        return System(self.description, model or self.main)
+
+    def schema_view(self, config: dict) -> dict:
+        """``config`` as the schema checks it in a run of a system of the user's: params,
+        boundary and model as the defaults (the description checks the system's own, and a
+        system's parameter need not be one of the paper's)."""
+        from ..core.defaults import DEFAULTS
+
+        view = dict(config)
+        view.update({key: DEFAULTS[key] for key in ("params", "boundary", "model")})
+        return view
+
+    def fill(self, config: dict, given: Mapping) -> None:
+        """Set, in ``config``, the energies of a system of the user's that the user did not
+        set and whose defaults are the paper's disk's: the sweep and the search for the
+        critical energy start at the lowest number among ``energies`` (where there is none,
+        1 J above the potential energy of the start,
+        :attr:`~brachistochrone.core.system.System.initial_potential`), and Figure 6 draws
+        the run's own energies."""
+        if self.paper:
+            return
+        numbers = [e for e in config["energies"] if not isinstance(e, str)]
+        floor = max(self.problem().initial_potential, 0.0) + SWEEP_ABOVE_POTENTIAL
+        low = min(numbers) if numbers else floor
+        if "low" not in given.get("sweep", {}):
+            config["sweep"] = {**config["sweep"], "low": low}
+        if "search_start" not in given.get("critical", {}):
+            config["critical"] = {**config["critical"], "search_start": low}
+        if "centrode_energies" not in given.get("figures", {}):
+            config["figures"] = {**config["figures"], "centrode_energies": config["energies"]}
+
+    def points(self) -> list:
+        """``[name, xi, eta]`` of each point of the body in its frame [m], at the run's
+        values (plain data, for Snakemake's ``params``)."""
+        from ..core.system import body_points
+
+        return [list(point) for point in body_points(self.description)]
+
+    def as_params(self) -> dict:
+        """What a job needs to rebuild the system: the parameter values set by name (plain
+        data, for Snakemake's ``params``)."""
+        return dict(self.values)
+
+
+def run_system(config: dict, given: Mapping, home: Path, where) -> RunSystem:
+    """The :class:`RunSystem` of ``config`` (merged with the defaults), the user's own
+    settings ``given`` (the keys the user set, in a config file or on the command line) and
+    the workflow's repository ``home``; ``where(relative)`` names a file of the repository as
+    the rules name their inputs.
+
+    Raises
+    ------
+    ConfigError
+        One line for a description that is not allowed, a parameter or value it refuses, or a
+        model it does not have.
+    """
+    named = config.get("system", PAPER_SYSTEM)
+    if not isinstance(named, str) or not named:
+        raise ConfigError(
+            [
+                f"system = {named!r} is not allowed; allowed: the path of a system "
+                "description (config/systems/README.md)"
+            ]
+        )
+    if Path(named).is_absolute() or Path(named).is_file():
+        file, rule_file = Path(named), named
+    else:  # a file of the workflow's own (config/systems/...), also in a module
+        file, rule_file = home / named, where(named)
+    try:
+        desc = load(file)
+    except OSError as exc:
+        raise ConfigError([f"system = {named!r}: {exc.strerror}"]) from None
+    except DescriptionError as exc:
+        raise ConfigError([f"system = {named!r}: {_first_line(exc)}"]) from None
+    if desc.sha256 == load(home / PAPER_SYSTEM).sha256:
+        models = (config["model"], *(m for m in MODELS if m != config["model"]))
+        sections = {**config.get("params", {}), **config.get("boundary", {})}
+        values = {name: sections[name] for name in desc.parameters if name in sections}
+        try:  # the paper's values are the configuration's params and boundary, by name
+            desc = with_values(desc, values)
+        except DescriptionError:
+            pass  # the schema refuses them below, key by key, in the configuration's words
+        return RunSystem(rule_file, desc, paper=True, models=models)
+    if "boundary" in given:
+        raise ConfigError(
+            [
+                f"boundary = {given['boundary']!r} is not allowed for system {desc.name}; "
+                "allowed: none (its final position is the description's `final`: set its "
+                "parameters under params)"
+            ]
+        )
+    values = dict(given.get("params", {}))
+    try:
+        desc = with_values(desc, values)
+    except DescriptionError as exc:
+        raise ConfigError([f"params = {values!r}: {_first_line(exc)}"]) from None
+    variants = desc.model_variants
+    main = given.get("model", DERIVED)
+    if main not in variants:
+        raise ConfigError(
+            [
+                f"model = {main!r} is not allowed for system {desc.name}; allowed: "
+                + ", ".join(variants)
+                + " (its variants: the derived equations and those the file declares)"
+            ]
+        )
+    models = (main, *(v for v in variants if v != main))
+    return RunSystem(rule_file, desc, values, False, models)
+
+
+def _first_line(exc: BaseException) -> str:
+    text = str(exc).strip()
+    return text.splitlines()[0] if text else type(exc).__name__
