@@ -7,7 +7,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 REQ := requirements
 
-.PHONY: venv venv-dev venv-direct venv-slurm replicate direct test test-fast lint verify readme clean
+.PHONY: venv venv-dev venv-direct venv-slurm replicate direct test test-systems test-fast lint verify readme clean
 
 # One venv; each stamp in it says which requirements file it holds, so nothing is installed
 # again while its file is unchanged. A changed runtime.txt makes the venv anew (no package
@@ -78,7 +78,12 @@ LONG_TESTS := $(patsubst %,tests/test_%.py,slurm readme_commands determinism int
 TESTS := $(LONG_TESTS) $(filter-out $(LONG_TESTS),$(sort $(wildcard tests/test_*.py)))
 
 test: venv-dev $(VENV)/.slurm-extra lint
-	$(BIN)/pytest -n 2 --dist loadfile --no-loadscope-reorder $(TESTS)
+	$(BIN)/pytest -n 2 --dist loadfile --no-loadscope-reorder -m "not systems" $(TESTS)
+
+# The whole chain of each described system (config/systems/ and one written by the test), each
+# from clean in a copy of the repository (marker `systems`): minutes, so apart from make test.
+test-systems: venv-dev
+	$(BIN)/pytest -n 2 -m systems tests/test_systems_workflow.py
 
 # The unit and property tests: not the ones that run the Snakemake pipeline (marker
 # `workflow`) nor the few unit tests of several seconds (marker `slow`); within a minute.

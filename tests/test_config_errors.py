@@ -29,7 +29,7 @@ DEFAULT = yaml.safe_load((ROOT / "config/config.yaml").read_text())
 BAD_OVERRIDES = [
     (
         "energy: [10]\n",
-        "energy is not a known key; allowed top-level keys: run, model, params, boundary, "
+        "energy is not a known key; allowed top-level keys: run, system, model, params, boundary, "
         "energies, solver, critical, analysis, figures, study, sweep",
     ),
     ("params: {mass: 20}\n", "params.mass is not a known key; allowed keys of params: M, m0, k"),

@@ -138,7 +138,7 @@ body: {mass: M, inertia: M*R**2/2}
 points:
   - {name: A, at: [R, 0], mass: m0/(1 + t/tau), v_rel: [v_r, 0]}
   - {name: B, at: [-R/2, sqrt(3)*R/2], mass: m0/(1 + t/tau), v_rel: [-v_r/2, sqrt(3)*v_r/2]}
-  - {name: C, at: [-R/2, -sqrt(3)*R/2], mass: m0/(1 + t/tau), v_rel: [-v_r/2, -sqrt(3)*v_r/2]}
+  - {name: D, at: [-R/2, -sqrt(3)*R/2], mass: m0/(1 + t/tau), v_rel: [-v_r/2, -sqrt(3)*v_r/2]}
 gravity: g
 forces: [-ks*q1, -ks*q2, T0*exp(-t/tau)]
 final: [0.8, 0.1, pi/2]
@@ -146,7 +146,7 @@ final: [0.8, 0.1, pi/2]
         E0=50.0,
         backend="scipy",
         final=(0.8, 0.1, math.pi / 2),
-        potential=0.0,  # B and C at +-sqrt(3) R/2 with equal masses, A level with C
+        potential=0.0,  # B and D at +-sqrt(3) R/2 with equal masses, A level with C
     ),
 }
 OTHER = {"native": "scipy", "scipy": "native"}

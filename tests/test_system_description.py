@@ -262,6 +262,13 @@ def test_a_duplicate_point_name():
     assert "points[1].name: 'A' is the name of points[0] too" in message
 
 
+@pytest.mark.parametrize("name", ["C", "b", "r0", "rf", "my point", "x,y", "1A", "_A"])
+def test_a_point_name_that_would_clash_in_the_tables(name):
+    """A point's path is the columns x_<name>, y_<name> beside C's and the centrodes'."""
+    message = refusal(variant(lambda d: d["points"][1].update(name=name)))
+    assert f"points[1].name: {name!r} is not allowed; allowed: a word of letters" in message
+
+
 def test_a_key_written_twice():
     message = refusal(
         EXAMPLE.replace("  R:   {value: 0.5", "  M: {value: 1.0}\n  R:   {value: 0.5")

@@ -22,7 +22,7 @@ from brachistochrone.core.solver_setting import SolverSetting
 from brachistochrone.pipeline.deps import package_sources as _closure
 from brachistochrone.pipeline.summary import run_summary
 from brachistochrone.settings import validate as settings
-from brachistochrone.settings.system import run_system
+from brachistochrone.settings.system import checked_run
 
 #: The repository of this workflow, two folders above this file, found as the file is parsed:
 #: what the workflow reads of its own (its defaults, the schema, the package sources, the
@@ -71,13 +71,7 @@ settings.read_command_line(GIVEN, workflow.config_settings.config)
 try:
     # The system of the run (key `system`): the paper's, or a description of the user's,
     # whose parameters, model and energies are checked against the description.
-    SYSTEM = run_system(config, GIVEN, HOME, own)
-    SYSTEM.fill(config, GIVEN)
-    settings.check(
-        config if SYSTEM.paper else SYSTEM.schema_view(config),
-        yaml.safe_load(SCHEMA.read_text()),
-        problem=None if SYSTEM.paper else SYSTEM.problem(),
-    )
+    SYSTEM = checked_run(config, GIVEN, yaml.safe_load(SCHEMA.read_text()), HOME, own)
 except settings.ConfigError as error:
     sys.exit(settings.report(error))
 
@@ -197,7 +191,9 @@ def summary(failed=False):
     the root Snakefile's onsuccess and onerror print them, and so can a Snakefile that uses
     the workflow as a module (``replication.summary()``, the module named so; Snakemake runs
     no module's handlers)."""
-    return run_summary(RUN, PLAN, failed=failed)
+    return run_summary(
+        RUN, PLAN, failed=failed, system=None if SYSTEM.paper else SYSTEM.name
+    )
 
 
 def final_output(scopes=catalog.DEFAULT_SCOPES):

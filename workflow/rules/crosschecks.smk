@@ -25,6 +25,7 @@ rule transversality:
         codes=paths(catalog.DERIVED_CODE, tree=TREES),
         solutions=paths(catalog.SOLUTION, tree=TREES, case=CASES),
         trajectories=paths(catalog.TRAJECTORY, tree=TREES, case=CASES),
+        system=SYSTEM_INPUT,
     output:
         transversality=report(
             path(catalog.TRANSVERSALITY),
@@ -44,6 +45,7 @@ rule sweep:
         package=package_sources("sweep.py"),
         code=path(catalog.DERIVED_CODE),
         critical=path(catalog.CRITICAL_ENERGY),
+        system=SYSTEM_INPUT,
     output:
         sweep=report(
             path(catalog.SWEEP), caption="../report/sweep_table.rst", category="Audit"

@@ -14,7 +14,9 @@ rule provenance:
         "../envs/replication.yaml"
     params:
         # Made at parse time: a new commit, version or config re-runs this rule.
-        record=provenance_record(config, HOME),
+        record=provenance_record(
+            config, HOME, None if SYSTEM.paper else SYSTEM.problem().as_record()
+        ),
         solver=SOLVER,
     script:
         "../scripts/provenance.py"

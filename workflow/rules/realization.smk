@@ -7,6 +7,7 @@ rule realization:
         package=package_sources("realization.py"),
         code=path(catalog.DERIVED_CODE),
         solution=path(catalog.SOLUTION),
+        system=SYSTEM_INPUT,
     output:
         table=path(catalog.ROLLED_MOTION),
         summary=path(catalog.ROLLED_SUMMARY),

@@ -17,6 +17,7 @@ rule critical_energy:
         model=model_of,
         search=config["critical"],
         solver=SOLVER,
+        named=SYSTEM.record(),
     script:
         "../scripts/critical_energy.py"
 
@@ -39,5 +40,7 @@ rule solve:
         model=model_of,
         solver=SOLVER,
         trajectory_points=config["solver"]["trajectory_points"],
+        # The system every record names (the paper's: paper.yaml at the run's values).
+        named=SYSTEM.record(),
     script:
         "../scripts/solve.py"

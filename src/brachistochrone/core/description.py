@@ -89,6 +89,11 @@ VARIANTS = ("as_printed",)
 #: The name of the variant of the equations derived from the description.
 DERIVED = "derived"
 
+#: What a point's name may be: a word (it names the columns ``x_<name>``, ``y_<name>`` of its
+#: path), and none of the names the tables give C, the body's centre, and the centrodes.
+_POINT_NAME = re.compile(r"[A-Za-z][A-Za-z0-9_]*")
+RESERVED_POINT_NAMES = ("C", "b", "r0", "rf")
+
 _NUMBER = re.compile(r"[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?")
 
 
@@ -384,6 +389,14 @@ def _check(document, sha256: str, source: str) -> SystemDescription:
         key = f"points[{i}]"
         raw = _keys(raw, key, POINT_KEYS)
         pname = _text(raw["name"], f"{key}.name", empty=False)
+        if not _POINT_NAME.fullmatch(pname) or pname in RESERVED_POINT_NAMES:
+            raise DescriptionError(
+                f"{key}.name: {_show(pname)} is not allowed; allowed: a word of letters, digits "
+                "and _ that starts with a letter, other than "
+                + ", ".join(RESERVED_POINT_NAMES)
+                + " (C is the body's centre; b, r0, rf name the centrodes beside the points' "
+                "paths in the tables)"
+            )
         if pname in seen:
             raise DescriptionError(
                 f"{key}.name: {_show(pname)} is the name of points[{seen[pname]}] too; "

@@ -312,16 +312,17 @@ def job_problem(model, physical=None, boundary=None, system=None, values=None):
 
 
 def problem_of(record: dict, path) -> System | Params:
-    """The problem a record of a solve was made for: the described system at ``path`` with
-    the record's values and variant where the record names a system (its ``system``, whose
-    SHA-256 must be the file's), else the paper's :class:`Params` of its ``params``.
+    """The problem a record of a solve was made for: the described system at ``path`` (a
+    run of a system of the user's) with the record's values and variant (the record's
+    ``system``, whose SHA-256 must be the file's), else (no ``path``: the paper's run) the
+    paper's :class:`Params` of its ``params``.
 
     Raises
     ------
     ValueError
         The file is not the description the record was made from.
     """
-    if "system" not in record:
+    if not path:
         return Params(**record["params"])
     desc = load(path)
     if desc.sha256 != record["system"]["sha256"]:
@@ -332,12 +333,13 @@ def problem_of(record: dict, path) -> System | Params:
     return System(with_values(desc, record["system"]["parameters"]), record["params"]["model"])
 
 
-def problem_record(problem: System | Params) -> dict:
-    """The keys of a record that name its problem: ``params`` (values by name and the model),
-    and for a described system ``system`` (:meth:`System.as_record`)."""
+def problem_record(problem: System | Params, named: dict | None = None) -> dict:
+    """The keys of a record that name its problem: ``params`` (values by name and the
+    model) and ``system``, the system it is of (:meth:`System.as_record`; for the paper's
+    disk ``named``, the record of ``paper.yaml`` at the run's values, where the job has it)."""
     if isinstance(problem, System):
         return {"params": problem.as_dict(), "system": problem.as_record()}
-    return {"params": problem.as_dict()}
+    return {"params": problem.as_dict(), **({"system": named} if named else {})}
 
 
 def depletion_time(tree: tuple, values: dict) -> float:

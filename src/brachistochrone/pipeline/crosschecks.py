@@ -23,15 +23,16 @@ def variants(*, solutions, variant_solutions, variants) -> None:
     )
 
 
-def transversality(*, codes, solutions, trajectories, transversality) -> None:
-    """Eqs. (28)-(34) at t0 for every case of both models, rows in the given order.
+def transversality(*, codes, solutions, trajectories, transversality, system=None) -> None:
+    """Eqs. (28)-(34) at t0 for every case of every model, rows in the given order.
 
     ``solutions[i]`` and ``trajectories[i]`` are one case; its model (from the record) picks
-    the generated code among ``codes``.
+    the generated code among ``codes``; ``system`` is the description of a system of the
+    user's (none for the paper's disk).
     """
     from ..audit.transversality import check_initial
-    from ..core.params import Params
     from ..core.state import REDUCED
+    from ..core.system import problem_of
     from ..numeric.compiled import load_model
 
     compiled = {}
@@ -41,7 +42,7 @@ def transversality(*, codes, solutions, trajectories, transversality) -> None:
     rows = []
     for sol_path, traj_path in zip(solutions, trajectories, strict=True):
         record = catalog.SOLUTION.read(sol_path)
-        params = Params(**record["params"])
+        params = problem_of(record, system)
         trajectory = catalog.TRAJECTORY.read(traj_path)
         y0 = [trajectory[name][0] for name in REDUCED]
         if trajectory["t"][0] != 0.0:
@@ -56,15 +57,19 @@ def transversality(*, codes, solutions, trajectories, transversality) -> None:
     catalog.TRANSVERSALITY.write_rows(transversality, rows)
 
 
-def sweep(*, code, model, physical, boundary, grid, solver, critical, sweep) -> None:
+def sweep(
+    *, code, model, grid, solver, critical, sweep, physical=None, boundary=None, system=None,
+    values=None,
+) -> None:  # fmt: skip
     """Sweep ``grid["points"]`` energies from ``grid["low"]`` to the critical energy, every
-    shot with the run's ``solver`` setting."""
-    from ..core.params import from_sections
+    shot with the run's ``solver`` setting; the problem is the paper's or the ``system``'s
+    (:func:`~brachistochrone.core.system.job_problem`)."""
     from ..core.solver_setting import SolverSetting
+    from ..core.system import job_problem
     from ..numeric.compiled import load_model
     from ..solving.sweep import energy_grid, sweep_energies
 
-    params = from_sections(model, physical, boundary)
+    params = job_problem(model, physical, boundary, system, values)
     E_high = catalog.CRITICAL_ENERGY.read(critical)["E0c"]
     start = time.perf_counter()
 

@@ -8,13 +8,13 @@ import math
 from ..core import catalog
 
 
-def realization(*, case, solution, code, table, summary) -> None:
+def realization(*, case, solution, code, table, summary, system=None) -> None:
     """Roll the real disk of eq. (4) on the centrodes of one solved case; write the rolled
     motion (``table``) and its scalars (``summary``, without wall-clock timings). The case is
     rebuilt with the solver setting it was solved with (from its record), and rolled with that
     backend; the summary records the setting."""
-    from ..core.params import Params
     from ..core.solver_setting import SolverSetting
+    from ..core.system import problem_of
     from ..numeric.compiled import load_model
     from ..postprocess.realize import realize
     from ..solving.extremal import reconstruct
@@ -24,9 +24,10 @@ def realization(*, case, solution, code, table, summary) -> None:
     if record["case"] != case:
         raise ValueError(f"{solution}: holds case {record['case']!r}, not {case!r}")
     compiled = load_model(code)
-    params = Params(**record["params"])
+    params = problem_of(record, system)
     setting = SolverSetting.from_record(record, str(solution))
-    rolled = realize(reconstruct(record, compiled), compiled, params, case, setting.backend)
+    result = reconstruct(record, compiled, params)
+    rolled = realize(result, compiled, params, case, setting.backend)
     if not rolled.success:
         raise RuntimeError(f"case E0={case} ({params.model}): rolling failed: {rolled.message}")
     s = {**rolled.record(), **solver_record(setting, compiled)}

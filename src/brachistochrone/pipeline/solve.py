@@ -14,12 +14,13 @@ from ..core.system import job_problem, problem_record
 
 def critical_energy(
     *, code, model, search, solver, critical, physical=None, boundary=None, system=None,
-    values=None,
+    values=None, named=None,
 ) -> None:  # fmt: skip
     """Locate the critical energy (min_t F_N = 0) with the run's ``solver`` setting and write
     its record ``critical`` (with the setting). The problem is the paper's (``physical``,
     ``boundary``) or the ``system`` description's with ``values``
-    (:func:`~brachistochrone.core.system.job_problem`)."""
+    (:func:`~brachistochrone.core.system.job_problem`); ``named`` is the record of the
+    paper's system (``paper.yaml`` at the run's values) in the paper's run."""
     from ..numeric.compiled import load_model
     from ..solving.critical.energy import CRITICAL_ENERGY_XTOL, locate_critical_energy
     from ..solving.shooting import solver_record
@@ -53,7 +54,7 @@ def critical_energy(
             "tf": c.solution.tf,
             "p_final": list(c.solution.p_final),
             "xtol": CRITICAL_ENERGY_XTOL,
-            **problem_record(params),
+            **problem_record(params, named),
             **solver_record(setting, compiled),
         },
     )
@@ -73,6 +74,7 @@ def solve(
     boundary=None,
     system=None,
     values=None,
+    named=None,
 ) -> None:
     """Solve one energy case from a cold start with the run's ``solver`` setting (tolerances
     and backend); write trajectory and sidecar (with the setting), or raise."""
@@ -122,6 +124,7 @@ def solve(
             result,
             params,
             case,
+            named=named,
             tolerance_halving=halving,
             **solver_record(setting, compiled),
             **check,
@@ -129,8 +132,9 @@ def solve(
     )
 
 
-def solution_record(result, params, case: str, **extra) -> dict:
-    """The ``solution.json`` of a solved case: its scalars and convergence data."""
+def solution_record(result, params, case: str, named=None, **extra) -> dict:
+    """The ``solution.json`` of a solved case: its scalars and convergence data, and the
+    system it is of (``named``: the paper's, where the job has it)."""
     return {
         "case": case,
         "E0": result.E0,
@@ -143,6 +147,6 @@ def solution_record(result, params, case: str, **extra) -> dict:
         "residual_norm": result.residual_norm,
         "nit": result.nit,
         "nfev": result.nfev,
-        **problem_record(params),
+        **problem_record(params, named),
         **extra,
     }

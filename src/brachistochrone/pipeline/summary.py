@@ -131,11 +131,13 @@ def _direct(results: Path) -> list[str]:
     return [] if all(made) else [WITHOUT_DIRECT]
 
 
-def run_summary(run: str, plan, failed: bool = False) -> str:
+def run_summary(run: str, plan, failed: bool = False, system: str | None = None) -> str:
     """The closing lines of a run: warnings by model, reports, and Table 1's verdict last.
 
     ``plan`` is the run's :class:`~brachistochrone.core.run_plan.RunPlan`: the summary reads
-    only its cases and its jobs' logs, never a case folder an earlier run left.
+    only its cases and its jobs' logs, never a case folder an earlier run left. ``system``
+    names a system of the user's (``None``: the paper's), with which nothing of the printed
+    paper is compared.
     """
     results, figures = Path(plan.results), Path(plan.figures)
     lines = [f"Summary of run {run!r} ({'failed' if failed else 'finished'}):"]
@@ -143,11 +145,17 @@ def run_summary(run: str, plan, failed: bool = False) -> str:
     for tree in plan.trees:
         lines += _above_critical(plan, tree)
     lines += _realization(results)
-    lines += _direct(results)
+    lines += _direct(results) if system is None else []
     report = figures / "REPLICATION.md"
     if report.is_file():
         lines.append(f"replication report, every finding with its number: {report}")
     lines.append("Snakemake report with every figure and table: snakemake --report report.html")
+    if system is not None:
+        lines.append(
+            f"Table 1 against the printed paper: not evaluated (system {system} is not the "
+            "paper's disk; its own table: " + plan.path(catalog.TABLE1, figtree=plan.figures) + ")"
+        )
+        return "\n".join(lines)
     table = _table1(results)
     lines += table or ["Table 1: no comparison with the paper in this run"]
     return "\n".join(lines)

@@ -56,11 +56,14 @@ def versions(names=DEPENDENCIES) -> dict:
     return {name: importlib.metadata.version(name) for name in names}
 
 
-def record(config: dict, root) -> dict:
-    """The provenance record of a run of the workflow at ``root`` with ``config``."""
+def record(config: dict, root, system: dict | None = None) -> dict:
+    """The provenance record of a run of the workflow at ``root`` with ``config``; ``system``
+    names a system of the user's (its name, the SHA-256 of its description and its parameter
+    values by name, :meth:`brachistochrone.core.system.System.as_record`), whose parameters
+    are those, not the configuration's params."""
     from .. import __version__
 
-    return {
+    found = {
         "config": config,
         "config_sha256": config_sha256(config),
         "package": {"name": "brachistochrone", "version": __version__},
@@ -68,3 +71,4 @@ def record(config: dict, root) -> dict:
         "python": platform.python_version(),
         "dependencies": versions(),
     }
+    return found if system is None else {**found, "system": system}

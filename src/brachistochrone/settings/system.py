@@ -73,24 +73,28 @@ class RunSystem:
         view.update({key: DEFAULTS[key] for key in ("params", "boundary", "model")})
         return view
 
-    def fill(self, config: dict, given: Mapping) -> None:
+    def fill(self, config: dict, given: Mapping) -> tuple:
         """Set, in ``config``, the energies of a system of the user's that the user did not
         set and whose defaults are the paper's disk's: the sweep and the search for the
         critical energy start at the lowest number among ``energies`` (where there is none,
         1 J above the potential energy of the start,
         :attr:`~brachistochrone.core.system.System.initial_potential`), and Figure 6 draws
-        the run's own energies."""
+        the run's own energies. Returns the keys set (``section.key``)."""
         if self.paper:
-            return
-        numbers = [e for e in config["energies"] if not isinstance(e, str)]
+            return ()
+        numbers = [e for e in config["energies"] if isinstance(e, (int, float))]
         floor = max(self.problem().initial_potential, 0.0) + SWEEP_ABOVE_POTENTIAL
         low = min(numbers) if numbers else floor
-        if "low" not in given.get("sweep", {}):
-            config["sweep"] = {**config["sweep"], "low": low}
-        if "search_start" not in given.get("critical", {}):
-            config["critical"] = {**config["critical"], "search_start": low}
-        if "centrode_energies" not in given.get("figures", {}):
-            config["figures"] = {**config["figures"], "centrode_energies": config["energies"]}
+        filled = []
+        for section, key, value in (
+            ("sweep", "low", low),
+            ("critical", "search_start", low),
+            ("figures", "centrode_energies", config["energies"]),
+        ):
+            if key not in given.get(section, {}):
+                config[section] = {**config[section], key: value}
+                filled.append(f"{section}.{key}")
+        return tuple(filled)
 
     def points(self) -> list:
         """``[name, xi, eta]`` of each point of the body in its frame [m], at the run's
@@ -98,6 +102,12 @@ class RunSystem:
         from ..core.system import body_points
 
         return [list(point) for point in body_points(self.description)]
+
+    def record(self) -> dict:
+        """``{name, sha256, parameters}``: the system of the run and its values by name, as
+        every record of a solve names it."""
+        desc = self.description
+        return {"name": desc.name, "sha256": desc.sha256, "parameters": desc.values()}
 
     def as_params(self) -> dict:
         """What a job needs to rebuild the system: the parameter values set by name (plain
@@ -153,7 +163,16 @@ def run_system(config: dict, given: Mapping, home: Path, where) -> RunSystem:
             ]
         )
     values = dict(given.get("params", {}))
-    try:
+    problems = []
+    for name, value in values.items():
+        try:
+            with_values(desc, {name: value})
+        except DescriptionError as exc:
+            why = _first_line(exc).removeprefix(f"{desc.name}: ")
+            problems.append(f"params.{name} = {value!r} (system {desc.name}): {why}")
+    if problems:
+        raise ConfigError(problems)
+    try:  # each value is allowed alone; together they may still not be (a mass <= 0)
         desc = with_values(desc, values)
     except DescriptionError as exc:
         raise ConfigError([f"params = {values!r}: {_first_line(exc)}"]) from None
@@ -174,3 +193,29 @@ def run_system(config: dict, given: Mapping, home: Path, where) -> RunSystem:
 def _first_line(exc: BaseException) -> str:
     text = str(exc).strip()
     return text.splitlines()[0] if text else type(exc).__name__
+
+
+def checked_run(config: dict, given: Mapping, schema: dict, home: Path, where) -> RunSystem:
+    """The :class:`RunSystem` of ``config``, its defaults for a system of the user's filled in
+    (:meth:`RunSystem.fill`) and the whole configuration checked (:func:`.validate.check`):
+    the paper's against the schema and the paper's params, a system's against the schema
+    (its own params, boundary and model by :func:`run_system`) and the system. A key that
+    :meth:`~RunSystem.fill` derived from ``energies`` is not refused a second time: the
+    energy it came from is.
+
+    Raises
+    ------
+    ConfigError
+        One line per violation.
+    """
+    from .validate import check
+
+    system = run_system(config, given, home, where)
+    filled = system.fill(config, given)
+    view = config if system.paper else system.schema_view(config)
+    try:
+        check(view, schema, problem=None if system.paper else system.problem())
+    except ConfigError as error:
+        kept = [p for p in error.problems if not any(p.startswith(f"{k}") for k in filled)]
+        raise ConfigError(kept or error.problems) from None
+    return system

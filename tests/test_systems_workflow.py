@@ -1,0 +1,163 @@
+"""The whole chain on any system (issue 26, "Done when"): each description of config/systems/
+and one written here, not in the repository, with its centre of mass off C, run through the
+workflow from clean as a user runs it,
+
+    snakemake -j2 --config system=FILE run=NAME energies=[...]
+
+in a copy of the repository each. Every artifact of the run is made (its manifest lists them);
+the realization holds in every case (|t_rolled - t_f| <= 1e-8 s); each solution meets its
+boundary conditions when integrated again by the other backend; every record names its
+system; nothing of the printed paper is compared with another system, and the run's summary
+says so. A description the workflow must refuse is refused before any job, in one line, and
+nothing is written.
+
+These runs take minutes (a derivation each, and the whole chain): they run under
+``make test-systems`` (marker ``systems``), which ``.ci/run`` calls after ``make test``.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import shutil
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pytest
+import sandbox
+from test_own_systems import OTHER, OTHER_BACKEND_TOL, SYSTEMS
+
+from brachistochrone.core import catalog
+from brachistochrone.core.system import problem_of
+from brachistochrone.numeric.compiled import load_model
+from brachistochrone.solving.shooting import ShootingMap
+
+pytestmark = [pytest.mark.systems, pytest.mark.workflow]
+
+#: The issue's promise for the realization: the body rolled on the centrodes arrives at t_f.
+ROLLED_TOL = 1e-8
+
+
+@dataclass(frozen=True)
+class Run:
+    """A system's run: its description (a file of the repository, or one written here), its
+    run name and energies."""
+
+    system: str
+    run: str
+    energies: str
+    text: str | None = None  # a file of the user's, written beside the copy
+
+
+RUNS = {
+    "offset-centre": Run("config/systems/offset-centre.yaml", "offset", "[30,40,critical]"),
+    "uniform-exponential": Run(
+        "config/systems/uniform-exponential.yaml", "uniform-exp", "[30,60,critical]"
+    ),
+    # A file of the user's, outside the repository: A below and ahead of C, emptying
+    # exponentially, B behind C emptying linearly (tests/test_own_systems.py).
+    "own-offcentre": Run(
+        "../own-offcentre.yaml", "own", "[30,60,critical]", SYSTEMS["own-offcentre"].text
+    ),
+}
+
+
+@pytest.fixture(scope="module", params=sorted(RUNS))
+def made(request, tmp_path_factory):
+    """The run, from clean, in a copy of the repository of its own."""
+    spec = RUNS[request.param]
+    base = tmp_path_factory.mktemp(request.param)
+    repo = sandbox.copy_repo(base / "repo")
+    if spec.text is not None:
+        (base / "own-offcentre.yaml").write_text(spec.text)
+    proc = sandbox.snakemake(
+        repo, "--config", f"system={spec.system}", f"run={spec.run}",
+        f"energies={spec.energies}", timeout=1800,
+    )  # fmt: skip
+    return spec, repo, proc
+
+
+def test_the_whole_chain_is_made(made):
+    spec, repo, proc = made
+    assert proc.returncode == 0, proc.stderr[-4000:]
+    results = repo / "results" / "runs" / spec.run
+    listed = sandbox.manifest_paths(repo, f"results/runs/{spec.run}")
+    assert listed and all((repo / p).is_file() for p in listed)
+    names = {Path(p).name for p in listed}
+    for expected in ("table1.csv", "fig2_controls.png", "fig6_centrodes.png", "realization.csv"):
+        assert expected in names
+    for expected in ("sensitivities.csv", "sweep_energy.csv", "transversality.csv"):
+        assert (results / expected).is_file()
+    # nothing of the printed paper is made for another system, and the summary says why
+    assert not (results / "table1_vs_paper.csv").exists()
+    assert not (results / "claims.csv").exists()
+    assert "Table 1 against the printed paper: not evaluated" in proc.stderr
+
+
+def _solutions(repo: Path, run: str):
+    return sorted((repo / "results" / "runs" / run / "cases").glob("E0=*/solution.json"))
+
+
+def test_every_record_names_its_system(made):
+    spec, repo, proc = made
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    source = spec.system if spec.text is None else str(repo.parent / "own-offcentre.yaml")
+    path = repo / source if spec.text is None else Path(source)
+    for solution in _solutions(repo, spec.run):
+        record = json.loads(solution.read_text())
+        assert record["system"]["name"] == path.stem
+        problem = problem_of(record, path)  # the file's SHA-256 is the record's
+        assert record["params"] == problem.as_dict()
+    provenance = json.loads((repo / "results" / "runs" / spec.run / "provenance.json").read_text())
+    assert provenance["system"]["name"] == path.stem
+
+
+def test_the_solutions_meet_their_boundary_conditions_with_the_other_backend(made):
+    spec, repo, proc = made
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    path = repo / spec.system if spec.text is None else repo.parent / "own-offcentre.yaml"
+    compiled = load_model(repo / "results" / "runs" / spec.run / "derivation" / "reduced.py")
+    checked = 0
+    for solution in _solutions(repo, spec.run):
+        record = json.loads(solution.read_text())
+        problem = problem_of(record, path)
+        z = np.array([*record["p_final"], record["tf"]])
+        other = OTHER[record["backend_used"]]
+        residual = ShootingMap(problem, compiled, backend=other).residual(z, record["E0"])
+        assert np.max(np.abs(residual)) <= OTHER_BACKEND_TOL, (solution, residual)
+        checked += 1
+    assert checked >= 3
+
+
+def test_the_realization_holds_in_every_case(made):
+    spec, repo, proc = made
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    rows = catalog.REALIZATION.read(repo / "results" / "runs" / spec.run / "realization.csv")
+    assert len(rows) >= 3
+    for row in rows:
+        gap = row["rolled_minus_tf"]
+        assert gap is not None and math.isfinite(gap), row
+        assert abs(gap) <= ROLLED_TOL, row
+
+
+def test_a_description_that_calls_a_function_is_refused_before_any_job(tmp_path):
+    repo = sandbox.copy_repo(tmp_path / "repo")
+    text = SYSTEMS["own-offcentre"].text.replace("mass: mA*exp(-t/tau)", "mass: __import__('os')")
+    (tmp_path / "evil.yaml").write_text(text)
+    before = sandbox.files_under(repo)
+    proc = sandbox.snakemake(
+        repo, "--config", "system=../evil.yaml", "run=evil", "energies=[30]", timeout=300
+    )
+    assert proc.returncode != 0
+    problems = [line for line in proc.stderr.splitlines() if line.startswith("  - ")]
+    assert problems == [
+        "  - system = '../evil.yaml': evil.yaml: points[0].mass: \"__import__('os')\" calls "
+        "'__import__' (names may not start with _); allowed: numbers, + - * / **, parentheses, "
+        "pi, t, the parameters (M, mA, tau, mB, k, v_r, R, g) and the functions sin, cos, tan, "
+        "asin, acos, atan, sinh, cosh, tanh, exp, log, sqrt"
+    ]
+    assert "Traceback" not in proc.stderr
+    created = sandbox.files_under(repo) - before
+    assert not [p for p in created if not p.startswith(".snakemake/")], created
+    shutil.rmtree(repo)
