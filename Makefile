@@ -85,12 +85,12 @@ test: venv-dev $(VENV)/.slurm-extra lint
 test-fast: venv-dev
 	$(BIN)/pytest -n 2 -m "not workflow and not slow"
 
-# The README's generated sections: the findings from the default run's artifacts (snakemake -j2
-# first) and the performance tables from results/benchmarks.csv (benchmarks/run.py; where it is
-# absent the tables stay as they are, and the step says so).
+# The generated sections: README.md's findings from the default run's artifacts (snakemake -j2
+# first) and benchmarks/README.md's performance tables from results/benchmarks.csv
+# (benchmarks/run.py; where it is absent the tables stay as they are, and the step says so).
 readme: venv
 	$(BIN)/python -m brachistochrone.reporting.readme --write \
-		--benchmarks results/benchmarks.csv results README.md
+		--benchmarks results/benchmarks.csv --tables benchmarks/README.md results README.md
 
 # Check the stored results (manifests, records, boundary residuals) without rebuilding.
 verify: venv

@@ -4,7 +4,7 @@ Each repetition is a fresh process that imports sympy and the package first, the
 ``symbolic.compile.derived_system`` (eqs. 3-17 from the description, then the singular-arc
 TPBVP of eqs. 20-39 and the generated Python and C source) from an empty cache; compiling the
 C source is not part of it. Issue 25's goals: at most 4 s for ``paper.yaml`` and 10 s for each
-other system of the folder, on the machine of the README.
+other system of the folder, on the machine of benchmarks/README.md.
 """
 
 from __future__ import annotations

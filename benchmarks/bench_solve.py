@@ -8,8 +8,8 @@
 * a warm start: ``solving.continuation.continue_to`` from the neighbouring case's solution,
   plus the trajectory.
 
-The items of the three solves are those the README's table reads (``SOLVE_ITEMS`` of
-``brachistochrone.reporting.readme``). Leaves the cold-start solves in
+The items of the three solves are those the table of benchmarks/README.md reads
+(``SOLVE_ITEMS`` of ``brachistochrone.reporting.readme``). Leaves the cold-start solves in
 ``context.shared["cold"]`` (case key -> (median seconds, result)) for a later section that
 compares against them.
 """

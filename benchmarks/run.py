@@ -9,8 +9,8 @@ Run from the repository root (minutes; ``tests`` alone takes ~20)::
 A section run alone replaces only its own rows of ``results/benchmarks.csv`` (the catalog's
 ``BENCHMARKS``), written after each section, with one row more per section saying when, at
 which load and on which commit it ran. Every time is a median over repetitions, measured on the
-machine as it is. The README's tables are rendered from that file by the README step (``make
-readme``), not here.
+machine as it is. The tables of ``benchmarks/README.md`` are rendered from that file by the
+README step (``make readme``), not here.
 
 A section is a module of this folder (:data:`SECTIONS`) with ``SECTION`` (its name), a
 docstring that says what it measures, and ``run(context) -> list[dict]``: its rows, made with
@@ -156,7 +156,10 @@ def main(argv=None) -> None:
             rows += new
             done.append(section)
             merge(rows, done, list(SECTIONS))  # after each section: a later failure keeps these
-    print(f"[benchmarks] wrote {OUT.relative_to(ROOT)}; `make readme` puts its tables in README.md")
+    print(
+        f"[benchmarks] wrote {OUT.relative_to(ROOT)}; "
+        "`make readme` puts its tables in benchmarks/README.md"
+    )
 
 
 if __name__ == "__main__":

@@ -1,4 +1,5 @@
-"""The README's performance tables: rendered by the README step from results/benchmarks.csv."""
+"""The performance tables of benchmarks/README.md: rendered by the README step (``make readme``)
+from results/benchmarks.csv, beside the README's findings."""
 
 from __future__ import annotations
 
@@ -8,12 +9,15 @@ import pytest
 
 from brachistochrone.core import catalog
 from brachistochrone.core.layouts import ArtifactError
-from brachistochrone.reporting import formatting
+from brachistochrone.reporting import formatting, readme
 from brachistochrone.reporting.readme import (
+    BEGIN,
     BENCHMARKS_BEGIN,
     BENCHMARKS_END,
+    END,
     RUN_ITEM,
     SOLVE_ITEMS,
+    TABLES_README,
     benchmark_tables,
     main,
     performance,
@@ -21,6 +25,7 @@ from brachistochrone.reporting.readme import (
 )
 
 ROOT = Path(__file__).resolve().parents[1]
+TABLES = ROOT / TABLES_README
 RUN_DETAIL = "2026-12-16 13:20 to 13:45 UTC; load average 1.5 before, 2.4 after; 2 cores"
 
 
@@ -94,13 +99,80 @@ def test_rendered_tables(table):
 
 
 def test_tables_replace_only_their_section(table):
-    readme = (ROOT / "README.md").read_text()
-    assert readme.count(BENCHMARKS_BEGIN) == 1 and readme.count(BENCHMARKS_END) == 1
-    new = with_performance(readme, table)
-    head, tail = readme.index(BENCHMARKS_BEGIN), readme.index(BENCHMARKS_END) + len(BENCHMARKS_END)
-    assert new.startswith(readme[:head]) and new.endswith(readme[tail:])
+    text = TABLES.read_text()
+    assert text.count(BENCHMARKS_BEGIN) == 1 and text.count(BENCHMARKS_END) == 1
+    new = with_performance(text, table)
+    head, tail = text.index(BENCHMARKS_BEGIN), text.index(BENCHMARKS_END) + len(BENCHMARKS_END)
+    assert new.startswith(text[:head]) and new.endswith(text[tail:])
     assert performance(table) in new
     assert with_performance(new, table) == new  # rendering again changes nothing
+
+
+def test_the_tables_live_in_the_benchmarks_readme_only():
+    """The README holds the findings, benchmarks/README.md the tables, each once."""
+    text = (ROOT / "README.md").read_text()
+    assert text.count(BEGIN) == 1 and text.count(END) == 1
+    assert BENCHMARKS_BEGIN not in text and BENCHMARKS_END not in text
+    assert BEGIN not in TABLES.read_text()
+
+
+FINDINGS = f"{BEGIN}\n- the findings\n{END}\n"
+
+
+@pytest.fixture
+def files(tmp_path, monkeypatch):
+    """A README and a benchmarks README with their markers and stale sections, the findings
+    rendered as :data:`FINDINGS` (no run needed); the arguments of the README step."""
+    monkeypatch.setattr(readme, "findings", lambda results: FINDINGS)
+    (tmp_path / "README.md").write_text(f"# R\n\n{BEGIN}\n- stale\n{END}\n\nafter\n")
+    tables = tmp_path / "benchmarks" / "README.md"
+    tables.parent.mkdir()
+    tables.write_text(f"# B\n\n{BENCHMARKS_BEGIN}\nstale\n{BENCHMARKS_END}\n\nafter\n")
+    return tmp_path, [
+        "--tables",
+        str(tables),
+        str(tmp_path / "results"),
+        str(tmp_path / "README.md"),
+    ]
+
+
+def test_readme_step_writes_each_section_into_its_file(files, table, capsys):
+    root, args = files
+    assert main(["--benchmarks", str(table), *args]) == 1  # check: both are stale
+    err = capsys.readouterr().err
+    assert "README.md: differs from the findings" in err
+    assert "benchmarks/README.md: differs from the tables of" in err
+    assert main(["--write", "--benchmarks", str(table), *args]) == 0
+    assert (root / "README.md").read_text() == f"# R\n\n{FINDINGS}\nafter\n"
+    assert (root / "benchmarks" / "README.md").read_text() == (
+        f"# B\n\n{performance(table)}\nafter\n"
+    )
+    assert main(["--benchmarks", str(table), *args]) == 0  # check: both agree now
+    (root / "benchmarks" / "README.md").write_text(
+        (root / "benchmarks" / "README.md").read_text().replace("8 shots", "9 shots")
+    )
+    assert main(["--benchmarks", str(table), *args]) == 1  # a hand-edited table is found
+    err = capsys.readouterr().err
+    assert (
+        "benchmarks/README.md: differs" in err and "README.md: differs from the findings" not in err
+    )
+
+
+def test_readme_step_without_the_benchmarks_keeps_the_tables(files, tmp_path, capsys):
+    root, args = files
+    before = (root / "benchmarks" / "README.md").read_text()
+    assert main(["--write", "--benchmarks", str(tmp_path / "absent.csv"), *args]) == 0
+    assert "absent.csv is absent, so the performance tables of" in capsys.readouterr().out
+    assert (root / "benchmarks" / "README.md").read_text() == before
+    assert FINDINGS in (root / "README.md").read_text()
+
+
+def test_readme_step_names_a_file_without_its_markers(files, table, capsys):
+    root, args = files
+    (root / "benchmarks" / "README.md").write_text("# B\n")
+    assert main(["--write", "--benchmarks", str(table), *args]) == 1
+    assert "benchmarks/README.md has no line '<!-- benchmarks:" in capsys.readouterr().err
+    assert "stale" in (root / "README.md").read_text()  # nothing written
 
 
 def test_absent_table_leaves_the_readme(tmp_path):
@@ -111,7 +183,7 @@ def test_damaged_table_is_named(tmp_path, capsys):
     path = tmp_path / "benchmarks.csv"
     path.write_text("section,item\nsolve,x\n")
     with pytest.raises(ArtifactError, match="benchmarks.csv: has the columns section, item"):
-        with_performance((ROOT / "README.md").read_text(), path)
+        with_performance(TABLES.read_text(), path)
 
 
 def test_readme_step_without_results_says_so(tmp_path, capsys):
