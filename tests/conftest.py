@@ -3,6 +3,38 @@
 The tiers are markers on the tests themselves (``workflow``, ``slow``; declared in
 ``pyproject.toml``); tolerances live beside the tests that use them (the shared ones in
 ``shared_tolerances.py``); running the pipeline in a copy of the repository is ``sandbox.py``.
+
+* **unit and property tests** (``make test-fast``): the derivation (the reduced right-hand side
+  against central differences of H; d/dt{H^a,H0} = 0 with the generated control; H^a,
+  {H^a,H0}, H at round-off along the full 14-dimensional system), Newton on systems with known
+  roots, the solver (cold starts, boundary conditions re-checked with another integrator,
+  tolerance halving, failures), the native and scipy backends, Brent's bounded minimisation
+  against scipy's bit for bit, Kelley's matrix, centrodes of a disk on a line and on a circle,
+  the rolling on closed forms (a disk down an incline, a = g sin(alpha)/(1 + I/(m R^2))), the
+  import contract of the layers (``test_layers.py``), the configuration and the API's
+  validation, the report's template, the artifact catalog's layouts, the checked derivation
+  cache;
+* **slow**: the realization of every case of both models, the direct method against the
+  indirect extremal, the figures drawn twice;
+* **workflow**: the pipeline itself, in temporary copies of the repository, on the test
+  configurations of ``.test/config/``: the default config with the Table 1 diff, determinism
+  (two clean runs, same manifest), staleness, interrupts, failures, bad configurations, runs
+  apart, the corruption matrix (each kind of artifact x each kind of damage: named, rebuilt,
+  clean manifest), a damaged derivation cache, the Snakemake report built with the runtime
+  requirements alone (and rendered by headless Chromium where it is installed), a reduced map
+  (every point, its failures, the paper's point against the run and the CLI, a damaged chunk
+  solved again alone), the commands of the README's "Running parts of it" as written (each in
+  a copy of the small configuration's finished run), the workflow as a module
+  (``workflow/README.md``: a folder of the user's beside a copy), and the parameter study and a
+  map on SLURM (``.ci/slurm.sh`` starts a one-node cluster; skipped without one).
+
+``make test`` runs them on two pytest-xdist workers (``--dist loadfile``: each module on one
+worker, the modules that run the pipeline several times handed out first, longest first, so
+that both workers end together; the small config's run is made once for both, by the first
+that needs it). The tests and their pipeline runs share one cache of derivations and compiled
+integrators (``$TMPDIR/brachistochrone-tests-<uid>``, or ``$BRACHISTOCHRONE_CACHE``): the first
+session on a machine derives and compiles both models (on a 2-core machine 10-15 s longer),
+later ones reuse them.
 """
 
 from __future__ import annotations

@@ -1,9 +1,9 @@
-"""The workflow as a module of a user's own Snakefile, as the README's section shows it.
+"""The workflow as a module of a user's own Snakefile, as workflow/README.md shows it.
 
 The Snakemake workflow catalog's usage: a folder of the user's holding only a ``Snakefile``
 with the ``module`` block and a ``config/config.yaml`` of overrides, the repository a clone
-beside it. Both files are taken from the README (section "The workflow as a module"), so the
-test follows what a user is told to write. The run must build Table 1 and its comparison with
+beside it. Both files are taken from workflow/README.md (section "The workflow as a module"),
+so the test follows what a user is told to write. The run must build Table 1 and its comparison with
 the paper in the user's folder (the defaults filling in what the user's config leaves out,
 the user's override reaching the jobs), print the summary from the user's ``onsuccess`` and
 write nothing into the clone.
@@ -26,8 +26,8 @@ TARGETS = ("paper_figures/table1.csv", "results/table1_vs_paper.csv")
 
 
 def readme_blocks(section: str) -> dict[str, str]:
-    """The fenced blocks of a README section, by language (one each)."""
-    readme = (sandbox.ROOT / "README.md").read_text()
+    """The fenced blocks of a section of workflow/README.md, by language (one each)."""
+    readme = (sandbox.ROOT / "workflow" / "README.md").read_text()
     start = readme.index(section + "\n")
     end = readme.find("\n## ", start + len(section))
     body = readme[start : end if end >= 0 else None]
@@ -46,8 +46,8 @@ def tree_state(root: Path) -> dict[str, tuple[int, int]]:
 
 @pytest.fixture(scope="module")
 def deployed(tmp_path_factory):
-    """The README's Snakefile and config in an empty folder with a clone in it, run for the
-    targets; returns the user's folder, the clone's files before and after, the run."""
+    """The Snakefile and config of workflow/README.md in an empty folder with a clone in it,
+    run for the targets; returns the user's folder, the clone's files before and after, the run."""
     base = tmp_path_factory.mktemp("module")
     user = base / "my-analysis"
     clone = sandbox.copy_repo(user / "replication")
@@ -56,7 +56,7 @@ def deployed(tmp_path_factory):
     (user / "Snakefile").write_text(blocks["snakemake"])
     (user / "config" / "config.yaml").write_text(blocks["yaml"])
     before = tree_state(clone)
-    # In the user's folder, with the clone's package importable (as the README installs it).
+    # In the user's folder, with the clone's package importable (as workflow/README.md installs it).
     proc = subprocess.run(
         [str(sandbox.SNAKEMAKE), "-j2", *TARGETS],
         cwd=user,
