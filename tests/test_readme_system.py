@@ -75,6 +75,7 @@ def quoted(name: str) -> float:
     return float(re.search(rf'`"{name}":\s+([-+0-9.e]+)`', section()).group(1))
 
 
+@pytest.mark.slow  # the first call of a session may derive and compile the system (~15 s)
 @pytest.mark.parametrize("command", ["solve 60", "critical"])
 def test_the_quoted_numbers_are_printed(command):
     assert f"brachistochrone {command} --system config/systems/offset-centre.yaml" in section()
