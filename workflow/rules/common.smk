@@ -27,7 +27,7 @@ from brachistochrone.settings import validate as settings
 #: The repository of this workflow, two folders above this file, found as the file is parsed:
 #: what the workflow reads of its own (its defaults, the schema, the package sources, the
 #: report captions, the printed Table 1) is read from here, also where it is a module of the
-#: user's Snakefile (README, "The workflow as a module"). Not workflow.basedir: that is the
+#: user's Snakefile (workflow/README.md, "The workflow as a module"). Not workflow.basedir: the
 #: main Snakefile's folder, in a module the user's. What the workflow writes goes to the
 #: working directory.
 HOME = Path(str(workflow.current_basedir)).parents[1]
