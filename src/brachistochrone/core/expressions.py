@@ -25,10 +25,12 @@ is allowed. What is returned is a plain-data tree of nested tuples::
 
 from which :mod:`brachistochrone.symbolic.system` builds sympy expressions node by node (no
 text is ever given to ``sympify``), and which :func:`evaluate` computes with :mod:`math` for
-the checks of a description.
+the checks of a description, and :func:`gradient` differentiates exactly (forward mode) for
+the sensitivities to the parameters of the final position.
 
-The module is ~300 lines: the whitelist, the words of each refused construct and the
-evaluator belong together (a construct allowed here must be computable there).
+The module is ~400 lines: the whitelist, the words of each refused construct, the evaluator
+and its derivative belong together (a construct allowed here must be computable and
+differentiable there).
 """
 
 from __future__ import annotations
@@ -263,6 +265,95 @@ def _evaluate(tree: tuple, values: dict) -> float:
         call=lambda name, arg: float(FUNCTIONS[name](arg)),
         power=power,
     )
+
+
+def gradient(tree: tuple, values: dict, names) -> tuple:
+    """``d tree / d name`` for each of ``names`` at ``values`` (name -> number), exactly.
+
+    Forward-mode differentiation of the checked tree (:func:`fold` on :class:`_Dual`
+    numbers: the value and its gradient carried node by node by the chain rule), so the
+    result is the derivative of the formula itself, not a difference quotient; a name the
+    tree does not use has the derivative 0.
+    """
+    names = tuple(names)
+
+    def symbol(name):
+        seed = tuple(float(name == n) for n in names)
+        return _Dual(float(values[name]), seed)
+
+    found = fold(
+        tree,
+        number=lambda n: _Dual.constant(n, len(names)),
+        symbol=symbol,
+        pi=_Dual.constant(math.pi, len(names)),
+        call=lambda name, arg: arg.call(name),
+        power=lambda a, b: a.power(b),
+    )
+    return found.grad
+
+
+#: ``d f(x) / dx`` of each function of :data:`FUNCTIONS`, from ``x`` and ``f(x)``.
+_DERIVATIVES = {
+    "sin": lambda x, f: math.cos(x),
+    "cos": lambda x, f: -math.sin(x),
+    "tan": lambda x, f: 1.0 + f * f,
+    "asin": lambda x, f: 1.0 / math.sqrt(1.0 - x * x),
+    "acos": lambda x, f: -1.0 / math.sqrt(1.0 - x * x),
+    "atan": lambda x, f: 1.0 / (1.0 + x * x),
+    "sinh": lambda x, f: math.cosh(x),
+    "cosh": lambda x, f: math.sinh(x),
+    "tanh": lambda x, f: 1.0 - f * f,
+    "exp": lambda x, f: f,
+    "log": lambda x, f: 1.0 / x,
+    "sqrt": lambda x, f: 0.5 / f,
+}
+
+
+@dataclass(frozen=True)
+class _Dual:
+    """A number with its gradient with respect to some names (:func:`gradient`)."""
+
+    value: float
+    grad: tuple
+
+    @classmethod
+    def constant(cls, value, n: int) -> _Dual:
+        return cls(float(value), (0.0,) * n)
+
+    def _combine(self, other, da: float, db: float, value: float) -> _Dual:
+        grad = tuple(da * x + db * y for x, y in zip(self.grad, other.grad, strict=True))
+        return _Dual(value, grad)
+
+    def __add__(self, other):
+        return self._combine(other, 1.0, 1.0, self.value + other.value)
+
+    def __sub__(self, other):
+        return self._combine(other, 1.0, -1.0, self.value - other.value)
+
+    def __mul__(self, other):
+        return self._combine(other, other.value, self.value, self.value * other.value)
+
+    def __truediv__(self, other):
+        value = self.value / other.value
+        return self._combine(other, 1.0 / other.value, -value / other.value, value)
+
+    def __neg__(self):
+        return _Dual(-self.value, tuple(-x for x in self.grad))
+
+    def call(self, name: str) -> _Dual:
+        f = FUNCTIONS[name](self.value)
+        slope = _DERIVATIVES[name](self.value, f)
+        return _Dual(f, tuple(slope * x for x in self.grad))
+
+    def power(self, other) -> _Dual:
+        """``self ** other``: ``b a^(b-1) da`` and, where the exponent varies,
+        ``a^b log(a) db``."""
+        a, b = self.value, other.value
+        value = a**b
+        if isinstance(value, complex):
+            raise ValueError("complex power")
+        db = value * math.log(a) if any(other.grad) else 0.0
+        return self._combine(other, b * a ** (b - 1), db, value)
 
 
 def fold(tree: tuple, *, number, symbol, pi, call, power):
