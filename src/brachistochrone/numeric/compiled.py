@@ -56,6 +56,20 @@ class CompiledModel:
         args = (p1, p2, p3, tf, par)
         return args + tuple(q_final) if self.lambda3_takes_final_position else args
 
+    def lambda3_final_q_grad(self, p1, p2, p3, tf, par, q_final) -> tuple:
+        """``d lambda3_final / d(q1, q2, q3)`` at the final position: the generated gradient
+        where ``lambda3_final`` takes it (:attr:`lambda3_takes_final_position`), else zeros
+        (it does not depend on it)."""
+        if not self.lambda3_takes_final_position:
+            return (0.0, 0.0, 0.0)
+        grad = getattr(self.scalar, "lambda3_final_q_grad", None)
+        if grad is None:
+            raise NativeBuildError(
+                f"generated code of model {self.name!r} has no lambda3_final_q_grad (written "
+                "by an older version of the code generator); re-run the derive rule"
+            )
+        return tuple(grad(p1, p2, p3, tf, par, *q_final))
+
     @functools.cached_property
     def complex(self) -> ModuleType:
         """The generated functions on Python complex numbers (:mod:`cmath`), for complex steps

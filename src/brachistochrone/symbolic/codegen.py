@@ -35,7 +35,10 @@ equation parameters in declaration order for a described system):
     seeds and read-out of the shooting Jacobian;
 ``lambda3_final_par_grad(p1, p2, p3, q4, par)``, ``energy_par_grad(y, par)``
     their gradients with respect to the parameters ``par``, seeds and read-out of the
-    parameter sensitivities (:mod:`brachistochrone.solving.sensitivity`).
+    parameter sensitivities (:mod:`brachistochrone.solving.sensitivity`);
+``lambda3_final_q_grad(p1, p2, p3, q4, par, q1, q2, q3)``
+    only where ``lambda3_final`` takes the final position: its gradient with respect to
+    ``q1, q2, q3``, the seed of the sensitivities to the parameters of the final position.
 
 The module also carries ``C_MODEL``, the same reduced right-hand side in C, ``rhs(y, par, dy)``,
 and its forward-mode tangents
@@ -54,8 +57,9 @@ A staged derivation (:mod:`.derivation`) adds its stages to the program: the ent
 2x2 systems of eqs. (30) and (31) (``_Sv11 ... _rv2``, ``_Sl11 ... _rl2``) before ``v1, v2``
 and ``lambda1, lambda2``, each with its own common subexpressions.
 
-The module is ~345 lines: the one program, printed in Python and C with its tangents, and the
-thirteen functions built from it; splitting it would split the staging they share.
+The module is ~360 lines: the one program, printed in Python and C with its tangents, and the
+thirteen functions built from it (fourteen where lambda3 takes the final position); splitting
+it would split the staging they share.
 """
 
 from __future__ import annotations
@@ -340,7 +344,18 @@ def generate_source(d: Derivation) -> str:
             assignments([f"E_{n}" for n in par_names], energy_par_grad, "l"),
             "[" + ", ".join(f"E_{n}" for n in par_names) + "]",
         ),
-        f'C_MODEL = r"""\n{generate_c_source(program, m.name, par_names)}"""\n',
     ]
+    if final_q:
+        parts.append(
+            _function(
+                f"lambda3_final_q_grad({final_args})",
+                unpack_par,
+                assignments(
+                    ["l_q1", "l_q2", "l_q3"], [diff(d.lambda3_final, q) for q in m.x[:3]], "m"
+                ),
+                "l_q1, l_q2, l_q3",
+            )
+        )
+    parts.append(f'C_MODEL = r"""\n{generate_c_source(program, m.name, par_names)}"""\n')
     body = "\n\n".join(parts[1:])
     return "\n\n".join([HEADER.format(model=m.name, names=_names(body)), body])
