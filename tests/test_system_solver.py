@@ -210,8 +210,7 @@ def test_sensitivities_of_paper_yaml_are_the_consistent_models():
     )
     assert ours.success and theirs.success
     np.testing.assert_allclose(ours.matrix, theirs.matrix, rtol=1e-7, atol=1e-9)
-    with pytest.raises(ValueError, match="sensitivities of system offset-centre"):
-        solution_sensitivities(solved, system(SYSTEMS / "offset-centre.yaml"), compiled)
+    assert ours.params == theirs.params  # the paper's names (M, m0, k, v_r, R, g, a, E0)
 
 
 def test_a_mass_that_runs_out_during_the_motion_is_named(rewritten):

@@ -15,7 +15,10 @@ the solving layer needs, without sympy and without the equations themselves:
     ``a_ij(q0, t0)`` of eq. (3), ``Pi(q0, t0)`` of eq. (5) (need not be 0), the total mass at
     ``t0`` and ``g``: the energy (12) at the start is ``1/2 p.a(q0, t0) p + Pi(q0, t0)``;
 ``mass_depletion_time``, ``depleted_point``
-    the first time a point's mass law (eq. 1) reaches zero, and that point's name.
+    the first time a point's mass law (eq. 1) reaches zero, and that point's name;
+``problem_parameters``, ``final_gradient``, ``scale_gradient``
+    the parameters the problem depends on, and the exact derivatives of the final position
+    and of ``a`` with respect to them (the sensitivities' seeds).
 
 The paper's disk
 ----------------
@@ -40,7 +43,7 @@ it), ``Pi(q0) = g sum_l m_l(0) eta_l`` (``y_l = eta_l`` at ``q = 0``), the resid
 the time each point's mass runs out by a scan of its law on :data:`DEPLETION_GRID` followed by
 bisection (where the law turns negative).
 
-The module is ~320 lines: each quantity the solver asks has its two answers, the paper's disk's
+The module is ~370 lines: each quantity the solver asks has its two answers, the paper's disk's
 and any system's, side by side, so that they cannot drift apart.
 """
 
@@ -53,7 +56,7 @@ from functools import cached_property
 import numpy as np
 
 from .description import DERIVED, SystemDescription, load, with_values
-from .expressions import TIME, evaluate, parse
+from .expressions import TIME, evaluate, gradient, parse
 from .params import PARAM_NAMES, ParameterError, Params, from_sections, not_allowed, one_of
 
 #: The times [s] at which the mass laws are scanned for the first zero: 0, then 200 per
@@ -203,6 +206,44 @@ class System:
         chord = math.hypot(self.q_final[0], self.q_final[1])
         return chord if chord > 0 else 1.0
 
+    # -- what the solved problem depends on (the sensitivities' parameters) ------------
+
+    @cached_property
+    def problem_parameters(self) -> tuple:
+        """The parameters the problem depends on: those of the equations and those of the
+        final position (:meth:`~.description.SystemDescription.final_parameters`), in
+        declaration order; a parameter that no formula uses is not one."""
+        desc = self.description
+        used = {*desc.equation_parameters(), *desc.final_parameters()}
+        return tuple(name for name in desc.parameters if name in used)
+
+    def final_gradient(self, names) -> np.ndarray:
+        """``d q_final / d name`` for each of ``names``, shape ``(3, len(names))``: the
+        description's ``final`` differentiated exactly (:func:`.expressions.gradient`), 0
+        for a name it does not use. Any system but the paper's disk (whose final position is
+        its :class:`Params`'s)."""
+        self._generic("final_gradient")
+        values = self.description.values()
+        return np.array([gradient(e.tree, values, names) for e in self.description.final])
+
+    def scale_gradient(self, names) -> np.ndarray:
+        """``d a / d name`` for each of ``names``: the chord ``a = |(q1, q2)(t_f)|`` moves with
+        the final position, ``(q1 dq1 + q2 dq2) / a``; 0 where ``a`` is the fixed 1 m."""
+        self._generic("scale_gradient")
+        q1, q2, _ = self.q_final
+        chord = math.hypot(q1, q2)
+        if chord == 0:
+            return np.zeros(len(tuple(names)))
+        dq = self.final_gradient(names)
+        return (q1 * dq[0] + q2 * dq[1]) / chord
+
+    def _generic(self, what: str) -> None:
+        if self.paper is not None:
+            raise ValueError(
+                f"{what} of system {self.name}: it is the paper's disk, whose final position "
+                "and scale a are those of its Params"
+            )
+
     # -- the start: metric, potential, masses -------------------------------------------
 
     def _at_start(self) -> dict:
@@ -299,6 +340,16 @@ def body_points(desc: SystemDescription) -> tuple:
     """``(name, xi, eta)`` of each point of ``desc`` in the body frame [m], at its values."""
     values = {**desc.values(), TIME: 0.0}
     return tuple((p.name, *(float(evaluate(e.tree, values)) for e in p.at)) for p in desc.points)
+
+
+def sensitivity_parameters(problem: System | Params) -> tuple:
+    """The parameters ``theta`` of the sensitivities of ``problem`` besides ``E0``
+    (:mod:`brachistochrone.solving.sensitivity`): the paper's six and ``a`` for the paper's
+    disk (a :class:`Params`, or a system that is it), else the system's
+    :attr:`~System.problem_parameters` by their names."""
+    if isinstance(problem, Params) or problem.paper is not None:
+        return (*PARAM_NAMES, "a")
+    return problem.problem_parameters
 
 
 def job_problem(model, physical=None, boundary=None, system=None, values=None):

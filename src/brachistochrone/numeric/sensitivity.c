@@ -2,20 +2,23 @@
  * with respect to the unknowns and the parameters, for the implicit-function theorem on the
  * shooting residual (brachistochrone/solving/sensitivity.py).
  *
- * The NDIR = 5 + MODEL_NPAR columns of S are dy/d(p1, p2, p3, t_f) (as the shooting's), dy/da
- * and dy/d(par) (the paper's M, m0, k, v_r, R, g: 11 columns). A parameter is a constant of
- * the flow, so its column obeys S' = (df/dy) S + df/dpar: the generated rhs_tangent_par with
- * the constant seeds P (the unit vectors of the parameters in their columns, zero in the
- * others). The steps are the shooting's
- * (the sensitivities take no part in the error control), so S is the derivative of the discrete
- * flow map of the very shot whose end the residual measures.
+ * The NDIR = 7 + MODEL_NPAR columns of S are dy/d(p1, p2, p3, t_f) (as the shooting's), three
+ * directions of the final state that the caller seeds (the final position's: the paper's a in
+ * the first, a described system's q1, q2, q3 in all three) and dy/d(par), one column per
+ * parameter of the model (13 columns for the paper's M, m0, k, v_r, R, g). The first seven obey
+ * S' = (df/dy) S; a parameter is a constant of the flow, so its column obeys
+ * S' = (df/dy) S + df/dpar: the generated rhs_tangent_par with the constant seeds P (the unit
+ * vectors of the parameters in their columns, zero in the others). Each column is computed
+ * apart from the others (the same operations whatever NDIR), and the steps are the shooting's
+ * (the sensitivities take no part in the error control), so S is the derivative of the
+ * discrete flow map of the very shot whose end the residual measures.
  */
 #include <math.h>
 #include <string.h>
 
-#define FIRST_PARAMETER 5 /* columns 0-3: the unknowns z, 4: a, 5-: the model's parameters */
+#define FIRST_PARAMETER 7 /* columns 0-3: the unknowns z, 4-6: the final position's, 7-: par */
 /* One column per parameter of the model (MODEL_NPAR, defined by model.h; a macro is expanded
- * where it is used, after the include): 11 for the paper's six (M, m0, k, v_r, R, g). */
+ * where it is used, after the include): 13 columns for the paper's six (M, m0, k, v_r, R, g). */
 #define NDIR (FIRST_PARAMETER + MODEL_NPAR)
 #define MODEL_PARAMETER_TANGENT
 #include "model.h"
