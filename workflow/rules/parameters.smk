@@ -1,6 +1,6 @@
-# What the digits of Table 1 pin down: the sensitivities of every case of both models to the
-# parameters (by the implicit-function theorem on the shooting residual), and the parameters
-# fitted to the printed table (Gauss-Newton with those sensitivities).
+# What the digits of Table 1 pin down: the sensitivities of every case of every model to the
+# parameters of the run's system (by the implicit-function theorem on the shooting residual),
+# and the parameters fitted to the printed table (Gauss-Newton with those sensitivities).
 
 
 rule sensitivities:
@@ -8,6 +8,7 @@ rule sensitivities:
         package=package_sources("sensitivities.py"),
         codes=paths(catalog.DERIVED_CODE, tree=TREES),
         solutions=PLAN.per_tree(catalog.SOLUTION, PLAN.realized),
+        system=SYSTEM_INPUT,
     output:
         sensitivities=report(
             path(catalog.SENSITIVITIES),
@@ -18,6 +19,9 @@ rule sensitivities:
         log("sensitivities"),
     conda:
         "../envs/replication.yaml"
+    params:
+        # The parameters the rows name, with the description's units (the caption shows them).
+        units=SYSTEM.sensitivity_units(),
     script:
         "../scripts/sensitivities.py"
 

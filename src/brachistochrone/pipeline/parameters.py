@@ -6,16 +6,21 @@ from __future__ import annotations
 from ..core import catalog
 
 
-def sensitivities(*, codes, solutions, sensitivities) -> None:
+def sensitivities(*, codes, solutions, units, sensitivities, system=None) -> None:
     """``sensitivities.csv``: d(t_f, p(t_f))/d theta of each solution (rows in their order, one
     per parameter), each from the generated code of its model among ``codes``, with the solver
-    setting each was solved with (from its record)."""
-    from ..core.params import Params
+    setting each was solved with (from its record). A solution of a described system (its
+    record names it; ``system`` its description) has the system's own parameters by name,
+    one of the paper's disk the paper's (M, m0, k, v_r, R, g, a, E0). ``units`` are
+    ``[name, unit]`` of every parameter the run's rows may name (the report's caption shows
+    them); a row of another is an error of the wiring."""
     from ..core.solver_setting import SolverSetting
+    from ..core.system import problem_of
     from ..numeric.compiled import load_model
     from ..solving.extremal import reconstruct
-    from ..solving.sensitivity import PARAMETERS, solution_sensitivities
+    from ..solving.sensitivity import solution_sensitivities
 
+    unit = dict(units)
     compiled = {}
     for path in codes:
         model = load_model(path)
@@ -23,21 +28,29 @@ def sensitivities(*, codes, solutions, sensitivities) -> None:
     rows = []
     for path in solutions:
         record = catalog.SOLUTION.read(path)
-        params = Params(**record["params"])
-        model = compiled[params.model]
+        problem = problem_of(record, system)
+        model = compiled[problem.model]
         setting = SolverSetting.from_record(record, str(path))
-        found = solution_sensitivities(reconstruct(record, model), params, model, setting)
+        result = reconstruct(record, model, problem)
+        found = solution_sensitivities(result, problem, model, setting)
         if not found.success:
             raise RuntimeError(f"{path}: no sensitivities: {found.message}")
-        for param in PARAMETERS:
+        unknown = [name for name in found.params if name not in unit]
+        if unknown:
+            raise ValueError(
+                f"{path}: the parameter {unknown[0]!r} has no unit among the rule's units "
+                f"({', '.join(unit)}); allowed: the parameters of the run's system"
+            )
+        for param in found.params:
             rows.append(
-                {"model": params.model, "case": record["case"], "E0": record["E0"],
+                {"model": problem.model, "case": record["case"], "E0": record["E0"],
                  "param": param, **found.of(param)}
             )  # fmt: skip
+        first = found.params[0]
         print(
-            f"model {params.model}, case {record['case']}: dt_f/dE0 = "
-            f"{found.of('E0')['d_tf']:.4g} s/J, dt_f/dg = {found.of('g')['d_tf']:.4g} s per m/s^2 "
-            f"(condition of dr/dz {found.condition:.3g})"
+            f"model {problem.model}, case {record['case']}: dt_f/dE0 = "
+            f"{found.of('E0')['d_tf']:.4g} s/J, dt_f/d{first} = {found.of(first)['d_tf']:.4g} "
+            f"s per {unit[first]} (condition of dr/dz {found.condition:.3g})"
         )
     catalog.SENSITIVITIES.write_rows(sensitivities, rows)
 

@@ -99,6 +99,21 @@ class RunSystem:
 
         return [list(point) for point in body_points(self.description)]
 
+    def sensitivity_units(self) -> list:
+        """``[name, unit]`` of each parameter the run's sensitivities are taken with, over
+        its variants (:func:`~brachistochrone.core.system.sensitivity_parameters`: the
+        paper's M, m0, k, v_r, R, g and a for the paper's disk, else the system's own), with
+        the description's unit, then ``E0`` in J (plain data, for Snakemake's ``params``)."""
+        from ..core.params import Params
+        from ..core.system import System, sensitivity_parameters
+
+        problems = [Params()] if self.paper else [System(self.description, m) for m in self.models]
+        names = {}
+        for problem in problems:
+            names.update(dict.fromkeys(sensitivity_parameters(problem)))
+        declared = self.description.parameters
+        return [[name, declared[name].unit] for name in names] + [["E0", "J"]]
+
     def as_params(self) -> dict:
         """What a job needs to rebuild the system: the parameter values set by name (plain
         data, for Snakemake's ``params``)."""
