@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from rolling_fixture import paper_body
 from scipy.integrate import solve_ivp
 from shared_tolerances import BACKEND_AGREEMENT_TOL
 
@@ -184,8 +185,11 @@ def test_each_unit_is_compiled_at_its_optimization_level(compiled, monkeypatch, 
     seen, run = [], native._run
     monkeypatch.setattr(native, "_run", lambda commands: (seen.extend(commands), run(commands)))
     native.build(compiled.scalar.C_MODEL)
+    native.build(compiled.scalar.C_MODEL + "\n" + paper_body().scalar.C_BODY)
     units = {c[-1].rsplit("/", 1)[-1]: c for c in seen if "-c" in c}
+    # the model's library has every system but the rolling, which has its own (with the body)
     assert sorted(units) == sorted(f"{system}.c" for system in native.SYSTEMS)
+    assert native.units(compiled.scalar.C_MODEL) == ("shooting", "sensitivity")
     assert native.OPTIMIZATION["shooting"] == "-O2"
     for system in native.SYSTEMS:
         assert units[f"{system}.c"][1] == native.OPTIMIZATION[system]

@@ -1,7 +1,8 @@
 """The rolling on the extremal's centrodes in C (numeric/rolling.c) against its Python reference.
 
 Layer by layer: the compiled jets of the centrodes against the Python ones (complex step), the
-compiled rates of the rolling system against the Python mechanics (rolling.motion_at), the C
+compiled rates of the rolling system against the Python mechanics (the generated body's
+DescribedBody.motion_at, and the hand-written disk of the test fixture), the C
 integration of that non-autonomous system against solve_ivp, and the whole rolled motion
 against the scipy path; then what a realization job imports, and the backend's choice.
 """
@@ -16,6 +17,7 @@ from types import SimpleNamespace
 
 import numpy as np
 import pytest
+from rolling_fixture import PAPER_SYSTEM, disk_body, paper_body
 from scipy.integrate import solve_ivp
 
 from brachistochrone.api import solve
@@ -24,13 +26,9 @@ from brachistochrone.core.params import MODELS, Params
 from brachistochrone.numeric import native
 from brachistochrone.pipeline import solve as solve_tasks
 from brachistochrone.postprocess import extremal_rolling
-from brachistochrone.postprocess.extremal_centrodes import (
-    extremal_body,
-    extremal_curves,
-    jet_pairs,
-)
-from brachistochrone.postprocess.realize import realize
-from brachistochrone.postprocess.rolling import Branch, motion_at
+from brachistochrone.postprocess.extremal_centrodes import extremal_curves, jet_pairs
+from brachistochrone.postprocess.realize import described_body, realize
+from brachistochrone.postprocess.rolling import Branch
 from brachistochrone.symbolic.compile import compile_model
 
 #: Compiled jets against the Python ones, relative to each component's largest value: b, b', r,
@@ -38,9 +36,14 @@ from brachistochrone.symbolic.compile import compile_model
 #: step, both exact to round-off (measured <= 2e-15).
 JET_REL_TOL = 1e-13
 
-#: Compiled rates of the rolling system against rolling.motion_at, relative to each rate's
+#: Compiled rates of the rolling system against DescribedBody.motion_at, relative to each rate's
 #: largest value: the same formulas in the same order (measured 0 or ~1e-16).
 RATES_REL_TOL = 1e-13
+
+#: The generated body's rates against the hand-written disk's (u = sqrt(W) u_disk): the same
+#: mechanics by other formulas (the metric and forces of eqs. 3-10 against W diag(1, 1, R^2) and
+#: eq. 18's thrust), relative to each rate's largest value.
+HAND_RATES_REL_TOL = 1e-12
 
 #: The C integration of the rolling system against solve_ivp on the same rates: same method and
 #: steps, so the end states agree to round-off (as the shooting's, NATIVE_SCIPY_TOL).
@@ -57,6 +60,17 @@ MIN_F_N_REL_TOL = 1e-9
 #: The consistent model's rolled body arrives at t_f within this [s] (sigma(t) = t exactly):
 #: measured <= 1.9e-13 s on every case of Table 1.
 CONSISTENT_ARRIVAL_TOL = 1e-12
+
+
+def rolling_of(compiled, params):
+    """The compiled rolling of the paper's body on ``compiled``'s centrodes, its ``par`` (the
+    model's then the body's) and the body."""
+    body = described_body(paper_body(), params)
+    return (
+        extremal_rolling.native_rolling(compiled, body),
+        np.concatenate([params.physical, body.par]),
+        body,
+    )
 
 
 @pytest.fixture(scope="module")
@@ -76,7 +90,7 @@ def test_compiled_jets_are_the_python_jets(extremals, model):
     params, compiled, result = extremals[model]
     sigma = np.linspace(0.0, result.tf, 401)
     python = np.array(extremal_curves(result, compiled, params).jets(sigma))
-    native_curves = extremal_curves(result, compiled, params, compiled.rolling)
+    native_curves = extremal_curves(result, compiled, params, rolling_of(compiled, params)[0])
     fast = np.array(native_curves.jets(sigma))
     scale = np.max(np.abs(python), axis=2, keepdims=True)
     assert np.max(np.abs(fast - python) / scale) <= JET_REL_TOL
@@ -87,23 +101,30 @@ def test_compiled_jets_are_the_python_jets(extremals, model):
 @pytest.mark.parametrize("model", MODELS)
 def test_compiled_rates_are_the_python_mechanics(extremals, model):
     """At states (t, y, u) along the extremal with arbitrary t and u: y' sigma_dot, u_dot and
-    the work rate of rolling.c are those of rolling.motion_at on the same jets."""
+    the work rate of rolling.c are those of DescribedBody.motion_at on the same jets, and those
+    of the hand-written disk (test fixture) with u = sqrt(W) u_disk, u_dot = sqrt(W) u_disk_dot +
+    u Wdot / (2 W)."""
     params, compiled, result = extremals[model]
-    rolling, par = compiled.rolling, params.physical
+    rolling, par, body = rolling_of(compiled, params)
     sigma = np.linspace(0.0, result.tf, 57)
     t = np.linspace(0.0, 0.9 * result.tf, sigma.size)[::-1]
-    u = np.linspace(1.5, 4.0, sigma.size)
+    u = np.linspace(1.5, 4.0, sigma.size) * 6.0
     y = result.sol(sigma)
     rates = rolling.rates(t, np.vstack([y, u, np.zeros_like(u)]), par)
     curves = extremal_curves(result, compiled, params, rolling)
-    m = motion_at(
-        t, sigma, u, jet_pairs(rolling.jets(y, par)), Branch(curves), extremal_body(params)
-    )
-    ydot = compiled.along("rhs", y, par)
+    jets = jet_pairs(rolling.jets(y, params.physical))
+    m = body.motion_at(t, sigma, u, jets, Branch(curves))
+    ydot = compiled.along("rhs", y, params.physical)
     expected = np.vstack([ydot * m["sigma_dot"], m["u_dot"], m["energy_rate"]])
     scale = np.max(np.abs(expected), axis=1, keepdims=True)
     scale[scale == 0] = 1.0
     assert np.max(np.abs(rates - expected) / scale) <= RATES_REL_TOL
+    disk = disk_body(params)
+    root_W = np.sqrt(disk.mass(t))
+    hand = disk.motion_at(t, sigma, u / root_W, jets, Branch(curves))
+    u_dot = hand["u_dot"] * root_W + u * disk.mass_rate / (2 * disk.mass(t))  # d(sqrt(W) u_disk)
+    by_hand = np.vstack([ydot * hand["sigma_dot"], u_dot, hand["energy_rate"]])
+    assert np.max(np.abs(by_hand - expected) / scale) <= HAND_RATES_REL_TOL
 
 
 def test_rolling_system_integrates_as_solve_ivp(extremals):
@@ -111,8 +132,8 @@ def test_rolling_system_integrates_as_solve_ivp(extremals):
     same compiled rates: the stage times t + c h, the error norm over 11 components, the dense
     output."""
     params, compiled, result = extremals["as_printed"]
-    rolling, par = compiled.rolling, params.physical
-    X0 = np.concatenate([result.sol(0.0), [2.4, 0.0]])
+    rolling, par, _body = rolling_of(compiled, params)
+    X0 = np.concatenate([result.sol(0.0), [2.4 * 6.0, 0.0]])
     X0[3] = 0.0
     t_end = 0.2
 
@@ -136,8 +157,8 @@ def test_rolling_system_integrates_as_solve_ivp(extremals):
 def test_native_rolling_is_the_scipy_rolling(model, E0):
     params, compiled = Params(model=model), compile_model(model)
     result = solve(E0, params, compiled=compiled)
-    fast = realize(result, compiled, params, "x", backend="native").record()
-    ref = realize(result, compiled, params, "x", backend="scipy").record()
+    fast = realize(result, compiled, params, "x", paper_body(), backend="native").record()
+    ref = realize(result, compiled, params, "x", paper_body(), backend="scipy").record()
     assert fast["outcome"] == ref["outcome"] and fast["detaches"] == ref["detaches"]
     assert abs(fast["t_rolled"] - ref["t_rolled"]) <= ROLLED_TIME_TOL
     if ref["detaches"]:
@@ -154,33 +175,36 @@ def test_native_failure_is_reported_not_raised(extremals):
     """Curves of a state that is not finite: the integration reports the arithmetic failure."""
     params, compiled, result = extremals["as_printed"]
     broken = SimpleNamespace(tf=result.tf, sol=lambda s: np.full((9, *np.shape(s)), math.nan))
-    motion = extremal_rolling.roll_extremal(broken, compiled, params, backend="native")
+    body = described_body(paper_body(), params)
+    motion = extremal_rolling.roll_extremal(broken, compiled, params, body, backend="native")
     assert not motion.success and motion.status == -1
     assert motion.message.startswith("arithmetic failure in the rolling equation at t = ")
 
 
 def test_unknown_backend_is_rejected(extremals):
-    _params, compiled, _result = extremals["as_printed"]
+    params, compiled, _result = extremals["as_printed"]
+    body = described_body(paper_body(), params)
     with pytest.raises(ValueError, match="backend: 'fortran' is not one of auto, native, scipy"):
-        extremal_rolling.rolling_backend("fortran", compiled)
+        extremal_rolling.rolling_backend("fortran", compiled, body)
 
 
 def test_auto_rolls_with_scipy_without_a_compiler_and_says_so_once(
     extremals, monkeypatch, tmp_path, caplog
 ):
-    compiled = extremals["as_printed"][1]
+    params, compiled, result = extremals["as_printed"]
     monkeypatch.setenv("CC", str(tmp_path / "no-such-cc"))
     monkeypatch.setenv("BRACHISTOCHRONE_CACHE", str(tmp_path / "cache"))
     monkeypatch.setattr(extremal_rolling, "_warned", False)
     fresh = type(compiled)(compiled.name, compiled.source, compiled.scalar, compiled.vector)
+    code = paper_body()
+    body = described_body(type(code)(code.name, code.source, code.scalar, code.vector), params)
     with caplog.at_level("WARNING", logger="brachistochrone"):
-        assert extremal_rolling.rolling_backend("auto", fresh) == "scipy"
-        assert extremal_rolling.rolling_backend("auto", fresh) == "scipy"
+        assert extremal_rolling.rolling_backend("auto", fresh, body) == "scipy"
+        assert extremal_rolling.rolling_backend("auto", fresh, body) == "scipy"
     lines = [r.getMessage() for r in caplog.records if r.name == "brachistochrone"]
     assert len(lines) == 1 and "no-such-cc" in lines[0] and "scipy" in lines[0]
-    params, _compiled, result = extremals["as_printed"]
     with pytest.raises(native.NativeBuildError, match="no-such-cc.* not found"):
-        extremal_rolling.roll_extremal(result, fresh, params, backend="native")
+        extremal_rolling.roll_extremal(result, fresh, params, body, backend="native")
 
 
 #: A realization job in a fresh interpreter: the task of the rule, then the modules it loaded.
@@ -188,7 +212,7 @@ JOB = """
 import json, sys
 from brachistochrone.pipeline.realization import realization
 realization(case="150", solution=sys.argv[1], code=sys.argv[2], table=sys.argv[3],
-            summary=sys.argv[4])
+            summary=sys.argv[4], system=sys.argv[5])
 print(json.dumps(sorted(m for m in sys.modules if m.startswith("scipy"))))
 """
 
@@ -205,6 +229,7 @@ def test_a_realization_job_imports_no_scipy(extremals, tmp_path):
         trajectory=tmp_path / "trajectory.csv",
     )  # fmt: skip
     paths = [str(p) for p in (solution, code, tmp_path / "r.csv", tmp_path / "r.json")]
+    paths.append(str(PAPER_SYSTEM))
     job = subprocess.run([sys.executable, "-c", JOB, *paths], capture_output=True, text=True)
     assert job.returncode == 0, job.stderr[-2000:]
     assert json.loads(job.stdout.splitlines()[-1]) == []

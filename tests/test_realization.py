@@ -19,6 +19,7 @@ import math
 import numpy as np
 import pytest
 import sympy as sp
+from rolling_fixture import disk_body, paper_body
 from scipy.integrate import solve_ivp
 
 from brachistochrone.api import solve
@@ -220,7 +221,7 @@ def test_numeric_rolling_equation_matches_lagrange(equation):
     Y = -0.8 * s + 0.5 * s**2
     Phi = 0.1 + 1.7 * s + 0.4 * s**2
     curves = curves_of_pose(X, Y, Phi, s, (0.0, 1.0))
-    body = ec.extremal_body(params)
+    body = disk_body(params)
 
     F_x, F_y, moment, sdd = rolling_equation.reaction_of_pose(equation, X, Y, Phi)
     G = sum(sp.diff(e, s) ** 2 for e in (X, Y)) + params.R**2 * sp.diff(Phi, s) ** 2
@@ -254,7 +255,7 @@ def test_energy_balance_on_a_generic_pose():
     s = sp.Symbol("s", real=True)
     X, Y, Phi = 0.6 * s + 0.3 * s**2, -0.8 * s + 0.5 * s**2, 1.7 * s + 0.4 * s**2
     curves = curves_of_pose(X, Y, Phi, s, (0.0, 1.0))
-    motion = curve_rolling.roll(curves, ec.extremal_body(Params()), sigma_dot0=1.0)
+    motion = curve_rolling.roll(curves, disk_body(Params()), sigma_dot0=1.0)
     assert motion.success, motion.message
     m = motion.evaluate(np.linspace(0.0, motion.t_end, 201))
     scale = np.max(np.abs(m["energy"]))
@@ -283,7 +284,7 @@ def solved():
         for case, E0 in energies.items():
             result = solve(E0, params, compiled=compiled)
             assert result.success, result.message
-            real = rz.realize(result, compiled, params, case)
+            real = rz.realize(result, compiled, params, case, paper_body())
             out[model, case] = (params, compiled, result, real, real.record())
     return out
 
@@ -402,7 +403,7 @@ def test_summary_row_has_the_issue_columns(solved):
 @pytest.mark.slow
 def test_realization_is_deterministic(solved):
     params, compiled, result, real, record = solved["consistent", "critical"]
-    again = rz.realize(result, compiled, params, "critical")
+    again = rz.realize(result, compiled, params, "critical", paper_body())
     for name in rz.TABLE_COLUMNS:
         np.testing.assert_array_equal(again.table[name], real.table[name])
     again_record = again.record()  # wall-clock times (timings) are not in it
@@ -430,7 +431,7 @@ def test_realize_refuses_code_of_another_model():
     params = Params(model="consistent")
     result = solve(90.0, params, compiled=compile_model("consistent"))
     with pytest.raises(ValueError, match="model"):
-        rz.realize(result, compile_model("as_printed"), params, "90")
+        rz.realize(result, compile_model("as_printed"), params, "90", paper_body())
 
 
 @pytest.mark.parametrize("module", [rz, er, ec])
@@ -454,7 +455,7 @@ def test_printed_rolled_time_agrees_with_the_pose_form_of_the_equation(solved, c
     itself (Q' = p(sigma), Q'' = p'(sigma) from eq. 18), not from the centrodes."""
     params, compiled, result, _real, record = solved["as_printed", case]
     par, R2 = params.physical, params.R**2
-    body = ec.extremal_body(params)
+    body = disk_body(params)
 
     def rhs(t, state):
         sigma, rate = state

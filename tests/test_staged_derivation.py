@@ -15,7 +15,7 @@ from scipy.integrate import solve_ivp
 
 from brachistochrone.core.description import load, loads
 from brachistochrone.numeric.compiled import from_source
-from brachistochrone.numeric.native import NativeBuildError, compiler, compiler_problem
+from brachistochrone.numeric.native import compiler, compiler_problem
 from brachistochrone.symbolic.codegen import generate_source
 from brachistochrone.symbolic.derivation import derive, poisson, random_point
 from brachistochrone.symbolic.document import markdown
@@ -145,12 +145,6 @@ def test_python_and_c_agree_on_the_reduced_rhs(generated, tmp_path):
         assert np.all(np.isfinite(python))
         np.testing.assert_allclose(list(out), python, rtol=PY_C_REL_TOL, atol=0)
         np.testing.assert_allclose(vector, python, rtol=PY_C_REL_TOL, atol=0)
-
-
-def test_the_rolling_is_the_papers_only(generated):
-    _desc, _d, source = generated
-    with pytest.raises(NativeBuildError, match=r"the rolling \(rolling.c\) is the paper's disk"):
-        from_source(source).rolling  # noqa: B018
 
 
 def test_forces_that_depend_on_q1_are_served():

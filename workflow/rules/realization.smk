@@ -1,4 +1,4 @@
-# The paper's title claim: the disk rolled on its own centrodes, driven by gravity and thrust
+# The paper's title claim: the real body of config/systems/paper.yaml rolled on its own centrodes, driven by gravity and thrust
 # only, for every case of both models; and the table of all of them.
 
 
@@ -7,6 +7,8 @@ rule realization:
         package=package_sources("realization.py"),
         code=path(catalog.DERIVED_CODE),
         solution=path(catalog.SOLUTION),
+        # The body rolled is the description's, for both models (its rolling is generated).
+        system=own(PAPER_SYSTEM),
     output:
         table=path(catalog.ROLLED_MOTION),
         summary=path(catalog.ROLLED_SUMMARY),

@@ -1,4 +1,4 @@
-"""Roll the real disk on the centrodes of one case (rule realization)."""
+"""Roll the real body of paper.yaml on the centrodes of one case (rule realization)."""
 
 from brachistochrone.pipeline.jobs import run
 from brachistochrone.pipeline.realization import realization

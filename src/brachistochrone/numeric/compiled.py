@@ -13,9 +13,7 @@ from types import ModuleType
 
 import numpy as np
 
-from ..core.params import MODELS
 from .native import NativeBuildError, NativeIntegrator
-from .native_rolling import NativeRolling
 
 
 @dataclass(frozen=True)
@@ -23,9 +21,9 @@ class CompiledModel:
     """The generated functions of one model variant (see :mod:`.codegen`).
 
     ``scalar`` runs on Python floats, ``vector`` on numpy arrays, :attr:`native` is the
-    compiled backward integrator of the shooting method, :attr:`sensitivity` the same with the
-    parameters' directions and :attr:`rolling` the compiled rolling on the extremal's centrodes
-    (one library, built on first use).
+    compiled backward integrator of the shooting method and :attr:`sensitivity` the same with the
+    parameters' directions (one library, built on first use); the compiled rolling of a body on
+    the extremal's centrodes is the body's (:meth:`.rolling_body.CompiledBody.native`).
     """
 
     name: str
@@ -73,17 +71,6 @@ class CompiledModel:
         """The shooting with the parameters' directions in C (``sensitivity.c``, see
         :mod:`brachistochrone.solving.sensitivity`)."""
         return NativeIntegrator(self._c_model(), "sensitivity")
-
-    @functools.cached_property
-    def rolling(self) -> NativeRolling:
-        """The rolling of the real disk on the centrodes in C (see :mod:`.native_rolling`):
-        the paper's disk of eq. (4), so for the paper's models only."""
-        if self.name not in MODELS:
-            raise NativeBuildError(
-                "the rolling (rolling.c) is the paper's disk of eq. (4), W = M + 2 (m0 - k t): "
-                f"model {self.name!r} is not one of {', '.join(MODELS)}"
-            )
-        return NativeRolling(self._c_model())
 
     def _c_model(self) -> str:
         """``C_MODEL`` of the generated code, if it is of this version of the native code."""

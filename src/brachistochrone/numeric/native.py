@@ -207,6 +207,19 @@ def _run(commands: list[list[str]]) -> None:
         raise NativeBuildError(f"{' '.join(command)} failed:\n{stderr}")
 
 
+#: What a C text defines when it carries a described body's rolling terms (``C_BODY`` of
+#: :mod:`brachistochrone.symbolic.rolling_code`) after the model.
+BODY_MARK = "#define BODY_NTERMS"
+
+
+def units(model: str) -> tuple[str, ...]:
+    """The systems compiled into the library of the C text ``model``: the rolling alone where
+    it carries a body (the rolling's library, :mod:`.native_rolling`), else every other."""
+    if BODY_MARK in model:
+        return ("rolling",)
+    return tuple(system for system in SYSTEMS if system != "rolling")
+
+
 def _compile(model: str, target: Path) -> None:
     cc = compiler()
     with tempfile.TemporaryDirectory(dir=target.parent) as tmp:
@@ -214,7 +227,7 @@ def _compile(model: str, target: Path) -> None:
         for name, text in zip(PACKAGE_DATA, _shipped_sources(), strict=True):
             (Path(tmp) / name).write_text(text)
         commands, objects = [], []
-        for system in SYSTEMS:
+        for system in units(model):
             unit, obj = Path(tmp) / f"{system}.c", Path(tmp) / f"{system}.o"
             commands.append(
                 [cc, OPTIMIZATION[system], *FLAGS, "-I", tmp, "-c", "-o", str(obj), str(unit)]

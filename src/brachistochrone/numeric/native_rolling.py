@@ -1,6 +1,9 @@
-"""The compiled rolling system (``rolling.c``): the real disk of eq. (4) on an extremal's
+"""The compiled rolling system (``rolling.c``): a described body rolled on an extremal's
 centrodes, integrated by the C DOP853 of :mod:`.native` (see
-:mod:`brachistochrone.postprocess.extremal_rolling` for its use and its mechanics)."""
+:mod:`brachistochrone.postprocess.extremal_rolling` for its use and its mechanics). Its
+library is built from the model's C text followed by the body's (``C_BODY`` of
+:mod:`.rolling_body`); ``par`` of :meth:`NativeRolling.rates` and of the integration is the
+model's parameters followed by the body's."""
 
 from __future__ import annotations
 
@@ -10,7 +13,7 @@ from .native import LONG, POINTER, NativeIntegrator
 
 
 class NativeRolling(NativeIntegrator):
-    """The rolling system (``rolling.c``): the real disk of eq. (4) on an extremal's centrodes.
+    """The rolling system (``rolling.c``): a described body on an extremal's centrodes.
 
     Its state is ``(y, u, w)``: the extremal's reduced state at the contact (whose ``q4`` is
     the rolling parameter ``sigma``), the kinetic speed and the work of the thrust and the mass
@@ -20,8 +23,8 @@ class NativeRolling(NativeIntegrator):
     #: Jet components: b, b', b'', r, r', r'' as (x, y) pairs.
     NJET = 12
 
-    def __init__(self, model: str):
-        super().__init__(model, "rolling")
+    def __init__(self, model: str, body: str):
+        super().__init__(model + "\n" + body, "rolling")
         self._jets = self._lib.rolling_jets
         self._rates = self._lib.rolling_rates
         self._jets.argtypes = [LONG, POINTER, POINTER, POINTER]

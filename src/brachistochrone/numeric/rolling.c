@@ -1,21 +1,21 @@
-/* The rolling system: the real disk of eq. (4) rolled without slipping on the centrodes of an
- * extremal of a generated model, driven by gravity and the thrust of eq. (18) read consistently.
+/* The rolling system: a described body rolled without slipping on the centrodes of an
+ * extremal of a generated model, driven by gravity, its thrusts and its forces only.
  *
- * The mechanics are those of brachistochrone/postprocess/rolling.py (the 1-DOF equation in the
- * kinetic speed u), the curves those of postprocess/extremal_rolling.py (eqs. 42-43); this is
- * the same arithmetic, operation for operation, and tests/test_native_rolling.py checks it
- * against them. The state is X = (y, u, w):
+ * The mechanics are those of brachistochrone/postprocess/body_rolling.py (the 1-DOF equation
+ * in the kinetic speed u, T = u^2 / 2), the curves those of postprocess/extremal_rolling.py
+ * (eqs. 42-43); this is the same arithmetic, operation for operation, and
+ * tests/test_native_rolling.py checks it against them. The state is X = (y, u, w):
  *   y  the extremal's reduced state at the contact, labelled by the extremal's own time
  *      sigma = q4 (so y(sigma) is integrated alongside and no interpolant of the extremal is
  *      needed), y_dot = f(y) sigma_dot;
- *   u  the kinetic speed, u = sqrt(G) sigma_dot, T = W u^2 / 2;
- *   w  the work of the thrust and of the change of mass.
+ *   u  the kinetic speed, u = sqrt(G) sigma_dot, T = u^2 / 2;
+ *   w  the work of the non-potential forces and of the explicit change of the body in time.
  * The centrodes' jets (b, b', b'', r, r', r'') are arithmetic on y, y' = f(y) and
  * y'' = (df/dy) f, the generated forward-mode tangent with one direction (NDIR = 1).
- * The system is not autonomous: W = M + 2 (m0 - k t) in the rolling time t.
- * It is the paper's disk: its parameters are the paper's six (PAR_*), so it is used for the
- * paper's models only (CompiledModel.rolling refuses any other; the unit is compiled into
- * every model's library all the same, where it is not called).
+ * The body is not written here: its metric a(q, t), d_t a, the active and non-potential forces
+ * and the potential are the generated body_terms of the description (C_BODY, included after
+ * the model in model.h; brachistochrone.symbolic.rolling_code). par is the model's parameters
+ * (MODEL_NPAR) followed by the body's (BODY_NPAR).
  */
 #include <math.h>
 #include <string.h>
@@ -31,7 +31,19 @@
 #define WORK (MODEL_NSTATE + 1) /* index of the work w */
 #define NJET 12                 /* b, b', b'', r, r', r'': six (x, y) pairs */
 
-enum { PAR_M, PAR_M0, PAR_K, PAR_VR, PAR_R, PAR_G }; /* the order of core.params.PARAM_NAMES */
+/* The indices of the generated body_terms' outputs (numeric.rolling_body.TERMS). */
+enum { A11, AT11, AD11, A12, AT12, AD12, A13, AT13, AD13, A22, AT22, AD22, A23, AT23, AD23,
+       A33, AT33, AD33, F1, N1, C1, F2, N2, C2, F3, N3, C3, PI, PI_T };
+
+/* v^T M w for the symmetric 3x3 matrix M whose upper triangle starts at B[k0] with stride 3. */
+static double form(const double *B, int k0, const double *v, const double *w)
+{
+    const double m11 = B[k0], m12 = B[k0 + 3], m13 = B[k0 + 6];
+    const double m22 = B[k0 + 9], m23 = B[k0 + 12], m33 = B[k0 + 15];
+    return v[0] * (m11 * w[0] + m12 * w[1] + m13 * w[2]) +
+           v[1] * (m12 * w[0] + m22 * w[1] + m23 * w[2]) +
+           v[2] * (m13 * w[0] + m23 * w[1] + m33 * w[2]);
+}
 
 static double cross(const double *a, const double *b) { return a[0] * b[1] - a[1] * b[0]; }
 
@@ -78,33 +90,35 @@ static void system_rhs(double t, const double *X, const double *par, const doubl
 {
     (void)S;
     (void)fS;
-    double y1[MODEL_NSTATE], J[NJET];
+    double y1[MODEL_NSTATE], J[NJET], B[BODY_NTERMS];
     jets(X, par, y1, J);
     const double *b = J, *b1 = J + 2, *b2 = J + 4, *r = J + 6, *r1 = J + 8, *r2 = J + 10;
-    /* the pose from the curves; phi enters only through its cosine and sine */
+    /* the pose from the curves; phi enters only through its cosine and sine and the body */
     const double phi = atan2(cross(r1, b1), dot(r1, b1));
     const double c = cos(phi), s = sin(phi);
     const double d[2] = {-(c * r[0] - s * r[1]), -(s * r[0] + c * r[1])}; /* C - b */
-    const double y_C = b[1] + d[1];
+    const double q[3] = {b[0] + d[0], b[1] + d[1], phi};
     const double dphi = cross(b1, b2) / dot(b1, b1) - cross(r1, r2) / dot(r1, r1);
-    /* the body: W = W0 + Wdot t, inertia W R^2, gravity, the thrust of A and B */
-    const double R = par[PAR_R], g = par[PAR_G];
-    const double mass_rate = -2 * par[PAR_K];
-    const double W = (par[PAR_M] + 2 * par[PAR_M0]) + mass_rate * t;
-    const double kv = par[PAR_K] * par[PAR_VR];
-    const double Tx = kv * (c - s), Ty = kv * (c + s), Tm = kv * R;
-    const double F[2] = {Tx, Ty - W * g};
-    /* the 1-DOF equation in the kinetic speed */
+    /* Q' = phi' V: the pose's rate per unit of rotation */
+    const double V[3] = {-d[1], d[0], 1.0};
     const double u = X[U];
-    const double S_root = sqrt(dot(d, d) + R * R);
     const double sign = (double)((dphi > 0.0) - (dphi < 0.0));
-    const double sigma_dot = u / (fabs(dphi) * S_root);
-    const double omega = sign * u / S_root;
-    const double v_C[2] = {omega * -d[1], omega * d[0]};
-    const double power_thrust = v_C[0] * Tx + v_C[1] * Ty + omega * Tm;
+    /* the metric at q (the velocity does not enter it): K = V^T a V */
+    const double zero[3] = {0.0, 0.0, 0.0};
+    body_terms(t, q, zero, par + MODEL_NPAR, B);
+    const double K = form(B, A11, V, V);
+    const double root = sqrt(K);
+    const double omega = sign * u / root;
+    const double sigma_dot = u / (fabs(dphi) * root);
+    const double p[3] = {omega * V[0], omega * V[1], omega};
+    /* the forces at (q, p, t) */
+    body_terms(t, q, p, par + MODEL_NPAR, B);
+    const double VF = V[0] * B[F1] + V[1] * B[F2] + V[2] * B[F3];
+    const double Vat = form(B, AT11, V, V);
+    const double power = p[0] * B[N1] + p[1] * B[N2] + p[2] * B[N3];
     for (int i = 0; i < MODEL_NSTATE; i++) f[i] = y1[i] * sigma_dot;
-    f[U] = sign * (Tm + cross(d, F)) / (W * S_root);
-    f[WORK] = power_thrust + mass_rate * (u * u / 2 + g * y_C);
+    f[U] = sign * VF / root - 0.5 * u * Vat / K;
+    f[WORK] = power - 0.5 * omega * omega * Vat + B[PI_T];
 }
 
 /* Stop after the step in which sigma = X[index] rises to value (arrived at the end of the

@@ -1,5 +1,5 @@
-"""Rules of ``workflow/rules/realization.smk``: the disk rolled on its own centrodes, per case
-and model, and the table of all of them."""
+"""Rules of ``workflow/rules/realization.smk``: the paper's body rolled on its own centrodes,
+per case and model, and the table of all of them."""
 
 from __future__ import annotations
 
@@ -8,17 +8,21 @@ import math
 from ..core import catalog
 
 
-def realization(*, case, solution, code, table, summary) -> None:
-    """Roll the real disk of eq. (4) on the centrodes of one solved case; write the rolled
-    motion (``table``) and its scalars (``summary``, without wall-clock timings). The case is
-    rebuilt with the solver setting it was solved with (from its record), and rolled with that
-    backend; the summary records the setting."""
+def realization(*, case, solution, code, system, table, summary) -> None:
+    """Roll the real body of ``system`` (a description, ``config/systems/paper.yaml`` for both
+    of the paper's models) on the centrodes of one solved case; write the rolled motion
+    (``table``) and its scalars (``summary``, without wall-clock timings). The body's rolling
+    terms are generated from the description (:mod:`..symbolic.rolling_code`, cached). The case
+    is rebuilt with the solver setting it was solved with (from its record), and rolled with
+    that backend; the summary records the setting."""
+    from ..core.description import load
     from ..core.params import Params
     from ..core.solver_setting import SolverSetting
     from ..numeric.compiled import load_model
     from ..postprocess.realize import realize
     from ..solving.extremal import reconstruct
     from ..solving.shooting import solver_record
+    from ..symbolic.rolling_code import compile_body
 
     record = catalog.SOLUTION.read(solution)
     if record["case"] != case:
@@ -26,7 +30,8 @@ def realization(*, case, solution, code, table, summary) -> None:
     compiled = load_model(code)
     params = Params(**record["params"])
     setting = SolverSetting.from_record(record, str(solution))
-    rolled = realize(reconstruct(record, compiled), compiled, params, case, setting.backend)
+    body = compile_body(load(system))
+    rolled = realize(reconstruct(record, compiled), compiled, params, case, body, setting.backend)
     if not rolled.success:
         raise RuntimeError(f"case E0={case} ({params.model}): rolling failed: {rolled.message}")
     s = {**rolled.record(), **solver_record(setting, compiled)}

@@ -20,12 +20,12 @@ from .rolled_motion import (
     failed,
     horizon,
 )
-from .rolling import Body, Branch, CurvePair, kinetic_speed, motion_at
+from .rolling import Branch, CurvePair
 
 
 def roll(
     curves: CurvePair,
-    body: Body,
+    body,
     sigma_dot0: float,
     t_max: float | None = None,
     *,
@@ -45,8 +45,9 @@ def roll(
     ----------
     curves : CurvePair
         Fixed and moving centrode and their derivatives.
-    body : Body
-        Mass law, inertia, gravity and thrust.
+    body : DescribedBody or Body
+        What rolls: its ``motion_at`` and ``kinetic_speed`` (:mod:`.body_rolling`, or the
+        hand-written :class:`~.rolling.Body`).
     sigma_dot0 : float
         Initial rate of the rolling parameter, > 0 [1/s per unit of sigma].
     t_max : float, optional
@@ -67,11 +68,11 @@ def roll(
     t_max = horizon(curves, body) if t_max is None else t_max
     if not sigma_dot0 > 0:
         return failed(f"sigma_dot0 = {sigma_dot0!r} is not positive", curves, body, branch)
-    u0 = kinetic_speed(curves.at(s0), s0, branch, body, sigma_dot0)
+    u0 = body.kinetic_speed(curves.at(s0), s0, branch, sigma_dot0)
 
     def rhs(t, state):
         sigma, u, _w = state
-        m = motion_at(t, sigma, u, curves.at(sigma), branch, body)
+        m = body.motion_at(t, sigma, u, curves.at(sigma), branch)
         return [m["sigma_dot"], m["u_dot"], m["energy_rate"]]
 
     def arrive(t, state):

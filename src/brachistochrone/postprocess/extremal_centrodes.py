@@ -1,4 +1,4 @@
-r"""The centrodes of a solved extremal as a pair of curves, and the real body rolled on them.
+r"""The centrodes of a solved extremal as a pair of curves.
 
 For a solved case the curves are those of eqs. (42)-(43) with ``sigma`` the extremal's time:
 ``b = (q1, q2) + n``, ``r = Rot(-q3) n``, ``n = (-p2, p1) / p3`` (``n = P - C`` in the fixed
@@ -7,9 +7,8 @@ derivatives ``y' = f(y)`` (the generated right-hand side) and ``y'' = (df/dy) f`
 (:func:`centrode_jets`): from the compiled tangent of the model (``numeric/rolling.c``), or in
 Python by the complex step ``Im f(y + i h y') / h`` (exact to round-off: the generated code is
 arithmetic, integer powers and ``sin, cos``, no ``abs`` or comparisons). ``y`` comes from the
-case's dense interpolant. The body is the real one of eq. (4) (:func:`extremal_body`): mass
-``W = M + 2 m(t)``, inertia ``W R^2``, gravity and the thrust of eq. (18) read consistently.
-How the body is rolled on these curves: :mod:`.extremal_rolling`.
+case's dense interpolant. The body rolled on them is the system's real one, described
+(:mod:`.body_rolling`); how: :mod:`.extremal_rolling`.
 """
 
 from __future__ import annotations
@@ -20,7 +19,7 @@ import numpy as np
 
 from ..numeric.compiled import CompiledModel
 from ..numeric.native_rolling import NativeRolling
-from .rolling import Body, CurvePair, Eq18Thrust
+from .rolling import CurvePair
 
 #: Complex step of the second derivative ``y'' = Im f(y + i h y') / h`` (the Python path): its
 #: truncation error is ~(h |y'|)^2 relative, nil at 1e-20, and there is no subtraction, so no
@@ -110,14 +109,3 @@ def extremal_curves(result, compiled: CompiledModel, params, rolling: NativeRoll
         return centrode_jets(y, y1, y2, math.sin, math.cos)
 
     return CurvePair(span, jets, jet, result.sol)
-
-
-def extremal_body(params) -> Body:
-    """The real body of eq. (4): ``W = M + 2 m(t)``, inertia ``W R^2``, thrust of eq. (18)."""
-    return Body(
-        mass0=params.M + 2 * params.m0,
-        mass_rate=-2 * params.k,
-        gyration_radius=params.R,
-        g=params.g,
-        thrust=Eq18Thrust(params.k, params.v_r, params.R),
-    )

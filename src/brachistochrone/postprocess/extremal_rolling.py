@@ -1,7 +1,9 @@
-r"""The real disk rolled on the centrodes of a solved extremal, in C or with scipy.
+r"""The system's real body rolled on the centrodes of a solved extremal, in C or with scipy.
 
-The curves and the body are those of :mod:`.extremal_centrodes`; the body starts at
-``sigma = 0`` with ``sigma_dot = 1``, the extremal's initial velocity, hence the same ``E0``.
+The curves are those of :mod:`.extremal_centrodes`, the body a described one
+(:class:`.body_rolling.DescribedBody`: its rolling terms generated from its description); the
+body starts at ``sigma = 0`` with ``sigma_dot = 1``, the extremal's initial velocity, hence the
+same ``E0``.
 There are two ways to roll it (:func:`roll_extremal`).
 
 ``"native"`` (the default wherever a C compiler works or the library is cached) integrates the
@@ -16,11 +18,12 @@ arithmetic on ``y``, ``f(y)`` and ``(df/dy) f``, the generated forward-mode tang
   value); the curves met along the rolled path are those of a solution of the reduced ODEs to
   the integration's own tolerance, their derivatives consistent with them;
 * ``y''`` is exact arithmetic (the chain rule on the generated program), not a complex step;
-* the model enters only through its generated code (``C_MODEL``), as in the shooting; the
-  rolling mechanics, the same for every model, are written once in C, operation for operation
-  as :func:`.rolling.motion_at` and :func:`.extremal_centrodes.centrode_jets`, against
-  which ``tests/test_native_rolling.py`` checks them (and the rolled motion against the scipy
-  path). A symbolic derivation of the same arithmetic would be a second source of it.
+* the model and the body enter only through their generated code (``C_MODEL`` and the
+  body's ``C_BODY``), as in the shooting; the rolling's geometry and its 1-DOF equation, the
+  same for every model and body, are written once in C, operation for operation as
+  :meth:`.body_rolling.DescribedBody.motion_at` and :func:`.extremal_centrodes.centrode_jets`,
+  against which ``tests/test_native_rolling.py`` checks them (and the rolled motion against
+  the scipy path).
 
 The arrival and the stall are the terminal events of scipy's ``solve_ivp`` (directions +1 and
 -1), detected by the integrator after each step and located on that step's interpolant by
@@ -51,9 +54,10 @@ from ..core.solver_setting import BACKENDS
 from ..core.state import REDUCED
 from ..numeric import native
 from ..numeric.compiled import CompiledModel
+from .body_rolling import DescribedBody
 from .brent import find_zero
 from .curve_rolling import roll
-from .extremal_centrodes import extremal_body, extremal_curves, jet_pairs
+from .extremal_centrodes import extremal_curves, jet_pairs
 from .rolled_motion import (
     REALIZATION_ATOL,
     REALIZATION_RTOL,
@@ -64,7 +68,7 @@ from .rolled_motion import (
     failed,
     horizon,
 )
-from .rolling import Body, Branch, kinetic_speed
+from .rolling import Branch
 
 #: Step limit of the compiled rolling: an extremal rolls to its end in ~15-45 DOP853 steps at
 #: rtol 1e-12; the horizon of 50 spans at that step size is ~2000 steps, so this only stops a
@@ -85,11 +89,12 @@ SIGMA = REDUCED.index("q4")
 _warned = False
 
 
-def rolling_backend(backend: str, compiled: CompiledModel) -> str:
-    """The backend ``"native"`` or ``"scipy"`` that ``backend`` means for ``compiled``.
+def rolling_backend(backend: str, compiled: CompiledModel, body: DescribedBody) -> str:
+    """The backend ``"native"`` or ``"scipy"`` that ``backend`` means for ``compiled`` and
+    ``body``.
 
-    ``"auto"`` is native if the compiled library of the model can be had (cached, or built by a
-    working C compiler), otherwise scipy, saying so once per process on the logger
+    ``"auto"`` is native if the compiled library of the model and the body can be had (cached,
+    or built by a working C compiler), otherwise scipy, saying so once per process on the logger
     ``brachistochrone``; a library that a working compiler fails to build is an error.
     """
     global _warned
@@ -101,7 +106,7 @@ def rolling_backend(backend: str, compiled: CompiledModel) -> str:
     if backend != "auto":
         return backend
     try:
-        _ = compiled.rolling  # build or load it now: a library that does not load counts too
+        native_rolling(compiled, body)  # build or load it now: one that does not load counts too
         return "native"
     except native.NativeBuildError:
         problem = native.compiler_problem()
@@ -117,25 +122,36 @@ def rolling_backend(backend: str, compiled: CompiledModel) -> str:
     return "scipy"
 
 
-def roll_extremal(
-    result, compiled: CompiledModel, params, backend: str = "auto", sigma_dot0: float = 1.0
-) -> RolledMotion:
-    """Roll the real body of eq. (4) on the centrodes of the solved ``result``.
+def native_rolling(compiled: CompiledModel, body: DescribedBody):
+    """The compiled rolling of ``body`` on the centrodes of ``compiled``'s extremals."""
+    return body.code.native(compiled._c_model())
 
-    ``backend`` is ``"auto"``, ``"native"`` or ``"scipy"`` (see the module docstring and
+
+def roll_extremal(
+    result,
+    compiled: CompiledModel,
+    params,
+    body: DescribedBody,
+    backend: str = "auto",
+    sigma_dot0: float = 1.0,
+) -> RolledMotion:
+    """Roll ``body`` (the system's real body) on the centrodes of the solved ``result``.
+
+    ``params`` gives the model's parameter vector (``params.physical``); ``backend`` is
+    ``"auto"``, ``"native"`` or ``"scipy"`` (see the module docstring and
     :func:`rolling_backend`); both give a :class:`~.rolled_motion.RolledMotion` with the same
     meaning, whose ``curves`` are the extremal's.
     """
-    body = extremal_body(params)
-    if rolling_backend(backend, compiled) == "scipy":
+    if rolling_backend(backend, compiled, body) == "scipy":
         return roll(extremal_curves(result, compiled, params), body, sigma_dot0)
     return _roll_native(result, compiled, params, body, sigma_dot0)
 
 
-def _roll_native(result, compiled, params, body: Body, sigma_dot0: float) -> RolledMotion:
+def _roll_native(result, compiled, params, body: DescribedBody, sigma_dot0: float) -> RolledMotion:
     """The rolling system of ``rolling.c`` from ``sigma = 0`` (see the module docstring)."""
-    integrator = compiled.rolling
-    par = np.array(params.physical, dtype=float)
+    integrator = native_rolling(compiled, body)
+    model_par = np.array(params.physical, dtype=float)
+    par = np.concatenate([model_par, np.array(body.par, dtype=float)])
     curves = extremal_curves(result, compiled, params, integrator)
     branch = Branch(curves)
     s0, s1 = (float(v) for v in curves.span)
@@ -143,8 +159,8 @@ def _roll_native(result, compiled, params, body: Body, sigma_dot0: float) -> Rol
         return failed(f"sigma_dot0 = {sigma_dot0!r} is not positive", curves, body, branch)
     y0 = np.array(result.sol(s0), dtype=float)
     y0[SIGMA] = s0  # the extremal's time is the rolling parameter
-    jet0 = jet_pairs(integrator.jets(y0[:, None], par)[:, 0].tolist())
-    u0 = kinetic_speed(jet0, s0, branch, body, sigma_dot0)
+    jet0 = jet_pairs(integrator.jets(y0[:, None], model_par)[:, 0].tolist())
+    u0 = body.kinetic_speed(jet0, s0, branch, sigma_dot0)
     t_max = horizon(curves, body)
     shot = integrator.integrate(
         par,

@@ -1,13 +1,16 @@
-r"""Realization by centrodes: roll the real disk on its own computed centrodes.
+r"""Realization by centrodes: roll the system's real body on its own computed centrodes.
 
 The paper's claim (its title and Section 2, eqs. 42-44): build the fixed centrode as a track
 and the moving centrode as the body's profile; the body then rolls without slipping, driven
 only by gravity and the thrust of the expelled particles, the track's reaction playing the
 part of the controls, and follows the brachistochrone. This module computes what the real body
-of eq. (4) does on those curves (:func:`realize`), in four steps:
+does on those curves (:func:`realize`): the body of the system's description (its mass, its
+inertia about C, its centre of mass, its thrusts, gravity and forces), whose rolling terms are
+generated from it (:mod:`.body_rolling`); for the paper's two models (``as_printed`` and
+``consistent``) the body of ``config/systems/paper.yaml``. In four steps:
 
 1. roll it (:func:`.extremal_rolling.roll_extremal`: the curves of eqs. 42-43 labelled by the
-   extremal's time ``sigma``, the body of eq. 4, from ``sigma = 0`` with ``sigma_dot = 1``);
+   extremal's time ``sigma``, the described body, from ``sigma = 0`` with ``sigma_dot = 1``);
 2. check the curves themselves (:func:`.pose_check.check_pose`): the pose rebuilt from the
    two curves alone against the extremal's ``(q1, q2, q3)(sigma)``, the no-slip condition
    (equal speeds and arc lengths), eq. (44)'s normal reaction on the extremal;
@@ -16,9 +19,10 @@ of eq. (4) does on those curves (:func:`realize`), in four steps:
 4. compare (:func:`compare`): the time law ``sigma(t)`` against ``t``, the rolled reaction
    against the extremal's controls, and the energy and moment balances of the rolling.
 
-For the ``consistent`` model ``sigma(t) = t`` solves the 1-DOF equation exactly (its controls
-have zero power and realize ``W A q'' = F + u``), so the body arrives at ``t_f`` and the rolled
-reaction is the extremal's ``(u1, u2)``. For ``as_printed`` the printed controls do work
+For the derived equations of the body's own description (the model ``consistent`` for the
+paper's) ``sigma(t) = t`` solves the 1-DOF equation exactly (its controls have zero power and
+are the generalized reaction of Lagrange's equations), so the body arrives at ``t_f`` and the
+rolled reaction is the extremal's ``(u1, u2)``. For ``as_printed`` the printed controls do work
 ``(1 - R^2)(u1 p1 + u2 p2)`` in the real mechanics, so the rolled motion differs; its outcome
 is the finding.
 """
@@ -32,8 +36,10 @@ from dataclasses import asdict, dataclass, field
 import numpy as np
 
 from ..core.catalog import REALIZATION, ROLLED_MOTION
+from ..numeric.rolling_body import CompiledBody
+from .body_rolling import DescribedBody
 from .extremal_rolling import roll_extremal
-from .kinematics import friction_coefficient, rim_points
+from .kinematics import friction_coefficient
 from .pose_check import PoseCheck, check_pose, extremal_reactions
 from .rolled_motion import (
     REALIZATION_CONTACT_TOL,
@@ -174,8 +180,10 @@ class Realization:
         return out
 
 
-def realize(result, compiled, params, case: str, backend: str = "auto") -> Realization:
-    """Roll the real body of eq. (4) on the centrodes of one solved case.
+def realize(
+    result, compiled, params, case: str, body: CompiledBody, backend: str = "auto"
+) -> Realization:
+    """Roll the system's real body on the centrodes of one solved case.
 
     Parameters
     ----------
@@ -185,10 +193,14 @@ def realize(result, compiled, params, case: str, backend: str = "auto") -> Reali
         :func:`brachistochrone.solving.extremal.reconstruct`).
     compiled : CompiledModel
         Generated code of the case's model (``compiled.name == params.model``).
-    params : Params
-        Parameters of the case (eq. 40) and its model variant.
+    params : Params or System
+        Parameters of the case (eq. 40) and its model variant, or a described system.
     case : str
         Case key (``"10"``, ..., ``"critical"``).
+    body : CompiledBody
+        The generated rolling of the real body: of the system's description
+        (:func:`brachistochrone.symbolic.rolling_code.compile_body`), of ``paper.yaml`` for the
+        paper's models.
     backend : {"auto", "native", "scipy"}
         How the rolling is integrated (:mod:`.extremal_rolling`); ``"auto"``: native where a C
         compiler works or the library is cached, else scipy.
@@ -202,7 +214,8 @@ def realize(result, compiled, params, case: str, backend: str = "auto") -> Reali
     start = time.perf_counter()
     if compiled.name != params.model:
         raise ValueError(f"model: params ask for {params.model!r}, code is {compiled.name!r}")
-    motion = roll_extremal(result, compiled, params, backend)
+    described = described_body(body, params)
+    motion = roll_extremal(result, compiled, params, described, backend)
     rolled = time.perf_counter()
     identity = dict(model=params.model, case=case, E0=float(result.E0), tf=float(result.tf))
     if not motion.success:
@@ -218,23 +231,53 @@ def realize(result, compiled, params, case: str, backend: str = "auto") -> Reali
     )  # fmt: skip
 
 
+def described_body(body: CompiledBody, params) -> DescribedBody:
+    """``body`` at the values of ``params``: a described system's own (its ``physical``, the
+    equation parameters in the order its body was generated with), or those of a
+    :class:`~brachistochrone.core.params.Params` by name (the paper's body)."""
+    description = getattr(params, "description", None)
+    if description is not None:
+        values = description.values()
+        par = tuple(float(values[name]) for name in body.parameters)
+    else:
+        missing = [name for name in body.parameters if not hasattr(params, name)]
+        if missing:
+            raise ValueError(
+                f"body: {body.name!r} takes the parameters {', '.join(body.parameters)}; "
+                f"the case's parameters have no {', '.join(missing)}"
+            )
+        par = tuple(float(getattr(params, name)) for name in body.parameters)
+    return DescribedBody(body, par, float(params.mass_depletion_time))
+
+
+def table_columns(body) -> tuple:
+    """The columns of the per-case table of the rolled motion of ``body`` (a
+    :class:`DescribedBody`): :data:`TABLE_COLUMNS` with the description's points in the place
+    of the paper's ``x_A, y_A, x_B, y_B`` (the same for the paper's body)."""
+    head, tail = TABLE_COLUMNS[: TABLE_COLUMNS.index("x_A")], TABLE_COLUMNS[-2:]
+    points = tuple(f"{c}_{name}" for name in body.code.point_names for c in ("x", "y"))
+    return head + points + tail
+
+
 def rolled_table(motion: RolledMotion, compiled, params) -> tuple[dict, dict]:
     """The rolled motion sampled uniformly in t, with its sharp minima inserted.
 
     Returns ``(samples, table)``: every quantity of :meth:`RolledMotion.evaluate` (and the
     extremal's control ``u_extremal`` at the contact, from the extremal's state there,
-    :meth:`RolledMotion.source`) on the grid, and the :data:`TABLE_COLUMNS` of
-    ``realization.csv``.
+    :meth:`RolledMotion.source`) on the grid, and the :func:`table_columns` of
+    ``realization.csv`` (the description's points at the rolled poses).
     """
     t = np.linspace(0.0, motion.t_end, REALIZATION_TABLE_POINTS)
     m = motion.evaluate(merged(t, motion.sharp))
     extremal = extremal_reactions(motion.source(m["t"]), compiled, params)
     F_T_ext, F_N_ext, m["u_extremal"] = extremal
-    rim = rim_points(np.array([m["C"][0], m["C"][1], m["phi"]]), params.R)
+    points = motion.body.points(m["C"], m["phi"])
     F_T, F_N = np.asarray(m["F_T"]), np.asarray(m["F_N"])
     columns = (m["t"], m["sigma"], *m["C"], m["phi"], np.hypot(*m["v_C"]), F_T, F_N)
-    columns += (friction_coefficient(F_T, F_N), *rim["A"], *rim["B"], F_T_ext, F_N_ext)
-    return m, dict(zip(TABLE_COLUMNS, columns, strict=True))
+    columns += (friction_coefficient(F_T, F_N),)
+    columns += tuple(v for name in motion.body.code.point_names for v in points[name])
+    columns += (F_T_ext, F_N_ext)
+    return m, dict(zip(table_columns(motion.body), columns, strict=True))
 
 
 def compare(samples: dict, table: dict, motion: RolledMotion, E0: float) -> Deviations:

@@ -32,7 +32,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .brent import find_zero, refined_minima
-from .rolling import Body, Branch, CurvePair, motion_at
+from .rolling import Branch, CurvePair
 
 #: Samples of the rolled motion, uniform in t (the per-case table). Local minima of F_N and of
 #: the base speed between samples are refined by Brent's method to REALIZATION_SHARP_XTOL [s].
@@ -157,7 +157,7 @@ class RolledMotion:
     outcome: str
     message: str
     curves: CurvePair = field(repr=False)
-    body: Body = field(repr=False)
+    body: object = field(repr=False)  # Body or DescribedBody: motion_at, kinetic_speed
     branch: Branch = field(repr=False)
     arrived: bool = False
     t_end: float = math.nan
@@ -175,14 +175,14 @@ class RolledMotion:
         and ``t``, ``sigma``, ``u`` and the work ``work``."""
         t = np.atleast_1d(np.asarray(t, dtype=float))
         sigma, u, w, jets = self.trace.along(t)
-        out = motion_at(t, sigma, u, jets, self.branch, self.body)
+        out = self.body.motion_at(t, sigma, u, jets, self.branch)
         out.update(t=t, sigma=sigma, u=u, work=w)
         return out
 
     def scalar(self, name: str, t: float) -> float:
         """One quantity of :func:`motion_at` at one time (the scalar fast path)."""
         sigma, u, _w, jet = self.trace.at(float(t))
-        return float(motion_at(t, sigma, u, jet, self.branch, self.body)[name])
+        return float(self.body.motion_at(t, sigma, u, jet, self.branch)[name])
 
     def sigma(self, t: float) -> float:
         """The rolling parameter at time ``t``."""
@@ -201,7 +201,7 @@ def failed(message, curves, body, branch, nfev=0) -> RolledMotion:
     return RolledMotion(False, -1, "failed", message, curves, body, branch, nfev=nfev)
 
 
-def horizon(curves: CurvePair, body: Body) -> float:
+def horizon(curves: CurvePair, body) -> float:
     """The default horizon of a rolling: ``REALIZATION_HORIZON_FACTOR`` times the span of the
     curves, cut at the depletion time of the mass [s]."""
     s0, s1 = (float(v) for v in curves.span)

@@ -1,8 +1,11 @@
 r"""Rolling without slipping of a rigid body of varying mass on a pair of centrodes.
 
-The generic core of the realization by centrodes (:mod:`.realize`): any fixed curve, any
-moving curve of the body, any body of linearly varying mass with gravity and a thrust. The
-paper's disk on its own centrodes is one use of it; a disk on an incline is another (tests).
+The geometric core of the realization by centrodes (:mod:`.realize`): any fixed curve, any
+moving curve of the body (the pose from the two curves, below). The realization rolls the
+system's real body, whose dynamics are generated from its description
+(:mod:`.body_rolling`); the dynamics written here by hand, a body of linearly varying mass with
+its centre of mass at C, gravity and a thrust (:class:`Body`), serve curves given directly
+(a disk on an incline, tests) and are the reference the generated path is tested against.
 
 Geometry: placing the body from two curves
 ------------------------------------------
@@ -40,10 +43,10 @@ formula for ``phi'`` above, whose two large terms (~|b''|/|b'| ~ 3e4 1/s at the 
 cancel to ``p3`` with a relative round-off of ~1e-12 there. The equation of motion below
 needs no derivative of the pose beyond ``Q'``.
 
-Dynamics: one degree of freedom
--------------------------------
+Dynamics of the hand-written body: one degree of freedom
+--------------------------------------------------------
 The body has mass ``W(t) = W0 + Wdot t`` and moment of inertia ``W rho^2`` about ``C``
-(eq. 4: ``W = M + 2m``, ``m = m0 - k t``, ``rho = R``). With ``q = (x_C, y_C, phi)`` and
+(the paper's disk of eq. 4 is one). With ``q = (x_C, y_C, phi)`` and
 ``A = diag(1, 1, rho^2)`` the variable-mass equations (7)-(10) reduce to
 ``W A q'' = F + Q_reaction`` (the ``mdot v . dr/dq`` terms of eq. 10 cancel ``a^{-1} adot qdot``
 of eq. 7, see :mod:`.kinematics`), with ``F`` the generalized active force: gravity ``-W g j`` and
@@ -143,28 +146,6 @@ class CurvePair:
         return tuple((float(v[0][0]), float(v[1][0])) for v in out)
 
 
-@dataclass(frozen=True)
-class Eq18Thrust:
-    """Thrust of the particles expelled from A and B (eqs. 2, 10, 18 read consistently).
-
-    Each point loses mass at ``k`` with relative velocity ``-v_r lambda`` (A, at ``C - R
-    lambda``) and ``-v_r mu`` (B, at ``C + R lambda``), so the reactive forces are
-    ``k v_r lambda`` and ``k v_r mu``: the force ``k v_r (cos phi - sin phi, cos phi + sin phi)``
-    and, about C, only B's, ``R lambda x k v_r mu = k v_r R``. These are the thrust terms of
-    the ``consistent`` variant of :mod:`.model` (times ``W`` and ``W R^2``).
-    """
-
-    k: float
-    v_r: float
-    R: float
-
-    def __call__(self, t, phi):
-        """``(F_x, F_y, M_C)`` [N, N, N m] at times ``t`` and angles ``phi``."""
-        c, s = np.cos(phi), np.sin(phi)
-        kv = self.k * self.v_r
-        return kv * (c - s), kv * (c + s), kv * self.R + 0.0 * c
-
-
 def no_thrust(t, phi):
     """No forces besides gravity (a body of constant mass)."""
     zero = 0.0 * np.asarray(phi, dtype=float)
@@ -173,7 +154,11 @@ def no_thrust(t, phi):
 
 @dataclass(frozen=True)
 class Body:
-    """Rigid body of linearly varying mass, its centre of mass at C.
+    """Rigid body of linearly varying mass, its centre of mass at C, written by hand.
+
+    A simple body for curves given directly (a disk on an incline) and the hand-written
+    reference against which the generated rolling of a described body
+    (:class:`.body_rolling.DescribedBody`, the one the realization rolls) is tested.
 
     Attributes
     ----------
@@ -187,7 +172,7 @@ class Body:
         Gravity ``-g j`` [m/s^2].
     thrust : callable
         ``thrust(t, phi) -> (F_x, F_y, M_C)``: the force of the expelled particles and its
-        moment about C, vectorised (:class:`Eq18Thrust`, :func:`no_thrust`).
+        moment about C, vectorised (:func:`no_thrust`; eq. (18)'s is the test fixture's).
     """
 
     mass0: float
@@ -198,6 +183,15 @@ class Body:
 
     def mass(self, t):
         return self.mass0 + self.mass_rate * t
+
+    def motion_at(self, t, sigma, u, jet, branch: Branch) -> dict:
+        """:func:`motion_at` of this body (the protocol of a rolled body, as
+        :class:`.body_rolling.DescribedBody`)."""
+        return motion_at(t, sigma, u, jet, branch, self)
+
+    def kinetic_speed(self, jet, sigma, branch: Branch, sigma_dot: float, t: float = 0.0):
+        """:func:`kinetic_speed` of this body at one ``sigma`` (``T = W u^2 / 2``)."""
+        return kinetic_speed(jet, sigma, branch, self, sigma_dot)
 
     @property
     def depletion_time(self) -> float:
