@@ -37,7 +37,7 @@ The generated module is plain Python executed with :mod:`math` and :mod:`numpy`
 (:mod:`brachistochrone.numeric.rolling_body`); it carries ``C_BODY``, the same function
 ``body_terms`` in C, which ``numeric/rolling.c`` includes after the model. It is cached on disk
 as the state equations are (:mod:`.compile`), under a key of the description's bytes and the
-sources that derive it.
+sources that derive it (sympy is imported only to generate it).
 """
 
 from __future__ import annotations
@@ -45,16 +45,11 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-import sympy as sp
-from sympy.printing.c import C99CodePrinter
-
 from ..core.description import SystemDescription
 from ..core.system import safe_name
 from ..numeric.native import cache_dir
 from ..numeric.rolling_body import TERMS, CompiledBody, body_from_source
-from .codegen import _python, _stage
 from .compile import _key, _sha256, _store, _system_sources
-from .system import mechanics
 
 _INDEX = ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))
 
@@ -62,6 +57,10 @@ _INDEX = ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))
 def rolling_expressions(desc: SystemDescription) -> tuple[dict, list]:
     """``({name: expr} of TERMS, [(point name, x, y)])`` of the body of ``desc`` (see the
     module docstring), in the symbols of :func:`.system.mechanics`."""
+    import sympy as sp  # only when generating: a job that loads a cached body needs no sympy
+
+    from .system import mechanics
+
     m = mechanics(desc)
     q, p, t = m.q, m.p, m.t
     a, a_t = m.metric, m.metric_dt
@@ -84,6 +83,10 @@ def rolling_expressions(desc: SystemDescription) -> tuple[dict, list]:
 
 def generate_body_source(desc: SystemDescription) -> str:
     """The generated module of the rolling of ``desc``'s body (module docstring)."""
+    from sympy.printing.c import C99CodePrinter
+
+    from .codegen import _python, _stage
+
     exprs, points = rolling_expressions(desc)
     par_names = tuple(desc.equation_parameters())
     outputs = [f"_o_{n}" for n in TERMS]
