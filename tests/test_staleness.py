@@ -196,14 +196,15 @@ def test_edited_module_reruns_exactly_its_dependants(finished, dag_rules, module
 
 
 @pytest.mark.workflow
-def test_an_edited_paper_system_rederives_the_consistent_tree_alone(finished):
+def test_an_edited_paper_system_rederives_the_consistent_tree_and_rolls_both(finished):
     """The consistent model's equations are derived from config/systems/paper.yaml (an input
-    of its derive job); eq. (18) as printed is typed in, so its tree does not read the file."""
+    of its derive job); eq. (18) as printed is typed in, so its tree does not derive from the
+    file. Both trees roll the file's body (an input of every realization job)."""
     path = finished / "config" / "systems" / "paper.yaml"
     path.write_text(path.read_text() + "\n# edited by test_staleness\n")
     jobs, out = plan(finished)
     direct = triggered_by(jobs, "Updated input files: config/systems/paper.yaml")
-    assert direct == {"derive"} and len(jobs["derive"]) == 1, out[-3000:]
+    assert direct == {"derive", "realization"} and len(jobs["derive"]) == 1, out[-3000:]
     assert_rest_is_downstream(jobs, direct)
 
 

@@ -19,11 +19,13 @@ times per solve; in Python each integration costs ~15 ms, nearly all of it inter
 ``dop853.c`` is the integrator of any system; each *system* is one translation unit that
 defines the state dimension, the right-hand side and a stop condition, and includes it
 (:data:`SYSTEMS`): ``shooting.c`` (the reduced ODEs backward from ``t_f``, with the four
-directions ``dy/dz`` and a guard on ``|p3|``), ``rolling.c`` (the real disk rolled on an
+directions ``dy/dz`` and a guard on ``|p3|``), ``rolling.c`` (a described body rolled on an
 extremal's centrodes, :mod:`.native_rolling`) and ``sensitivity.c`` (the shooting with the
 derivatives with respect to the parameters too, :mod:`brachistochrone.solving.sensitivity`).
-All of them go into one shared library per model, compiled side by side and linked, so that one
-build (the derive job's) serves every job.
+The shooting's and the sensitivities' go into one shared library per model, compiled side by
+side and linked, so that one build (the derive job's) serves every job that shoots; the
+rolling's library is built from the model's C followed by the body's (:func:`units`), once per
+model and body, by the first realization that needs it.
 
 The integration stops early, with a status, when the system's stop condition holds after a
 step (the shooting's ``|p3|`` guard, the rolling's arrival or stall), when the right-hand side

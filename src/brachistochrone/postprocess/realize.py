@@ -25,6 +25,9 @@ are the generalized reaction of Lagrange's equations), so the body arrives at ``
 rolled reaction is the extremal's ``(u1, u2)``. For ``as_printed`` the printed controls do work
 ``(1 - R^2)(u1 p1 + u2 p2)`` in the real mechanics, so the rolled motion differs; its outcome
 is the finding.
+
+The module is ~300 lines: the four steps, the records they fill and the body they roll, one
+chain from a solved case to its row of ``realization.csv``.
 """
 
 from __future__ import annotations
