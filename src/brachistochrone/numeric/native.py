@@ -19,11 +19,13 @@ times per solve; in Python each integration costs ~15 ms, nearly all of it inter
 ``dop853.c`` is the integrator of any system; each *system* is one translation unit that
 defines the state dimension, the right-hand side and a stop condition, and includes it
 (:data:`SYSTEMS`): ``shooting.c`` (the reduced ODEs backward from ``t_f``, with the four
-directions ``dy/dz`` and a guard on ``|p3|``), ``rolling.c`` (the real disk rolled on an
+directions ``dy/dz`` and a guard on ``|p3|``), ``rolling.c`` (a described body rolled on an
 extremal's centrodes, :mod:`.native_rolling`) and ``sensitivity.c`` (the shooting with the
 derivatives with respect to the parameters too, :mod:`brachistochrone.solving.sensitivity`).
-All of them go into one shared library per model, compiled side by side and linked, so that one
-build (the derive job's) serves every job.
+The shooting's and the sensitivities' go into one shared library per model, compiled side by
+side and linked, so that one build (the derive job's) serves every job that shoots; the
+rolling's library is built from the model's C followed by the body's (:func:`units`), once per
+model and body, by the first realization that needs it.
 
 The integration stops early, with a status, when the system's stop condition holds after a
 step (the shooting's ``|p3|`` guard, the rolling's arrival or stall), when the right-hand side
@@ -207,6 +209,19 @@ def _run(commands: list[list[str]]) -> None:
         raise NativeBuildError(f"{' '.join(command)} failed:\n{stderr}")
 
 
+#: What a C text defines when it carries a described body's rolling terms (``C_BODY`` of
+#: :mod:`brachistochrone.symbolic.rolling_code`) after the model.
+BODY_MARK = "#define BODY_NTERMS"
+
+
+def units(model: str) -> tuple[str, ...]:
+    """The systems compiled into the library of the C text ``model``: the rolling alone where
+    it carries a body (the rolling's library, :mod:`.native_rolling`), else every other."""
+    if BODY_MARK in model:
+        return ("rolling",)
+    return tuple(system for system in SYSTEMS if system != "rolling")
+
+
 def _compile(model: str, target: Path) -> None:
     cc = compiler()
     with tempfile.TemporaryDirectory(dir=target.parent) as tmp:
@@ -214,7 +229,7 @@ def _compile(model: str, target: Path) -> None:
         for name, text in zip(PACKAGE_DATA, _shipped_sources(), strict=True):
             (Path(tmp) / name).write_text(text)
         commands, objects = [], []
-        for system in SYSTEMS:
+        for system in units(model):
             unit, obj = Path(tmp) / f"{system}.c", Path(tmp) / f"{system}.o"
             commands.append(
                 [cc, OPTIMIZATION[system], *FLAGS, "-I", tmp, "-c", "-o", str(obj), str(unit)]

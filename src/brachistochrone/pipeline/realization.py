@@ -1,5 +1,5 @@
-"""Rules of ``workflow/rules/realization.smk``: the disk rolled on its own centrodes, per case
-and model, and the table of all of them."""
+"""Rules of ``workflow/rules/realization.smk``: the paper's body rolled on its own centrodes,
+per case and model, and the table of all of them."""
 
 from __future__ import annotations
 
@@ -8,17 +8,22 @@ import math
 from ..core import catalog
 
 
-def realization(*, case, solution, code, table, summary, system=None) -> None:
-    """Roll the real disk of eq. (4) on the centrodes of one solved case; write the rolled
-    motion (``table``) and its scalars (``summary``, without wall-clock timings). The case is
-    rebuilt with the solver setting it was solved with (from its record), and rolled with that
-    backend; the summary records the setting."""
+def realization(*, case, solution, code, body, table, summary, system=None) -> None:
+    """Roll the real body of the description ``body`` (``config/systems/paper.yaml`` for both
+    of the paper's models) on the centrodes of one solved case; write the rolled motion
+    (``table``) and its scalars (``summary``, without wall-clock timings). The body's rolling
+    terms are generated from the description (:mod:`..symbolic.rolling_code`, cached). The case
+    is rebuilt with the solver setting it was solved with (from its record), and rolled with
+    that backend; the summary records the setting. ``system``: the description of a system of
+    the user's, whose record the case is (none for the paper's disk)."""
+    from ..core.description import load
     from ..core.solver_setting import SolverSetting
     from ..core.system import problem_of
     from ..numeric.compiled import load_model
     from ..postprocess.realize import realize
     from ..solving.extremal import reconstruct
     from ..solving.shooting import solver_record
+    from ..symbolic.rolling_code import compile_body
 
     record = catalog.SOLUTION.read(solution)
     if record["case"] != case:
@@ -27,7 +32,7 @@ def realization(*, case, solution, code, table, summary, system=None) -> None:
     params = problem_of(record, system)
     setting = SolverSetting.from_record(record, str(solution))
     result = reconstruct(record, compiled, params)
-    rolled = realize(result, compiled, params, case, setting.backend)
+    rolled = realize(result, compiled, params, case, compile_body(load(body)), setting.backend)
     if not rolled.success:
         raise RuntimeError(f"case E0={case} ({params.model}): rolling failed: {rolled.message}")
     s = {**rolled.record(), **solver_record(setting, compiled)}
