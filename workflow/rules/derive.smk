@@ -24,3 +24,25 @@ rule derive:
         model=model_of,
     script:
         "../scripts/derive.py"
+
+
+# What the derivation of the paper's disk shows about eqs. (4), (7), (17) and (37), for the
+# erratum: lambda3(t_f) of both models at p(t_f) of the first case of the derived model.
+DERIVED_TREE = next((t for t, m in TREES.items() if m != "as_printed"), RESULTS)
+
+
+rule derivation_facts:
+    input:
+        package=package_sources("derivation_facts.py"),
+        system=SYSTEM.file,
+        documents=paths(catalog.DERIVATION, tree=TREES),
+        solution=path(catalog.SOLUTION, tree=DERIVED_TREE, case=CASES[0]),
+        trajectory=path(catalog.TRAJECTORY, tree=DERIVED_TREE, case=CASES[0]),
+    output:
+        facts=path(catalog.DERIVATION_FACTS),
+    log:
+        log("derivation_facts"),
+    conda:
+        "../envs/replication.yaml"
+    script:
+        "../scripts/derivation_facts.py"

@@ -157,6 +157,21 @@ DERIVATION = _entry(
     "derivation", "{tree}/derivation/derivation.md", TextFile(), "tree",
     "the derivation, eqs. (23)-(39), as a document",
 )  # fmt: skip
+#: What the derivation of the paper's disk shows about eqs. (4), (7), (17) and (37), each
+#: read off the derived formulas (:mod:`brachistochrone.symbolic.facts`; the erratum's).
+DERIVATION_FACTS = _entry(
+    "derivation_facts", "{results}/derivation_facts.json",
+    Record(dict(solution="text", trajectory="text", documents="object", case="text",
+                E0="number", p_final="list", R="number", lambda3_solution="number",
+                reduces_at_unit_R="flag", inertia="text", body_mass="text",
+                inertia_ratio="number", uniform_disk_ratio="number", a33="text",
+                a33_ratio="number", total_mass="text", metric_dt="text",
+                metric_dq_nonzero="int", metric_dq_count="int",
+                **{f"lambda3_final_{m}": "text" for m in MODELS},
+                **{f"lambda3_at_case_{m}": "number" for m in MODELS})),
+    "paper_system", "lambda3(t_f) of both models (eq. 37), the inertia of eq. (4) and the "
+    "metric's derivatives (eqs. 7, 17), from the derivation",
+)  # fmt: skip
 SOLUTION = _entry(
     "solution", f"{_CASE}/solution.json", Record(_SOLUTION_KEYS), "solved",
     "one solved case: t_f, p(t_f), convergence and the unilateral-constraint check",

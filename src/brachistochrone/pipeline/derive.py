@@ -61,3 +61,68 @@ def prebuild(source: str) -> None:
         print(f"native integrator not built here: the C compiler does not work ({problem})")
         return
     print(f"native integrator: {compiled.native.path}")
+
+
+def derivation_facts(*, system, documents, solution, trajectory, facts) -> None:
+    """What the derivation of the paper's disk shows about eqs. (4), (7), (17) and (37)
+    (:mod:`brachistochrone.symbolic.facts`), with ``lambda3(t_f)`` of both models at the
+    ``p(t_f)`` of the derived model's case ``solution`` (and its ``trajectory``, whose last
+    ``lambda3`` the derived formula must give), checked against each model's derivation
+    document among ``documents`` (the line of eq. 37 the facts state must be there)."""
+    import dataclasses
+    import math
+
+    from ..core import catalog
+    from ..core.description import load
+    from ..core.params import MODELS
+    from ..symbolic import facts as f
+    from ..symbolic.derivation import derive
+    from ..symbolic.system import mechanics, state_equations
+
+    record = catalog.SOLUTION.read(solution)
+    values = {k: v for k, v in record["params"].items() if k != "model"}
+    model = record["params"]["model"]
+    if model == "as_printed" or model not in MODELS:
+        raise ValueError(f"{solution}: params.model = {model!r}; allowed: the derived model")
+    desc = load(system)
+    mech = mechanics(desc)
+    derived = derive(dataclasses.replace(state_equations(desc, mech), name=model))
+    by_model = {"as_printed": derive("as_printed"), model: derived}
+    shown = {}
+    for path in documents:
+        text = catalog.DERIVATION.read(path)
+        name = next((m for m in by_model if f"model `{m}`" in text.split("\n", 1)[0]), None)
+        if name is None:
+            raise ValueError(f"{path}: not the document of a model among {sorted(by_model)}")
+        if f.document_line(by_model[name]) not in text:
+            raise ValueError(f"{path}: its eq. (37) is not {f.lambda3_text(by_model[name])}")
+        shown[name] = str(path)
+    if set(shown) != set(by_model):
+        raise ValueError(f"documents: one per model of {sorted(by_model)} needed, got {shown}")
+    lam = catalog.TRAJECTORY.read(trajectory)
+    if not math.isclose(lam["t"][-1], record["tf"], rel_tol=0, abs_tol=0):
+        raise ValueError(f"{trajectory}: its last row is not t_f of {solution}")
+    found = {
+        "solution": str(solution),
+        "trajectory": str(trajectory),
+        "documents": shown,
+        "case": record["case"],
+        "E0": record["E0"],
+        "p_final": record["p_final"],
+        "R": values[f.RADIUS],
+        "lambda3_solution": float(lam["lambda3"][-1]),
+        "reduces_at_unit_R": f.reduces_at_unit_radius(derived, by_model["as_printed"]),
+        **f.metric_facts(desc, mech),
+    }
+    for name, d in by_model.items():
+        found[f"lambda3_final_{name}"] = f.lambda3_text(d)
+        found[f"lambda3_at_case_{name}"] = f.lambda3_at(d, record["p_final"], values)
+    catalog.DERIVATION_FACTS.write(facts, found)
+    print(
+        f"lambda3(t_f), eq. (37): derived {found[f'lambda3_final_{model}']}, printed "
+        f"{found['lambda3_final_as_printed']}; at p(t_f) of case {record['case']}: "
+        f"{found[f'lambda3_at_case_{model}']:.6g} (the extremal ends at "
+        f"{found['lambda3_solution']:.6g}) against {found['lambda3_at_case_as_printed']:.6g}; "
+        f"I_C / (M R^2) = {found['inertia_ratio']:g}; {found['metric_dq_nonzero']} of 27 "
+        "d a_ij / d q^k are not zero"
+    )
