@@ -66,6 +66,7 @@ rule erratum:
         corrected_table1=path(catalog.TABLE1, figtree=f"{FIGURES}/{OTHER_MODEL}"),
         parameter_fit=path(catalog.PARAMETER_FIT),
         parameter_directions=path(catalog.PARAMETER_DIRECTIONS),
+        derivation_facts=path(catalog.DERIVATION_FACTS),
     output:
         erratum=report(
             path(catalog.ERRATUM), caption="../report/erratum.rst", category="Findings"

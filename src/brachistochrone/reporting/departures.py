@@ -9,8 +9,11 @@ strictly (:mod:`.rendering`): an entry without its number is not written.
 The departures: the R^2 missing in eq. (18); the unit of k; transversality (34) at t0; the
 printed model's missing minimum (the direct method, where it was run, and the first-order
 rate at which the printed extremals' t_f could still drop); realization by centrodes; the
-claims about F_N and the friction coefficient; the energy of row 7; and what the fit of the
-parameters to the printed Table 1 finds (:func:`.numbers.parameter_fit`).
+claims about F_N and the friction coefficient; the energy of row 7; what the fit of the
+parameters to the printed Table 1 finds (:func:`.numbers.parameter_fit`); and what the
+derivation shows (:func:`derivation`, from ``derivation_facts.json``): eq. (4) is the kinetic
+energy of a thin ring, the ``a_ij dot`` of eqs. (7) and (17) is the partial derivative, and
+eq. (37) holds only for the metric without ``R^2``.
 """
 
 from __future__ import annotations
@@ -42,6 +45,7 @@ INPUTS = {
     "parameter_fit": catalog.PARAMETER_FIT,
     "parameter_directions": catalog.PARAMETER_DIRECTIONS,
     "direct": catalog.DIRECT_COMPARISON,
+    "derivation_facts": catalog.DERIVATION_FACTS,
 }
 #: The claims of the text about the normal reaction and the friction coefficient (their
 #: first words in ``claims.csv``).
@@ -71,6 +75,7 @@ def collect(inputs: dict) -> dict:
         "reaction_claims": _reaction_claims(read["claims"]),
         "corrected_row7": _corrected_row7(read["corrected_table1"], read["critical_variant"]),
         "parameter_fit": report.parameter_fit(read["parameter_fit"], read["parameter_directions"]),
+        "derivation": derivation(read["derivation_facts"], sources["derivation_facts"]),
     }
     report.require_finite(found, "erratum")
     return found
@@ -100,4 +105,51 @@ def _corrected_row7(table: dict, critical: dict) -> dict:
         "E0": float(table["E0"][i]),
         "tf": float(table["tf"][i]),
         "above": above,
+    }
+
+
+def _plain(expression: str) -> str:
+    """A formula of the record (sympy's text) as the erratum writes formulas: ``^`` for
+    ``**``, ``*`` between factors kept out."""
+    return expression.replace("**", "^").replace("*", " ")
+
+
+def derivation(facts: dict, source: str) -> dict:
+    """What the derivation shows about eqs. (4), (7), (17) and (37), from the record
+    ``facts`` (``derivation_facts.json``) at ``source``: the formulas as the erratum writes
+    them, the numbers as recorded."""
+    models = [k.removeprefix("lambda3_final_") for k in facts if k.startswith("lambda3_final_")]
+    derived = [m for m in models if m != "as_printed"]
+    if len(derived) != 1 or "as_printed" not in models or set(facts["documents"]) != set(models):
+        raise report.MissingNumber(source, f"lambda3_final of the models {models}")
+    (model,) = derived
+    at = {m: facts[f"lambda3_at_case_{m}"] for m in ("as_printed", model)}
+    return {
+        "source": source,
+        "solution": facts["solution"],
+        "trajectory": facts["trajectory"],
+        "documents": [facts["documents"][m] for m in ("as_printed", model)],
+        "document": facts["documents"][model],
+        "model": model,
+        "case": facts["case"],
+        "E0": facts["E0"],
+        "p_final": facts["p_final"],
+        "R": facts["R"],
+        "reduces_at_unit_R": facts["reduces_at_unit_R"],
+        "lambda3_printed": _plain(facts["lambda3_final_as_printed"]),
+        "lambda3_derived": _plain(facts[f"lambda3_final_{model}"]),
+        "lambda3_at_printed": at["as_printed"],
+        "lambda3_at_derived": at[model],
+        "lambda3_solution": facts["lambda3_solution"],
+        "lambda3_ratio": at["as_printed"] / at[model],
+        "inertia": _plain(facts["inertia"]),
+        "body_mass": _plain(facts["body_mass"]),
+        "inertia_ratio": facts["inertia_ratio"],
+        "uniform_disk_ratio": facts["uniform_disk_ratio"],
+        "a33": _plain(facts["a33"]),
+        "a33_ratio": facts["a33_ratio"],
+        "total_mass": _plain(facts["total_mass"]),
+        "metric_dt": _plain(facts["metric_dt"]),
+        "metric_dq_nonzero": facts["metric_dq_nonzero"],
+        "metric_dq_count": facts["metric_dq_count"],
     }
