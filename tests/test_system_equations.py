@@ -337,3 +337,40 @@ def test_c_is_eq_17_as_written(path):
             for fa, fb in pairs:
                 va, vb = fa(*point), fb(*point)
                 assert abs(va - vb) <= AGREEMENT * max(1, abs(va))
+
+
+def total_derivative_disagreement(desc) -> float:
+    """max |p' read with a_ij' the total derivative - Newton-Euler| / max(1, |value|) over
+    random states: the total reading adds -a^id (d_k a_ij p^k) p^j to eq. (17)'s c^d."""
+    mech = mechanics(desc)
+    model = state_equations(desc, mech)
+    inv, p, q = mech.inverse, mech.p, mech.q
+    extra = [
+        sum(
+            inv[i][dd] * sp.diff(mech.metric[i][j], q[k]) * p[k] * p[j]
+            for i in range(3)
+            for j in range(3)
+            for k in range(3)
+        )
+        for dd in range(3)
+    ]
+    x, _costate, u, _par = symbols()
+    args = [*x, *u, *mech.par.values()]
+    total = [numeric(f - e, args) for f, e in zip(model.f[4:], extra, strict=True)]
+    newton = [numeric(e, args) for e in accelerations(desc)]
+    worst = 0.0
+    with mpmath.workdps(DIGITS):
+        for qq, t, pp, uu, values in random_states(desc, 10, seed=11):
+            point = [mpmath.mpf(v) for v in (*qq, t, *pp, *uu, *values.values())]
+            for fa, fb in zip(total, newton, strict=True):
+                a, b = fa(*point), fb(*point)
+                worst = max(worst, float(abs(a - b) / max(1, abs(b))))
+    return worst
+
+
+def test_the_total_derivative_counts_the_metric_twice():
+    """The a_ij' of eqs. (7), (17) is the partial derivative (ERRATUM entry 10): read as the
+    total one, a metric in q (the offset centre's a_13, a_23 in q3) departs from Newton-Euler;
+    the paper's disk, whose metric depends on t only, cannot tell the readings apart."""
+    assert total_derivative_disagreement(load(SYSTEMS / "offset-centre.yaml")) > 1e-3
+    assert total_derivative_disagreement(load(SYSTEMS / "paper.yaml")) <= AGREEMENT
