@@ -203,7 +203,8 @@ def test_an_edited_paper_system_rederives_the_consistent_tree_alone(finished):
     path.write_text(path.read_text() + "\n# edited by test_staleness\n")
     jobs, out = plan(finished)
     direct = triggered_by(jobs, "Updated input files: config/systems/paper.yaml")
-    assert direct == {"derive"} and len(jobs["derive"]) == 1, out[-3000:]
+    # derivation_facts (the erratum's facts of the derivation) reads the file too
+    assert direct - {"derivation_facts"} == {"derive"} and len(jobs["derive"]) == 1, out[-3000:]
     assert_rest_is_downstream(jobs, direct)
 
 
