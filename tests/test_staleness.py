@@ -199,13 +199,20 @@ def test_edited_module_reruns_exactly_its_dependants(finished, dag_rules, module
 def test_an_edited_paper_system_rederives_the_consistent_tree_and_rolls_both(finished):
     """The consistent model's equations are derived from config/systems/paper.yaml (an input
     of its derive job); eq. (18) as printed is typed in, so its tree does not derive from the
-    file. Both trees roll the file's body (an input of every realization job)."""
+    file. Both trees roll the file's body (an input of every realization job), and every
+    record of a solve names the file (its SHA-256, a param of the rules solve and
+    critical_energy), so both trees solve again."""
     path = finished / "config" / "systems" / "paper.yaml"
     path.write_text(path.read_text() + "\n# edited by test_staleness\n")
     jobs, out = plan(finished)
     direct = triggered_by(jobs, "Updated input files: config/systems/paper.yaml")
-    assert direct == {"derive", "realization"} and len(jobs["derive"]) == 1, out[-3000:]
-    assert_rest_is_downstream(jobs, direct)
+    # derivation_facts (the erratum's facts of the derivation) reads the file too
+    expected = {"derive", "realization"}
+    assert direct - {"derivation_facts"} == expected and len(jobs["derive"]) == 1, out[-3000:]
+    # every record of a solve names its system, the file's SHA-256 (a param of the rules)
+    named = triggered_by(jobs, "Params have changed") - {"provenance"}
+    assert named == {"solve", "critical_energy"}, out[-3000:]
+    assert_rest_is_downstream(jobs, direct | named)
 
 
 @pytest.mark.workflow
