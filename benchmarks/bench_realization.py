@@ -1,7 +1,7 @@
 """Section ``realization``: each case of both models reconstructed and rolled on its centrodes.
 
 The per-case work of a ``realization`` job (``solving.extremal.reconstruct`` of the stored
-solution, then ``postprocess.realize.realize`` of the body of ``config/systems/paper.yaml``),
+solution, then ``realization.realize.realize`` of the body of ``config/systems/paper.yaml``),
 without the job's start-up; the cases of the
 default run, ``critical`` at each model's own critical energy.
 """
@@ -18,7 +18,7 @@ from brachistochrone.core.description import load
 from brachistochrone.core.params import MODELS, Params
 from brachistochrone.core.solver_setting import DEFAULT_SOLVER
 from brachistochrone.pipeline.solve import solution_record
-from brachistochrone.postprocess.realize import realize
+from brachistochrone.realization.realize import realize
 from brachistochrone.solving.extremal import reconstruct
 from brachistochrone.solving.shooting import solver_record
 from brachistochrone.symbolic.compile import compile_model

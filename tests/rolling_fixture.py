@@ -3,7 +3,7 @@
 The realization rolls the described body, its rolling terms generated from
 ``config/systems/paper.yaml`` (:mod:`brachistochrone.symbolic.rolling_code`); this is the same
 body typed in (eq. 4: ``W = M + 2 m``, ``m = m0 - k t``, inertia ``W R^2``; eq. 18's thrust
-read consistently), rolled by the hand-written :class:`~brachistochrone.postprocess.rolling.Body`,
+read consistently), rolled by the hand-written :class:`~brachistochrone.realization.rolling.Body`,
 against which the generated path is checked.
 """
 
@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 
 from brachistochrone.core.description import load
-from brachistochrone.postprocess.rolling import Body
+from brachistochrone.realization.rolling import Body
 
 #: The description of the paper's system.
 PAPER_SYSTEM = Path(__file__).resolve().parents[1] / "config" / "systems" / "paper.yaml"

@@ -25,10 +25,10 @@ from brachistochrone.core.defaults import DEFAULTS
 from brachistochrone.core.params import MODELS, Params
 from brachistochrone.numeric import native
 from brachistochrone.pipeline import solve as solve_tasks
-from brachistochrone.postprocess import extremal_rolling
-from brachistochrone.postprocess.extremal_centrodes import extremal_curves, jet_pairs
-from brachistochrone.postprocess.realize import described_body, realize
-from brachistochrone.postprocess.rolling import Branch
+from brachistochrone.realization import extremal_rolling
+from brachistochrone.realization.extremal_centrodes import extremal_curves, jet_pairs
+from brachistochrone.realization.realize import described_body, realize
+from brachistochrone.realization.rolling import Branch
 from brachistochrone.symbolic.compile import compile_model
 
 #: Compiled jets against the Python ones, relative to each component's largest value: b, b', r,
@@ -212,7 +212,7 @@ JOB = """
 import json, sys
 from brachistochrone.pipeline.realization import realization
 realization(case="150", solution=sys.argv[1], code=sys.argv[2], table=sys.argv[3],
-            summary=sys.argv[4], system=sys.argv[5])
+            summary=sys.argv[4], body=sys.argv[5])
 print(json.dumps(sorted(m for m in sys.modules if m.startswith("scipy"))))
 """
 

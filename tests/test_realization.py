@@ -1,9 +1,9 @@
-"""Realization by centrodes (:mod:`brachistochrone.postprocess.realize`) on answers known in
+"""Realization by centrodes (:mod:`brachistochrone.realization.realize`) on answers known in
 advance.
 
 Closed forms first (a disk rolling down and up an incline, leaving the top of a circular hump,
 hanging under a ceiling), then the numeric 1-DOF equation against its symbolic derivation
-(:mod:`brachistochrone.symbolic.rolling_equation`), then the extremals of both models: every case of
+(``tests/rolling_equation.py``), then the extremals of both models: every case of
 Table 1 plus each model's own critical energy.
 
 Each closed form and each model's cases is a test of its own; hence longer than the house's ~300
@@ -18,6 +18,7 @@ import math
 
 import numpy as np
 import pytest
+import rolling_equation
 import sympy as sp
 from rolling_fixture import disk_body, paper_body
 from scipy.integrate import solve_ivp
@@ -26,17 +27,16 @@ from brachistochrone.api import solve
 from brachistochrone.core import tolerances as tol
 from brachistochrone.core.defaults import DEFAULTS
 from brachistochrone.core.params import MODELS, Params
-from brachistochrone.postprocess import curve_rolling, rolled_motion, rolling
-from brachistochrone.postprocess import extremal_centrodes as ec
-from brachistochrone.postprocess import extremal_rolling as er
-from brachistochrone.postprocess import realize as rz
 from brachistochrone.postprocess.kinematics import (
     fixed_centrode,
     fixed_centrode_velocity,
     moving_centrode,
 )
+from brachistochrone.realization import curve_rolling, rolled_motion, rolling
+from brachistochrone.realization import extremal_centrodes as ec
+from brachistochrone.realization import extremal_rolling as er
+from brachistochrone.realization import realize as rz
 from brachistochrone.solving.critical.energy import locate_critical_energy
-from brachistochrone.symbolic import rolling_equation
 from brachistochrone.symbolic.compile import compile_model
 
 # -- tolerances of this file, each with its reason ---------------------------------------------

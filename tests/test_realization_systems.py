@@ -23,9 +23,9 @@ from brachistochrone.core.description import load
 from brachistochrone.core.expressions import evaluate
 from brachistochrone.core.params import MODELS, Params
 from brachistochrone.core.system import system
-from brachistochrone.postprocess import curve_rolling
-from brachistochrone.postprocess import extremal_centrodes as ec
-from brachistochrone.postprocess.realize import realize, table_columns
+from brachistochrone.realization import curve_rolling
+from brachistochrone.realization import extremal_centrodes as ec
+from brachistochrone.realization.realize import realize, table_columns
 from brachistochrone.symbolic.compile import compile_model, compile_system
 from brachistochrone.symbolic.rolling_code import (
     body_cache_entry,

@@ -1,6 +1,6 @@
 """The compiled rolling system (``rolling.c``): a described body rolled on an extremal's
 centrodes, integrated by the C DOP853 of :mod:`.native` (see
-:mod:`brachistochrone.postprocess.extremal_rolling` for its use and its mechanics). Its
+:mod:`brachistochrone.realization.extremal_rolling` for its use and its mechanics). Its
 library is built from the model's C text followed by the body's (``C_BODY`` of
 :mod:`.rolling_body`); ``par`` of :meth:`NativeRolling.rates` and of the integration is the
 model's parameters followed by the body's."""
@@ -17,7 +17,7 @@ class NativeRolling(NativeIntegrator):
 
     Its state is ``(y, u, w)``: the extremal's reduced state at the contact (whose ``q4`` is
     the rolling parameter ``sigma``), the kinetic speed and the work of the thrust and the mass
-    change (see :mod:`brachistochrone.postprocess.extremal_rolling`).
+    change (see :mod:`brachistochrone.realization.extremal_rolling`).
     """
 
     #: Jet components: b, b', b'', r, r', r'' as (x, y) pairs.

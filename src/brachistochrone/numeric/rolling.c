@@ -1,8 +1,8 @@
 /* The rolling system: a described body rolled without slipping on the centrodes of an
  * extremal of a generated model, driven by gravity, its thrusts and its forces only.
  *
- * The mechanics are those of brachistochrone/postprocess/body_rolling.py (the 1-DOF equation
- * in the kinetic speed u, T = u^2 / 2), the curves those of postprocess/extremal_rolling.py
+ * The mechanics are those of brachistochrone/realization/body_rolling.py (the 1-DOF equation
+ * in the kinetic speed u, T = u^2 / 2), the curves those of realization/extremal_rolling.py
  * (eqs. 42-43); this is the same arithmetic, operation for operation, and
  * tests/test_native_rolling.py checks it against them. The state is X = (y, u, w):
  *   y  the extremal's reduced state at the contact, labelled by the extremal's own time

@@ -20,7 +20,7 @@ def realization(*, case, solution, code, body, table, summary, system=None) -> N
     from ..core.solver_setting import SolverSetting
     from ..core.system import problem_of
     from ..numeric.compiled import load_model
-    from ..postprocess.realize import realize
+    from ..realization.realize import realize
     from ..solving.extremal import reconstruct
     from ..solving.shooting import solver_record
     from ..symbolic.rolling_code import compile_body

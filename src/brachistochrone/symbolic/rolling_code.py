@@ -1,6 +1,6 @@
 r"""Generate what the rolling of a described body on its centrodes needs, in Python and C.
 
-The realization by centrodes (:mod:`brachistochrone.postprocess.realize`) rolls the system's
+The realization by centrodes (:mod:`brachistochrone.realization.realize`) rolls the system's
 real body, whatever its description: its metric, its potential, its thrusts. The rolling
 equation is therefore not written by hand for one body; its ingredients are derived from the
 description by the same route as the state equations (:func:`.system.mechanics`, eqs. 3-17)
@@ -21,7 +21,7 @@ at ``(t, q, p)`` (``q = (x_C, y_C, phi)``, ``p = q'``)
 
 and at ``q`` the fixed-frame positions of the description's points (the realization table's
 point columns). The rolling mechanics built from these (the 1-DOF equation in the kinetic speed,
-the reaction, the energy balance) are in :mod:`brachistochrone.postprocess.body_rolling` and
+the reaction, the energy balance) are in :mod:`brachistochrone.realization.body_rolling` and
 ``numeric/rolling.c``.
 
 Lagrange's equations ``a q'' + G(q', q') + (d_t a) q' = F + R`` with a reaction ``R`` that does

@@ -10,9 +10,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .brent import refined_minima
+from ..postprocess.brent import refined_minima
+from ..postprocess.kinematics import reactions
 from .extremal_centrodes import broadcast_rows
-from .kinematics import reactions
 from .rolled_motion import REALIZATION_MINIMUM_PROMINENCE, REALIZATION_SHARP_XTOL, merged
 from .rolling import Branch, CurvePair, pose
 

@@ -40,9 +40,9 @@ import numpy as np
 
 from ..core.catalog import REALIZATION, ROLLED_MOTION
 from ..numeric.rolling_body import CompiledBody
+from ..postprocess.kinematics import friction_coefficient
 from .body_rolling import DescribedBody
 from .extremal_rolling import roll_extremal
-from .kinematics import friction_coefficient
 from .pose_check import PoseCheck, check_pose, extremal_reactions
 from .rolled_motion import (
     REALIZATION_CONTACT_TOL,

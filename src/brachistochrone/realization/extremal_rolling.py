@@ -54,8 +54,8 @@ from ..core.solver_setting import BACKENDS
 from ..core.state import REDUCED
 from ..numeric import native
 from ..numeric.compiled import CompiledModel
+from ..postprocess.brent import find_zero
 from .body_rolling import DescribedBody
-from .brent import find_zero
 from .curve_rolling import roll
 from .extremal_centrodes import extremal_curves, jet_pairs
 from .rolled_motion import (

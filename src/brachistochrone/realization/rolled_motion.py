@@ -31,7 +31,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .brent import find_zero, refined_minima
+from ..postprocess.brent import find_zero, refined_minima
 from .rolling import Branch, CurvePair
 
 #: Samples of the rolled motion, uniform in t (the per-case table). Local minima of F_N and of

@@ -20,7 +20,7 @@ kinetic energy is summed from the disk and the two points, not copied from eq. (
 its agreement with eq. (4) is a result. :func:`derive` solves for ``sigma''``;
 :func:`centrodes_of_pose` gives the fixed and moving centrodes of a pose (eqs. 42-43 with
 ``p = (X', Y')`` and ``p3 = Phi'``) and :func:`reaction_of_pose` the reaction of Newton-Euler,
-so that the numerical rolling of :mod:`brachistochrone.postprocess.rolling` is tested against
+so that the numerical rolling of :mod:`brachistochrone.realization.rolling` is tested against
 this derivation.
 """
 
