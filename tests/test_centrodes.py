@@ -7,14 +7,16 @@ import pytest
 import sympy as sp
 
 from brachistochrone.api import solve
+from brachistochrone.core.description import load
+from brachistochrone.core.system import body_points
 from brachistochrone.postprocess.kinematics import (
     body_to_fixed,
     fixed_centrode,
     fixed_centrode_velocity,
     friction_coefficient,
     moving_centrode,
+    point_paths,
     reactions,
-    rim_points,
 )
 from brachistochrone.symbolic.model import build
 
@@ -161,9 +163,13 @@ def test_centrodes_roll_euler_savary(extremal):
     assert np.all(y[6] > 0)
 
 
-def test_rim_points_A_B_on_the_diameter_along_xi(extremal):
+def test_the_paper_points_A_B_lie_on_the_diameter_along_xi(extremal):
+    """The paths of the description's points (config/systems/paper.yaml: A at -R lambda, B at
+    +R lambda) are C -/+ R (cos q3, sin q3)."""
     R = 0.5
-    pts = rim_points(extremal.y, R)
+    points = body_points(load("config/systems/paper.yaml"))
+    assert points == (("A", -R, 0.0), ("B", R, 0.0))
+    pts = point_paths(extremal.y, points)
     q3 = extremal.y[2]
     for name, sign in (("A", -1), ("B", 1)):
         dx = pts[name][0] - pts["C"][0]

@@ -4,6 +4,18 @@
 # losing mass as m = m0 - k t (eq. 1) and expelling particles at v_A^rel = -v_r lambda,
 # v_B^rel = -v_r mu (eq. 2). Its derived equations are the model "consistent" of
 # brachistochrone.symbolic.model; eq. (18) as printed is the variant as_printed.
+#
+# Why A and B are where they are. They lie on the rim and the axis C-xi through the centre has
+# the direction AB, so they are diametrically opposite, A behind C and B ahead of it along xi
+# (which also puts the mass centre at C, as the kinetic energy (4) without cross terms
+# requires). The reactive part of the generalized forces (10), mdot v_rel . dr/dq, is then
+# mdot v_r (sin q3 - cos q3) and -mdot v_r (sin q3 + cos q3) for q1, q2, whatever the rim
+# positions, as in eq. (18); for q3, dr_B/dq3 = R mu gives -mdot v_r R from B, and
+# dr_A/dq3 = -R mu is orthogonal to -v_r lambda, so A's thrust (radial, through C) has no
+# moment: the thrust moment -mdot v_r R of eq. (18) (printed divided by R^2). With B at
+# C - R lambda the moment would change sign, so only B = C + R lambda fits. The terms
+# mdot v . dr/dq of eq. (10) cancel against -a^{i delta} adot_ij qdot^j of eq. (7) for these
+# positions (tests/test_system_equations.py).
 name: paper
 description: >-
   The paper's disk: a ring of mass M and radius R carrying two rim points A and B that

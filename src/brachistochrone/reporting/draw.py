@@ -181,13 +181,13 @@ def _extent(values) -> tuple:
 POINT_COLOURS = ("tab:blue", "tab:red", "tab:olive", "tab:cyan", "tab:brown", "tab:pink")
 
 
-def _drawing(d, names, R: float):
+def _drawing(d, names, radius: float):
     """``(xs, ys)``: every coordinate Figure 6 draws of one case (the disks by their boxes)."""
     xs = [d[f"x_{name}"] for name in ("C", *names, "b", "r0", "rf")]
     ys = [d[f"y_{name}"] for name in ("C", *names, "b", "r0", "rf")]
     for j in (0, -1):
-        xs.append(d["x_C"][j] + R * np.array([-1.0, 1.0]))
-        ys.append(d["y_C"][j] + R * np.array([-1.0, 1.0]))
+        xs.append(d["x_C"][j] + radius * np.array([-1.0, 1.0]))
+        ys.append(d["y_C"][j] + radius * np.array([-1.0, 1.0]))
     return xs, ys
 
 
@@ -202,7 +202,7 @@ def fig6_centrodes(summaries, centrodes, body_points, pdf, png) -> None:
     """
     ring = np.linspace(0.0, 2 * np.pi, 361)
     names = [name for name, _xi, _eta in body_points]
-    R = max(math.hypot(xi, eta) for _name, xi, eta in body_points)
+    radius = max(math.hypot(xi, eta) for _name, xi, eta in body_points)
     colours = itertools.cycle(POINT_COLOURS)
     points = (("C", "k"), *((name, next(colours)) for name in names))
     curves = (
@@ -210,7 +210,7 @@ def fig6_centrodes(summaries, centrodes, body_points, pdf, png) -> None:
         ("r0", {"color": "tab:purple", "linestyle": DASHED}, "moving, $t=0$"),
         ("rf", {"color": "tab:orange", "linestyle": DOTTED}, "moving, $t=t_f$"),
     )
-    drawings = [_drawing(d, names, R) for d in centrodes]
+    drawings = [_drawing(d, names, radius) for d in centrodes]
     xlim = _extent([x for xs, _ys in drawings for x in xs])
     ylims = [_extent(ys) for _xs, ys in drawings]
     spans = [high - low for low, high in ylims]
@@ -223,8 +223,8 @@ def fig6_centrodes(summaries, centrodes, body_points, pdf, png) -> None:
         for ax, rec, d, ylim in zip(axes[:, 0], summaries, centrodes, ylims, strict=True):
             for j in (0, -1):
                 ax.plot(
-                    d["x_C"][j] + R * np.cos(ring),
-                    d["y_C"][j] + R * np.sin(ring),
+                    d["x_C"][j] + radius * np.cos(ring),
+                    d["y_C"][j] + radius * np.sin(ring),
                     color="0.75",
                     linewidth=0.5,
                 )
