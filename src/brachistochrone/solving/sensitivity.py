@@ -62,6 +62,9 @@ system), their tangent ``f_y S + f_par P`` by one complex step of the generated 
 columns at once (exact to round-off); the steps are then the augmented system's own, so ``S``
 is the derivative of the flow to the integration's accuracy rather than of the discrete map
 (the two agree to ~1e-9 relative; ~0.5 s per case).
+
+The module is ~330 lines: the theorem's two read-outs, the paper's disk's and any system's,
+side by side over the one shot and its two backends, so that they cannot drift apart.
 """
 
 from __future__ import annotations
