@@ -17,6 +17,7 @@ These runs take minutes (a derivation each, and the whole chain): they run under
 
 from __future__ import annotations
 
+import hashlib
 import json
 import math
 import shutil
@@ -26,7 +27,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import sandbox
-from test_own_systems import OTHER, OTHER_BACKEND_TOL, SYSTEMS
+from test_own_systems import OTHER, OTHER_BACKEND_TOL
 
 from brachistochrone.core import catalog
 from brachistochrone.core.system import problem_of
@@ -37,6 +38,31 @@ pytestmark = [pytest.mark.systems, pytest.mark.workflow]
 
 #: The issue's promise for the realization: the body rolled on the centrodes arrives at t_f.
 ROLLED_TOL = 1e-8
+
+#: A system of the user's, not in the repository, whose centre of mass is off C: a ring with
+#: an emptying point A on the rim behind C and a point B of constant mass half-way out ahead
+#: of it. Its critical energy is 82.026 J (the CLI's critical), above the energies it runs.
+HAND = """\
+name: hand-offcentre
+description: >-
+  A ring with a point A on the rim behind C that empties linearly and expels
+  particles along -mu, and a heavy point B of constant mass half-way out on the axis C-xi:
+  the centre of mass sits ahead of C and moves as A empties
+parameters:
+  M: {value: 20.0, unit: kg, description: disk mass, sign: positive}
+  mA: {value: 8.0, unit: kg, description: initial mass of A, sign: positive}
+  k: {value: 0.4, unit: kg/s, description: mass rate of A, sign: nonnegative}
+  mB: {value: 6.0, unit: kg, description: mass of B (constant), sign: nonnegative}
+  v_r: {value: 10.0, unit: m/s, description: speed of the particles A expels, sign: nonnegative}
+  R: {value: 0.5, unit: m, description: disk radius, sign: positive}
+  g: {value: 9.80665, unit: m/s^2, description: gravitational acceleration, sign: positive}
+body: {mass: M, inertia: M*R**2}
+points:
+  - {name: A, at: [-R, 0], mass: mA - k*t, v_rel: [0, -v_r]}
+  - {name: B, at: [R/2, 0], mass: mB, v_rel: [0, 0]}
+gravity: g
+final: [0.7, 0, pi/2]
+"""
 
 
 @dataclass(frozen=True)
@@ -51,15 +77,14 @@ class Run:
 
 
 RUNS = {
+    # The paper's system as a run of its own: the default run's chain, the paper compared.
+    "paper": Run("config/systems/paper.yaml", "paper-system", "[10,90,critical]"),
     "offset-centre": Run("config/systems/offset-centre.yaml", "offset", "[30,40,critical]"),
     "uniform-exponential": Run(
         "config/systems/uniform-exponential.yaml", "uniform-exp", "[30,60,critical]"
     ),
-    # A file of the user's, outside the repository: A below and ahead of C, emptying
-    # exponentially, B behind C emptying linearly (tests/test_own_systems.py).
-    "own-offcentre": Run(
-        "../own-offcentre.yaml", "own", "[30,60,critical]", SYSTEMS["own-offcentre"].text
-    ),
+    # A file of the user's, outside the repository (HAND).
+    "hand-offcentre": Run("../hand-offcentre.yaml", "hand", "[30,60,critical]", HAND),
 }
 
 
@@ -70,7 +95,7 @@ def made(request, tmp_path_factory):
     base = tmp_path_factory.mktemp(request.param)
     repo = sandbox.copy_repo(base / "repo")
     if spec.text is not None:
-        (base / "own-offcentre.yaml").write_text(spec.text)
+        (base / "hand-offcentre.yaml").write_text(spec.text)
     proc = sandbox.snakemake(
         repo, "--config", f"system={spec.system}", f"run={spec.run}",
         f"energies={spec.energies}", timeout=1800,
@@ -89,25 +114,40 @@ def test_the_whole_chain_is_made(made):
         assert expected in names
     for expected in ("sensitivities.csv", "sweep_energy.csv", "transversality.csv"):
         assert (results / expected).is_file()
+    if spec.run == "paper-system":  # the paper's system: compared with the printed paper
+        assert (results / "table1_vs_paper.csv").is_file() and (results / "claims.csv").is_file()
+        return
     # nothing of the printed paper is made for another system, and the summary says why
     assert not (results / "table1_vs_paper.csv").exists()
     assert not (results / "claims.csv").exists()
     assert "Table 1 against the printed paper: not evaluated" in proc.stderr
 
 
+def _described(spec: Run, repo: Path) -> Path:
+    """The run's description file."""
+    return repo / spec.system if spec.text is None else repo.parent / "hand-offcentre.yaml"
+
+
+def _problem(record: dict, spec: Run, repo: Path):
+    """The record's problem as the run's jobs rebuild it: the paper's Params in the paper's
+    system (its jobs name no description), else the described system."""
+    return problem_of(record, None if spec.run == "paper-system" else _described(spec, repo))
+
+
 def _solutions(repo: Path, run: str):
-    return sorted((repo / "results" / "runs" / run / "cases").glob("E0=*/solution.json"))
+    """Every solution of the run, in each model tree (the paper's two, a system's one)."""
+    return sorted((repo / "results" / "runs" / run).rglob("cases/E0=*/solution.json"))
 
 
 def test_every_record_names_its_system(made):
     spec, repo, proc = made
     assert proc.returncode == 0, proc.stderr[-2000:]
-    source = spec.system if spec.text is None else str(repo.parent / "own-offcentre.yaml")
-    path = repo / source if spec.text is None else Path(source)
+    path = _described(spec, repo)
     for solution in _solutions(repo, spec.run):
         record = json.loads(solution.read_text())
         assert record["system"]["name"] == path.stem
-        problem = problem_of(record, path)  # the file's SHA-256 is the record's
+        assert record["system"]["sha256"] == hashlib.sha256(path.read_bytes()).hexdigest()
+        problem = _problem(record, spec, repo)  # the file's SHA-256 is checked again here
         assert record["params"] == problem.as_dict()
     provenance = json.loads((repo / "results" / "runs" / spec.run / "provenance.json").read_text())
     assert provenance["system"]["name"] == path.stem
@@ -116,12 +156,11 @@ def test_every_record_names_its_system(made):
 def test_the_solutions_meet_their_boundary_conditions_with_the_other_backend(made):
     spec, repo, proc = made
     assert proc.returncode == 0, proc.stderr[-2000:]
-    path = repo / spec.system if spec.text is None else repo.parent / "own-offcentre.yaml"
-    compiled = load_model(repo / "results" / "runs" / spec.run / "derivation" / "reduced.py")
     checked = 0
     for solution in _solutions(repo, spec.run):
+        compiled = load_model(solution.parents[2] / "derivation" / "reduced.py")
         record = json.loads(solution.read_text())
-        problem = problem_of(record, path)
+        problem = _problem(record, spec, repo)
         z = np.array([*record["p_final"], record["tf"]])
         other = OTHER[record["backend_used"]]
         residual = ShootingMap(problem, compiled, backend=other).residual(z, record["E0"])
@@ -137,13 +176,16 @@ def test_the_realization_holds_in_every_case(made):
     assert len(rows) >= 3
     for row in rows:
         gap = row["rolled_minus_tf"]
+        if row["model"] == "as_printed":  # eq. (18) as printed: its extremals are not realized
+            assert gap is None or abs(gap) > 1e-3, row  # (ERRATUM entry 5)
+            continue
         assert gap is not None and math.isfinite(gap), row
         assert abs(gap) <= ROLLED_TOL, row
 
 
 def test_a_description_that_calls_a_function_is_refused_before_any_job(tmp_path):
     repo = sandbox.copy_repo(tmp_path / "repo")
-    text = SYSTEMS["own-offcentre"].text.replace("mass: mA*exp(-t/tau)", "mass: __import__('os')")
+    text = HAND.replace("mass: mA - k*t", "mass: __import__('os')")
     (tmp_path / "evil.yaml").write_text(text)
     before = sandbox.files_under(repo)
     proc = sandbox.snakemake(
@@ -154,7 +196,7 @@ def test_a_description_that_calls_a_function_is_refused_before_any_job(tmp_path)
     assert problems == [
         "  - system = '../evil.yaml': evil.yaml: points[0].mass: \"__import__('os')\" calls "
         "'__import__' (names may not start with _); allowed: numbers, + - * / **, parentheses, "
-        "pi, t, the parameters (M, mA, tau, mB, k, v_r, R, g) and the functions sin, cos, tan, "
+        "pi, t, the parameters (M, mA, k, mB, v_r, R, g) and the functions sin, cos, tan, "
         "asin, acos, atan, sinh, cosh, tanh, exp, log, sqrt"
     ]
     assert "Traceback" not in proc.stderr

@@ -14,9 +14,7 @@ rule provenance:
         "../envs/replication.yaml"
     params:
         # Made at parse time: a new commit, version or config re-runs this rule.
-        record=provenance_record(
-            config, HOME, None if SYSTEM.paper else SYSTEM.problem().as_record()
-        ),
+        record=provenance_record(config, HOME, SYSTEM.record()),
         solver=SOLVER,
     script:
         "../scripts/provenance.py"

@@ -22,14 +22,17 @@ def critical_energy(
     (:func:`~brachistochrone.core.system.job_problem`); ``named`` is the record of the
     paper's system (``paper.yaml`` at the run's values) in the paper's run."""
     from ..numeric.compiled import load_model
-    from ..solving.critical.energy import CRITICAL_ENERGY_XTOL, locate_critical_energy
+    from ..solving.critical.energy import CRITICAL_ENERGY_XTOL, find_critical_energy
     from ..solving.shooting import solver_record
 
     params = job_problem(model, physical, boundary, system, values)
     setting = SolverSetting.from_config(solver)
     compiled = load_model(code)
     start = time.perf_counter()
-    c = locate_critical_energy(
+    # From any parameters: where min_t F_N <= 0 already at the search start (a system's
+    # energies), the search first finds where it is positive; from the paper's start it is
+    # the Newton search itself, operation for operation.
+    c = find_critical_energy(
         params,
         compiled,
         E_start=search["search_start"],

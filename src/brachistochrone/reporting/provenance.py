@@ -58,9 +58,9 @@ def versions(names=DEPENDENCIES) -> dict:
 
 def record(config: dict, root, system: dict | None = None) -> dict:
     """The provenance record of a run of the workflow at ``root`` with ``config``; ``system``
-    names a system of the user's (its name, the SHA-256 of its description and its parameter
-    values by name, :meth:`brachistochrone.core.system.System.as_record`), whose parameters
-    are those, not the configuration's params."""
+    names the run's system: its name, the SHA-256 of its description and its parameter values
+    by name (:meth:`brachistochrone.settings.system.RunSystem.record`; a system of the user's
+    has those parameters, not the configuration's params)."""
     from .. import __version__
 
     found = {
