@@ -12,15 +12,15 @@ import copy
 import math
 
 import pytest
-import yaml
 from sandbox import ROOT
 
 from brachistochrone import Params, solve
 from brachistochrone.core.defaults import DEFAULTS
 from brachistochrone.core.params import ParameterError, energy
+from brachistochrone.settings.schema import load as load_schema
 from brachistochrone.settings.validate import ConfigError, check
 
-SCHEMA = yaml.safe_load((ROOT / "workflow/schemas/config.schema.yaml").read_text())
+SCHEMA = load_schema(ROOT / "workflow/schemas/config.schema.yaml")
 
 M = "(Disk mass [kg], eq. (40))"
 
@@ -30,28 +30,31 @@ PROBES = [
     (
         {"k": -0.4},
         "params.k = -0.4 is not allowed; allowed: a number >= 0 (Mass rate of each point "
-        "[kg/s], m = m0 - k t, eq. (1); 0 is the constant-mass limit)",
+        "[kg/s], m = m0 - k t, eqs. (1), (40); 0 is the constant-mass limit)",
     ),
     (
         {"m0": 0},
         "params.m0 = 0 is not allowed; allowed: a number > 0 "
-        "(Initial mass of each point A and B [kg], eq. (1))",
+        "(Initial mass of each point A and B [kg], eqs. (1), (40))",
     ),
-    ({"R": 0}, "params.R = 0 is not allowed; allowed: a number > 0 (Disk radius [m], eq. (4))"),
+    (
+        {"R": 0},
+        "params.R = 0 is not allowed; allowed: a number > 0 (Disk radius [m], eqs. (4), (40))",
+    ),
     (
         {"g": 0.0},
         "params.g = 0.0 is not allowed; allowed: a number > 0 "
-        "(Gravitational acceleration [m/s^2], eq. (18))",
+        "(Gravitational acceleration [m/s^2], eqs. (18), (40))",
     ),
     (
         {"a": -1.0},
         "params.a = -1.0 is not allowed; allowed: a number > 0 "
-        "(Length scale of the final position [m], eq. (13))",
+        "(Length scale of the final position [m], eqs. (13), (40))",
     ),
     (
         {"v_r": -10},
         "params.v_r = -10 is not allowed; allowed: a number >= 0 "
-        "(Relative speed of the expelled particles [m/s], eq. (2))",
+        "(Relative speed of the expelled particles [m/s], eqs. (2), (40))",
     ),
     ({"M": math.nan}, f"params.M = .nan is not allowed; allowed: a finite number {M}"),
     ({"M": math.inf}, f"params.M = .inf is not allowed; allowed: a finite number {M}"),

@@ -6,12 +6,12 @@ import dataclasses
 import json
 
 import pytest
-import yaml
 from sandbox import ROOT, cli, seed_derivations
 from shared_tolerances import BACKEND_AGREEMENT_TOL
 
 from brachistochrone import Params, __version__, solve
 from brachistochrone.__main__ import FIELDS
+from brachistochrone.settings.schema import load as load_schema
 
 KEYS = {"E0", "tf", "p_final", "success", "status", "message", "residuals", "nit", "nfev"}
 
@@ -48,7 +48,7 @@ def test_help_names_every_parameter_with_its_unit():
 
 def test_bounds_are_the_schemas():
     """The values the command line allows are those the configuration allows."""
-    schema = yaml.safe_load((ROOT / "workflow/schemas/config.schema.yaml").read_text())
+    schema = load_schema(ROOT / "workflow/schemas/config.schema.yaml")
     keys = {**schema["properties"]["params"]["properties"]}
     keys.update(schema["properties"]["boundary"]["properties"])
     for name, (_unit, _what, allowed) in FIELDS.items():

@@ -20,9 +20,10 @@ import yaml
 from sandbox import ROOT, copy_repo, snakemake, write_config
 
 from brachistochrone.core.cases import case_key
+from brachistochrone.settings.schema import load as load_schema
 from brachistochrone.settings.validate import ConfigError, check, read_command_line, report
 
-SCHEMA = yaml.safe_load((ROOT / "workflow/schemas/config.schema.yaml").read_text())
+SCHEMA = load_schema(ROOT / "workflow/schemas/config.schema.yaml")
 DEFAULT = yaml.safe_load((ROOT / "config/config.yaml").read_text())
 
 #: (override file given with --configfile, a line the message must contain).

@@ -1,9 +1,10 @@
 """One source for each config fact: the defaults, the schema, the generated files, the env file.
 
 ``core/defaults.py`` holds every default; the schema holds types, bounds and words and no
-default; ``config/config.yaml`` and ``config/README.md`` are generated from the two
-(:mod:`brachistochrone.settings.docs`); ``core/params.py``'s rules are the schema's. Each test
-here fails when one of them drifts from another.
+default (the paper's parameters' words and bounds are those of ``config/systems/paper.yaml``,
+``tests/test_meanings.py``); ``config/config.yaml`` and ``config/README.md`` are generated from
+them (:mod:`brachistochrone.settings.docs`); ``core/params.py``'s rules are the schema's. Each
+test here fails when one of them drifts from another.
 """
 
 from __future__ import annotations
@@ -21,7 +22,10 @@ from brachistochrone.core.solver_setting import DEFAULT_SOLVER, SolverSetting
 from brachistochrone.settings import docs
 from brachistochrone.settings.validate import meaning
 
-SCHEMA = yaml.safe_load((ROOT / docs.SCHEMA).read_text())
+#: The schema as written, and as every reader sees it (the paper's parameters' words and bounds
+#: added from config/systems/paper.yaml).
+RAW_SCHEMA = yaml.safe_load((ROOT / docs.SCHEMA).read_text())
+SCHEMA = docs.load_schema(ROOT)
 CONFIG_TEXT = (ROOT / docs.CONFIG).read_text()
 BOUNDS = ("exclusiveMinimum", "minimum", "exclusiveMaximum", "maximum")
 
@@ -133,7 +137,7 @@ def test_schema_has_no_defaults():
             for i, sub in enumerate(node):
                 yield from defaults_in(sub, f"{path}[{i}]")
 
-    assert list(defaults_in(SCHEMA, "schema")) == []
+    assert list(defaults_in(RAW_SCHEMA, "schema")) == []
 
 
 def test_schema_requires_every_key():

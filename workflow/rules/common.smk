@@ -22,6 +22,7 @@ from brachistochrone.core.solver_setting import SolverSetting
 from brachistochrone.pipeline.deps import package_sources as _closure
 from brachistochrone.pipeline.summary import run_summary
 from brachistochrone.settings import validate as settings
+from brachistochrone.settings.schema import load as load_schema
 from brachistochrone.settings.system import checked_run
 
 #: The repository of this workflow, two folders above this file, found as the file is parsed:
@@ -40,6 +41,8 @@ def own(relative):
     return str(relative) if HOME == Path.cwd() else str(HOME / relative)
 
 
+#: The configuration's schema; the words and bounds of the paper's parameters are added from
+#: config/systems/paper.yaml of the package's repository as it is read (settings.schema).
 SCHEMA = HOME / "workflow" / "schemas" / "config.schema.yaml"
 
 
@@ -71,7 +74,7 @@ settings.read_command_line(GIVEN, workflow.config_settings.config)
 try:
     # The system of the run (key `system`): the paper's, or a description of the user's,
     # whose parameters, model and energies are checked against the description.
-    SYSTEM = checked_run(config, GIVEN, yaml.safe_load(SCHEMA.read_text()), HOME, own)
+    SYSTEM = checked_run(config, GIVEN, load_schema(SCHEMA), HOME, own)
 except settings.ConfigError as error:
     sys.exit(settings.report(error))
 

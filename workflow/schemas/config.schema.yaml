@@ -3,8 +3,10 @@ description: >-
   Configuration of the brachistochrone replication (see config/README.md). Every key is
   required and no other key is allowed; config/config.yaml gives them all, and a file of
   overrides (--configfile) or --config changes some. This schema gives each key its type,
-  bounds and description; the defaults are in src/brachistochrone/core/defaults.py, and
-  config/config.yaml and config/README.md are generated from the two
+  bounds and description, but for the paper's parameters (params, boundary), whose
+  description and bounds are read from config/systems/paper.yaml (brachistochrone.settings.schema
+  adds them); the defaults are in src/brachistochrone/core/defaults.py, and
+  config/config.yaml and config/README.md are generated from these
   (python -m brachistochrone.settings.docs --write). The workflow rejects a configuration with
   one line per violation, naming the key, the value and what is allowed
   (src/brachistochrone/settings/validate.py, which also checks what a schema cannot: finite
@@ -40,28 +42,35 @@ properties:
       (M + 2m) R^2 of eq. (4).
   params:
     type: object
-    description: Physical parameters, eq. (40).
+    description: >-
+      Physical parameters, eq. (40). The meaning, unit and sign of each are those of the
+      parameter of its name in config/systems/paper.yaml, where they are written once.
     additionalProperties: false
     required: [M, m0, k, v_r, R, g, a]
+    # Each key's description and the bounds of its sign (positive: > 0, nonnegative: >= 0)
+    # are added from config/systems/paper.yaml as the schema is read
+    # (brachistochrone.settings.schema.load); here they have their type only.
     properties:
-      M: {type: number, exclusiveMinimum: 0, description: "Disk mass [kg], eq. (40)."}
-      m0: {type: number, exclusiveMinimum: 0, description: "Initial mass of each point A and B [kg], eq. (1)."}
-      k: {type: number, minimum: 0, description: "Mass rate of each point [kg/s], m = m0 - k t, eq. (1); 0 is the constant-mass limit. Eq. (40) prints its unit as 1/s; eq. (1) needs kg/s. That m stays positive up to t_f (t_f < m0/k) is checked by the solver: t_f is known only after solving."}
-      v_r: {type: number, minimum: 0, description: "Relative speed of the expelled particles [m/s], eq. (2)."}
-      R: {type: number, exclusiveMinimum: 0, description: "Disk radius [m], eq. (4)."}
-      g: {type: number, exclusiveMinimum: 0, description: "Gravitational acceleration [m/s^2], eq. (18)."}
-      a: {type: number, exclusiveMinimum: 0, description: "Length scale of the final position [m], eq. (13)."}
+      M: {type: number}
+      m0: {type: number}
+      k: {type: number}
+      v_r: {type: number}
+      R: {type: number}
+      g: {type: number}
+      a: {type: number}
   boundary:
     type: object
     description: >-
       Final position, eq. (13): the paper's is q1 = 0.7 a, q2 = 0, q3 = pi/2. The initial
-      position is q = 0, eq. (12).
+      position is q = 0, eq. (12). Each key's meaning and unit are those of the parameter of
+      its name in config/systems/paper.yaml.
     additionalProperties: false
     required: [q1_final_over_a, q2_final, q3_final_over_pi]
+    # Each key's description is added from config/systems/paper.yaml as the schema is read.
     properties:
-      q1_final_over_a: {type: number, description: "Final q1 in units of a [-], eq. (13)."}
-      q2_final: {type: number, description: "Final q2 [m], eq. (13)."}
-      q3_final_over_pi: {type: number, description: "Final q3 in units of pi [-], eq. (13). Not 0: the controls (15) divide by dq3/dt, so q3 is strictly monotone along the motion."}
+      q1_final_over_a: {type: number}
+      q2_final: {type: number}
+      q3_final_over_pi: {type: number}
   energies:
     type: array
     minItems: 1

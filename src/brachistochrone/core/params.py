@@ -3,11 +3,12 @@ values each may take, and the words that reject one.
 
 The rules here are those of the workflow's configuration, and so is their wording: the
 configuration's validation (:mod:`brachistochrone.settings.validate`) builds its messages with
-:func:`not_allowed`, :func:`allowed_number` and :func:`one_of`, and ``tests/test_defaults.py``
-checks :data:`RULES` against ``workflow/schemas/config.schema.yaml``. So ``Params(M=-1)`` and a
-configuration with ``params: {M: -1}`` are rejected by the same line::
-
-    params.M = -1 is not allowed; allowed: a number > 0 (Disk mass [kg], eq. (40))
+:func:`not_allowed`, :func:`allowed_number` and :func:`one_of`. What each of the paper's
+parameters means, its unit and its sign (hence its bounds) are written once, in
+``config/systems/paper.yaml``: :data:`RULES` reads them (:mod:`.meanings`), and so does the
+configuration's schema as the workflow loads it. So ``Params(M=-1)`` and a configuration with
+``params: {M: -1}`` are rejected by the same line, ``params.M = -1 is not allowed; allowed: a
+number > 0 (...)``, the words in parentheses the first sentence of M's description there.
 """
 
 from __future__ import annotations
@@ -18,6 +19,7 @@ import numbers
 from dataclasses import asdict, dataclass, fields
 from typing import NamedTuple
 
+from . import meanings
 from .defaults import DEFAULTS
 
 #: Model variants (see :mod:`brachistochrone.symbolic.model`).
@@ -39,44 +41,28 @@ class ParameterError(ValueError):
 class Rule(NamedTuple):
     """What a number may be: its key in the configuration, its bounds (JSON-schema keywords:
     ``exclusiveMinimum``, ``minimum``, ``exclusiveMaximum``, ``maximum``) and its meaning (the
-    first sentence of its description in the schema)."""
+    first sentence of its description, the words in parentheses after a rejection)."""
 
     key: str
     bounds: dict
     meaning: str
 
 
-#: The rule of each numeric field of :class:`Params`, as the schema states it.
-RULES = {
-    "M": Rule("params.M", {"exclusiveMinimum": 0}, "Disk mass [kg], eq. (40)"),
-    "m0": Rule(
-        "params.m0",
-        {"exclusiveMinimum": 0},
-        "Initial mass of each point A and B [kg], eq. (1)",
-    ),
-    "k": Rule(
-        "params.k",
-        {"minimum": 0},
-        "Mass rate of each point [kg/s], m = m0 - k t, eq. (1); 0 is the constant-mass limit",
-    ),
-    "v_r": Rule(
-        "params.v_r",
-        {"minimum": 0},
-        "Relative speed of the expelled particles [m/s], eq. (2)",
-    ),
-    "R": Rule("params.R", {"exclusiveMinimum": 0}, "Disk radius [m], eq. (4)"),
-    "g": Rule("params.g", {"exclusiveMinimum": 0}, "Gravitational acceleration [m/s^2], eq. (18)"),
-    "a": Rule(
-        "params.a",
-        {"exclusiveMinimum": 0},
-        "Length scale of the final position [m], eq. (13)",
-    ),
-    "q1_final_over_a": Rule("boundary.q1_final_over_a", {}, "Final q1 in units of a [-], eq. (13)"),
-    "q2_final": Rule("boundary.q2_final", {}, "Final q2 [m], eq. (13)"),
-    "q3_final_over_pi": Rule(
-        "boundary.q3_final_over_pi", {}, "Final q3 in units of pi [-], eq. (13)"
-    ),
-}
+#: The physical parameters' section of the configuration (``params``); the rest of the numeric
+#: fields of :class:`Params` are the final position's (``boundary``).
+PARAMS_SECTION = (*PARAM_NAMES, "a")
+BOUNDARY_NAMES = ("q1_final_over_a", "q2_final", "q3_final_over_pi")
+
+
+def paper_rule(name: str) -> Rule:
+    """The rule of the paper's parameter ``name``: its key, the bounds of its sign and its
+    meaning, all as ``config/systems/paper.yaml`` states them (:mod:`.meanings`)."""
+    section = "params" if name in PARAMS_SECTION else "boundary"
+    return Rule(f"{section}.{name}", meanings.bounds(name), meanings.meaning(name))
+
+
+#: The rule of each numeric field of :class:`Params`, read from the paper's description.
+RULES = {name: paper_rule(name) for name in (*PARAMS_SECTION, *BOUNDARY_NAMES)}
 
 #: Why the final q3 may not be 0 (a rule a JSON schema does not state in words).
 Q3_NONZERO = (
@@ -103,22 +89,9 @@ class Params:
 
     Attributes
     ----------
-    M : float
-        Disk mass [kg], > 0.
-    m0 : float
-        Initial mass of each of the points A and B [kg] (eq. 1), > 0.
-    k : float
-        Mass rate of each point [kg/s] (eq. 1; eq. 40 prints "1/s"), >= 0.
-    v_r : float
-        Relative speed of the expelled particles [m/s] (eq. 2), >= 0.
-    R : float
-        Disk radius [m], > 0.
-    g : float
-        Gravitational acceleration [m/s^2], > 0.
-    a : float
-        Length scale of the final position [m] (eq. 13), > 0.
-    q1_final_over_a, q2_final, q3_final_over_pi : float
-        Final position ``q1 = 0.7 a``, ``q2 = 0``, ``q3 = pi/2`` (eq. 13); q3 not 0.
+    M, m0, k, v_r, R, g, a, q1_final_over_a, q2_final, q3_final_over_pi : float
+        The paper's parameters: the meaning, unit and sign of each are those of its entry in
+        ``config/systems/paper.yaml`` (:data:`RULES` reads them); q3_final_over_pi not 0.
     model : str
         Model variant, one of :data:`MODELS`.
 
