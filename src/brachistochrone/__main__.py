@@ -41,26 +41,30 @@ import json
 import math
 import sys
 
+from .core import meanings
 from .core.defaults import DEFAULTS
 from .core.description import DERIVED
-from .core.params import MODELS, Params
+from .core.params import MODELS, RULES, Params
 
 PROG = "python -m brachistochrone"
 
-#: Params field -> (unit, what it is, the values allowed: "> 0", ">= 0", "!= 0" or "any"), as
-#: in workflow/schemas/config.schema.yaml (tests/test_cli.py checks that they agree).
-FIELDS = {
-    "M": ("kg", "disk mass, eq. (40)", "> 0"),
-    "m0": ("kg", "initial mass of each point A, B, eq. (1)", "> 0"),
-    "k": ("kg/s", "mass rate of each point, m = m0 - k t, eq. (1)", ">= 0"),
-    "v_r": ("m/s", "relative speed of the expelled particles, eq. (2)", ">= 0"),
-    "R": ("m", "disk radius, eq. (4)", "> 0"),
-    "g": ("m/s^2", "gravitational acceleration, eq. (18)", "> 0"),
-    "a": ("m", "length scale of the final position, eq. (13)", "> 0"),
-    "q1_final_over_a": ("-", "final q1 in units of a, eq. (13)", "any"),
-    "q2_final": ("m", "final q2, eq. (13)", "any"),
-    "q3_final_over_pi": ("-", "final q3 in units of pi, eq. (13)", "!= 0"),
-}
+#: The words of each bound of :data:`~brachistochrone.core.params.RULES` (a sign of paper.yaml).
+BOUND_WORDS = {(): "any", ("exclusiveMinimum", 0): "> 0", ("minimum", 0): ">= 0"}
+
+
+def _field(name: str) -> tuple[str, str, str]:
+    """``(unit, what it is, the values allowed)`` of the option ``--name``: the unit, words and
+    sign of the parameter in config/systems/paper.yaml (:mod:`brachistochrone.core.meanings`);
+    q3_final_over_pi is not 0 (settings.validate's semantic check)."""
+    bounds = tuple(x for item in RULES[name].bounds.items() for x in item)
+    allowed = "!= 0" if name == "q3_final_over_pi" else BOUND_WORDS[bounds]
+    return meanings.unit_text(meanings.unit(name)), meanings.phrase(name), allowed
+
+
+#: Params field -> (unit, what it is, the values allowed: "> 0", ">= 0", "!= 0" or "any"), read
+#: from config/systems/paper.yaml as the configuration's rules are (tests/test_cli.py checks
+#: that they agree with the schema).
+FIELDS = {name: _field(name) for name in RULES}
 ALLOWED = {
     "> 0": lambda x: x > 0,
     ">= 0": lambda x: x >= 0,
@@ -193,7 +197,7 @@ def add_parameters(command: Parser) -> None:
             type=finite,
             default=None,  # told apart from a value given, which --system refuses
             metavar=unit if unit != "-" else "X",
-            help=f"{what} [{unit}]{bound} (default: {getattr(defaults, name)})",
+            help=f"{what}{bound} (default: {getattr(defaults, name)})",
         )
     command.add_argument(
         "--model",

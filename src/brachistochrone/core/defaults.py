@@ -5,8 +5,9 @@
 ``config/config.yaml`` and ``config/README.md`` are generated from it and from the schema
 (``python -m brachistochrone.settings.docs --write``), and the schema
 (``workflow/schemas/config.schema.yaml``) carries the types, bounds and descriptions but no
-defaults. ``tests/test_defaults.py`` checks that the three have the same keys and that the
-committed files are what the generator writes.
+defaults; what the paper's parameters mean is written in ``config/systems/paper.yaml`` only.
+``tests/test_defaults.py`` checks that the three have the same keys and that the committed
+files are what the generator writes.
 
 The values are typed as the YAML file writes them (``20.0`` a float, ``2001`` an int), since
 the artifacts embed them: an int where a float was would change their bytes.
@@ -21,21 +22,11 @@ DEFAULTS = {
     "system": "config/systems/paper.yaml",
     # Eq. (18) exactly as printed: Table 1 was computed with it.
     "model": "as_printed",
-    "params": {
-        "M": 20.0,  # disk mass [kg], eq. (40)
-        "m0": 10.0,  # initial mass of each point A, B [kg], eqs. (1), (40)
-        "k": 0.4,  # mass rate of each point [kg/s], eqs. (1), (40) (printed "1/s")
-        "v_r": 10.0,  # relative speed of the expelled particles [m/s], eqs. (2), (40)
-        "R": 0.5,  # disk radius [m], eq. (40)
-        "g": 9.80665,  # gravitational acceleration [m/s^2], eq. (40)
-        "a": 1.0,  # length scale of the final position [m], eqs. (13), (40)
-    },
-    # Final position q(t_f) = (0.7 a, 0, pi/2), eq. (13); the initial one is q = 0, eq. (12).
-    "boundary": {
-        "q1_final_over_a": 0.7,  # eq. (13)
-        "q2_final": 0.0,  # [m], eq. (13)
-        "q3_final_over_pi": 0.5,  # eq. (13)
-    },
+    # The paper's parameters, eq. (40), and final position, eq. (13): what each means, its unit
+    # and its sign are written in config/systems/paper.yaml (brachistochrone.core.meanings).
+    "params": {"M": 20.0, "m0": 10.0, "k": 0.4, "v_r": 10.0, "R": 0.5, "g": 9.80665, "a": 1.0},
+    # q(t_f) = (0.7 a, 0, pi/2); the initial position is q = 0, eq. (12).
+    "boundary": {"q1_final_over_a": 0.7, "q2_final": 0.0, "q3_final_over_pi": 0.5},
     # Initial energies E0 [J] of eq. (12): the rows of Table 1, and the critical energy.
     "energies": [10, 30, 60, 90, 150, 201, "critical"],
     "solver": {
