@@ -15,7 +15,7 @@ import numpy as np
 from matplotlib.lines import Line2D
 
 from . import plotting
-from .map_figures import PARAM_LABELS
+from .map_figures import param_label
 from .plotting import DASHED, DOTTED, KEY_GREY, MODEL_ORDER, MODEL_TITLES, SOLID, style_key
 
 #: The marker of each event of a curve, and its words in the legend.
@@ -83,7 +83,7 @@ def critical_curve_figure(rows, name: str, value: float, pdf, png) -> None:
         top.set_ylabel("critical energy $E_{0c}$ [J]")
         bottom.set_ylabel("$t^*/t_f$ where $F_N = 0$")
         bottom.set_ylim(-0.05, 1.05)
-        bottom.set_xlabel(PARAM_LABELS.get(name, name))
+        bottom.set_xlabel(param_label(name))
         top.tick_params(labelbottom=False)
         keys = [style_key(MODEL_TITLES.get(m, m), lines[m], color="k") for m in models]
         if any(r["root"] == "lower" for m in models for r in points[m]):

@@ -26,25 +26,50 @@ from matplotlib.lines import Line2D
 from matplotlib.patches import Patch
 from matplotlib.ticker import MaxNLocator
 
+from ..core import meanings
 from . import plotting
 from .plotting import DASHED, DOTTED, KEY_GREY, MODEL_ORDER, MODEL_TITLES, SOLID, style_key
 
 #: The quantities a map can show: the key of the row, its axis label.
 QUANTITIES = {"E0c": "critical energy $E_{0c}$ [J]", "tf": "$t_f$ [s]"}
-#: Axis labels of the parameters (config keys); another name is shown as it is.
-PARAM_LABELS = {
-    "M": "$M$ [kg]",
-    "m0": "$m_0$ [kg]",
-    "k": "$k$ [kg/s]",
-    "v_r": "$v_r$ [m/s]",
-    "R": "$R$ [m]",
-    "g": "$g$ [m/s$^2$]",
-    "a": "$a$ [m]",
-    "q1_final_over_a": "$q_1(t_f)/a$",
-    "q2_final": "$q_2(t_f)$ [m]",
-    "q3_final_over_pi": r"$q_3(t_f)/\pi$",
-    "E0": "$E_0$ [J]",
-}
+#: Axis labels of what is not a parameter of the paper's description.
+OTHER_LABELS = {"E0": "$E_0$ [J]"}
+#: Names of a parameter that mathtext writes as a Greek letter.
+GREEK = ("pi", "lambda", "mu", "xi", "eta", "phi")
+
+
+def param_label(name: str) -> str:
+    """The axis label of a configuration key: for one of the paper's parameters, its symbol
+    (:func:`symbol`) with its unit from config/systems/paper.yaml
+    (:mod:`brachistochrone.core.meanings`), as ``$M$ [kg]`` or ``$q_1(t_f)/a$`` (a pure number
+    has no unit); ``$E_0$ [J]``; any other name as it is."""
+    if name in OTHER_LABELS:
+        return OTHER_LABELS[name]
+    if name not in meanings.parameters():
+        return name
+    unit = meanings.unit(name)
+    if unit == meanings.DIMENSIONLESS:
+        return symbol(name)
+    powers = re.sub(r"\^(\w+)", r"$^\1$", unit)  # m/s^2: m/s$^2$
+    return f"{symbol(name)} [{powers}]"
+
+
+def symbol(name: str) -> str:
+    """A parameter's name in mathtext: a trailing number is a subscript (``m0``: ``$m_0$``),
+    ``_final`` the value at ``t_f`` and ``_over_x`` a division by ``x``
+    (``q3_final_over_pi``: ``$q_3(t_f)/\\pi$``)."""
+    found = re.fullmatch(r"(.+?)(_final)?(?:_over_(\w+))?", name)
+    base, final, over = found.groups()
+    text = re.sub(r"^([A-Za-z]+)(\d+)$", r"\1_\2", base)
+    text += "(t_f)" if final else ""
+    text += f"/{_letter(over)}" if over else ""
+    return f"${text}$"
+
+
+def _letter(word: str) -> str:
+    return f"\\{word}" if word in GREEK else word
+
+
 #: Keys every row needs, and those a map of t_f needs besides.
 ROW_KEYS = ("model", "E0c", "success", "reason")
 TF_KEYS = ("E0", "tf")
@@ -323,9 +348,9 @@ def _draw_maps(checked, names, models, energies, point, quantity, pdf, png) -> N
         if finite and mesh is not None:
             fig.colorbar(mesh, ax=list(axes[row, :]), label=QUANTITIES[quantity])
     for ax in axes[-1, :]:
-        ax.set_xlabel(PARAM_LABELS.get(names[0], names[0]))
+        ax.set_xlabel(param_label(names[0]))
     for ax in axes[:, 0]:
-        ax.set_ylabel(PARAM_LABELS.get(names[1], names[1]))
+        ax.set_ylabel(param_label(names[1]))
     keys = [Line2D([], [], label=_paper_label(names, point), **PAPER_MARK)]
     if any(r[5] for r in checked):
         keys.append(_failure_key(checked))
@@ -354,7 +379,7 @@ def _draw_curves(checked, name, models, energies, point, quantity, pdf, png) -> 
             line = lines[model] if panel is None else SOLID
             _curve_panel(ax, mine, quantity, energies, styles, line)
         ax.axvline(point[0], color=KEY_GREY, linewidth=0.6, linestyle=DOTTED)
-        ax.set_xlabel(PARAM_LABELS.get(name, name))
+        ax.set_xlabel(param_label(name))
         if panel is not None:
             ax.set_title(_title(panel, [r for r in checked if r[0] == panel], math.nan))
     axes[0, 0].set_ylabel(QUANTITIES[quantity])
