@@ -175,7 +175,9 @@ def test_a_changed_paper_yaml_changes_every_reader(tmp_path):
     paper = repo / "config" / "systems" / "paper.yaml"
     text = paper.read_text()
     old_m = 'M: {value: 20.0, unit: kg, description: "disk mass, eq. (40)", sign: positive}'
-    new_m = 'M: {value: 20.0, unit: t, description: "mass of the ring, eq. (40). A remark.", sign: positive}'  # noqa: E501
+    new_m = old_m.replace("kg", "t").replace(
+        "disk mass, eq. (40)", "mass of the ring, eq. (40). A remark."
+    )
     assert old_m in text and "sign: nonnegative}" in text
     text = text.replace(old_m, new_m)
     text = text.replace('eqs. (2), (40)", sign: nonnegative}', 'eqs. (2), (40)", sign: positive}')

@@ -5,7 +5,7 @@ Each parameter there (M, m0, k, v_r, R, g, a and the boundary keys q1_final_over
 q2_final, q3_final_over_pi) has a ``unit``, a ``description`` and a ``sign``. Everything
 else that speaks of them reads them here: the rules of
 :class:`~brachistochrone.core.params.Params` and the meaning its rejections quote, the
-configuration's schema (:func:`brachistochrone.settings.validate.load_schema` adds each key's
+configuration's schema (:func:`brachistochrone.settings.schema.load` adds each key's
 description and bounds), ``config/config.yaml`` and ``config/README.md`` generated from it,
 the command line's ``--help`` and the map figures' axis labels.
 

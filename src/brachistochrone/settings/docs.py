@@ -1,11 +1,10 @@
 """``config/config.yaml`` and ``config/README.md``, generated from the defaults and the schema.
 
-The values come from :data:`brachistochrone.core.defaults.DEFAULTS`, the words from
-``workflow/schemas/config.schema.yaml`` (those of the paper's parameters from
-``config/systems/paper.yaml``, :mod:`.schema`): in ``config.yaml`` each section and top-level key is
-preceded by its description and each key carries the first sentence of its own as a comment;
-``README.md`` has one table row per key (meaning, unit, allowed values, default) between the
-hand-written prose below. Run from the repository's root::
+The values come from :data:`brachistochrone.core.defaults.DEFAULTS`, the words from the schema
+(:mod:`.schema`; the paper's parameters' from ``config/systems/paper.yaml``): in ``config.yaml``
+each section and top-level key is preceded by its description and each key carries the first
+sentence of its own as a comment; ``README.md`` has one table row per key (meaning, unit,
+allowed values, default) between the hand-written prose below. Run from the repository's root::
 
     python -m brachistochrone.settings.docs --write   # regenerate both files
     python -m brachistochrone.settings.docs           # exit 1 if either is out of date
@@ -54,11 +53,10 @@ prose in src/brachistochrone/settings/docs.py: edit those, not this file. -->
 `config.yaml` holds the science only: the parameters of eq. (40), the final position of
 eq. (13), the energies of Table 1, the integration tolerances, the critical-energy search, the
 sampling of the figures' tables, the parameter study and the energy sweep. Every key is typed
-and documented (unit, equation, allowed range) in `../workflow/schemas/config.schema.yaml`,
-which the workflow validates before anything runs (the paper's parameters in
-`systems/paper.yaml`, their one place, which the schema reads); its default, the paper's, is in
-`../src/brachistochrone/core/defaults.py`, which the Python API (`Params`, `solve`) uses too.
-Paths, threads and resources are not configuration.
+and documented (unit, equation, allowed range) in `../workflow/schemas/config.schema.yaml`
+(the paper's parameters in `systems/paper.yaml`), which the workflow validates before anything
+runs; its default, the paper's, is in `../src/brachistochrone/core/defaults.py`, which the
+Python API (`Params`, `solve`) uses too. Paths, threads and resources are not configuration.
 
 ## Keys
 
