@@ -67,7 +67,7 @@ def disk_problem(E0: float, params: Params | None = None) -> MinTimeProblem:
             DIRECT_TF_MIN,
             DIRECT_TF_DEPLETION_FRACTION * params.mass_depletion_time,
         ),
-        control_scale=(params.M + 2 * params.m0) * params.g,
+        control_scale=params.initial_mass * params.g,
         energy=energy_fn,
     )
 

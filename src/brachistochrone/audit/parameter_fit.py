@@ -241,11 +241,20 @@ def _combined(gradient, theta, covariance) -> tuple[float, float]:
     return float(value), float(math.sqrt(g @ covariance @ g))
 
 
+def _initial_mass(p: Params) -> tuple[float, dict]:
+    """The total initial mass and its gradient, from the paper's description at ``p``."""
+    from ..core.params import paper_description_at
+    from ..core.system import start_mass_gradient
+
+    return p.initial_mass, start_mass_gradient(paper_description_at(p.physical), FITTED)
+
+
 #: Combinations of the parameters that the table pins down better than their parts: the total
-#: initial mass (M and m0 enter only through M + 2 m0 - 2 k t) and the thrust k v_r (k alone
-#: enters also through the mass rate, weakly). Each: params -> (value, its gradient).
+#: initial mass (M and m0 enter only through it, and the mass laws; named as the paper's
+#: description makes it, M + 2 m0) and the thrust k v_r (k alone enters also through the mass
+#: rate, weakly). Each: params -> (value, its gradient).
 COMBINATIONS = {
-    "M + 2 m0": lambda p: (p.M + 2 * p.m0, {"M": 1.0, "m0": 2.0}),
+    "M + 2 m0": _initial_mass,
     "k v_r": lambda p: (p.k * p.v_r, {"k": p.v_r, "v_r": p.k}),
 }
 

@@ -89,14 +89,14 @@ def _bounds(params: Params) -> tuple[float, float, float, float]:
 
 def _energy(params: Params, w0: float, kappa: float) -> float:
     """The largest ``E0`` whose ``w0`` bound is ``w0``: ``E0 = W0 w0^2 / (2 kappa)``."""
-    return (params.M + 2 * params.m0) * w0**2 / (2 * kappa)
+    return params.initial_mass * w0**2 / (2 * kappa)
 
 
 def fastest_arrival(params: Params, E0: float) -> float:
     """Lower bound [s] of the arrival time of every admissible motion from ``E0`` [J] (the
     bound ``T`` of condition 1; it assumes ``m >= 0``, i.e. ``t <= m0/k``)."""
     L, A, kappa, _ = _bounds(params)
-    w0 = math.sqrt(kappa * 2 * E0 / (params.M + 2 * params.m0))
+    w0 = math.sqrt(kappa * 2 * E0 / params.initial_mass)
     return 2 * L / (w0 + math.sqrt(w0**2 + 2 * A * L))
 
 

@@ -13,6 +13,7 @@ number > 0 (...)``, the words in parentheses the first sentence of M's descripti
 
 from __future__ import annotations
 
+import functools
 import json
 import math
 import numbers
@@ -145,14 +146,19 @@ class Params:
 
     @property
     def initial_mass(self) -> float:
-        """The total mass ``W0 = M + 2 m0`` at ``t0`` [kg] (eq. 4)."""
-        return self.M + 2 * self.m0
+        """The total mass ``W0`` at ``t0`` [kg] (eq. 4): the disk's and its points', as the
+        paper's description ``config/systems/paper.yaml`` writes them, at these values."""
+        from .system import start_mass
+
+        return start_mass(paper_description_at(self.physical))
 
     @property
     def initial_metric(self) -> tuple:
-        """``a_ij(q0, t0) = W0 diag(1, 1, R^2)`` of eq. (4) (the energy (12) of both models)."""
-        W0 = self.initial_mass
-        return ((W0, 0.0, 0.0), (0.0, W0, 0.0), (0.0, 0.0, W0 * self.R**2))
+        """``a_ij(q0, t0)`` of eq. (4) (the energy (12) of both models), from the paper's
+        description at these values."""
+        from .system import start_metric
+
+        return start_metric(paper_description_at(self.physical))
 
     @property
     def mass_depletion_time(self) -> float:
@@ -161,6 +167,16 @@ class Params:
 
     def as_dict(self) -> dict:
         return asdict(self)
+
+
+@functools.lru_cache(maxsize=256)
+def paper_description_at(physical: tuple):
+    """The paper's description (``paper.yaml``) with the equation parameters ``physical``
+    (:data:`PARAM_NAMES`, in order) set; cached, as every shot's energy asks it."""
+    from .description import with_values
+    from .system import paper_description
+
+    return with_values(paper_description(), dict(zip(PARAM_NAMES, physical, strict=True)))
 
 
 def from_sections(model: str, physical: dict, boundary: dict) -> Params:

@@ -49,6 +49,7 @@ and any system's, side by side, so that they cannot drift apart.
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 from functools import cached_property
@@ -56,7 +57,7 @@ from functools import cached_property
 import numpy as np
 
 from .description import DERIVED, SystemDescription, load, with_values
-from .expressions import TIME, evaluate, gradient, parse
+from .expressions import TIME, evaluate, gradient
 from .params import PARAM_NAMES, ParameterError, Params, from_sections, not_allowed, one_of
 
 #: The times [s] at which the mass laws are scanned for the first zero: 0, then 200 per
@@ -67,36 +68,29 @@ DEPLETION_GRID = np.concatenate([[0.0], np.geomspace(1e-6, 1e6, 2401)])
 #: Bisection of a zero of a mass law between two grid times, to the resolution of a double.
 DEPLETION_BISECTIONS = 200
 
-#: The formulas of the paper's disk (eqs. 1, 2, 4, 18; ``config/systems/paper.yaml``), in the
-#: parameters (M, m0, k, v_r, R, g) of :data:`~.params.PARAM_NAMES`.
-PAPER_BODY = ("M", "M*R**2")
-PAPER_POINTS = (
-    ("-R", "0", "m0 - k*t", "-v_r", "0"),
-    ("R", "0", "m0 - k*t", "0", "-v_r"),
-)
-#: The paper's final position written with its boundary keys (eq. 13, ``paper.yaml``).
-PAPER_FINAL = ("q1_final_over_a*a", "q2_final", "q3_final_over_pi*pi")
+
+@functools.cache
+def paper_description() -> SystemDescription:
+    """The paper's system, ``config/systems/paper.yaml`` (:data:`.meanings.PAPER_FILE`): the
+    one place its body, points, mass laws and thrusts are written."""
+    from .meanings import PAPER_FILE
+
+    return load(PAPER_FILE)
 
 
-def _tree(text: str, names) -> tuple:
-    return parse(text, key="", parameters=tuple(names), variables=(TIME,)).tree
+def _trees(expressions) -> tuple:
+    return tuple(e.tree for e in expressions)
 
 
 def is_paper_disk(desc: SystemDescription) -> bool:
-    """Whether the equations of ``desc`` are the paper's disk formula for formula (the
-    module docstring)."""
-    if desc.equation_parameters() != PARAM_NAMES or len(desc.points) != 2:
+    """Whether the equations of ``desc`` are the paper's disk formula for formula: those of
+    :func:`paper_description` (the module docstring)."""
+    paper = paper_description()
+    if desc.equation_parameters() != PARAM_NAMES or len(desc.points) != len(paper.points):
         return False
-    names = desc.parameters
-    body = (desc.body.mass.tree, desc.body.inertia.tree)
-    if body != tuple(_tree(t, names) for t in PAPER_BODY):
-        return False
-    for point, texts in zip(desc.points, PAPER_POINTS, strict=True):
-        found = (*point.at, point.mass, *point.v_rel)
-        if tuple(e.tree for e in found) != tuple(_tree(t, names) for t in texts):
-            return False
-    zero = _tree("0", names)
-    return desc.gravity.tree == _tree("g", names) and all(f.tree == zero for f in desc.forces)
+    return _trees(e for _k, e in desc.equation_expressions()) == _trees(
+        e for _k, e in paper.equation_expressions()
+    )
 
 
 def paper_params(desc: SystemDescription, model: str) -> Params:
@@ -105,11 +99,11 @@ def paper_params(desc: SystemDescription, model: str) -> Params:
     ``a = 1`` and the final position as it is."""
     values = desc.values()
     physical = {name: values[name] for name in PARAM_NAMES}
-    names = desc.parameters
-    if all(n in names for n in ("a", "q1_final_over_a", "q2_final", "q3_final_over_pi")) and (
-        tuple(e.tree for e in desc.final) == tuple(_tree(t, names) for t in PAPER_FINAL)
+    keys = ("a", "q1_final_over_a", "q2_final", "q3_final_over_pi")
+    if all(n in desc.parameters for n in keys) and (
+        _trees(desc.final) == _trees(paper_description().final)
     ):
-        boundary = {n: values[n] for n in ("a", "q1_final_over_a", "q2_final", "q3_final_over_pi")}
+        boundary = {n: values[n] for n in keys}
     else:
         q1, q2, q3 = desc.final_values()
         boundary = {
@@ -119,6 +113,50 @@ def paper_params(desc: SystemDescription, model: str) -> Params:
             "q3_final_over_pi": q3 / math.pi,
         }
     return Params(model=model, **physical, **boundary)
+
+
+# -- a described body at the start (eqs. 3, 5 at q = 0, t = 0) ----------------------------------
+
+
+def _start_values(desc: SystemDescription) -> dict:
+    return {**desc.values(), TIME: 0.0}
+
+
+def start_masses(desc: SystemDescription) -> tuple:
+    """The points' masses ``m_l(t0)`` [kg] (eq. 1)."""
+    values = _start_values(desc)
+    return tuple(evaluate(p.mass.tree, values) for p in desc.points)
+
+
+def start_mass(desc: SystemDescription) -> float:
+    """The total mass at ``t0`` [kg]: the body's and the points'."""
+    return evaluate(desc.body.mass.tree, _start_values(desc)) + sum(start_masses(desc))
+
+
+def start_mass_gradient(desc: SystemDescription, names) -> dict:
+    """``d (total mass at t0) / d name`` for each of ``names``, exactly
+    (:func:`.expressions.gradient` of the body's mass and each point's mass law at t0)."""
+    values = _start_values(desc)
+    trees = [desc.body.mass.tree, *(p.mass.tree for p in desc.points)]
+    total = [0.0] * len(tuple(names))
+    for tree in trees:
+        total = [a + b for a, b in zip(total, gradient(tree, values, names), strict=True)]
+    return dict(zip(names, total, strict=True))
+
+
+def start_metric(desc: SystemDescription) -> tuple:
+    """``a_ij(q0, t0)`` of eq. (3) of a rigid body carrying points, rows of three [kg, kg m,
+    kg m^2] (the module docstring)."""
+    values = _start_values(desc)
+    total = start_mass(desc)
+    rotational = evaluate(desc.body.inertia.tree, values)
+    s_xi = s_eta = 0.0
+    for point, m in zip(desc.points, start_masses(desc), strict=True):
+        xi, eta = (evaluate(e.tree, values) for e in point.at)
+        s_xi, s_eta = s_xi + m * xi, s_eta + m * eta
+        rotational += m * (xi**2 + eta**2)
+    a13, a23 = 0.0 - s_eta, s_xi  # 0.0 - : a body symmetric in eta has a13 = +0.0
+    return ((total, 0.0, a13), (0.0, total, a23), (a13, a23, rotational))
 
 
 def model_name(desc: SystemDescription, variant: str) -> str:
@@ -247,20 +285,18 @@ class System:
     # -- the start: metric, potential, masses -------------------------------------------
 
     def _at_start(self) -> dict:
-        return {**self.description.values(), TIME: 0.0}
+        return _start_values(self.description)
 
     @cached_property
     def _masses(self) -> tuple:
-        values = self._at_start()
-        return tuple(evaluate(p.mass.tree, values) for p in self.description.points)
+        return start_masses(self.description)
 
     @cached_property
     def initial_mass(self) -> float:
         """The total mass at ``t0`` [kg]."""
         if self.paper is not None:
             return self.paper.initial_mass
-        body = evaluate(self.description.body.mass.tree, self._at_start())
-        return body + sum(self._masses)
+        return start_mass(self.description)
 
     @cached_property
     def gravity(self) -> float:
@@ -273,17 +309,7 @@ class System:
         """``a_ij(q0, t0)`` of eq. (3), rows of three [kg, kg m, kg m^2]."""
         if self.paper is not None:
             return self.paper.initial_metric
-        values = self._at_start()
-        total = self.initial_mass
-        inertia = evaluate(self.description.body.inertia.tree, values)
-        s_xi = s_eta = 0.0
-        rotational = inertia
-        for point, m in zip(self.description.points, self._masses, strict=True):
-            xi, eta = (evaluate(e.tree, values) for e in point.at)
-            s_xi, s_eta = s_xi + m * xi, s_eta + m * eta
-            rotational += m * (xi**2 + eta**2)
-        a13, a23 = -s_eta, s_xi
-        return ((total, 0.0, a13), (0.0, total, a23), (a13, a23, rotational))
+        return start_metric(self.description)
 
     @cached_property
     def initial_potential(self) -> float:
