@@ -108,6 +108,11 @@ sweep:
 direct:
   # The multistart: starts per model and case, drawn from one seed, solved chunk starts per job
   multistart: {seed: 27, starts: 12, chunk: 4, max_iter: 500}
+  # The printed model's minimum time under bounded controls (ERRATUM entry 4): |u1|, |u2| <= U in N
+  # and |u3| <= U in N m, zero power along the path, solved by the direct method for each bound at
+  # each energy, one job per energy, and compared with its Table 1 t_f and with the limit of
+  # impulsive (unbounded) controls
+  bounded_control: {bounds: [1000.0, 2000.0, 5000.0], energies: [10, 90, critical]}
 
 # Maps over the design parameters (workflow/rules/maps.smk, target `maps`; not part of rule all):
 # the critical energy E0c, or t_f at chosen energies, over a grid of one or two of the parameters of

@@ -127,6 +127,10 @@ TREES = {RESULTS: MODEL, VARIANT: OTHER_MODEL}
 
 # The direct method's multistart (target direct): its starts, seed, chunk and iteration cap.
 MULTISTART = config["direct"]["multistart"]
+# The printed model's bounded-control solves (target direct): bounds and energies; the model is
+# eq. (18) as printed, in whichever tree it is.
+BOUNDED = config["direct"]["bounded_control"]
+PRINTED = "as_printed"
 
 # What the run makes (brachistochrone.core.catalog): every path of every rule is an entry of
 # the catalog expanded for this run; the default target and the manifest are the catalog's
@@ -143,6 +147,7 @@ PLAN = catalog.RunPlan(
     study_cases=tuple(case_key(e) for e in config["study"]["energies"]),
     direct_models=tuple(sorted({MODEL, OTHER_MODEL})),
     direct_chunks=-(-MULTISTART["starts"] // MULTISTART["chunk"]),
+    bounded_cases=tuple(case_key(e) for e in BOUNDED["energies"]),
     maps={
         name: (
             tuple(spec["models"]),
@@ -301,6 +306,24 @@ def direct_inputs(wildcards):
     records = paths(catalog.DIRECT_RECORD, variant=PLAN.direct_models, case=CASES)
     if all(Path(p).is_file() for p in records):
         return {"direct": path(catalog.DIRECT_COMPARISON)}
+    return {}
+
+
+def printed_solution(wildcards):
+    """The printed model's extremal at the bounded-control job's case: its tree's solution (at
+    the printed model's own critical energy for ``critical``, ``own_critical`` in the other
+    model's tree)."""
+    tree = next(tree for tree, m in TREES.items() if m == PRINTED)
+    case = wildcards.case
+    if case == CRITICAL and tree != RESULTS:
+        case = OWN_CRITICAL
+    return path(catalog.SOLUTION, tree=tree, case=case)
+
+
+def bounded_inputs(wildcards):
+    """The printed model's bounded-control table, if this run has made its cases' solves."""
+    if all(Path(p).is_file() for p in PLAN.expand(catalog.DIRECT_BOUNDED_CASE)):
+        return {"bounded": path(catalog.DIRECT_BOUNDED)}
     return {}
 
 

@@ -99,3 +99,42 @@ rule direct_multistart_verdicts:
         solver=SOLVER,
     script:
         "../scripts/direct_multistart_verdicts.py"
+
+
+# The printed model's minimum time under bounded controls (audit.bounded_control), one job per
+# case of config["direct"]["bounded_control"] solving every bound; the table gathers them.
+rule direct_bounded:
+    input:
+        package=package_sources("direct_bounded.py"),
+        solution=printed_solution,
+        code=code_of(PRINTED),
+    output:
+        table=path(catalog.DIRECT_BOUNDED_CASE),
+    log:
+        log("direct_bounded_E0={case}"),
+    conda:
+        "../envs/replication.yaml"
+    params:
+        **PHYSICS,
+        bounded=BOUNDED,
+        solver=SOLVER,
+    script:
+        "../scripts/direct_bounded.py"
+
+
+rule direct_bounded_table:
+    input:
+        package=package_sources("direct_bounded_table.py"),
+        cases=paths(catalog.DIRECT_BOUNDED_CASE, case=PLAN.bounded_cases),
+    output:
+        table=report(
+            path(catalog.DIRECT_BOUNDED),
+            caption="../report/direct_bounded_control.rst",
+            category="Audit",
+        ),
+    log:
+        log("direct_bounded_table"),
+    conda:
+        "../envs/replication.yaml"
+    script:
+        "../scripts/direct_bounded_table.py"

@@ -54,6 +54,7 @@ rule replication:
 rule erratum:
     input:
         unpack(direct_inputs),
+        unpack(bounded_inputs),
         package=package_sources("erratum.py"),
         table1_vs_paper=path(catalog.TABLE1_VS_PAPER),
         critical=path(catalog.CRITICAL_ENERGY, tree=RESULTS),

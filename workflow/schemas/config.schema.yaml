@@ -166,7 +166,7 @@ properties:
       its multistart, which solves each case again from random smooth paths on the refined mesh
       and on it bisected, and says whether any start finds a t_f below the extremal's.
     additionalProperties: false
-    required: [multistart]
+    required: [multistart, bounded_control]
     properties:
       multistart:
         type: object
@@ -178,6 +178,18 @@ properties:
           starts: {type: integer, minimum: 1, maximum: 10000, description: "Random starts per model and case [-]. Each the straight line plus low-order sine modes from q = 0 to q_f, with t_f log-uniform in 0.25 to 4 times the straight-line guess's."}
           chunk: {type: integer, minimum: 1, maximum: 10000, description: "Starts per job, at most [-]; the job builds one NLP per mesh and solves its starts on it."}
           max_iter: {type: integer, minimum: 1, maximum: 100000, description: "IPOPT iterations per start on the refined mesh, at most [-]; on the bisected mesh, warm-started, at most this and 100. A start that needs more fails (and changes no verdict)."}
+      bounded_control:
+        type: object
+        description: >-
+          The printed model's minimum time under bounded controls (ERRATUM entry 4): |u1|, |u2| <= U
+          in N and |u3| <= U in N m, zero power along the path, solved by the direct method for each
+          bound at each energy, one job per energy, and compared with its Table 1 t_f and with the
+          limit of impulsive (unbounded) controls.
+        additionalProperties: false
+        required: [bounds, energies]
+        properties:
+          bounds: {type: array, minItems: 1, uniqueItems: true, items: {type: number, exclusiveMinimum: 0, maximum: 1.0e+6}, description: "The bounds U [N] (N m for u3), the same number for the three controls; Table 1's extremals need at most 771 N, so from 1000 N on they are feasible and their t_f is an upper bound."}
+          energies: {type: array, minItems: 1, uniqueItems: true, items: {oneOf: [{type: number, exclusiveMinimum: 0, maximum: 1.0e+6}, {type: string, const: critical}]}, description: "Initial energies E0 [J] of the bounded solves, each among energies (its Table 1 t_f is the run's); critical is the printed model's computed critical energy."}
   maps:
     type: object
     description: >-

@@ -8,8 +8,9 @@ function, no singular-control formula. A :class:`MinTimeProblem` is
     \min t_f: \quad x' = f(x, u), \quad c(x, u) = 0, \quad b_0(x(0)) = 0, \quad
     b_f(x(t_f)) = 0,
 
-with free controls (no bounds) and algebraic ones bound by the path constraints ``c``; the
-paper's disk is one instance (:mod:`.direct`).
+with free controls and algebraic ones bound by the path constraints ``c``, every control
+optionally bounded, ``|u_i| <= U`` (:attr:`MinTimeProblem.control_bound`, unbounded by default);
+the paper's disk is one instance (:mod:`.direct_method`).
 
 Transcription. ``t = t_f tau`` with ``tau`` in [0, 1] cut into intervals of widths ``h_k``; on
 each the state is the polynomial of degree ``d`` through the interval start and the ``d``
@@ -28,7 +29,8 @@ Mesh refinement. From a uniform mesh, each level estimates the local error of ev
 intervals whose error exceeds ``DIRECT_SPLIT_FRACTION`` of the largest (or
 ``DIRECT_DEFECT_TOL``), and re-solves warm-started from the previous level. It stops when
 ``t_f`` changes by at most ``DIRECT_TF_TOL`` between levels. The first level starts from the
-problem's generic guess (:attr:`MinTimeProblem.guess`), with zero controls.
+problem's generic guess (:attr:`MinTimeProblem.guess`), with zero controls, on a uniform mesh
+or on one given (:func:`graded_mesh`, fine where the controls are known to change fast).
 
 One concept, the transcription with its mesh refinement, whose problem, defect, error estimate
 and refinement share their arrays; hence longer than the house's ~300 lines.
@@ -103,6 +105,9 @@ class MinTimeProblem:
         Typical size of the free controls (``u_ref`` of ``DIRECT_PENALTY_HOMOTOPY``).
     energy : casadi.Function, optional
         ``x -> E``, for :func:`control_work`.
+    control_bound : float
+        ``|u_i| <= control_bound`` for every control, free and algebraic, at every node
+        (``inf``: unbounded).
     """
 
     name: str
@@ -115,6 +120,7 @@ class MinTimeProblem:
     tf_bounds: tuple = (1e-3, 1e2)
     control_scale: float = 1.0
     energy: ca.Function | None = None
+    control_bound: float = math.inf
 
     @property
     def n_x(self) -> int:
@@ -241,6 +247,9 @@ class TranscribedNLP:
         self.lbw = np.full(w.shape[0], -np.inf)
         self.ubw = np.full(w.shape[0], np.inf)
         self.lbw[-1], self.ubw[-1] = problem.tf_bounds
+        n_states = n_x * (N * d + 1)
+        self.lbw[n_states:-1] = -problem.control_bound
+        self.ubw[n_states:-1] = problem.control_bound
         # Penalty of the homotopy: int |u / u_ref|^2 dt / t_f with piecewise-constant controls.
         effort = ca.mtimes(ca.sum1((Uf / problem.control_scale) ** 2), ca.DM(widths))
         self.solver = ca.nlpsol(
@@ -386,14 +395,24 @@ def states_at(sol: DirectSolution, tau) -> np.ndarray:
     return np.einsum("nxr,rn->xn", blocks, values)
 
 
+def graded_mesh(n: int, power: float) -> np.ndarray:
+    """``n`` intervals on [0, 1] graded towards ``tau = 0``: boundaries ``(i / n)^power``
+    (``power = 1`` uniform; ``2`` makes the first interval ``1 / n`` of a uniform one's)."""
+    if not (n >= 1 and power >= 1):
+        raise ValueError(f"graded mesh: {n} intervals, power {power}; allowed n >= 1, power >= 1")
+    return np.linspace(0.0, 1.0, n + 1) ** power
+
+
 def refine(
     problem: MinTimeProblem,
     n_initial: int = DIRECT_INITIAL_INTERVALS,
     tf_tol: float = DIRECT_TF_TOL,
     max_levels: int = DIRECT_MAX_LEVELS,
     progress: Callable | None = None,
+    mesh=None,
 ) -> MeshRefinement:
-    """Solve ``problem`` on successively refined meshes until ``t_f`` converges.
+    """Solve ``problem`` on successively refined meshes until ``t_f`` converges, from a
+    uniform mesh of ``n_initial`` intervals or from ``mesh`` (boundaries in ``tau``, 0 to 1).
 
     Returns
     -------
@@ -403,7 +422,8 @@ def refine(
         ``progress``, if given, is called with each level's row as it is solved.
     """
     tau, _ = radau(DIRECT_DEGREE)
-    mesh = np.linspace(0.0, 1.0, n_initial + 1)
+    mesh = np.linspace(0.0, 1.0, n_initial + 1) if mesh is None else np.asarray(mesh, float)
+    n_initial = mesh.size - 1
     x_guess, tf_guess = problem.guess(_node_times(mesh, tau))
     guess = (
         x_guess,

@@ -401,6 +401,25 @@ DIRECT_MULTISTART_VERDICTS = _entry(
                   "tf_impulsive_limit")),
     "direct", "the multistart's verdict per model and case: is the extremal the minimum?",
 )  # fmt: skip
+# The printed model's minimum time under bounded controls (audit.bounded_control): one row per
+# bound U of config["direct"]["bounded_control"] at one case, solved in one job; and every case's
+# rows in one table. ``tf`` on the finest mesh of ``mesh`` intervals, ``mesh_error`` = |t_f(N) -
+# t_f(N/2)|, ``status`` converged or mesh limit; ``tf_table1`` the printed model's extremal t_f
+# at the case (its Table 1's, the same solve), ``tf_impulsive_limit`` the infimum of unbounded
+# controls (solving.impulsive).
+_BOUNDED_LAYOUT = RowTable(
+    ("model", "case", "E0", "bound_N", "tf", "mesh", "mesh_error", "status", "tf_table1",
+     "tf_impulsive_limit"),
+    kinds=dict(model=TEXT, case=TEXT, mesh=INTEGER, status=TEXT),
+)  # fmt: skip
+DIRECT_BOUNDED_CASE = _entry(
+    "direct_bounded_case", "{results}/direct/bounded_control/E0={case}.csv", _BOUNDED_LAYOUT,
+    "direct", "the printed model's bounded-control t_f at one case, one row per bound",
+)  # fmt: skip
+DIRECT_BOUNDED = _entry(
+    "direct_bounded", "{results}/direct/bounded_control.csv", _BOUNDED_LAYOUT, "direct",
+    "the printed model's bounded-control t_f per case and bound, against Table 1's and the limit",
+)  # fmt: skip
 REPLICATION = _entry(
     "replication", "{figures}/REPLICATION.md", TextFile(), "compared",
     "the replication report, every finding with its number (the direct method's once run)",
@@ -516,6 +535,8 @@ class RunPlan:
     direct_models: tuple = field(default=MODELS)
     #: Chunks of starts of the direct method's multistart, per model and case.
     direct_chunks: int = 0
+    #: The cases of the printed model's bounded-control solves (``direct.bounded_control``).
+    bounded_cases: tuple = ()
     #: The maps of the run: ``{name: (models, chunks)}``, each map solved for each of its
     #: models in ``chunks`` chunks.
     maps: dict = field(default_factory=dict)
@@ -591,6 +612,8 @@ class RunPlan:
             return self.multistart_chunks()
         if "variant" in entry.wildcards:
             return self.paths(entry, variant=self.direct_models, case=self.cases)
+        if "case" in entry.wildcards:
+            return self.paths(entry, case=self.bounded_cases)
         return self.paths(entry)
 
     def multistart_chunks(self, variants=None, cases=None) -> list[str]:

@@ -80,6 +80,13 @@ DEFAULTS = {
             "chunk": 4,  # three jobs per model and case
             "max_iter": 500,  # a solved start takes 20-400 iterations
         },
+        # The printed model's t_f under bounded controls (issue 27): U = 1000 N, which Table 1's
+        # extremals stay within (771 N at most), and two larger bounds towards the impulsive
+        # limit; at 10 J, 90 J and the computed critical energy.
+        "bounded_control": {
+            "bounds": [1000.0, 2000.0, 5000.0],  # [N], and N m for u3
+            "energies": [10, 90, "critical"],
+        },
     },
     # Maps over the design parameters (target `maps`): the critical energy over k x R, 441
     # points with the paper's (k = 0.4 kg/s, R = 0.5 m), for both models, and its curves along

@@ -167,3 +167,75 @@ def direct_multistart_verdicts(
         print(f"{model} E0={case}: {result['verdict']}")
         out.append({"model": model, "case": case, "E0": E0, **result})
     catalog.DIRECT_MULTISTART_VERDICTS.write_rows(verdicts, out)
+
+
+def direct_bounded(*, case, physical, boundary, solution, code, bounded, solver, table) -> None:
+    """The printed model's minimum time at one case under each bound of ``bounded["bounds"]``
+    (:mod:`..audit.bounded_control`), with the case's extremal t_f (``solution``, the printed
+    model's, as in its Table 1) and the limit of impulsive controls, shot from that extremal
+    with the generated code ``code`` and the run's ``solver`` setting.
+
+    Each level of each solve is printed as it is solved, with its wall time."""
+    need_casadi()
+    from ..audit import bounded_control as bc
+    from ..core.solver_setting import SolverSetting
+    from ..numeric.compiled import load_model
+    from ..solving.impulsive import impulsive_infimum
+    from ..symbolic.export import invariant_weight_value
+
+    model = bc.PRINTED
+    params = from_sections(model, physical, boundary)
+    extremal = catalog.SOLUTION.read(solution)
+    E0, tf_table1 = float(extremal["E0"]), float(extremal["tf"])
+    start = time.perf_counter()
+    limit = impulsive_infimum(
+        E0,
+        params,
+        load_model(code),
+        (*extremal["p_final"], tf_table1),
+        invariant_weight_value(model, params.physical),
+        solver=SolverSetting.from_config(solver),
+    )
+    print(f"{model} E0 = {E0!r} J: Table 1's t_f {tf_table1:.10g} s, impulsive limit "
+          f"{limit:.10g} s ({time.perf_counter() - start:.1f} s)", flush=True)  # fmt: skip
+
+    def progress(row):
+        print(
+            f"  {row['intervals']} intervals: t_f = {row['tf']:.10g} s (change "
+            f"{row['tf_change']:.3g} s), IPOPT {row['status']} in {row['iterations']} "
+            f"iterations ({row['seconds']:.1f} s)",
+            flush=True,
+        )
+
+    rows = []
+    for bound in bounded["bounds"]:
+        print(f"|u| <= {bound:g} N: graded mesh, bisected", flush=True)
+        start = time.perf_counter()
+        run = bc.solve_bounded(E0, float(bound), params, progress)
+        print(
+            f"|u| <= {bound:g} N: t_f = {run.tf:.10g} s, mesh error {run.mesh_error:.3g} s "
+            f"({run.status}); wall time {time.perf_counter() - start:.1f} s",
+            flush=True,
+        )
+        rows.append(
+            {
+                "model": model,
+                "case": case,
+                "E0": E0,
+                "bound_N": float(bound),
+                "tf": run.tf,
+                "mesh": run.intervals,
+                "mesh_error": run.mesh_error,
+                "status": run.status,
+                "tf_table1": tf_table1,
+                "tf_impulsive_limit": limit,
+            }
+        )
+    catalog.DIRECT_BOUNDED_CASE.write_rows(table, rows)
+
+
+def direct_bounded_table(*, cases, table) -> None:
+    """Gather the bounded-control rows of every case (``cases``, in config order) into one."""
+    rows = [row for path in cases for row in catalog.DIRECT_BOUNDED_CASE.read(path)]
+    catalog.DIRECT_BOUNDED.write_rows(table, rows)
+    print(f"{table}: {len(rows)} bounded-control solves")

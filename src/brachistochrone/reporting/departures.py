@@ -8,7 +8,8 @@ strictly (:mod:`.rendering`): an entry without its number is not written.
 
 The departures: the R^2 missing in eq. (18); the unit of k; transversality (34) at t0; the
 printed model's missing minimum (the direct method, where it was run, and the first-order
-rate at which the printed extremals' t_f could still drop); realization by centrodes; the
+rate at which the printed extremals' t_f could still drop; the minimum under bounded controls
+against Table 1's t_f and the impulsive limit, where it was solved); realization by centrodes; the
 claims about F_N and the friction coefficient; the energy of row 7; and what the fit of the
 parameters to the printed Table 1 finds (:func:`.numbers.parameter_fit`).
 """
@@ -27,7 +28,7 @@ PACKAGE_DATA = ("templates/ERRATUM.md.j2",)
 TEMPLATE = "ERRATUM.md.j2"
 
 #: Inputs of the erratum, by key: the catalog entry of each (``critical_variant`` and
-#: ``corrected_table1`` are the other model's; ``direct`` is optional, see
+#: ``corrected_table1`` are the other model's; ``direct`` and ``bounded`` are optional, see
 #: :data:`~.numbers.OPTIONAL`).
 INPUTS = {
     "table1_vs_paper": catalog.TABLE1_VS_PAPER,
@@ -42,6 +43,7 @@ INPUTS = {
     "parameter_fit": catalog.PARAMETER_FIT,
     "parameter_directions": catalog.PARAMETER_DIRECTIONS,
     "direct": catalog.DIRECT_COMPARISON,
+    "bounded": catalog.DIRECT_BOUNDED,
 }
 #: The claims of the text about the normal reaction and the friction coefficient (their
 #: first words in ``claims.csv``).
@@ -50,7 +52,7 @@ REACTION_CLAIMS = ("the normal reaction", "the friction coefficient", "min F_N")
 
 def collect(inputs: dict) -> dict:
     """Every number the erratum states, JSON-ready, from the artifacts ``inputs`` (paths by
-    the keys of :data:`INPUTS`; ``direct`` may be missing)."""
+    the keys of :data:`INPUTS`; ``direct`` and ``bounded`` may be missing)."""
     missing = [k for k in INPUTS if k not in inputs and k not in report.OPTIONAL]
     if missing:
         raise report.MissingNumber("erratum inputs", f"missing: {', '.join(missing)}")
@@ -65,6 +67,7 @@ def collect(inputs: dict) -> dict:
         ),
         "transversality": report.transversality(read["transversality"]),
         "direct": report.direct(read["direct"]) if "direct" in read else None,
+        "bounded": report.bounded(read["bounded"]) if "bounded" in read else None,
         "realization": report.realization(read["realization"]),
         "sweep": report.sweep(read["sweep"], sources["sweep"]),
         "units": report.units(read["critical"], cells, read["sweep"]),

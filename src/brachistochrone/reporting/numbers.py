@@ -22,6 +22,7 @@ from pathlib import Path
 
 from ..core import catalog, verdicts
 from ..core import tolerances as tol
+from ..core.cases import CRITICAL
 from ..core.layouts import ArtifactError
 from ..core.params import MODELS
 from ..core.trends import TRENDS, monotone_ranges
@@ -41,9 +42,10 @@ INPUTS = {
     "parameter_fit": catalog.PARAMETER_FIT,
     "parameter_directions": catalog.PARAMETER_DIRECTIONS,
 }
-#: Inputs the report can do without: the direct method and its multistart (an optional extra,
-#: target ``direct``); its section then says that it was not evaluated and how to run it.
-OPTIONAL = ("direct", "multistart")
+#: Inputs the report can do without: the direct method, its multistart and the bounded-control
+#: solves (an optional extra, target ``direct``); its section then says that it was not
+#: evaluated and how to run it (the bounded ones are the erratum's, entry 4).
+OPTIONAL = ("direct", "multistart", "bounded")
 #: The other value of g the fit is asked about [m/s^2]: 9.81, the rounding of standard gravity
 #: (9.80665, eq. 40) that tables are often computed with; the printed digits decide between them.
 G_ROUNDED = 9.81
@@ -237,6 +239,35 @@ def direct(rows) -> dict:
         "shorter": shorter,
         "models": by_model,
         "max_tf_above_limit": max((s["tf_above_limit"] for s in shorter), default=None),
+    }
+
+
+def bounded(rows) -> dict:
+    """The printed model's bounded-control t_f per case and bound (``bounded_control.csv``):
+    each against the case's Table 1 t_f and the impulsive limit, the share of the gap between
+    them it closes, and whether every t_f lies between the two and falls as the bound grows."""
+    found, between, falling = [], True, True
+    for r in rows:
+        gap = r["tf_table1"] - r["tf_impulsive_limit"]
+        keys = ("case", "E0", "bound_N", "tf", "mesh", "mesh_error", "status", "tf_table1")
+        found.append(
+            {
+                **{k: r[k] for k in keys},
+                "tf_impulsive_limit": r["tf_impulsive_limit"],
+                "gap_closed": (r["tf_table1"] - r["tf"]) / gap,
+            }
+        )
+        between &= r["tf_impulsive_limit"] <= r["tf"] <= r["tf_table1"]
+    for case in dict.fromkeys(r["case"] for r in found):
+        mine = sorted((r for r in found if r["case"] == case), key=lambda r: r["bound_N"])
+        falling &= all(a["tf"] > b["tf"] for a, b in zip(mine, mine[1:], strict=False))
+    return {
+        "source": rows.path,
+        "rows": found,
+        "between": between,
+        "falling": falling,
+        "max_mesh_error": max(r["mesh_error"] for r in found),
+        "critical": next((r["E0"] for r in found if r["case"] == CRITICAL), None),
     }
 
 
