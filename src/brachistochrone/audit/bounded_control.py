@@ -19,8 +19,9 @@ mesh graded towards ``t = 0`` (:func:`.collocation.graded_mesh`), where the boun
 (the force turns the velocity in the first ~40 ms at 10 J and 1000 N), solved as the direct
 method's first level is (the straight-line guess, directly and along the homotopy). That mesh
 is then bisected whole, each level warm-started from the last, until t_f changes by at most
-:data:`BOUNDED_TF_TOL` or the mesh has :data:`BOUNDED_MAX_INTERVALS` intervals; the t_f's mesh
-error is its last change, ``|t_f(N) - t_f(N / 2)|``.
+:data:`BOUNDED_TF_TOL` or the mesh has :data:`BOUNDED_MAX_INTERVALS` intervals (or a level
+jumps to another local minimum, :data:`BOUNDED_JUMP_FACTOR`); the t_f's mesh error is its last
+change, ``|t_f(N) - t_f(N / 2)|``.
 
 Why not the direct method's local refinement: its error estimate is the ODE defect of the state
 polynomials, blind to the error of the piecewise-constant controls where the bound arc meets
@@ -52,11 +53,16 @@ from .direct_method import disk_problem
 BOUNDED_INITIAL_INTERVALS = 40
 BOUNDED_MESH_POWER = 2.0
 #: Bisection stops when t_f changes by at most this [s] (the direct method's DIRECT_TF_TOL) or
-#: when the mesh has this many intervals (the 3rd bisection of the first mesh: an NLP of 320
-#: intervals solves in ~10 s, one of 640 in ~50 s). The changes fall by 2.5-8 per bisection:
-#: 1e-6 s at 320 intervals at 10 J, 2e-9 s at the critical energy (1000 N).
+#: when the mesh has this many intervals (the 2nd bisection of the first mesh). The changes fall
+#: by 2.5-8 per bisection: at 160 intervals 4e-6 s at 10 J (1000 N), 2e-8 s at the critical
+#: energy. Further bisection is not worth it: at 10 J the warm-started NLP of 320 intervals left
+#: for a poor local minimum (t_f 0.12 s higher, after 350-750 iterations) at 2000 and 5000 N.
 BOUNDED_TF_TOL = 1e-7
-BOUNDED_MAX_INTERVALS = 320
+BOUNDED_MAX_INTERVALS = 160
+#: A bisected level whose t_f rises by more than this many BOUNDED_TF_TOL (and more than the
+#: last fall) has left for another local minimum of the NLP: the bisection stops at the level
+#: before it (as the direct method's refinement does, with its DIRECT_JUMP_FACTOR).
+BOUNDED_JUMP_FACTOR = 10
 #: IPOPT's options on a warm-started bisected mesh: the barrier starts small and the start is
 #: kept at the bounds it lies on. With IPOPT's default mu_init = 0.1 the barrier of the several
 #: thousand bounded controls outweighs t_f (~0.3-0.9 s) and drives the start into the box's
@@ -103,7 +109,8 @@ def solve_bounded(
 ) -> BoundedSolve:
     """Minimum t_f at ``E0`` under the ``bound`` on every control, by bisection of a graded
     mesh (module docstring); ``progress(row)`` is called with each level's row. Raises
-    :class:`~.collocation.DirectError` where IPOPT does not solve a level."""
+    :class:`~.collocation.DirectError` where IPOPT does not solve a level, or where the first
+    bisection already jumps (no mesh error to state)."""
     problem = bounded_problem(E0, bound, params)
     start = time.perf_counter()
     first = refine(
@@ -118,8 +125,8 @@ def solve_bounded(
         mesh = bisected(sol.mesh)
         nlp = TranscribedNLP(problem, mesh, options=BOUNDED_WARM_START)
         finer = nlp.solve(*warm_start(sol, mesh))
-        change = finer.tf - sol.tf
-        levels.append(_level(finer, change, finer.seconds))
+        step = finer.tf - sol.tf
+        levels.append(_level(finer, step, finer.seconds))
         if progress is not None:
             progress(levels[-1])
         if not finer.success:
@@ -127,7 +134,16 @@ def solve_bounded(
                 f"{problem.name}: IPOPT did not solve the mesh of {finer.n_intervals} "
                 f"intervals: {finer.status} after {finer.iterations} iterations"
             )
-        sol = finer
+        last_fall = abs(change) if math.isfinite(change) else 0.0
+        if step > max(BOUNDED_JUMP_FACTOR * BOUNDED_TF_TOL, last_fall):
+            levels[-1]["status"] = "rejected: jump"
+            if math.isinf(change):
+                raise DirectError(
+                    f"{problem.name}: the first bisection ({finer.n_intervals} intervals) "
+                    f"jumped to another local minimum: t_f rose by {step:.3g} s"
+                )
+            break
+        sol, change = finer, step
     status = CONVERGED if abs(change) <= BOUNDED_TF_TOL else MESH_LIMIT
     return BoundedSolve(sol.tf, sol.n_intervals, abs(change), status, levels)
 
