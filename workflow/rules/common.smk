@@ -127,8 +127,9 @@ TREES = {RESULTS: MODEL, VARIANT: OTHER_MODEL}
 
 # The direct method's multistart (target direct): its starts, seed, chunk and iteration cap.
 MULTISTART = config["direct"]["multistart"]
-# The printed model's bounded-control solves (target direct): bounds and energies; the model is
-# eq. (18) as printed, in whichever tree it is.
+# The printed model's bounded-control solves (target direct): bounds and energies (those among
+# the run's energies, whose Table 1 t_f they are compared with); the model is eq. (18) as
+# printed, in whichever tree it is.
 BOUNDED = config["direct"]["bounded_control"]
 PRINTED = "as_printed"
 
@@ -147,7 +148,7 @@ PLAN = catalog.RunPlan(
     study_cases=tuple(case_key(e) for e in config["study"]["energies"]),
     direct_models=tuple(sorted({MODEL, OTHER_MODEL})),
     direct_chunks=-(-MULTISTART["starts"] // MULTISTART["chunk"]),
-    bounded_cases=tuple(case_key(e) for e in BOUNDED["energies"]),
+    bounded_cases=tuple(c for c in map(case_key, BOUNDED["energies"]) if c in CASES),
     maps={
         name: (
             tuple(spec["models"]),
@@ -322,7 +323,8 @@ def printed_solution(wildcards):
 
 def bounded_inputs(wildcards):
     """The printed model's bounded-control table, if this run has made its cases' solves."""
-    if all(Path(p).is_file() for p in PLAN.expand(catalog.DIRECT_BOUNDED_CASE)):
+    chunks = PLAN.expand(catalog.DIRECT_BOUNDED_CASE)
+    if chunks and all(Path(p).is_file() for p in chunks):
         return {"bounded": path(catalog.DIRECT_BOUNDED)}
     return {}
 

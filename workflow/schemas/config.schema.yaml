@@ -189,7 +189,7 @@ properties:
         required: [bounds, energies]
         properties:
           bounds: {type: array, minItems: 1, uniqueItems: true, items: {type: number, exclusiveMinimum: 0, maximum: 1.0e+6}, description: "The bounds U [N] (N m for u3), the same number for the three controls; Table 1's extremals need at most 771 N, so from 1000 N on they are feasible and their t_f is an upper bound."}
-          energies: {type: array, minItems: 1, uniqueItems: true, items: {oneOf: [{type: number, exclusiveMinimum: 0, maximum: 1.0e+6}, {type: string, const: critical}]}, description: "Initial energies E0 [J] of the bounded solves, each among energies (its Table 1 t_f is the run's); critical is the printed model's computed critical energy."}
+          energies: {type: array, minItems: 1, uniqueItems: true, items: {oneOf: [{type: number, exclusiveMinimum: 0, maximum: 1.0e+6}, {type: string, const: critical}]}, description: "Initial energies E0 [J] of the bounded solves; those among energies are solved (their Table 1 t_f is the run's, which the bounded one is compared with), the others skipped. critical is the printed model's computed critical energy."}
   maps:
     type: object
     description: >-

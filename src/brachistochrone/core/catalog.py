@@ -614,6 +614,8 @@ class RunPlan:
             return self.paths(entry, variant=self.direct_models, case=self.cases)
         if "case" in entry.wildcards:
             return self.paths(entry, case=self.bounded_cases)
+        if entry is DIRECT_BOUNDED and not self.bounded_cases:
+            return []
         return self.paths(entry)
 
     def multistart_chunks(self, variants=None, cases=None) -> list[str]:

@@ -293,27 +293,9 @@ def semantic_problems(config: dict, schema: dict | None = None) -> list[str]:
         rule = RULES["q3_final_over_pi"]
         problems.append(not_allowed(rule.key, q3, "a number other than 0", Q3_NONZERO))
     problems += map_problems(config.get("maps", {}))
-    problems += bounded_problems(config)
     if not problems:
         problems += physical_problems(config)
     return problems
-
-
-def bounded_problems(config: dict) -> list[str]:
-    """Each energy of the bounded-control solves must be among ``energies``: its Table 1 t_f,
-    against which the bounded one is compared, is the run's own solve."""
-    keys = [case_key(e) for e in config.get("energies", []) if _finite_or_word(e)]
-    chosen = config.get("direct", {}).get("bounded_control", {}).get("energies", [])
-    return [
-        not_allowed(
-            f"direct.bounded_control.energies[{i}]",
-            e,
-            f"one of energies = {show(config.get('energies', []))}",
-            "its Table 1 t_f is compared with the bounded one",
-        )
-        for i, e in enumerate(chosen)
-        if _finite_or_word(e) and case_key(e) not in keys
-    ]
 
 
 #: At most this many points in one map (a cluster's day at ~10 ms per point and model).
