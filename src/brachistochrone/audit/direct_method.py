@@ -17,8 +17,9 @@ import numpy as np
 
 from ..core.params import Params
 from ..core.solver_setting import DEFAULT_SOLVER, SolverSetting
+from ..core.system import System
 from ..core.verdicts import verdict
-from ..symbolic.export import state_equations_on
+from ..symbolic.export import state_equations_on, system_equations_on
 from .collocation import MeshRefinement, MinTimeProblem, control_work, refine
 
 #: Bounds of t_f in the NLP [s]: from 1 ms to (just below) the depletion time m0/k, where the
@@ -30,24 +31,81 @@ DIRECT_TF_DEPLETION_FRACTION = 0.999
 DIRECT_AGREE_TOL = 1e-6
 
 
+#: The functions the state equations may call, on CasADi's symbols: the paper's use sin, cos,
+#: sqrt; a described system's formulas any of its expression language's.
+CASADI_FUNCTIONS = {
+    "sin": ca.sin,
+    "cos": ca.cos,
+    "tan": ca.tan,
+    "asin": ca.asin,
+    "acos": ca.acos,
+    "atan": ca.atan,
+    "sinh": ca.sinh,
+    "cosh": ca.cosh,
+    "tanh": ca.tanh,
+    "exp": ca.exp,
+    "log": ca.log,
+    "sqrt": ca.sqrt,
+}
+
+
 def disk_problem(E0: float, params: Params | None = None) -> MinTimeProblem:
     """The paper's minimum-time problem (eqs. 11-19) for ``E0`` under ``params.model``."""
     params = params or Params()
+    _check_energy(E0)
+    return _problem(
+        f"disk[{params.model}, E0={E0:g} J]",
+        E0,
+        lambda xs, us: state_equations_on(params.model, params.physical, xs, us, CASADI_FUNCTIONS),
+        params.q_final,
+        params.mass_depletion_time,
+        (params.M + 2 * params.m0) * params.g,
+    )
+
+
+def system_problem(E0: float, system: System) -> MinTimeProblem:
+    """The minimum-time problem (eqs. 11-19) of a described system at ``E0``: its derived
+    equations with the control moment ``u3`` acting through the inverse metric, for any
+    metric (:func:`~brachistochrone.symbolic.export.system_equations_on`), the zero-power
+    constraint (11), t_f below the first depletion of a point's mass
+    (``System.mass_depletion_time``) and the control scale of the system's initial weight.
+    A system that is the paper's disk (or is solved as eq. 18 as printed) is the paper's
+    problem, :func:`disk_problem` of ``System.paper``, number for number."""
+    if system.paper is not None:
+        return disk_problem(E0, system.paper)
+    _check_energy(E0)
+    return _problem(
+        f"{system.name}[{system.variant}, E0={E0:g} J]",
+        E0,
+        lambda xs, us: system_equations_on(
+            system.description, system.physical, xs, us, CASADI_FUNCTIONS
+        ),
+        system.q_final,
+        system.mass_depletion_time,
+        system.initial_mass * system.gravity,
+    )
+
+
+def _check_energy(E0) -> None:
     if not (E0 > 0 and math.isfinite(E0)):
         raise ValueError(f"E0: {E0!r} is not a positive finite energy [J]")
+
+
+def _problem(name, E0, equations, q_final, depletion, control_scale) -> MinTimeProblem:
+    """The minimum-time problem of the state equations ``equations(x, u) -> (f, E)`` (on
+    CasADi's symbols, ``u = (u1, u2, u3)``) from ``q = 0`` with energy ``E0`` to ``q_final``."""
     X = ca.SX.sym("x", 7)
     U = ca.SX.sym("u", 3)
-    xs = [X[i] for i in range(7)]
-    us = [U[i] for i in range(3)]
-    functions = {"sin": ca.sin, "cos": ca.cos, "sqrt": ca.sqrt}
-    rates, energy = state_equations_on(params.model, params.physical, xs, us, functions)
+    rates, energy = equations([X[i] for i in range(7)], [U[i] for i in range(3)])
     energy_fn = ca.Function("E", [X], [energy])
-    q_final = np.array(params.q_final)
+    q_final = np.array(q_final)
 
     def guess(tau):
-        """Straight-line uniform motion from q = 0 to q_f whose energy (12) is E0."""
+        """Straight-line uniform motion from q = 0 to q_f whose energy (12) is E0 (its kinetic
+        part scaled; the potential at the start, zero for the paper's disk, subtracted)."""
         displacement = np.array([*q_final, 0.0])
-        e_unit = float(energy_fn(np.concatenate([[0.0] * 4, q_final])))
+        at_rest = float(energy_fn(np.zeros(7)))
+        e_unit = float(energy_fn(np.concatenate([[0.0] * 4, q_final]))) - at_rest
         tf = math.sqrt(e_unit / E0)
         x = np.zeros((7, tau.size))
         x[:3] = q_final[:, None] * tau[None, :]
@@ -56,18 +114,15 @@ def disk_problem(E0: float, params: Params | None = None) -> MinTimeProblem:
         return x, tf
 
     return MinTimeProblem(
-        name=f"disk[{params.model}, E0={E0:g} J]",
+        name=name,
         dynamics=ca.Function("f", [X, U], [ca.vertcat(*rates)]),
         path=ca.Function("power", [X, U], [U[0] * X[4] + U[1] * X[5] + U[2] * X[6]]),
         initial=ca.Function("b0", [X], [ca.vertcat(X[:4], (energy - E0) / E0)]),
         final=ca.Function("bf", [X], [X[:3] - ca.DM(q_final)]),
         n_free=2,
         guess=guess,
-        tf_bounds=(
-            DIRECT_TF_MIN,
-            DIRECT_TF_DEPLETION_FRACTION * params.mass_depletion_time,
-        ),
-        control_scale=(params.M + 2 * params.m0) * params.g,
+        tf_bounds=(DIRECT_TF_MIN, DIRECT_TF_DEPLETION_FRACTION * depletion),
+        control_scale=control_scale,
         energy=energy_fn,
     )
 
@@ -83,6 +138,21 @@ def solve_direct(E0: float, params: Params | None = None, **options) -> MeshRefi
     (True, 0.67002)
     """
     return refine(disk_problem(E0, params), **options)
+
+
+def solve_system(E0: float, system: System, **options) -> MeshRefinement:
+    """Direct solution of a described system's problem at ``E0`` (:func:`system_problem`)
+    with mesh refinement; what a rule calls with a :class:`~brachistochrone.core.system.System`
+    (:func:`system_record` makes its record).
+
+    Examples
+    --------
+    >>> from brachistochrone.core.system import system
+    >>> run = solve_system(60.0, system("config/systems/offset-centre.yaml"))
+    >>> run.converged
+    True
+    """
+    return refine(system_problem(E0, system), **options)
 
 
 def record(
@@ -114,6 +184,37 @@ def record(
         "first_interval": float(sol.mesh[1] * sol.tf),
         **control_work(problem, sol),
         "params": params.as_dict(),
+    }
+
+
+def system_record(
+    case: str, E0: float, system: System, problem: MinTimeProblem, run: MeshRefinement
+) -> dict:
+    """The record of :func:`record` for a described system: the spin share is the rotational
+    part ``a_33 p3^2`` of ``p . a(q0, t0) p`` (the initial metric of eq. 3), ``model`` the
+    generated code's and ``params`` the system's record (name, sha256, parameter values)."""
+    sol = run.solution
+    p0 = sol.x[4:, 0]
+    metric = np.array(system.initial_metric)
+    controls = sol.controls()
+    return {
+        "case": case,
+        "model": system.model,
+        "E0": E0,
+        "tf": sol.tf,
+        "converged": run.converged,
+        "message": run.message,
+        "levels": len(run.levels),
+        "intervals": sol.n_intervals,
+        "mesh": [float(v) for v in sol.mesh],
+        "p_initial": [float(v) for v in p0],
+        "spin_share_initial": float(metric[2, 2] * p0[2] ** 2 / (p0 @ metric @ p0)),
+        "p_final": [float(v) for v in sol.x[4:, -1]],
+        "max_abs_control": float(np.max(np.abs(controls[:2]))),
+        "t_max_abs_control": float(sol.t[1:][np.argmax(np.max(np.abs(controls[:2]), 0))]),
+        "first_interval": float(sol.mesh[1] * sol.tf),
+        **control_work(problem, sol),
+        "params": system.as_record(),
     }
 
 

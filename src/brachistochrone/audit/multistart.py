@@ -43,7 +43,7 @@ from .collocation import (
     states_at,
     warm_start,
 )
-from .direct_method import DIRECT_AGREE_TOL
+from .direct_method import DIRECT_AGREE_TOL, system_problem
 
 #: Sine modes per coordinate of a random start, and the amplitude of the first as a fraction of
 #: the displacement (mode k has 1/k of it): paths that bend well away from the straight line and
@@ -295,3 +295,29 @@ class Extremal:
 
     def __call__(self, tau) -> np.ndarray:
         return np.vstack([np.interp(tau, self.tau, row) for row in self.q])
+
+
+def multistart_system(
+    system,
+    E0: float,
+    mesh,
+    extremal: Extremal,
+    tf_extremal: float,
+    seed: int,
+    starts: int,
+    max_iter: int,
+    limit: float = math.nan,
+    progress: Callable | None = None,
+) -> tuple[list[dict], dict]:
+    """The multistart of a described system (``core.system.System``) at ``E0``: ``starts``
+    random starts from ``seed`` (:func:`random_guesses` to the system's ``q_final``) on
+    ``mesh`` and on it bisected (:func:`solve_starts`), and the case's :func:`verdict` against
+    the indirect extremal (its positions ``extremal``, its ``tf_extremal``). What a rule calls
+    with a system; ``limit`` is the limit of impulsive controls where a start is lower and one
+    is known (NaN: the derived equations' controls do no work on the energy, so none).
+
+    Returns the rows of the starts and the verdict."""
+    problem = system_problem(E0, system)
+    guesses = random_guesses(system.q_final, straight_line_tf(problem), seed, starts)
+    rows = solve_starts(problem, mesh, guesses, extremal, max_iter, progress)
+    return rows, verdict(rows, tf_extremal, limit)

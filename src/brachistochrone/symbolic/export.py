@@ -2,8 +2,10 @@
 
 The audit needs a few derived quantities outside the generated module: the energy gradient
 (transversality, eqs. 33-34), the weight of the quadratic form the controls conserve, and the
-state equations on another tool's symbols (the direct method, on CasADi's). They are made here,
-so that sympy stays in this layer; the numeric tool passes in its own ``sin, cos, sqrt``.
+state equations on another tool's symbols (the direct method, on CasADi's): the paper's two
+models' (:func:`state_equations_on`) and a described system's, derived for any metric
+(:func:`system_equations_on`). They are made here, so that sympy stays in this layer; the
+numeric tool passes in its own ``sin, cos, sqrt`` (and whatever else the equations call).
 """
 
 from __future__ import annotations
@@ -69,9 +71,10 @@ def with_control_moment(model: str) -> tuple[SymbolicModel, sp.Symbol, list]:
     return m, u3, f
 
 
-def _evaluate_on(symbols, exprs, args, functions: dict):
-    """Evaluate sympy ``exprs`` of ``symbols`` on another tool's symbols ``args``."""
-    fn = sp.lambdify(symbols, exprs, modules=[functions, "math"])
+def _evaluate_on(symbols, exprs, args, functions: dict, cse: bool = False):
+    """Evaluate sympy ``exprs`` of ``symbols`` on another tool's symbols ``args`` (their common
+    subexpressions computed once where ``cse``)."""
+    fn = sp.lambdify(symbols, exprs, modules=[functions, "math"], cse=cse)
     return fn(*args)
 
 
@@ -83,4 +86,40 @@ def state_equations_on(model: str, physical, x, u, functions: dict) -> tuple[lis
     values = dict(zip(m.par, physical, strict=True))
     rates = _evaluate_on([*m.x, *m.u, u3], [fi.subs(values) for fi in f], [*x, *u], functions)
     energy = _evaluate_on(list(m.x), m.energy.subs(values), list(x), functions)
+    return rates, energy
+
+
+def system_with_control_moment(desc) -> tuple[SymbolicModel, sp.Symbol, list]:
+    """The derived state equations of the described system ``desc`` with the control moment
+    ``u3`` as a third control, for any metric (``a_13``, ``a_23`` need not vanish).
+
+    The controls are covariant generalized forces: ``p^k' = c^k + a^{ki} u_i`` (eq. 7 with
+    ``Q_i = u_i``), ``u3`` entering through the inverse metric as ``u1`` and ``u2`` do.
+    Eliminating ``u3`` by the zero-power constraint (11) ``u_i p^i = 0`` gives eq. (17)'s
+    ``d^{ak} u_a``, the equations the indirect method solves
+    (:func:`.system.state_equations`); here (11) is left to the caller, a path constraint.
+
+    Returns
+    -------
+    m, u3, f : the derived model, the symbol ``u3`` and the expressions ``f(x, u1, u2, u3)``.
+    """
+    from .system import mechanics, state_equations
+
+    mech = mechanics(desc)
+    m = state_equations(desc, mech)
+    u3 = sp.Symbol("u3", real=True)
+    controls = (*m.u, u3)
+    moving = [mech.c[k] + sum(mech.inverse[k][i] * controls[i] for i in range(3)) for k in range(3)]
+    return m, u3, [*m.f[:4], *moving]
+
+
+def system_equations_on(desc, physical, x, u, functions: dict) -> tuple[list, object]:
+    """``(f, E)`` of :func:`state_equations_on` for the described system ``desc``: its derived
+    equations with ``u3`` (:func:`system_with_control_moment`) and its energy (12), ``T +
+    Pi``, at the equation parameters' values ``physical`` (``System.physical``)."""
+    m, u3, f = system_with_control_moment(desc)
+    values = dict(zip(m.par, physical, strict=True))
+    exprs = [sp.sympify(fi).subs(values) for fi in f]
+    rates = _evaluate_on([*m.x, *m.u, u3], exprs, [*x, *u], functions, cse=True)
+    energy = _evaluate_on(list(m.x), m.energy.subs(values), list(x), functions, cse=True)
     return rates, energy
