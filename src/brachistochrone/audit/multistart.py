@@ -22,6 +22,9 @@ The verdict of a case (:func:`verdict`) is decided from the solved starts alone 
 changes none): no start lower than the extremal's ``t_f`` beyond its mesh error; or a lower
 optimum, named with its numbers; or no minimum, where the lower ``t_f`` approaches the limit of
 impulsive initial controls (:func:`brachistochrone.solving.impulsive.impulsive_infimum`).
+
+A described system's multistart (:func:`multistart_system`) is the same three steps on its
+problem; kept here with them, the module is ~330 lines.
 """
 
 from __future__ import annotations
