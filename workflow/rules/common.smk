@@ -117,6 +117,16 @@ if RUN == "paper" and DEPARTURES:
             "your config file (or --config run=my-study); it then writes under "
             "results/runs/my-study/ and paper_figures/runs/my-study/."
         )
+# The direct method's target is wired for the paper's system (its two models); a system of
+# the user's is solved by it from the package (brachistochrone.audit.direct_method
+# solve_system, multistart.multistart_system), not yet by the workflow: said in one line.
+if not SYSTEM.paper and {"direct", "direct_bounded_table"} & set(sys.argv[1:]):
+    sys.exit(
+        f"target direct: not for system {SYSTEM.name} in this version: the workflow's direct "
+        "method and multistart run the paper's system (config/systems/paper.yaml); for "
+        "another, call brachistochrone.audit.direct_method.solve_system and "
+        "audit.multistart.multistart_system"
+    )
 RESULTS = "results" if RUN == "paper" else f"results/runs/{RUN}"
 FIGURES = "paper_figures" if RUN == "paper" else f"paper_figures/runs/{RUN}"
 for folder in (RESULTS, FIGURES):
@@ -154,6 +164,11 @@ VARIANT = f"{RESULTS}/variants/{OTHER_MODEL}" if OTHER_MODEL else None
 
 # The direct method's multistart (target direct): its starts, seed, chunk and iteration cap.
 MULTISTART = config["direct"]["multistart"]
+# The printed model's bounded-control solves (target direct): bounds and energies (those among
+# the run's energies, whose Table 1 t_f they are compared with); the model is eq. (18) as
+# printed, in whichever tree it is.
+BOUNDED = config["direct"]["bounded_control"]
+PRINTED = "as_printed"
 
 # What the run makes (brachistochrone.core.catalog): every path of every rule is an entry of
 # the catalog expanded for this run; the default target and the manifest are the catalog's
@@ -171,6 +186,11 @@ PLAN = run_plan.RunPlan(
     study_cases=tuple(case_key(e) for e in config["study"]["energies"]),
     direct_models=tuple(sorted(SYSTEM.models)),
     direct_chunks=-(-MULTISTART["starts"] // MULTISTART["chunk"]),
+    bounded_cases=(
+        tuple(c for c in map(case_key, BOUNDED["energies"]) if c in CASES)
+        if SYSTEM.paper
+        else ()
+    ),
     maps={
         name: (
             tuple(spec["models"]),
@@ -337,6 +357,25 @@ def direct_inputs(wildcards):
     return {}
 
 
+def printed_solution(wildcards):
+    """The printed model's extremal at the bounded-control job's case: its tree's solution (at
+    the printed model's own critical energy for ``critical``, ``own_critical`` in the other
+    model's tree)."""
+    tree = next(tree for tree, m in TREES.items() if m == PRINTED)
+    case = wildcards.case
+    if case == CRITICAL and tree != RESULTS:
+        case = OWN_CRITICAL
+    return path(catalog.SOLUTION, tree=tree, case=case)
+
+
+def bounded_inputs(wildcards):
+    """The printed model's bounded-control table, if this run has made its cases' solves."""
+    chunks = PLAN.expand(catalog.DIRECT_BOUNDED_CASE)
+    if chunks and all(Path(p).is_file() for p in chunks):
+        return {"bounded": path(catalog.DIRECT_BOUNDED)}
+    return {}
+
+
 def extremal_trajectory(wildcards):
     """The indirect extremal of the job's model (``{variant}``) and case: the trajectory in the
     model's tree, solved at the same energy as the direct method's case."""
@@ -357,9 +396,10 @@ CURVES = config["maps"]["curves"]
 
 
 def code_of(model):
-    """The generated code of ``model``: from its tree (the configured model's or the other's)."""
-    tree = next(tree for tree, m in TREES.items() if m == model)
-    return path(catalog.DERIVED_CODE, tree=tree)
+    """The generated code of ``model``: from its tree (the configured model's or the other's);
+    none where the run has no such model (a system's run has no as_printed)."""
+    tree = next((tree for tree, m in TREES.items() if m == model), None)
+    return [] if tree is None else path(catalog.DERIVED_CODE, tree=tree)
 
 
 def map_code(wildcards):

@@ -13,7 +13,14 @@ import re
 from dataclasses import dataclass, field
 
 from .cases import own_cases
-from .catalog import DEFAULT_SCOPES, DIRECT_MULTISTART_CHUNK, ENTRIES, MAP_CHUNK, Artifact
+from .catalog import (
+    DEFAULT_SCOPES,
+    DIRECT_BOUNDED,
+    DIRECT_MULTISTART_CHUNK,
+    ENTRIES,
+    MAP_CHUNK,
+    Artifact,
+)
 from .params import MODELS
 
 
@@ -41,6 +48,8 @@ class RunPlan:
     direct_models: tuple = field(default=MODELS)
     #: Chunks of starts of the direct method's multistart, per model and case.
     direct_chunks: int = 0
+    #: The cases of the printed model's bounded-control solves (``direct.bounded_control``).
+    bounded_cases: tuple = ()
     #: The maps of the run: ``{name: (models, chunks)}``, each map solved for each of its
     #: models in ``chunks`` chunks.
     maps: dict = field(default_factory=dict)
@@ -117,6 +126,10 @@ class RunPlan:
             return self.multistart_chunks()
         if "variant" in entry.wildcards:
             return self.paths(entry, variant=self.direct_models, case=self.cases)
+        if "case" in entry.wildcards:
+            return self.paths(entry, case=self.bounded_cases)
+        if entry is DIRECT_BOUNDED and not self.bounded_cases:
+            return []
         return self.paths(entry)
 
     def multistart_chunks(self, variants=None, cases=None) -> list[str]:
