@@ -17,7 +17,7 @@ import sys
 
 import pytest
 import yaml
-from sandbox import ROOT, cli
+from sandbox import ROOT, cli, snakemake
 
 from brachistochrone.core.description import loads
 
@@ -107,3 +107,16 @@ def test_the_quoted_refusals_are_printed(tmp_path):
         assert proc.stdout == "" and len(proc.stderr.splitlines()) == 1, (what, proc.stderr)
         printed.append(proc.stderr.strip())
     assert printed == lines
+
+
+def test_the_quoted_workflow_refusal_is_printed():
+    """The section's refusal by the workflow (its ``text`` block) is what ``snakemake`` prints
+    for the value it names, before any job (a dry run of the repository itself)."""
+    quoted = block("text").splitlines()
+    proc = snakemake(
+        ROOT, "-n", "--config", "system=config/systems/offset-centre.yaml", "run=offset",
+        "params={m_B: -1}", "energies=[30]", timeout=120,
+    )  # fmt: skip
+    assert proc.returncode != 0
+    printed = [line for line in proc.stderr.splitlines() if line.strip()]
+    assert quoted and all(line in printed for line in quoted), (quoted, proc.stderr[-2000:])
