@@ -122,6 +122,25 @@ def test_a_start_reproduces_the_single_direct_solve():
     assert ms.verdict([row], indirect.tf)["outcome"] == ms.NO_LOWER
 
 
+@pytest.mark.slow
+def test_a_start_four_times_too_slow_converges_to_the_extremal():
+    """Issue 27: a start whose t_f0 is 4x the extremal's (the straight path, no modes) ends at
+    the extremal's t_f within 1e-6 s (DIRECT_AGREE_TOL), on the extremal's path."""
+    from brachistochrone.audit.collocation import refine
+
+    params = Params(model="consistent")
+    problem = disk_problem(150.0, params)
+    run = refine(problem)
+    indirect = solve(150.0, params)
+    extremal = ms.Extremal(indirect.t, indirect.y[:3])
+    flat = np.zeros((3, ms.MULTISTART_MODES))
+    guess = ms.Guess(0, params.q_final, flat, 4.0 * indirect.tf)
+    (row,) = ms.solve_starts(problem, run.solution.mesh, [guess], extremal, max_iter=500)
+    assert row["status"] == ms.SOLVED, row["ipopt"]
+    assert abs(row["tf"] - indirect.tf) <= ms.MULTISTART_LOWER_TOL == 1e-6
+    assert row["distance_to_extremal"] <= 1e-3
+
+
 #: Two cases (small.yaml), two starts each, one per job: 8 multistart jobs besides the direct
 #: solves.
 MULTISTART_CONFIG = (sandbox.TEST_CONFIGS / "multistart.yaml").read_text()
