@@ -7,6 +7,7 @@ import math
 
 import numpy as np
 import pytest
+from test_erratum_derivation import FACTS
 from test_report import inputs  # noqa: F401  (the report's synthetic inputs, a fixture)
 
 from brachistochrone import solve
@@ -78,6 +79,11 @@ def _erratum_inputs(inputs, tmp_path, bounded_rows=ROWS):  # noqa: F811
     table.update(p2f=[0.77, 1.35], p3f=[0.31, 4.0])
     catalog.TABLE1.write(tmp_path / "table1.csv", table)
     files["corrected_table1"] = str(tmp_path / "table1.csv")
+    # the erratum's facts of the derivation (entries 9-11): a synthetic record, as
+    # tests/test_erratum_derivation.py writes it
+    facts = tmp_path / "derivation_facts.json"
+    catalog.DERIVATION_FACTS.write(facts, FACTS)
+    files["derivation_facts"] = str(facts)
     if bounded_rows is not None:
         rows = [
             dict(

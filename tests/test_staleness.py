@@ -206,9 +206,12 @@ def test_an_edited_paper_system_rederives_the_consistent_tree_and_rolls_both(fin
     path.write_text(path.read_text() + "\n# edited by test_staleness\n")
     jobs, out = plan(finished)
     direct = triggered_by(jobs, "Updated input files: config/systems/paper.yaml")
-    # derivation_facts (the erratum's facts of the derivation) reads the file too
-    expected = {"derive", "realization"}
-    assert direct - {"derivation_facts"} == expected and len(jobs["derive"]) == 1, out[-3000:]
+    # derivation_facts (the erratum's facts of the derivation) and realization read the file
+    # too; Snakemake names the file as a realization job's reason only where no solve it
+    # reads is re-made first, which here every one is
+    assert "derive" in direct and len(jobs["derive"]) == 1, out[-3000:]
+    assert direct <= {"derive", "realization", "derivation_facts"}, out[-3000:]
+    assert "realization" in jobs, out[-3000:]
     # every record of a solve names its system, the file's SHA-256 (a param of the rules)
     named = triggered_by(jobs, "Params have changed") - {"provenance"}
     assert named == {"solve", "critical_energy"}, out[-3000:]
