@@ -83,7 +83,7 @@ test: venv-dev $(VENV)/.slurm-extra lint
 # The whole chain of each described system (config/systems/ and one written by the test), each
 # from clean in a copy of the repository (marker `systems`): minutes, so apart from make test.
 test-systems: venv-dev
-	$(BIN)/pytest -n 2 -m systems tests/test_systems_workflow.py
+	$(BIN)/pytest -n 2 --dist loadgroup -m systems tests/test_systems_workflow.py
 
 # The unit and property tests: not the ones that run the Snakemake pipeline (marker
 # `workflow`) nor the few unit tests of several seconds (marker `slow`); within a minute.

@@ -88,7 +88,12 @@ RUNS = {
 }
 
 
-@pytest.fixture(scope="module", params=sorted(RUNS))
+@pytest.fixture(
+    scope="module",
+    # one xdist group per system (make test-systems: --dist loadgroup), so that each run is
+    # made once, on one worker, and two systems run side by side
+    params=[pytest.param(name, marks=pytest.mark.xdist_group(name)) for name in sorted(RUNS)],
+)
 def made(request, tmp_path_factory):
     """The run, from clean, in a copy of the repository of its own."""
     spec = RUNS[request.param]
