@@ -44,6 +44,7 @@ import sys
 from .core import meanings
 from .core.defaults import DEFAULTS
 from .core.description import DERIVED
+from .core.expressions import first_line
 from .core.params import MODELS, RULES, Params
 
 PROG = "python -m brachistochrone"
@@ -430,12 +431,6 @@ def load_system(path: str, cli: Parser):
         cli.error(f"--system {path}: {exc.strerror}")
     except DescriptionError as exc:
         cli.error(f"--system {first_line(exc)}")
-
-
-def first_line(exc: BaseException) -> str:
-    """The first line of an error's message (its type where it has none)."""
-    text = str(exc).strip()
-    return text.splitlines()[0] if text else type(exc).__name__
 
 
 def derive_command(args, cli: Parser) -> int:

@@ -106,6 +106,13 @@ class DescriptionError(ValueError):
     and what is allowed."""
 
 
+def first_line(exc: BaseException) -> str:
+    """The first line of an error's message (its type where it has none): what a one-line
+    refusal quotes (the command line's, the workflow's)."""
+    text = str(exc).strip()
+    return text.splitlines()[0] if text else type(exc).__name__
+
+
 @dataclass(frozen=True)
 class Expression:
     """A checked formula.

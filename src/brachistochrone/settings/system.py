@@ -22,12 +22,15 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from ..core.defaults import DEFAULTS
 from ..core.description import DERIVED, DescriptionError, SystemDescription, load, with_values
+from ..core.expressions import first_line
 from ..core.params import MODELS
+from ..core.system import paper_description
 from .validate import ConfigError
 
-#: The paper's system, relative to the workflow's repository.
-PAPER_SYSTEM = "config/systems/paper.yaml"
+#: The paper's system, relative to the workflow's repository (the default of key ``system``).
+PAPER_SYSTEM = DEFAULTS["system"]
 #: Where a system's energy sweep starts when no energy of the run is a number: this far [J]
 #: above the potential energy of the start (below it there is no motion, eq. 12).
 SWEEP_ABOVE_POTENTIAL = 1.0
@@ -67,8 +70,6 @@ class RunSystem:
         """``config`` as the schema checks it in a run of a system of the user's: params,
         boundary and model as the defaults (the description checks the system's own, and a
         system's parameter need not be one of the paper's)."""
-        from ..core.defaults import DEFAULTS
-
         view = dict(config)
         view.update({key: DEFAULTS[key] for key in ("params", "boundary", "model")})
         return view
@@ -159,8 +160,8 @@ def run_system(config: dict, given: Mapping, home: Path, where) -> RunSystem:
     except OSError as exc:
         raise ConfigError([f"system = {named!r}: {exc.strerror}"]) from None
     except DescriptionError as exc:
-        raise ConfigError([f"system = {named!r}: {_first_line(exc)}"]) from None
-    if desc.sha256 == load(home / PAPER_SYSTEM).sha256:
+        raise ConfigError([f"system = {named!r}: {first_line(exc)}"]) from None
+    if desc.sha256 == paper_description().sha256:
         models = (config["model"], *(m for m in MODELS if m != config["model"]))
         sections = {**config.get("params", {}), **config.get("boundary", {})}
         values = {name: sections[name] for name in desc.parameters if name in sections}
@@ -183,14 +184,14 @@ def run_system(config: dict, given: Mapping, home: Path, where) -> RunSystem:
         try:
             with_values(desc, {name: value})
         except DescriptionError as exc:
-            why = _first_line(exc).removeprefix(f"{desc.name}: ")
+            why = first_line(exc).removeprefix(f"{desc.name}: ")
             problems.append(f"params.{name} = {value!r} (system {desc.name}): {why}")
     if problems:
         raise ConfigError(problems)
     try:  # each value is allowed alone; together they may still not be (a mass <= 0)
         desc = with_values(desc, values)
     except DescriptionError as exc:
-        raise ConfigError([f"params = {values!r}: {_first_line(exc)}"]) from None
+        raise ConfigError([f"params = {values!r}: {first_line(exc)}"]) from None
     variants = desc.model_variants
     main = given.get("model", DERIVED)
     if main not in variants:
@@ -203,11 +204,6 @@ def run_system(config: dict, given: Mapping, home: Path, where) -> RunSystem:
         )
     models = (main, *(v for v in variants if v != main))
     return RunSystem(rule_file, desc, values, False, models)
-
-
-def _first_line(exc: BaseException) -> str:
-    text = str(exc).strip()
-    return text.splitlines()[0] if text else type(exc).__name__
 
 
 def checked_run(config: dict, given: Mapping, schema: dict, home: Path, where) -> RunSystem:
