@@ -82,11 +82,11 @@ def test_build_folders_are_ignored(folder):
     ("task", "names"),
     [
         (direct.direct_solve, "case variant physical boundary record mesh"),
-        (direct.direct_compare, "records variants transversality codes solver comparison"),
+        (direct.direct_compare, "records extremals transversality codes solver comparison"),
         (direct.direct_multistart, "case variant chunk record trajectory multistart table"),
         (
             direct.direct_multistart_verdicts,
-            "chunks variants codes physical boundary solver multistart_table verdicts",
+            "chunks extremals codes solver multistart_table verdicts",
         ),
     ],
 )

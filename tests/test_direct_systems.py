@@ -72,8 +72,8 @@ def test_offset_centre_direct_agrees_with_indirect_and_no_start_is_lower():
     run = dm.refine(problem)
     assert run.converged, run.message
     assert abs(run.solution.tf - indirect.tf) <= dm.DIRECT_AGREE_TOL
-    record = dm.system_record("60", E0, offset, problem, run)
-    assert record["params"]["name"] == "offset-centre" and abs(record["work"]) < 1e-6
+    record = dm.record("60", E0, offset, problem, run)
+    assert record["system"]["name"] == "offset-centre" and abs(record["work"]) < 1e-6
     extremal = Extremal(indirect.t, indirect.y[:3])
     rows, verdict = multistart_system(
         offset, E0, run.solution.mesh, extremal, indirect.tf, SEED, STARTS, MAX_ITER

@@ -197,14 +197,26 @@ def test_symbols_become_mathtext_once():
 
 
 def test_the_summary_names_what_needs_the_direct_method(workdir):
-    """casadi is an extra: a run without it says which findings need make direct, until
-    both the comparison and the multistart verdicts are there."""
+    """casadi is an extra: a run without it says which findings need make direct (a system's
+    run: its target with the run's config), until both the comparison and the multistart
+    verdicts are there; then it counts the verdicts by outcome."""
     results = Path("results")
-    assert summary._direct(results) == [summary.WITHOUT_DIRECT]
+    assert summary._direct(results, None) == [summary.WITHOUT_DIRECT]
+    assert summary._direct(results, "ring") == [summary.WITHOUT_DIRECT_SYSTEM]
     assert "ERRATUM entry 4" in summary.WITHOUT_DIRECT and "make direct" in summary.WITHOUT_DIRECT
+    assert "snakemake -j2 direct" in summary.WITHOUT_DIRECT_SYSTEM
     for entry in (catalog.DIRECT_COMPARISON, catalog.DIRECT_MULTISTART_VERDICTS):
         path = Path(entry.pattern.format(results=results))
-        assert summary._direct(results) == [summary.WITHOUT_DIRECT], path
+        assert summary._direct(results, None) == [summary.WITHOUT_DIRECT], path
         path.parent.mkdir(parents=True, exist_ok=True)
         path.write_text("made\n")
-    assert summary._direct(results) == []
+    (damaged,) = summary._direct(results, None)
+    assert "does not read as its verdicts" in damaged
+    row = dict.fromkeys(catalog.DIRECT_MULTISTART_VERDICTS.layout.columns, 0.0)
+    rows = [
+        {**row, "model": "consistent", "case": c, "outcome": o, "verdict": o}
+        for c, o in (("10", "no lower t_f"), ("90", "no lower t_f"), ("critical", "no minimum"))
+    ]
+    catalog.DIRECT_MULTISTART_VERDICTS.write_rows(path, rows)
+    (line,) = summary._direct(results, None)
+    assert line.startswith("multistart of the direct method, 3 cases: 2 no lower t_f, 1 no minimum")

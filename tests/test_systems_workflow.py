@@ -208,3 +208,35 @@ def test_a_description_that_calls_a_function_is_refused_before_any_job(tmp_path)
     created = sandbox.files_under(repo) - before
     assert not [p for p in created if not p.startswith(".snakemake/")], created
     shutil.rmtree(repo)
+
+
+def test_the_direct_target_runs_on_a_system_of_config_systems(made):
+    """`snakemake -j2 direct` on a system's run (issue 27): the direct method agrees with the
+    indirect extremal in each case, every case has its multistart from the configured
+    number of starts, and each verdict is one a system gets (no "no minimum": the limit of
+    impulsive controls is the printed model's)."""
+    spec, repo, proc = made
+    if spec.run != "offset":
+        pytest.skip("the direct target runs on one system of config/systems/ (minutes each)")
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    direct = sandbox.snakemake(
+        repo, "direct", "--config", f"system={spec.system}", f"run={spec.run}",
+        f"energies={spec.energies}", timeout=1800,
+    )  # fmt: skip
+    assert direct.returncode == 0, direct.stderr[-4000:]
+    results = repo / "results" / "runs" / spec.run
+    model = "offset-centre-derived"  # the system and its variant, as its generated code names it
+    comparison = catalog.DIRECT_COMPARISON.read(results / "direct_vs_indirect.csv")
+    assert [(r["model"], r["outcome"]) for r in comparison] == [(model, "agrees")] * 3
+    starts = catalog.DIRECT_MULTISTART.read(results / "direct" / "multistart.csv")
+    per_case = {c: [r for r in starts if r["case"] == c] for c in ("30", "40", "critical")}
+    assert all(
+        len(rows) >= 12 and {r["model"] for r in rows} == {model} for rows in per_case.values()
+    )
+    verdicts = catalog.DIRECT_MULTISTART_VERDICTS.read(
+        results / "direct" / "multistart_verdicts.csv"
+    )
+    assert [v["case"] for v in verdicts] == ["30", "40", "critical"]
+    assert {v["outcome"] for v in verdicts} <= {"no lower t_f", "lower optimum"}
+    assert all(math.isnan(v["tf_impulsive_limit"]) for v in verdicts)
+    assert "multistart of the direct method, 3 cases:" in direct.stderr

@@ -117,16 +117,6 @@ if RUN == "paper" and DEPARTURES:
             "your config file (or --config run=my-study); it then writes under "
             "results/runs/my-study/ and paper_figures/runs/my-study/."
         )
-# The direct method's target is wired for the paper's system (its two models); a system of
-# the user's is solved by it from the package (brachistochrone.audit.direct_method
-# solve_system, multistart.multistart_system), not yet by the workflow: said in one line.
-if not SYSTEM.paper and {"direct", "direct_bounded_table"} & set(sys.argv[1:]):
-    sys.exit(
-        f"target direct: not for system {SYSTEM.name} in this version: the workflow's direct "
-        "method and multistart run the paper's system (config/systems/paper.yaml); for "
-        "another, call brachistochrone.audit.direct_method.solve_system and "
-        "audit.multistart.multistart_system"
-    )
 RESULTS = "results" if RUN == "paper" else f"results/runs/{RUN}"
 FIGURES = "paper_figures" if RUN == "paper" else f"paper_figures/runs/{RUN}"
 for folder in (RESULTS, FIGURES):
@@ -381,6 +371,18 @@ def extremal_trajectory(wildcards):
     model's tree, solved at the same energy as the direct method's case."""
     tree = next(tree for tree, m in TREES.items() if m == wildcards.variant)
     return path(catalog.TRAJECTORY, tree=tree, case=wildcards.case)
+
+
+def direct_extremals():
+    """The indirect extremal of every model and case of the direct method: each solve's
+    record in its model's tree, at the same energy as the direct method's case."""
+    return [
+        path(catalog.SOLUTION, tree=tree, case=case)
+        for model in PLAN.direct_models
+        for tree in TREES
+        if TREES[tree] == model
+        for case in CASES
+    ]
 
 
 def multistart_inputs(wildcards):

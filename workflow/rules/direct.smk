@@ -1,6 +1,7 @@
-# Independent direct method (CasADi + IPOPT) for every case and both model variants, and its
-# comparison with the indirect extremals: a separate target group, `snakemake -j2 direct` (the
-# optional extra casadi); the replication report (reports.smk) holds it once it is made.
+# Independent direct method (CasADi + IPOPT) for every case and every model of the run's system
+# (the paper's two, or a system's variants), its comparison with the indirect extremals and its
+# multistart: a separate target group, `snakemake -j2 direct` (the optional extra casadi); the
+# replication report (reports.smk) holds it once it is made.
 
 
 rule direct:
@@ -12,6 +13,7 @@ rule direct_solve:
     input:
         unpack(solve_extra_inputs),
         package=package_sources("direct_solve.py"),
+        system=SYSTEM_INPUT,
     output:
         record=path(catalog.DIRECT_RECORD),
         mesh=path(catalog.DIRECT_MESH),
@@ -31,9 +33,10 @@ rule direct_compare:
     input:
         package=package_sources("direct_compare.py"),
         records=paths(catalog.DIRECT_RECORD, variant=PLAN.direct_models, case=CASES),
-        variants=path(catalog.VARIANTS),
+        extremals=direct_extremals(),
         transversality=path(catalog.TRANSVERSALITY),
         codes=paths(catalog.DERIVED_CODE, tree=TREES),
+        system=SYSTEM_INPUT,
     output:
         comparison=report(
             path(catalog.DIRECT_COMPARISON),
@@ -58,6 +61,7 @@ rule direct_multistart:
         package=package_sources("direct_multistart.py"),
         record=path(catalog.DIRECT_RECORD),
         trajectory=extremal_trajectory,
+        system=SYSTEM_INPUT,
     output:
         table=path(catalog.DIRECT_MULTISTART_CHUNK),
     log:
@@ -77,8 +81,9 @@ rule direct_multistart_verdicts:
     input:
         package=package_sources("direct_multistart_verdicts.py"),
         chunks=PLAN.multistart_chunks(),
-        variants=path(catalog.VARIANTS),
+        extremals=direct_extremals(),
         codes=paths(catalog.DERIVED_CODE, tree=TREES),
+        system=SYSTEM_INPUT,
     output:
         multistart_table=report(
             path(catalog.DIRECT_MULTISTART),
@@ -95,7 +100,6 @@ rule direct_multistart_verdicts:
     conda:
         "../envs/replication.yaml"
     params:
-        **PHYSICS,
         solver=SOLVER,
     script:
         "../scripts/direct_multistart_verdicts.py"

@@ -1,6 +1,6 @@
-"""The direct method on the paper's disk: the minimum-time problem of eqs. (11)-(19) for either
-model, solved by Radau collocation with mesh refinement (:mod:`.collocation`), its record,
-and its comparison with the indirect (shooting) extremals.
+"""The direct method: the minimum-time problem of eqs. (11)-(19) of the paper's disk (either
+model) or of a described system, solved by Radau collocation with mesh refinement
+(:mod:`.collocation`), its record, and its comparison with the indirect (shooting) extremals.
 
 No costate, no switching function, no singular-control formula and no shooting is used: the
 optimal control problem itself is transcribed. The control moment ``u3`` of eq. (15) is kept
@@ -17,7 +17,7 @@ import numpy as np
 
 from ..core.params import Params
 from ..core.solver_setting import DEFAULT_SOLVER, SolverSetting
-from ..core.system import System
+from ..core.system import System, problem_record
 from ..core.verdicts import verdict
 from ..symbolic.export import state_equations_on, system_equations_on
 from .collocation import MeshRefinement, MinTimeProblem, control_work, refine
@@ -86,6 +86,15 @@ def system_problem(E0: float, system: System) -> MinTimeProblem:
     )
 
 
+def problem_for(E0: float, problem: Params | System) -> MinTimeProblem:
+    """The minimum-time problem of a workflow job's ``problem`` at ``E0``: the paper's
+    (:func:`disk_problem`) for its :class:`Params`, a described system's
+    (:func:`system_problem`) for a :class:`System`."""
+    if isinstance(problem, System):
+        return system_problem(E0, problem)
+    return disk_problem(E0, problem)
+
+
 def _check_energy(E0) -> None:
     if not (E0 > 0 and math.isfinite(E0)):
         raise ValueError(f"E0: {E0!r} is not a positive finite energy [J]")
@@ -143,7 +152,7 @@ def solve_direct(E0: float, params: Params | None = None, **options) -> MeshRefi
 def solve_system(E0: float, system: System, **options) -> MeshRefinement:
     """Direct solution of a described system's problem at ``E0`` (:func:`system_problem`)
     with mesh refinement; what a rule calls with a :class:`~brachistochrone.core.system.System`
-    (:func:`system_record` makes its record).
+    (:func:`record` makes its record).
 
     Examples
     --------
@@ -156,18 +165,30 @@ def solve_system(E0: float, system: System, **options) -> MeshRefinement:
 
 
 def record(
-    case: str, E0: float, params: Params, problem: MinTimeProblem, run: MeshRefinement
+    case: str, E0: float, problem: Params | System, nlp: MinTimeProblem, run: MeshRefinement
 ) -> dict:
-    """JSON-ready record of one direct solve: its t_f, start and end, and what the controls do.
+    """JSON-ready record of one direct solve of ``problem`` (the paper's :class:`Params` or a
+    described :class:`System`): its t_f, start and end, and what the controls do. The spin
+    share is the rotational part of ``p . a(q0, t0) p`` at the start (the initial metric of
+    eq. 3; for the disk R^2 p3^2 of p1^2 + p2^2 + R^2 p3^2); a system's record names it as a
+    solve's does (:func:`~brachistochrone.core.system.problem_record`), ``model`` is then the
+    generated code's (the system and its variant).
 
     No wall time (it would make the same configuration give other bytes): see the job log."""
     sol = run.solution
     p0 = sol.x[4:, 0]
-    R2p3 = params.R**2 * p0[2] ** 2
+    if isinstance(problem, System):
+        metric = np.array(problem.initial_metric)
+        spin_share = metric[2, 2] * p0[2] ** 2 / (p0 @ metric @ p0)
+        named = problem_record(problem)
+    else:
+        R2p3 = problem.R**2 * p0[2] ** 2
+        spin_share = R2p3 / (p0[0] ** 2 + p0[1] ** 2 + R2p3)
+        named = {"params": problem.as_dict()}
     controls = sol.controls()
     return {
         "case": case,
-        "model": params.model,
+        "model": problem.model,
         "E0": E0,
         "tf": sol.tf,
         "converged": run.converged,
@@ -177,75 +198,62 @@ def record(
         # the finest mesh (interval boundaries in tau), on which the multistart solves each start
         "mesh": [float(v) for v in sol.mesh],
         "p_initial": [float(v) for v in p0],
-        "spin_share_initial": float(R2p3 / (p0[0] ** 2 + p0[1] ** 2 + R2p3)),
+        "spin_share_initial": float(spin_share),
         "p_final": [float(v) for v in sol.x[4:, -1]],
         "max_abs_control": float(np.max(np.abs(controls[:2]))),
         "t_max_abs_control": float(sol.t[1:][np.argmax(np.max(np.abs(controls[:2]), 0))]),
         "first_interval": float(sol.mesh[1] * sol.tf),
-        **control_work(problem, sol),
-        "params": params.as_dict(),
+        **control_work(nlp, sol),
+        **named,
     }
 
 
-def system_record(
-    case: str, E0: float, system: System, problem: MinTimeProblem, run: MeshRefinement
-) -> dict:
-    """The record of :func:`record` for a described system: the spin share is the rotational
-    part ``a_33 p3^2`` of ``p . a(q0, t0) p`` (the initial metric of eq. 3), ``model`` the
-    generated code's and ``params`` the system's record (name, sha256, parameter values)."""
-    sol = run.solution
-    p0 = sol.x[4:, 0]
-    metric = np.array(system.initial_metric)
-    controls = sol.controls()
-    return {
-        "case": case,
-        "model": system.model,
-        "E0": E0,
-        "tf": sol.tf,
-        "converged": run.converged,
-        "message": run.message,
-        "levels": len(run.levels),
-        "intervals": sol.n_intervals,
-        "mesh": [float(v) for v in sol.mesh],
-        "p_initial": [float(v) for v in p0],
-        "spin_share_initial": float(metric[2, 2] * p0[2] ** 2 / (p0 @ metric @ p0)),
-        "p_final": [float(v) for v in sol.x[4:, -1]],
-        "max_abs_control": float(np.max(np.abs(controls[:2]))),
-        "t_max_abs_control": float(sol.t[1:][np.argmax(np.max(np.abs(controls[:2]), 0))]),
-        "first_interval": float(sol.mesh[1] * sol.tf),
-        **control_work(problem, sol),
-        "params": system.as_record(),
-    }
+def impulsive_limit(
+    E0: float, problem: Params | System, compiled, extremal: dict, solver: SolverSetting
+) -> float:
+    """The limit of impulsive initial controls at ``E0``
+    (:func:`brachistochrone.solving.impulsive.impulsive_infimum`), shot from the indirect
+    ``extremal`` (a solve's record: its ``p_final`` and ``tf``) with the generated code
+    ``compiled`` and the ``solver`` setting. The limit is the paper's disk's (its invariant
+    weight of eq. 18): for a described system none is computed (NaN), and a lower t_f is then
+    named as it is, a lower optimum."""
+    if isinstance(problem, System):
+        return math.nan
+    from ..solving.impulsive import impulsive_infimum
+    from ..symbolic.export import invariant_weight_value
+
+    weight = invariant_weight_value(problem.model, problem.physical)
+    z_start = (*extremal["p_final"], extremal["tf"])
+    return impulsive_infimum(E0, problem, compiled, z_start, weight, solver=solver)
 
 
 def compare(
-    direct: dict, indirect: dict, initial: dict, compiled, solver: SolverSetting = DEFAULT_SOLVER
+    direct: dict,
+    extremal: dict,
+    initial: dict,
+    compiled,
+    problem: Params | System,
+    solver: SolverSetting = DEFAULT_SOLVER,
 ) -> list:
     """The row of ``direct_vs_indirect.csv`` of one direct record against the indirect extremal
     (columns: :data:`brachistochrone.core.catalog.DIRECT_COMPARISON`).
 
-    ``indirect`` is the case's row of ``variants.csv``, ``initial`` the model's and case's row
-    of ``transversality.csv``, ``compiled`` the generated code of the model. For a direct t_f
+    ``extremal`` is the record of the case's indirect solve in the model's tree, ``initial``
+    the model's and case's row of ``transversality.csv``, ``compiled`` the generated code of
+    the model and ``problem`` what was solved (:func:`problem_for`). For a direct t_f
     shorter than the extremal's, the limit of impulsive initial controls
-    (:func:`brachistochrone.solving.impulsive.impulsive_infimum`) is computed too, with the
-    run's solver setting ``solver``
+    (:func:`impulsive_limit`) is computed too, with the run's solver setting ``solver``
     (:class:`~brachistochrone.core.solver_setting.SolverSetting`).
     """
-    from ..solving.impulsive import impulsive_infimum
-    from ..symbolic.export import invariant_weight_value
-
     d, model = direct, direct["model"]
-    tf_ind = float(indirect[f"tf_{model}"])
-    pf_ind = [float(indirect[f"{q}_{model}"]) for q in ("p1f", "p2f", "p3f")]
+    tf_ind = float(extremal["tf"])
+    pf_ind = [float(v) for v in extremal["p_final"]]
     diff = d["tf"] - tf_ind
     if abs(diff) <= DIRECT_AGREE_TOL:
         outcome, limit = "agrees", math.nan
     elif diff < 0:
         outcome = "direct shorter"
-        params = Params(**d["params"])
-        weight = invariant_weight_value(model, params.physical)
-        z_start = (*pf_ind, tf_ind)
-        limit = impulsive_infimum(d["E0"], params, compiled, z_start, weight, solver=solver)
+        limit = impulsive_limit(d["E0"], problem, compiled, extremal, solver)
     else:
         outcome, limit = "direct longer", math.nan
     return [

@@ -1,5 +1,7 @@
 """Rules of ``workflow/rules/direct.smk``: the independent direct method for every case and
-both models, its comparison with the indirect extremals, and the replication report."""
+every model of the run's system (the paper's disk or a system of the user's), its
+comparison with the indirect extremals, its multistart and the printed model's bounded
+controls."""
 
 from __future__ import annotations
 
@@ -11,6 +13,7 @@ import time
 from ..core import catalog
 from ..core.cases import CRITICAL
 from ..core.params import from_sections
+from ..core.system import job_problem, problem_of
 
 #: What a direct job says, and exits with, where casadi (the optional extra) is missing.
 MISSING_CASADI = (
@@ -25,17 +28,23 @@ def need_casadi() -> None:
         sys.exit(MISSING_CASADI)
 
 
-def direct_solve(*, case, variant, physical, boundary, record, mesh, critical=None) -> None:
+def direct_solve(
+    *, case, variant, record, mesh, critical=None, physical=None, boundary=None, system=None,
+    values=None,
+) -> None:  # fmt: skip
     """Solve one case by the direct method with mesh refinement; write its record and table.
+    The problem is the paper's (``physical``, ``boundary``) or the ``system`` description's
+    with ``values`` (:func:`~brachistochrone.core.system.job_problem`), as the variant
+    ``variant``.
 
     Each refinement level is printed as it is solved, and the wall time at the end: the rule's
     log holds the run times, the artifacts do not (same configuration, same bytes)."""
     need_casadi()
     from ..audit import direct_method
 
-    params = from_sections(variant, physical, boundary)
+    problem = job_problem(variant, physical, boundary, system, values)
     E0 = catalog.CRITICAL_ENERGY.read(critical)["E0c"] if case == CRITICAL else float(case)
-    problem = direct_method.disk_problem(E0, params)
+    nlp = direct_method.problem_for(E0, problem)
     start = time.perf_counter()
 
     def progress(row):
@@ -47,11 +56,11 @@ def direct_solve(*, case, variant, physical, boundary, record, mesh, critical=No
         )
 
     print(f"model {variant}, E0 = {E0!r} J: Radau collocation + IPOPT with mesh refinement")
-    run = direct_method.refine(problem, progress=progress)
+    run = direct_method.refine(nlp, progress=progress)
     seconds = time.perf_counter() - start
-    print(f"{params.model} E0={case}: {run.message}; wall time {seconds:.1f} s")
+    print(f"{problem.model} E0={case}: {run.message}; wall time {seconds:.1f} s")
     catalog.DIRECT_MESH.write_rows(mesh, run.levels)
-    catalog.DIRECT_RECORD.write(record, direct_method.record(case, E0, params, problem, run))
+    catalog.DIRECT_RECORD.write(record, direct_method.record(case, E0, problem, nlp, run))
 
 
 def _compiled_by_name(codes) -> dict:
@@ -61,45 +70,61 @@ def _compiled_by_name(codes) -> dict:
     return {model.name: model for model in map(load_model, codes)}
 
 
-def direct_compare(*, records, variants, transversality, codes, solver, comparison) -> None:
-    """Direct against indirect per case and model (rows in the order of ``records``); the
-    limit of impulsive controls is shot with the run's ``solver`` setting."""
+def _extremals(paths, system) -> dict:
+    """The indirect extremals' records (``paths``: the solves at the direct method's cases,
+    in each model's tree) and their problems, by model and case; ``system`` is the run's
+    description (none for the paper's disk)."""
+    out = {}
+    for path in paths:
+        record = catalog.SOLUTION.read(path)
+        problem = problem_of(record, system)
+        out[problem.model, record["case"]] = record, problem
+    return out
+
+
+def direct_compare(
+    *, records, extremals, transversality, codes, solver, comparison, system=None
+) -> None:
+    """Direct against indirect per case and model (rows in the order of ``records``), each
+    against its case's indirect solve among ``extremals``; the limit of impulsive controls
+    is shot with the run's ``solver`` setting."""
     need_casadi()
     from ..audit import direct_method
     from ..core.solver_setting import SolverSetting
 
     compiled = _compiled_by_name(codes)
-    indirect = {row["case"]: row for row in catalog.VARIANTS.read(variants)}
+    indirect = _extremals(extremals, system)
     initial = {(r["model"], r["case"]): r for r in catalog.TRANSVERSALITY.read(transversality)}
     setting = SolverSetting.from_config(solver)
     rows = []
     for path in records:
         d = catalog.DIRECT_RECORD.read(path)
         key = (d["model"], d["case"])
+        extremal, problem = indirect[key]
         rows.append(
-            direct_method.compare(
-                d, indirect[d["case"]], initial[key], compiled[d["model"]], setting
-            )
+            direct_method.compare(d, extremal, initial[key], compiled[d["model"]], problem, setting)
         )
     catalog.DIRECT_COMPARISON.write_rows(comparison, rows)
 
 
-def direct_multistart(*, case, variant, chunk, record, trajectory, multistart, table) -> None:
+def direct_multistart(
+    *, case, variant, chunk, record, trajectory, multistart, table, system=None
+) -> None:
     """Solve one chunk of the multistart of one model and case (:mod:`..audit.multistart`):
     the starts ``chunk * multistart["chunk"]`` onwards, on the mesh of the case's direct
-    ``record``, measured against the indirect extremal's ``trajectory``.
+    ``record``, measured against the indirect extremal's ``trajectory``; ``system`` is the
+    run's description (none for the paper's disk).
 
     Each start is printed as it is solved, with its wall time, and the chunk's at the end."""
     need_casadi()
     from ..audit import direct_method
     from ..audit import multistart as ms
-    from ..core.params import Params
 
     d = catalog.DIRECT_RECORD.read(record)
-    params = Params(**d["params"])
-    problem = direct_method.disk_problem(d["E0"], params)
+    problem = problem_of(d, system)
+    nlp = direct_method.problem_for(d["E0"], problem)
     guesses = ms.random_guesses(
-        params.q_final, ms.straight_line_tf(problem), multistart["seed"], multistart["starts"]
+        problem.q_final, ms.straight_line_tf(nlp), multistart["seed"], multistart["starts"]
     )
     size = multistart["chunk"]
     mine = guesses[int(chunk) * size : (int(chunk) + 1) * size]
@@ -121,28 +146,29 @@ def direct_multistart(*, case, variant, chunk, record, trajectory, multistart, t
         )
 
     start = time.perf_counter()
-    rows = ms.solve_starts(problem, d["mesh"], mine, extremal, multistart["max_iter"], progress)
+    rows = ms.solve_starts(nlp, d["mesh"], mine, extremal, multistart["max_iter"], progress)
     seconds = time.perf_counter() - start
     print(f"{variant} E0={case} chunk {chunk}: {len(rows)} starts in {seconds:.1f} s")
     catalog.DIRECT_MULTISTART_CHUNK.write_rows(
-        table, [{"model": variant, "case": case, **row} for row in rows]
+        table, [{"model": d["model"], "case": case, **row} for row in rows]
     )
 
 
 def direct_multistart_verdicts(
-    *, chunks, variants, codes, physical, boundary, solver, multistart_table, verdicts
+    *, chunks, extremals, codes, solver, multistart_table, verdicts, system=None
 ) -> None:
     """Gather the multistart's ``chunks`` into one table and decide each model's and case's
-    verdict (:func:`..audit.multistart.verdict`) against the extremal's t_f of ``variants``;
-    where a start is lower, the limit of impulsive controls is shot with the run's ``solver``."""
+    verdict (:func:`..audit.multistart.verdict`) against its indirect solve among
+    ``extremals``; where a start is lower, the limit of impulsive controls is shot with the
+    run's ``solver`` (:func:`..audit.direct_method.impulsive_limit`; NaN for a described
+    ``system``)."""
     need_casadi()
     from ..audit import multistart as ms
+    from ..audit.direct_method import impulsive_limit
     from ..core.solver_setting import SolverSetting
-    from ..solving.impulsive import impulsive_infimum
-    from ..symbolic.export import invariant_weight_value
 
     compiled = _compiled_by_name(codes)
-    indirect = {row["case"]: row for row in catalog.VARIANTS.read(variants)}
+    indirect = _extremals(extremals, system)
     setting = SolverSetting.from_config(solver)
     rows, groups = [], {}
     for path in chunks:
@@ -152,17 +178,11 @@ def direct_multistart_verdicts(
     catalog.DIRECT_MULTISTART.write_rows(multistart_table, rows)
     out = []
     for (model, case), mine in groups.items():
-        ext = indirect[case]
-        tf_ext = float(ext[f"tf_{model}"])
-        E0 = float(ext["E0"])
+        extremal, problem = indirect[model, case]
+        tf_ext, E0 = float(extremal["tf"]), float(extremal["E0"])
         limit = math.nan
         if any(ms.is_lower(r, tf_ext) for r in mine):
-            params = from_sections(model, physical, boundary)
-            pf = [float(ext[f"{q}_{model}"]) for q in ("p1f", "p2f", "p3f")]
-            weight = invariant_weight_value(model, params.physical)
-            limit = impulsive_infimum(
-                E0, params, compiled[model], (*pf, tf_ext), weight, solver=setting
-            )
+            limit = impulsive_limit(E0, problem, compiled[model], extremal, setting)
         result = ms.verdict(mine, tf_ext, limit)
         print(f"{model} E0={case}: {result['verdict']}")
         out.append({"model": model, "case": case, "E0": E0, **result})
@@ -178,24 +198,17 @@ def direct_bounded(*, case, physical, boundary, solution, code, bounded, solver,
     Each level of each solve is printed as it is solved, with its wall time."""
     need_casadi()
     from ..audit import bounded_control as bc
+    from ..audit.direct_method import impulsive_limit
     from ..core.solver_setting import SolverSetting
     from ..numeric.compiled import load_model
-    from ..solving.impulsive import impulsive_infimum
-    from ..symbolic.export import invariant_weight_value
 
     model = bc.PRINTED
     params = from_sections(model, physical, boundary)
     extremal = catalog.SOLUTION.read(solution)
     E0, tf_table1 = float(extremal["E0"]), float(extremal["tf"])
     start = time.perf_counter()
-    limit = impulsive_infimum(
-        E0,
-        params,
-        load_model(code),
-        (*extremal["p_final"], tf_table1),
-        invariant_weight_value(model, params.physical),
-        solver=SolverSetting.from_config(solver),
-    )
+    setting = SolverSetting.from_config(solver)
+    limit = impulsive_limit(E0, params, load_model(code), extremal, setting)
     print(f"{model} E0 = {E0!r} J: Table 1's t_f {tf_table1:.10g} s, impulsive limit "
           f"{limit:.10g} s ({time.perf_counter() - start:.1f} s)", flush=True)  # fmt: skip
 

@@ -8,6 +8,7 @@ last, so that it is the last thing on the terminal.
 from __future__ import annotations
 
 import math
+from collections import Counter
 from pathlib import Path
 
 from ..core import catalog
@@ -122,13 +123,30 @@ WITHOUT_DIRECT = (
 )
 
 
-def _direct(results: Path) -> list[str]:
-    """One line naming the findings that need ``make direct``, if this run has not made them."""
+#: The same for a run of a system of the user's, which has no ERRATUM nor REPLICATION.md.
+WITHOUT_DIRECT_SYSTEM = (
+    "not in this run: the direct method against the indirect extremals and its multistart's "
+    "verdicts need its target: snakemake -j2 direct with this run's --config (make direct "
+    "installs casadi)"
+)
+
+
+def _direct(results: Path, system: str | None) -> list[str]:
+    """One line naming the findings that need ``make direct``, if this run has not made them,
+    else one line counting the multistart's verdicts by outcome."""
     made = [
         Path(entry.pattern.format(results=results)).is_file()
         for entry in (catalog.DIRECT_COMPARISON, catalog.DIRECT_MULTISTART_VERDICTS)
     ]
-    return [] if all(made) else [WITHOUT_DIRECT]
+    if not all(made):
+        return [WITHOUT_DIRECT if system is None else WITHOUT_DIRECT_SYSTEM]
+    path = Path(catalog.DIRECT_MULTISTART_VERDICTS.pattern.format(results=results))
+    rows = _read(catalog.DIRECT_MULTISTART_VERDICTS, path)
+    if rows is None:
+        return [f"multistart: {path} does not read as its verdicts (`make verify` says why)"]
+    outcomes = Counter(row["outcome"] for row in rows)
+    said = ", ".join(f"{n} {outcome}" for outcome, n in sorted(outcomes.items()))
+    return [f"multistart of the direct method, {len(rows)} cases: {said} ({path})"]
 
 
 def run_summary(run: str, plan, failed: bool = False, system: str | None = None) -> str:
@@ -145,7 +163,7 @@ def run_summary(run: str, plan, failed: bool = False, system: str | None = None)
     for tree in plan.trees:
         lines += _above_critical(plan, tree)
     lines += _realization(results)
-    lines += _direct(results) if system is None else []
+    lines += _direct(results, system)
     report = figures / "REPLICATION.md"
     if report.is_file():
         lines.append(f"replication report, every finding with its number: {report}")
