@@ -7,10 +7,13 @@ min_version("9.0")
 configfile: "config/config.yaml"
 
 
-report: "workflow/report/workflow.rst"
-
-
 include: "workflow/rules/common.smk"
+
+
+# The report's introduction: the paper's replication, or a run of a system of the user's.
+report: "workflow/report/workflow.rst" if SYSTEM.paper else "workflow/report/system.rst"
+
+
 include: "workflow/rules/derive.smk"
 include: "workflow/rules/solve.smk"
 include: "workflow/rules/table.smk"

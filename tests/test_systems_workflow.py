@@ -240,3 +240,20 @@ def test_the_direct_target_runs_on_a_system_of_config_systems(made):
     assert {v["outcome"] for v in verdicts} <= {"no lower t_f", "lower optimum"}
     assert all(math.isnan(v["tf_impulsive_limit"]) for v in verdicts)
     assert "multistart of the direct method, 3 cases:" in direct.stderr
+
+
+def test_a_system_runs_report_introduces_the_system_not_the_paper(made):
+    """`snakemake --report` of a system's run opens with the system's file and what its run
+    makes, not with the paper's replication (Table 1 diffed, the corrected paper)."""
+    spec, repo, proc = made
+    if spec.run != "hand":
+        pytest.skip("one report per kind of run: the user's own file")
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    report = sandbox.snakemake(
+        repo, "--config", f"system={spec.system}", f"run={spec.run}", f"energies={spec.energies}",
+        "--report", "report.html", timeout=600,
+    )  # fmt: skip
+    assert report.returncode == 0, report.stderr[-3000:]
+    html = (repo / "report.html").read_text()
+    assert "Run of a system of the user" in html and "../hand-offcentre.yaml" in html
+    assert "Reference replication of" not in html
