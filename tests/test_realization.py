@@ -19,6 +19,7 @@ import math
 import numpy as np
 import pytest
 import rolling_equation
+import rolling_fixture
 import sympy as sp
 from rolling_fixture import disk_body, paper_body
 from scipy.integrate import solve_ivp
@@ -112,7 +113,7 @@ def test_disk_rolls_down_an_incline_with_the_closed_form_acceleration(gyration):
     alpha, a, g, W, v0, length = 0.4, 0.5, 9.80665, 30.0, 0.7, 2.0
     curves = line_and_rim((-math.cos(alpha), -math.sin(alpha)), a, length)
     rho = gyration * a
-    body = rolling.Body(mass0=W, mass_rate=0.0, gyration_radius=rho, g=g)
+    body = rolling_fixture.Body(mass0=W, mass_rate=0.0, gyration_radius=rho, g=g)
     motion = curve_rolling.roll(curves, body, sigma_dot0=v0)
     assert motion.success and motion.outcome == "arrived", motion.message
     accel = g * math.sin(alpha) / (1 + rho**2 / a**2)
@@ -133,7 +134,7 @@ def test_disk_rolls_down_an_incline_with_the_closed_form_acceleration(gyration):
 def test_disk_rolling_up_an_incline_stalls_where_its_energy_runs_out():
     alpha, a, g, v0 = 0.3, 0.5, 9.80665, 1.2
     curves = line_and_rim((-math.cos(alpha), math.sin(alpha)), a, 5.0)
-    body = rolling.Body(mass0=30.0, mass_rate=0.0, gyration_radius=a, g=g)
+    body = rolling_fixture.Body(mass0=30.0, mass_rate=0.0, gyration_radius=a, g=g)
     motion = curve_rolling.roll(curves, body, sigma_dot0=v0)
     decel = g * math.sin(alpha) / 2
     assert motion.success and motion.outcome == "stalled", motion.message
@@ -145,7 +146,7 @@ def test_disk_rolling_up_an_incline_stalls_where_its_energy_runs_out():
 def test_disk_under_a_ceiling_detaches_at_once():
     """Gravity pulls a disk hanging under a line away from it: F_N = -W g from the start."""
     curves = line_and_rim((1.0, 0.0), 0.5, 1.0)
-    body = rolling.Body(mass0=30.0, mass_rate=0.0, gyration_radius=0.5, g=9.80665)
+    body = rolling_fixture.Body(mass0=30.0, mass_rate=0.0, gyration_radius=0.5, g=9.80665)
     motion = curve_rolling.roll(curves, body, sigma_dot0=1.0)
     assert motion.success and motion.outcome == "detached" and motion.status == 2
     assert motion.t_detach == 0.0 and motion.sigma_detach == 0.0
@@ -186,7 +187,7 @@ def test_disk_leaves_the_top_of_a_hump_at_the_closed_form_angle():
     b = curves.jets(np.linspace(0.0, 3.0, 7))
     np.testing.assert_allclose(np.hypot(*b[0]), Rc, rtol=1e-14)  # the base is the circle
     np.testing.assert_allclose(np.hypot(*b[3]), a, rtol=1e-14)  # the roulette is the rim
-    body = rolling.Body(mass0=30.0, mass_rate=0.0, gyration_radius=a, g=g)
+    body = rolling_fixture.Body(mass0=30.0, mass_rate=0.0, gyration_radius=a, g=g)
     motion = curve_rolling.roll(curves, body, sigma_dot0=v0 * Rc / L)
     kappa = 2.0
     cos_theta = (v0**2 / (g * L) + 2 / kappa) / (1 + 2 / kappa)
@@ -236,7 +237,7 @@ def test_numeric_rolling_equation_matches_lagrange(equation):
     sigma_dot = np.linspace(0.5, 2.0, 11)
     ref = [np.broadcast_to(v, sigma.shape) for v in symbolic(sigma, sigma_dot, time)]
     u = np.sqrt(ref[7]) * sigma_dot
-    num = rolling.rolling_state(curves, body, time, sigma, u)
+    num = rolling_fixture.rolling_state(curves, body, time, sigma, u)
     np.testing.assert_allclose(num["C"][0], ref[4], rtol=SYMBOLIC_REL_TOL, atol=1e-14)
     np.testing.assert_allclose(num["C"][1], ref[5], rtol=SYMBOLIC_REL_TOL, atol=1e-14)
     np.testing.assert_allclose(num["phi"], ref[6], rtol=SYMBOLIC_REL_TOL)
@@ -419,7 +420,7 @@ def test_realization_is_deterministic(solved):
 
 def test_failures_are_reported_not_raised():
     curves = line_and_rim((-1.0, 0.0), 0.5, 10.0)  # level: the disk rolls on at constant speed
-    body = rolling.Body(mass0=30.0, mass_rate=0.0, gyration_radius=0.5, g=9.80665)
+    body = rolling_fixture.Body(mass0=30.0, mass_rate=0.0, gyration_radius=0.5, g=9.80665)
     motion = curve_rolling.roll(curves, body, sigma_dot0=1.0, t_max=2.0)
     assert not motion.success and motion.status == -1 and motion.outcome == "failed"
     assert "horizon" in motion.message

@@ -25,8 +25,8 @@ reaction ``R`` of the track doing no work (``V . R = 0``), give
              - \frac{u}{2}\, \frac{V^T (\partial_t a) V}{K},
 
 regular where ``u`` passes through zero. Where the body is the paper's disk this is the
-equation of :mod:`.rolling` (``K = W (|d|^2 + rho^2)``, ``u = sqrt(W) u_disk``); the test
-fixture :class:`.rolling.Body` checks it so.
+equation of the disk written by hand (``K = W (|d|^2 + rho^2)``, ``u = sqrt(W) u_disk``),
+the test fixture ``tests/rolling_fixture.py``, which checks it so.
 
 Reaction. ``omega = sign u / sqrt K``, so ``omega_dot = sign (u_dot / sqrt K - u K_dot /
 (2 K^{3/2}))`` with ``K_dot = 2 V^T a V_dot + V^T a' V`` (``a'`` the total derivative along the
@@ -94,7 +94,8 @@ class DescribedBody:
 
     def motion_at(self, t, sigma, u, jet, branch: Branch) -> dict:
         """Everything at ``(t, sigma, u)`` given the curves' jets there (floats or arrays;
-        the keys of :func:`.rolling.motion_at`; see the module docstring)."""
+        the keys of the hand-written body's of ``tests/rolling_fixture.py``; see the module
+        docstring)."""
         b1 = jet[1]
         C, phi, d, dphi = pose(jet, sigma, branch)
         q = (C[0], C[1], phi)

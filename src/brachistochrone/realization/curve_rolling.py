@@ -47,7 +47,7 @@ def roll(
         Fixed and moving centrode and their derivatives.
     body : DescribedBody or Body
         What rolls: its ``motion_at`` and ``kinetic_speed`` (:mod:`.body_rolling`, or the
-        hand-written :class:`~.rolling.Body`).
+        hand-written body of ``tests/rolling_fixture.py``).
     sigma_dot0 : float
         Initial rate of the rolling parameter, > 0 [1/s per unit of sigma].
     t_max : float, optional

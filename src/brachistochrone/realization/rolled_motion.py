@@ -171,8 +171,8 @@ class RolledMotion:
     sharp: np.ndarray = field(repr=False, default_factory=lambda: np.empty(0))
 
     def evaluate(self, t) -> dict:
-        """All quantities of :func:`motion_at` at times ``t`` (1-D array) of the rolled motion,
-        and ``t``, ``sigma``, ``u`` and the work ``work``."""
+        """All quantities of the body's ``motion_at`` at times ``t`` (1-D array) of the rolled
+        motion, and ``t``, ``sigma``, ``u`` and the work ``work``."""
         t = np.atleast_1d(np.asarray(t, dtype=float))
         sigma, u, w, jets = self.trace.along(t)
         out = self.body.motion_at(t, sigma, u, jets, self.branch)
@@ -180,7 +180,7 @@ class RolledMotion:
         return out
 
     def scalar(self, name: str, t: float) -> float:
-        """One quantity of :func:`motion_at` at one time (the scalar fast path)."""
+        """One quantity of the body's ``motion_at`` at one time (the scalar fast path)."""
         sigma, u, _w, jet = self.trace.at(float(t))
         return float(self.body.motion_at(t, sigma, u, jet, self.branch)[name])
 
