@@ -46,7 +46,6 @@ from .layouts import (
     RowTable,
     TextFile,
 )
-from .map_grid import AXES
 from .params import MODELS
 from .solver_setting import RECORD_LAYOUT as _SOLVER_KEYS
 from .state import REDUCED
@@ -477,13 +476,13 @@ STUDY_SUMMARY = _entry(
 
 # -- the maps over the design parameters (target maps) --------------------------------------------
 
-#: A map's columns: ``model``, its one or two varied parameters (config keys), then what it
+#: A map's columns: ``model``, its one or two varied parameters (the names of the run's
+#: system's parameters: for the paper's, config keys), then what it
 #: shows: the critical energy E0c (``t_star``: the time at which F_N vanishes there), or t_f
 #: at chosen energies E0 (with the point's E0c, so that E0 > E0c marks where a one-sided track
 #: detaches). ``success`` False: the point failed, NaN values, ``reason`` says why in one line.
 MAP_LAYOUT = MapTable(
     lead=("model",),
-    parameters=AXES,
     tails=(("E0c", "success", "reason", "t_star"), ("E0", "tf", "E0c", "success", "reason")),
     kinds=dict(model=TEXT, success=FLAG, reason=TEXT),
     nan=("E0c", "t_star", "tf"), empty=("reason",),
@@ -509,7 +508,7 @@ MAP_FIGURE = _entry(
 #: of each model says how its curve ended (event ``stop`` where it reached its end, ``failed``
 #: where it could not go on): its detail the reason, its numbers NaN.
 CURVE_LAYOUT = MapTable(
-    lead=("model",), parameters=AXES,
+    lead=("model",),
     tails=(("E0c", "t_star", "tf", "case", "slope", "root", "event", "detail"),),
     kinds=dict(model=TEXT, case=TEXT, root=TEXT, event=TEXT, detail=TEXT),
     nan=("E0c", "t_star", "tf", "slope"), empty=("case", "root", "event", "detail"),

@@ -38,6 +38,7 @@ import csv
 import io
 import json
 import math
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -327,17 +328,22 @@ class RowTable:
         return value
 
 
+#: The name of a parameter a map varies: a word, as a system's description names it.
+PARAMETER_NAME = re.compile(r"[A-Za-z][A-Za-z0-9_]*")
+
+
 @dataclass(frozen=True)
 class MapTable:
     """A :class:`RowTable` over one or two varied parameters that its header names.
 
-    The columns are ``lead``, then one or two of ``parameters`` (the map's axes, in the map's
-    order), then one of ``tails`` (what the map shows). ``kinds``, ``nan`` and ``empty`` are
-    those of :class:`RowTable`, for every column a map may have.
+    The columns are ``lead``, then one or two parameters (the map's axes, in the map's order:
+    the names of the run's system's parameters, which the configuration checks; here, two
+    different words, :data:`PARAMETER_NAME`, that are no other column of the layout), then one
+    of ``tails`` (what the map shows). ``kinds``, ``nan`` and ``empty`` are those of
+    :class:`RowTable`, for every column a map may have.
     """
 
     lead: tuple
-    parameters: tuple
     tails: tuple
     kinds: dict = field(default_factory=dict)
     nan: tuple = ()
@@ -350,8 +356,14 @@ class MapTable:
         varied = columns[n : len(columns) - len(self._tail(columns))]
         if columns[:n] != self.lead or not 1 <= len(varied) <= 2:
             raise ValueError(f"not the columns of a map: {', '.join(columns)}")
-        if len(set(varied)) != len(varied) or not set(varied) <= set(self.parameters):
-            raise ValueError(f"a map varies one or two of {', '.join(self.parameters)}")
+        own = {*self.lead, *(c for tail in self.tails for c in tail)}
+        if len(set(varied)) != len(varied) or any(
+            not PARAMETER_NAME.fullmatch(v) or v in own for v in varied
+        ):
+            raise ValueError(
+                f"a map varies one or two different parameters (words, none of "
+                f"{', '.join(sorted(own))}); found {', '.join(varied)}"
+            )
         return RowTable(columns, kinds=self.kinds, nan=self.nan, empty=self.empty)
 
     def _tail(self, columns) -> tuple:

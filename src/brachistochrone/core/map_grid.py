@@ -1,14 +1,16 @@
 """The grid of a map: one or two parameters with their values, the order in which they are
 visited, and the chunks it is cut into.
 
-``axes`` maps one or two fields of :class:`~brachistochrone.core.params.Params` (``k``,
-``R``, ...) to their values, strictly increasing (:func:`check_axes`; :func:`linear_axis`
-makes evenly spaced ones, :func:`map_axes` those of a map's configuration). The points are
-visited in *serpentine* order (:func:`grid_points`): the first axis fastest, every other row
-of it backwards, so that consecutive points are neighbours on the grid and a continuation can
-go from each to the next (:mod:`brachistochrone.solving.maps`). The order is cut into
-:func:`chunk_count` ``= ceil(n / chunk_size)`` consecutive chunks whose sizes differ by at most
-one (:func:`grid_chunk`): the split depends on the grid and ``chunk_size`` alone, so that the
+``axes`` maps one or two parameters of the problem (the fields of
+:class:`~brachistochrone.core.params.Params`, ``k``, ``R``, ..., or those of a system's
+description, :func:`brachistochrone.core.system.parameter_names`) to their values, strictly
+increasing (:func:`check_axes`; :func:`linear_axis` makes evenly spaced ones,
+:func:`map_axes` those of a map's configuration). The points are visited in *serpentine*
+order (:func:`grid_points`): the first axis fastest, every other row of it backwards, so that
+consecutive points are neighbours on the grid and a continuation can go from each to the
+next (:mod:`brachistochrone.solving.maps`). The order is cut into :func:`chunk_count` ``=
+ceil(n / chunk_size)`` consecutive chunks whose sizes differ by at most one
+(:func:`grid_chunk`): the split depends on the grid and ``chunk_size`` alone, so that the
 workflow knows its jobs when it parses (no numpy here).
 """
 
@@ -20,7 +22,7 @@ from collections.abc import Mapping, Sequence
 
 from ..core.params import Params
 
-#: The fields of Params a map may vary (the numbers; not the model).
+#: The fields of Params a map of the paper's disk may vary (the numbers; not the model).
 AXES = tuple(f.name for f in dataclasses.fields(Params) if f.name != "model")
 
 #: Significant digits of the values of :func:`linear_axis`: far more than any grid resolves
@@ -28,16 +30,20 @@ AXES = tuple(f.name for f in dataclasses.fields(Params) if f.name != "model")
 AXIS_DIGITS = 12
 
 
-def check_axes(axes: Mapping[str, Sequence[float]]) -> dict[str, tuple[float, ...]]:
-    """``axes`` as ``{name: tuple of floats}`` if it is one or two fields of Params with
-    strictly increasing finite values; else :class:`ValueError` naming the axis and what is
-    allowed."""
+def check_axes(
+    axes: Mapping[str, Sequence[float]], names: Sequence[str] = AXES
+) -> dict[str, tuple[float, ...]]:
+    """``axes`` as ``{name: tuple of floats}`` if it is one or two of ``names`` (default: the
+    fields of Params) with strictly increasing finite values; else :class:`ValueError` naming
+    the axis and what is allowed."""
     if not isinstance(axes, Mapping) or not 1 <= len(axes) <= 2:
         raise ValueError(f"map axes: {axes!r}; allowed: one or two parameters with their values")
     checked = {}
     for name, values in axes.items():
-        if name not in AXES:
-            raise ValueError(f"map axis {name!r} is not allowed; allowed: one of {', '.join(AXES)}")
+        if name not in names:
+            raise ValueError(
+                f"map axis {name!r} is not allowed; allowed: one of {', '.join(names)}"
+            )
         try:
             floats = tuple(float(v) for v in values)
         except (TypeError, ValueError):
@@ -63,9 +69,10 @@ def linear_axis(start: float, stop: float, num: int) -> tuple[float, ...]:
     return tuple(float(f"{start + i * step:.{AXIS_DIGITS}g}") for i in range(num))
 
 
-def grid_points(axes: Mapping[str, Sequence[float]]) -> list[dict]:
-    """The grid's points ``{name: value}`` in serpentine order (module docstring)."""
-    axes = check_axes(axes)
+def grid_points(axes: Mapping[str, Sequence[float]], names: Sequence[str] = AXES) -> list[dict]:
+    """The grid's points ``{name: value}`` in serpentine order (module docstring); the axes
+    are among ``names`` (:func:`check_axes`)."""
+    axes = check_axes(axes, names)
     names = list(axes)
     if len(names) == 1:
         return [{names[0]: v} for v in axes[names[0]]]
@@ -77,19 +84,24 @@ def grid_points(axes: Mapping[str, Sequence[float]]) -> list[dict]:
     return points
 
 
-def chunk_count(axes: Mapping[str, Sequence[float]], chunk_size: int) -> int:
+def chunk_count(
+    axes: Mapping[str, Sequence[float]], chunk_size: int, names: Sequence[str] = AXES
+) -> int:
     """How many chunks of at most ``chunk_size`` points the grid is cut into."""
     if not (isinstance(chunk_size, int) and not isinstance(chunk_size, bool) and chunk_size > 0):
         raise ValueError(f"chunk_size = {chunk_size!r} is not allowed; allowed: an integer > 0")
-    return math.ceil(len(grid_points(axes)) / chunk_size)
+    return math.ceil(len(grid_points(axes, names)) / chunk_size)
 
 
-def grid_chunk(axes: Mapping[str, Sequence[float]], chunk_size: int, index: int) -> list[dict]:
-    """The points of chunk ``index`` (0-based) of the grid (module docstring)."""
-    count = chunk_count(axes, chunk_size)
+def grid_chunk(
+    axes: Mapping[str, Sequence[float]], chunk_size: int, index: int, names: Sequence[str] = AXES
+) -> list[dict]:
+    """The points of chunk ``index`` (0-based) of the grid (module docstring), its axes among
+    ``names``."""
+    count = chunk_count(axes, chunk_size, names)
     if not (isinstance(index, int) and 0 <= index < count):
         raise ValueError(f"chunk index = {index!r} is not allowed; allowed: 0 ... {count - 1}")
-    points = grid_points(axes)
+    points = grid_points(axes, names)
     n = len(points)
     return points[index * n // count : (index + 1) * n // count]
 

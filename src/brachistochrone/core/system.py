@@ -49,6 +49,7 @@ and any system's, side by side, so that they cannot drift apart.
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 import math
 from dataclasses import dataclass
@@ -57,7 +58,7 @@ from functools import cached_property
 import numpy as np
 
 from .description import DERIVED, SystemDescription, load, with_values
-from .expressions import TIME, evaluate, gradient
+from .expressions import TIME, DescriptionError, evaluate, first_line, gradient
 from .params import PARAM_NAMES, ParameterError, Params, from_sections, not_allowed, one_of
 
 #: The times [s] at which the mass laws are scanned for the first zero: 0, then 200 per
@@ -376,6 +377,43 @@ def sensitivity_parameters(problem: System | Params) -> tuple:
     if isinstance(problem, Params) or problem.paper is not None:
         return (*PARAM_NAMES, "a")
     return problem.problem_parameters
+
+
+def parameter_names(problem: System | Params) -> tuple:
+    """The names a map or a curve may vary in ``problem``
+    (:mod:`brachistochrone.solving.maps`): every field of :class:`Params` but the model
+    (the paper's disk as ``Params``), else every parameter of the system's description, in
+    its order (for ``config/systems/paper.yaml`` the same ten names)."""
+    if isinstance(problem, Params):
+        return tuple(f.name for f in dataclasses.fields(Params) if f.name != "model")
+    return tuple(problem.description.parameters)
+
+
+def with_parameters(problem: System | Params, values: dict) -> System | Params:
+    """``problem`` with the parameters ``values`` (name -> number) set, the same variant: a
+    point of a map or a curve. :class:`Params` replaced field by field; a system's
+    description set and checked again (:func:`.description.with_values`).
+
+    Raises
+    ------
+    ParameterError
+        A name that is not one of :func:`parameter_names` or a value that is not allowed
+        (one line naming it), as :class:`Params` refuses one.
+    """
+    if isinstance(problem, Params):
+        return dataclasses.replace(problem, **values)
+    try:
+        desc = with_values(problem.description, values)
+    except DescriptionError as exc:
+        raise ParameterError([first_line(exc)]) from None
+    return System(desc, problem.variant)
+
+
+def variant_of(problem: System | Params) -> str:
+    """The variant ``problem`` is solved as: the model of :class:`Params` (``as_printed``,
+    ``consistent``), a system's variant (``derived``, or one its file declares): the name a
+    map's rows and the configuration's ``models`` give it."""
+    return problem.model if isinstance(problem, Params) else problem.variant
 
 
 def job_problem(model, physical=None, boundary=None, system=None, values=None):

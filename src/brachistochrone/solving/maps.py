@@ -1,8 +1,10 @@
 r"""Maps over a grid of one or two parameters: the critical energy, or t_f at chosen energies,
 solved by continuation along the grid in chunks.
 
-The grid (:mod:`.grid`)
-    One or two fields of Params with their values, visited in serpentine order so that
+The grid (:mod:`brachistochrone.core.map_grid`)
+    One or two parameters of the problem with their values (the fields of Params, or a
+    described system's parameters by their names,
+    :func:`~brachistochrone.core.system.parameter_names`), visited in serpentine order so that
     consecutive points are neighbours, cut into chunks that depend on the grid and the chunk
     size alone.
 The continuation inside a chunk (:func:`map_points`)
@@ -36,14 +38,14 @@ for float: a chunk's rows depend on its own points only.
 
 from __future__ import annotations
 
-import dataclasses
 import math
 from collections.abc import Callable, Mapping, Sequence
 
 from ..core.defaults import DEFAULTS
-from ..core.map_grid import check_axes, grid_chunk
+from ..core.map_grid import AXES, check_axes, grid_chunk
 from ..core.params import Params
 from ..core.solver_setting import DEFAULT_SOLVER, SolverSetting
+from ..core.system import System, parameter_names, variant_of, with_parameters
 from ..numeric.compiled import CompiledModel
 from .critical.point import AugmentedSystem, cold_critical_point, critical_point
 from .extremal import refusal, solve_tpbvp
@@ -69,9 +71,12 @@ SEARCH = DEFAULTS["critical"]
 POINT_ERRORS = (SolveError, ArithmeticError, ValueError)
 
 
-def row_keys(axes: Mapping[str, Sequence[float]], quantity: str) -> tuple[str, ...]:
-    """The keys of a row of a map of ``quantity`` over ``axes`` (module docstring)."""
-    names = tuple(check_axes(axes))
+def row_keys(
+    axes: Mapping[str, Sequence[float]], quantity: str, allowed: Sequence[str] = AXES
+) -> tuple[str, ...]:
+    """The keys of a row of a map of ``quantity`` over ``axes``, parameters among
+    ``allowed`` (module docstring)."""
+    names = tuple(check_axes(axes, allowed))
     if quantity == "E0c":
         return ("model", *names, "E0c", "t_star", "success", "reason")
     if quantity == "tf":
@@ -80,7 +85,7 @@ def row_keys(axes: Mapping[str, Sequence[float]], quantity: str) -> tuple[str, .
 
 
 def map_points(
-    base: Params,
+    base: Params | System,
     compiled: CompiledModel,
     points: Sequence[Mapping[str, float]],
     quantity: str = "E0c",
@@ -95,13 +100,14 @@ def map_points(
 
     Parameters
     ----------
-    base : Params
-        The parameters not varied, and the model (that of ``compiled``).
+    base : Params or System
+        The parameters not varied, and the model (that of ``compiled``): the paper's disk,
+        or a described system (:mod:`brachistochrone.core.system`).
     compiled : CompiledModel
         Generated code of ``base.model``.
     points : sequence of dict
-        ``{name: value}`` of the varied parameters, in the order of the continuation
-        (:func:`grid_chunk`).
+        ``{name: value}`` of the varied parameters (:func:`parameter_names` of ``base``), in
+        the order of the continuation (:func:`grid_chunk`).
     quantity : {"E0c", "tf"}
         The critical energy, or t_f at each of ``energies`` (with the point's E0c).
     energies : sequence of float
@@ -126,7 +132,7 @@ def map_points(
         that cannot be solved is a row, never an exception.
     """
     names = tuple(points[0]) if points else ()
-    keys = row_keys({n: [0.0] for n in names}, quantity) if points else ()
+    keys = row_keys({n: [0.0] for n in names}, quantity, parameter_names(base)) if points else ()
     energies = _energies(quantity, energies)
     walk = _Continuation(base, compiled, search_start, growth, solver)
     rows = []
@@ -134,8 +140,8 @@ def map_points(
         if tuple(point) != names:
             raise ValueError(f"map point {dict(point)!r}: expected the parameters {names}")
         coords = tuple(float(point[n]) for n in names)
-        params = dataclasses.replace(base, **dict(zip(names, coords, strict=True)))
-        common = {"model": base.model, **dict(zip(names, coords, strict=True))}
+        params = with_parameters(base, dict(zip(names, coords, strict=True)))
+        common = {"model": variant_of(base), **dict(zip(names, coords, strict=True))}
         E0c, t_star, reason = walk.critical(coords, params)
         if quantity == "E0c":
             new = [{**common, "E0c": E0c, "t_star": t_star, "success": not reason}]
@@ -154,7 +160,7 @@ def map_points(
 
 
 def map_chunk(
-    base: Params,
+    base: Params | System,
     compiled: CompiledModel,
     axes: Mapping[str, Sequence[float]],
     chunk_size: int,
@@ -166,7 +172,7 @@ def map_chunk(
     """The rows of chunk ``index`` of the grid ``axes`` cut into chunks of at most
     ``chunk_size`` points: :func:`map_points` on :func:`grid_chunk` (``options``: its
     keywords ``search_start``, ``growth``, ``solver``, ``progress``)."""
-    points = grid_chunk(axes, chunk_size, index)
+    points = grid_chunk(axes, chunk_size, index, parameter_names(base))
     return map_points(base, compiled, points, quantity, energies, **options)
 
 

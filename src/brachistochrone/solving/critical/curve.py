@@ -1,7 +1,8 @@
 r"""The critical energy along one parameter: a curve continued on the augmented system, with
 its turns and the jumps of the minimum located.
 
-Along a parameter ``lambda`` (a field of :class:`~brachistochrone.core.params.Params`) the
+Along a parameter ``lambda`` (a field of :class:`~brachistochrone.core.params.Params`, or a
+parameter of a described system, :func:`~brachistochrone.core.system.parameter_names`) the
 roots of the augmented system ``F(X; lambda) = 0`` of :mod:`.point`, ``X = (p(t_f),
 t_f, E0, t*)``, form a curve in ``(X, lambda)``. It is followed by *pseudo-arclength
 continuation* (Keller; the predictor-corrector of AUTO and BifurcationKit): with ``Y = (X,
@@ -48,16 +49,15 @@ events' location is :mod:`.events`), hence its ~360 lines.
 
 from __future__ import annotations
 
-import dataclasses
 import math
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from ...core import tolerances as tol
-from ...core.map_grid import AXES
 from ...core.params import ParameterError, Params
 from ...core.solver_setting import DEFAULT_SOLVER, SolverSetting
+from ...core.system import System, parameter_names, variant_of, with_parameters
 from ...numeric.compiled import CompiledModel
 from ..maps import POINT_ERRORS, SEARCH
 from ..shooting import ShootingMap
@@ -156,7 +156,7 @@ class CurveContinuation:
         if lam not in self.systems:
             if len(self.systems) > 8:
                 self.systems.clear()
-            params = dataclasses.replace(self.base, **{self.name: lam})
+            params = with_parameters(self.base, {self.name: lam})
             shooter = ShootingMap.of(params, self.compiled, self.solver)
             self.systems[lam] = AugmentedSystem(shooter, extend=True)
         return self.systems[lam]
@@ -228,7 +228,7 @@ class CurveContinuation:
 
 
 def critical_curve(
-    base: Params,
+    base: Params | System,
     compiled: CompiledModel,
     name: str,
     start: float,
@@ -244,12 +244,13 @@ def critical_curve(
 
     Parameters
     ----------
-    base : Params
-        The other parameters and the model (that of ``compiled``).
+    base : Params or System
+        The other parameters and the model (that of ``compiled``): the paper's disk, or a
+        described system.
     compiled : CompiledModel
         Generated code of ``base.model``.
     name : str
-        The parameter continued (a field of Params).
+        The parameter continued (a field of Params, or a parameter of the system).
     start, stop : float
         Its range; the curve starts at ``start`` from a cold start
         (:func:`~.critical_point.cold_critical_point` from ``search_start``, ``growth``).
@@ -269,14 +270,15 @@ def critical_curve(
     ------
     ValueError
         If ``name`` is not a parameter, ``start == stop`` or ``max_points < 2``; a value of
-        the parameter that Params does not allow is a :class:`ParameterError` (a
+        the parameter that the problem does not allow is a :class:`ParameterError` (a
         ``ValueError``) naming it.
     """
     if not (isinstance(max_points, int) and max_points >= 2):
         raise ValueError(f"max_points = {max_points!r} is not allowed; allowed: an integer >= 2")
-    if name not in AXES:
+    names = parameter_names(base)
+    if name not in names:
         raise ValueError(
-            f"curve parameter {name!r} is not allowed; allowed: one of {', '.join(AXES)}"
+            f"curve parameter {name!r} is not allowed; allowed: one of {', '.join(names)}"
         )
     start, stop = float(start), float(stop)
     if not (math.isfinite(start) and math.isfinite(stop) and start != stop):
@@ -284,8 +286,8 @@ def critical_curve(
             f"curve range [{start!r}, {stop!r}] is not allowed; allowed: two different finite "
             "numbers"
         )
-    for value in (start, stop):  # a value Params does not allow is named before any solve
-        dataclasses.replace(base, **{name: value})
+    for value in (start, stop):  # a value the problem does not allow is named before any solve
+        with_parameters(base, {name: value})
     curve = CurveContinuation(base, compiled, name, start, stop, solver)
     try:
         first = cold_critical_point(curve.system(start), search_start, growth)
@@ -353,7 +355,7 @@ def _towards(node: CurveNode, new: CurveNode, end: float) -> np.ndarray:
 def _row(curve: CurveContinuation, node: CurveNode, event: str, detail: str) -> dict:
     point = node.point
     return {
-        "model": curve.base.model,
+        "model": variant_of(curve.base),
         curve.name: node.lam,
         "E0c": point.E0c,
         "t_star": point.t_star,
