@@ -125,9 +125,11 @@ direct:
 
 # Maps over the design parameters (workflow/rules/maps.smk, target `maps`; not part of rule all):
 # the critical energy E0c, or t_f at chosen energies, over a grid of one or two of the parameters of
-# eq. (40), the others as in params, for each chosen model. Each map is solved by continuation along
-# its grid in chunks, one job per chunk, and written to results/maps/<map>.csv and
-# paper_figures/maps/<map>.{pdf,png}. config/maps.yaml adds a map of 10^4 points for a cluster.
+# eq. (40), the others as in params, for each chosen model. A run of a system of the user's maps its
+# own parameters by name, and only the maps and curves it configures (these defaults are the
+# paper's). Each map is solved by continuation along its grid in chunks, one job per chunk, and
+# written to results/maps/<map>.csv and paper_figures/maps/<map>.{pdf,png}. config/maps.yaml adds a
+# map of 10^4 points for a cluster.
 maps:
   # Grid points of a map per job, at most [-]; the continuation runs inside a job, from point to
   # neighbouring point, so a chunk costs one job start (about 0.2 s) and a solve per point

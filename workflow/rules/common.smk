@@ -127,6 +127,14 @@ if not SYSTEM.paper and {"direct", "direct_bounded_table"} & set(sys.argv[1:]):
         "another, call brachistochrone.audit.direct_method.solve_system and "
         "audit.multistart.multistart_system"
     )
+# The maps of a system of the user's are those it configures (its parameters and models are
+# not the paper's, over which the default maps are): the target maps without one says how.
+if (
+    not SYSTEM.paper
+    and "maps" in sys.argv[1:]
+    and not (config["maps"]["grids"] or config["maps"]["curves"])
+):
+    sys.exit(SYSTEM.no_maps())
 RESULTS = "results" if RUN == "paper" else f"results/runs/{RUN}"
 FIGURES = "paper_figures" if RUN == "paper" else f"paper_figures/runs/{RUN}"
 for folder in (RESULTS, FIGURES):
@@ -194,7 +202,11 @@ PLAN = run_plan.RunPlan(
     maps={
         name: (
             tuple(spec["models"]),
-            chunk_count(map_axes(spec), config["maps"]["chunk_points"]),
+            chunk_count(
+                map_axes(spec),
+                config["maps"]["chunk_points"],
+                tuple(SYSTEM.parameter_units()),
+            ),
         )
         for name, spec in config["maps"]["grids"].items()
     },

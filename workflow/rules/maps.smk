@@ -1,4 +1,5 @@
-# Maps over the design parameters (config["maps"]): each map's grid is cut into chunks, one
+# Maps over the design parameters (config["maps"]), the run's system's by name (a system of
+# the user's: only the maps it configures): each map's grid is cut into chunks, one
 # job per chunk and model solving its points by continuation; the chunks of a map make its
 # table and its figure. Each curve of the critical energy along one parameter is one job (all
 # its models), continued on the augmented system, and its figure. Not part of rule all: run `snakemake maps -j2` (the default map,
@@ -32,6 +33,7 @@ rule map_chunk:
     input:
         package=package_sources("map_chunk.py"),
         code=map_code,
+        system=SYSTEM_INPUT,
     output:
         rows=path(catalog.MAP_CHUNK),
     log:
@@ -82,8 +84,11 @@ rule map_figure:
     conda:
         "../envs/replication.yaml"
     params:
-        **PHYSICS,
         spec=lambda wildcards: MAPS[wildcards.map],
+        # The run's point and the axes' units, the system's (the paper's in its run).
+        marked=SYSTEM.parameter_values(),
+        units=SYSTEM.parameter_units(),
+        paper=SYSTEM.paper,
     script:
         "../scripts/map_figure.py"
 
@@ -92,6 +97,7 @@ rule map_curve:
     input:
         package=package_sources("map_curve.py"),
         codes=curve_codes,
+        system=SYSTEM_INPUT,
     output:
         table=path(catalog.MAP_CURVE),
     log:
@@ -123,7 +129,8 @@ rule map_curve_figure:
     conda:
         "../envs/replication.yaml"
     params:
-        **PHYSICS,
         spec=lambda wildcards: CURVES[wildcards.curve],
+        marked=SYSTEM.parameter_values(),
+        units=SYSTEM.parameter_units(),
     script:
         "../scripts/map_curve_figure.py"

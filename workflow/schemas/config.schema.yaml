@@ -213,7 +213,9 @@ properties:
     description: >-
       Maps over the design parameters (workflow/rules/maps.smk, target `maps`; not part of rule
       all): the critical energy E0c, or t_f at chosen energies, over a grid of one or two of the
-      parameters of eq. (40), the others as in params, for each chosen model. Each map is solved
+      parameters of eq. (40), the others as in params, for each chosen model. A run of a system
+      of the user's maps its own parameters by name, and only the maps and curves it configures
+      (these defaults are the paper's). Each map is solved
       by continuation along its grid in chunks, one job per chunk, and written to
       results/maps/<map>.csv and paper_figures/maps/<map>.{pdf,png}. config/maps.yaml adds a
       map of 10^4 points for a cluster.
@@ -237,8 +239,11 @@ properties:
               type: object
               minProperties: 1
               maxProperties: 2
-              propertyNames: {enum: [M, m0, k, v_r, R, g, a, q1_final_over_a, q2_final, q3_final_over_pi]}
-              description: "The one or two varied parameters (keys of params or boundary), each a uniform grid from low to high with points values, both ends included."
+              # The names allowed here and as a curve's parameter are the parameters of the
+              # run's system, added as the schema is read (brachistochrone.settings.schema:
+              # the paper's, config/systems/paper.yaml; a system's in its run).
+              propertyNames: {type: string}
+              description: "The one or two varied parameters (keys of params or boundary; a system's own parameters in its run), each a uniform grid from low to high with points values, both ends included."
               additionalProperties:
                 type: object
                 additionalProperties: false
@@ -257,6 +262,6 @@ properties:
           required: [models, parameter, start, stop]
           properties:
             models: {type: array, minItems: 1, uniqueItems: true, items: {type: string, enum: [as_printed, consistent]}, description: "Model variants of eq. (18) whose curves are followed."}
-            parameter: {type: string, enum: [M, m0, k, v_r, R, g, a, q1_final_over_a, q2_final, q3_final_over_pi], description: "The parameter along which the curve is followed (a key of params or boundary)."}
+            parameter: {type: string, description: "The parameter along which the curve is followed (a key of params or boundary; a system's own parameter in its run)."}
             start: {type: number, description: "Where the curve starts (from a cold start), in the parameter's unit."}
             stop: {type: number, description: "Where it ends, above or below start."}

@@ -10,19 +10,22 @@ from ..core import catalog
 from ..core.map_grid import grid_chunk, map_axes
 
 
-def map_chunk(*, code, map, model, chunk, spec, physical, boundary, search, chunk_points,
-              solver, rows) -> None:  # fmt: skip
+def map_chunk(*, code, map, model, chunk, spec, search, chunk_points, solver, rows,
+              physical=None, boundary=None, system=None, values=None) -> None:  # fmt: skip
     """Chunk ``chunk`` of map ``map`` (configuration ``spec``) for ``model``: its grid points
     solved by continuation from each to the next (every shot with the run's ``solver``
     setting), one row per point (and energy); a point that fails is a row with its reason, not
-    a failed job."""
-    from ..core.params import from_sections
+    a failed job. The problem is the paper's (``physical``, ``boundary``) or the ``system``
+    description's with ``values`` (:func:`~brachistochrone.core.system.job_problem`), the
+    axes its parameters by name."""
     from ..core.solver_setting import SolverSetting
+    from ..core.system import job_problem, parameter_names
     from ..numeric.compiled import load_model
     from ..solving import maps
 
+    problem = job_problem(model, physical, boundary, system, values)
     axes, index = map_axes(spec), int(chunk)
-    points = grid_chunk(axes, chunk_points, index)
+    points = grid_chunk(axes, chunk_points, index, parameter_names(problem))
     start, failed = time.perf_counter(), 0
 
     def progress(done, total, new):
@@ -37,7 +40,7 @@ def map_chunk(*, code, map, model, chunk, spec, physical, boundary, search, chun
     print(f"map {map}, model {model}, chunk {index}: {len(points)} points, from {points[0]} "
           f"to {points[-1]}")  # fmt: skip
     found = maps.map_chunk(
-        from_sections(model, physical, boundary), load_model(code), axes, chunk_points, index,
+        problem, load_model(code), axes, chunk_points, index,
         spec["quantity"], spec["energies"], search_start=search["search_start"],
         growth=search["growth"], solver=SolverSetting.from_config(solver), progress=progress,
     )  # fmt: skip
@@ -63,25 +66,29 @@ def map_table(*, map, chunks, spec, table) -> None:
     print(f"map {map}: {len(rows)} rows from {len(chunks)} chunks, {failed} failed points")
 
 
-def map_figure(*, map, table, spec, physical, boundary, pdf, png) -> None:
-    """Map ``map`` drawn, with the run's parameters marked (the paper's, in its run)."""
-    from ..reporting.map_figures import parameter_map
+def map_figure(*, map, table, spec, marked, units, paper, pdf, png) -> None:
+    """Map ``map`` drawn, with the run's parameters ``marked`` (the paper's, in its run;
+    ``paper`` whether the run's system is the paper's), each axis labelled with its unit
+    among ``units`` (``{name: unit}``, the system's description's)."""
+    from ..reporting.map_figures import parameter_map, point_name
 
     axes = list(map_axes(spec))
-    values = {**physical, **boundary}
     rows = catalog.MAP_TABLE.read(table)
     y = axes[1] if len(axes) > 1 else None
-    point = {a: values[a] for a in axes}
-    parameter_map(list(rows), axes[0], y, point, pdf, png, quantity=spec["quantity"])
+    point = {a: marked[a] for a in axes}
+    parameter_map(list(rows), axes[0], y, point, pdf, png, quantity=spec["quantity"],
+                  units=units, point_name=point_name(paper))  # fmt: skip
 
 
-def map_curve(*, curve, codes, spec, physical, boundary, search, solver, table) -> None:
+def map_curve(*, curve, codes, spec, search, solver, table, physical=None, boundary=None,
+              system=None, values=None) -> None:  # fmt: skip
     """Curve ``curve``: the critical energy along ``spec["parameter"]`` for each model of
     ``spec`` (``codes``: each model's generated code, in the order of ``spec["models"]``),
     continued on the augmented system (every shot with the run's ``solver`` setting); each
-    model's last row says how its curve ended."""
-    from ..core.params import from_sections
+    model's last row says how its curve ended. The problem is the paper's or the system's, as
+    :func:`map_chunk`'s."""
     from ..core.solver_setting import SolverSetting
+    from ..core.system import job_problem
     from ..numeric.compiled import load_model
     from ..solving.critical.curve import critical_curve
 
@@ -91,8 +98,9 @@ def map_curve(*, curve, codes, spec, physical, boundary, search, solver, table) 
     for model, code in zip(spec["models"], codes, strict=True):
         start = time.perf_counter()
         found = critical_curve(
-            from_sections(model, physical, boundary), load_model(code), name, spec["start"],
-            spec["stop"], search_start=search["search_start"], growth=search["growth"],
+            job_problem(model, physical, boundary, system, values), load_model(code), name,
+            spec["start"], spec["stop"], search_start=search["search_start"],
+            growth=search["growth"],
             solver=SolverSetting.from_config(solver),
         )  # fmt: skip
         last = found.rows[-1][name] if found.rows else spec["start"]
@@ -108,10 +116,11 @@ def map_curve(*, curve, codes, spec, physical, boundary, search, solver, table) 
     catalog.MAP_CURVE.layout.write_rows(table, rows, columns)
 
 
-def map_curve_figure(*, curve, table, spec, physical, boundary, pdf, png) -> None:
-    """Curve ``curve`` drawn, with the run's value of its parameter marked."""
+def map_curve_figure(*, curve, table, spec, marked, units, pdf, png) -> None:
+    """Curve ``curve`` drawn, with the run's value of its parameter (among ``marked``) marked
+    and its unit among ``units`` (as :func:`map_figure`'s)."""
     from ..reporting.curve_figures import critical_curve_figure
 
     name = spec["parameter"]
-    value = {**physical, **boundary}[name]
-    critical_curve_figure(list(catalog.MAP_CURVE.read(table)), name, value, pdf, png)
+    critical_curve_figure(list(catalog.MAP_CURVE.read(table)), name, marked[name], pdf, png,
+                          units=units)  # fmt: skip

@@ -31,9 +31,10 @@ ENDINGS = ("stop", "failed")
 HEIGHT, WIDTH = 4.2, 2 * plotting.COLUMN_WIDTH
 
 
-def critical_curve_figure(rows, name: str, value: float, pdf, png) -> None:
+def critical_curve_figure(rows, name: str, value: float, pdf, png, units=None) -> None:
     """Draw a curve of E0c along ``name`` from its rows (``catalog.MAP_CURVE``), the run's
-    ``value`` of the parameter marked.
+    ``value`` of the parameter marked; ``units`` (``{name: unit}``, a system's description's;
+    by default the paper's) label its axis (:func:`.map_figures.param_label`).
 
     Raises
     ------
@@ -83,7 +84,7 @@ def critical_curve_figure(rows, name: str, value: float, pdf, png) -> None:
         top.set_ylabel("critical energy $E_{0c}$ [J]")
         bottom.set_ylabel("$t^*/t_f$ where $F_N = 0$")
         bottom.set_ylim(-0.05, 1.05)
-        bottom.set_xlabel(param_label(name))
+        bottom.set_xlabel(param_label(name, units))
         top.tick_params(labelbottom=False)
         keys = [style_key(MODEL_TITLES.get(m, m), lines[m], color="k") for m in models]
         if any(r["root"] == "lower" for m in models for r in points[m]):

@@ -3,12 +3,12 @@ one or two design parameters, one panel per model.
 
 A map's rows are those of ``results/maps/<map>.csv``: ``model,<x>,<y>,E0c,success,reason``
 (a map of t_f adds ``E0`` and ``tf``). Over two parameters each panel is a heat map of the
-quantity with labelled contours, the paper's point (k = 0.4 kg/s, R = 0.5 m for the default map)
-marked by a star, and the grid points that failed (no extremal, infeasible physics: the row's
-``reason``) in grey, counted in the panel's title. On a map of t_f, the points whose energy is
-above their own critical energy, where a one-sided track detaches (min_t F_N < 0), are hatched,
-bounded by the contour E0c = E0. Over one parameter the panels hold curves instead: failed
-points as crosses on the axis, the detached part of a t_f curve dotted.
+quantity with labelled contours, the run's point (the paper's, k = 0.4 kg/s, R = 0.5 m for the
+default map) marked by a star, and the grid points that failed (no extremal, infeasible physics:
+the row's ``reason``) in grey, counted in the panel's title. On a map of t_f, the points whose
+energy is above their own critical energy, where a one-sided track detaches (min_t F_N < 0), are
+hatched, bounded by the contour E0c = E0. Over one parameter the panels hold curves instead:
+failed points as crosses on the axis, the detached part of a t_f curve dotted.
 
 Heat maps, contours, failed points and the detaching region of the two quantities share their
 styles and checks of the rows; hence longer than the house's ~300 lines.
@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import math
 import re
+from collections.abc import Mapping
 
 import matplotlib
 import numpy as np
@@ -38,16 +39,18 @@ OTHER_LABELS = {"E0": "$E_0$ [J]"}
 GREEK = ("pi", "lambda", "mu", "xi", "eta", "phi")
 
 
-def param_label(name: str) -> str:
-    """The axis label of a configuration key: for one of the paper's parameters, its symbol
-    (:func:`symbol`) with its unit from config/systems/paper.yaml
-    (:mod:`brachistochrone.core.meanings`), as ``$M$ [kg]`` or ``$q_1(t_f)/a$`` (a pure number
-    has no unit); ``$E_0$ [J]``; any other name as it is."""
+def param_label(name: str, units: Mapping[str, str] | None = None) -> str:
+    """The axis label of a parameter: its symbol (:func:`symbol`) with its unit, as ``$M$
+    [kg]`` or ``$q_1(t_f)/a$`` (a pure number has no unit); ``$E_0$ [J]``; any other name as
+    it is. The units are ``units`` (``{name: unit}``, a system's description's), by default
+    the paper's, from config/systems/paper.yaml (:mod:`brachistochrone.core.meanings`)."""
     if name in OTHER_LABELS:
         return OTHER_LABELS[name]
-    if name not in meanings.parameters():
+    if units is None:
+        units = {n: entry["unit"] for n, entry in meanings.parameters().items()}
+    if name not in units:
         return name
-    unit = meanings.unit(name)
+    unit = units[name]
     if unit == meanings.DIMENSIONLESS:
         return symbol(name)
     powers = re.sub(r"\^(\w+)", r"$^\1$", unit)  # m/s^2: m/s$^2$
@@ -88,7 +91,8 @@ CONTOUR_BINS = 8
 LOG_SPAN = 100.0
 #: Height [in] of a row of panels; the figure is two paper columns wide for two models.
 ROW_HEIGHT, LEGEND_HEIGHT = 2.5, 0.5
-#: The paper's point: a white star edged in black, above the map.
+#: The run's point (the paper's, in the paper's run): a white star edged in black, above the
+#: map.
 PAPER_MARK = {"marker": "*", "markersize": 8, "markerfacecolor": "white", "color": "k",
               "markeredgewidth": 0.7, "linestyle": "none", "zorder": 4}  # fmt: skip
 #: A failed point of a one-parameter map: a cross on the x axis.
@@ -271,7 +275,18 @@ def _grid_values(rows, k: int) -> list:
     return sorted({r[1][k] for r in rows})
 
 
-def parameter_map(rows, x: str, y, paper_point: dict, pdf, png, quantity: str = "E0c") -> None:
+#: What the marked point is, in a key: in a run of the paper's system, and in a system's.
+PAPER_POINT, RUN_POINT = "the paper's point", "the run's point"
+
+
+def point_name(paper: bool) -> str:
+    """What the marked point is, in a key (:data:`PAPER_POINT` or :data:`RUN_POINT`)."""
+    return PAPER_POINT if paper else RUN_POINT
+
+
+def parameter_map(rows, x: str, y, paper_point: dict, pdf, png, quantity: str = "E0c", *,
+                  units: Mapping[str, str] | None = None,
+                  point_name: str = PAPER_POINT) -> None:  # fmt: skip
     """Draw a parameter map: ``quantity`` (E0c, or t_f at the rows' energies) over ``x`` (and
     ``y``), one panel per model (and per energy, for t_f), the paper's point marked.
 
@@ -292,6 +307,11 @@ def parameter_map(rows, x: str, y, paper_point: dict, pdf, png, quantity: str = 
         Output files.
     quantity : {"E0c", "tf"}
         What the map shows.
+    units : mapping, optional
+        ``{name: unit}`` of the parameters, for the axis labels (:func:`param_label`; by
+        default the paper's).
+    point_name : str
+        What the marked point is, in the key (:func:`point_name`).
 
     Raises
     ------
@@ -318,14 +338,27 @@ def parameter_map(rows, x: str, y, paper_point: dict, pdf, png, quantity: str = 
     models += sorted({r[0] for r in checked} - set(models))
     energies = sorted({r[2] for r in checked}) if quantity == "tf" else [math.nan]
     point = tuple(float(paper_point[n]) for n in names)
+    marked = _Mark(point, units, point_name)
     with plotting.style():
         if len(names) == 2:
-            _draw_maps(checked, names, models, energies, point, quantity, pdf, png)
+            _draw_maps(checked, names, models, energies, marked, quantity, pdf, png)
         else:
-            _draw_curves(checked, names[0], models, energies, point, quantity, pdf, png)
+            _draw_curves(checked, names[0], models, energies, marked, quantity, pdf, png)
 
 
-def _draw_maps(checked, names, models, energies, point, quantity, pdf, png) -> None:
+class _Mark:
+    """The marked point of a map, the axes' units and the words of its key."""
+
+    def __init__(self, point: tuple, units, name: str):
+        self.point, self.units, self.name = point, units, name
+
+    def label(self, names) -> str:
+        values = ", ".join(f"{n} = {v:g}" for n, v in zip(names, self.point, strict=True))
+        return f"{self.name} ({values})"
+
+
+def _draw_maps(checked, names, models, energies, marked, quantity, pdf, png) -> None:
+    point = marked.point
     xs, ys = _grid_values(checked, 0), _grid_values(checked, 1)
     log = (_is_log(xs), _is_log(ys))
     width = plotting.COLUMN_WIDTH * (2 if len(models) > 1 else 1)
@@ -348,10 +381,10 @@ def _draw_maps(checked, names, models, energies, point, quantity, pdf, png) -> N
         if finite and mesh is not None:
             fig.colorbar(mesh, ax=list(axes[row, :]), label=QUANTITIES[quantity])
     for ax in axes[-1, :]:
-        ax.set_xlabel(param_label(names[0]))
+        ax.set_xlabel(param_label(names[0], marked.units))
     for ax in axes[:, 0]:
-        ax.set_ylabel(param_label(names[1]))
-    keys = [Line2D([], [], label=_paper_label(names, point), **PAPER_MARK)]
+        ax.set_ylabel(param_label(names[1], marked.units))
+    keys = [Line2D([], [], label=marked.label(names), **PAPER_MARK)]
     if any(r[5] for r in checked):
         keys.append(_failure_key(checked))
     if quantity == "tf":
@@ -364,7 +397,8 @@ def _draw_maps(checked, names, models, energies, point, quantity, pdf, png) -> N
         plotting.save(fig, pdf, png)
 
 
-def _draw_curves(checked, name, models, energies, point, quantity, pdf, png) -> None:
+def _draw_curves(checked, name, models, energies, marked, quantity, pdf, png) -> None:
+    point = marked.point
     lines = {m: (SOLID, DASHED, DOTTED)[i % 3] for i, m in enumerate(models)}
     records = [{"case": f"{e:g}", "E0": e} for e in energies]
     styles = dict(zip(energies, plotting.case_styles(records), strict=True))
@@ -379,11 +413,11 @@ def _draw_curves(checked, name, models, energies, point, quantity, pdf, png) -> 
             line = lines[model] if panel is None else SOLID
             _curve_panel(ax, mine, quantity, energies, styles, line)
         ax.axvline(point[0], color=KEY_GREY, linewidth=0.6, linestyle=DOTTED)
-        ax.set_xlabel(param_label(name))
+        ax.set_xlabel(param_label(name, marked.units))
         if panel is not None:
             ax.set_title(_title(panel, [r for r in checked if r[0] == panel], math.nan))
     axes[0, 0].set_ylabel(QUANTITIES[quantity])
-    keys = [style_key(_paper_label((name,), point), DOTTED)]
+    keys = [style_key(marked.label((name,)), DOTTED)]
     if quantity == "E0c":
         keys += [style_key(MODEL_TITLES.get(m, m), lines[m], color="k") for m in models]
     else:
@@ -394,8 +428,3 @@ def _draw_curves(checked, name, models, energies, point, quantity, pdf, png) -> 
         keys.append(style_key(reasons, **FAILED_MARK))
     plotting.legend_below(fig, keys, ncols=1 if any(r[5] for r in checked) else 2)
     plotting.save(fig, pdf, png)
-
-
-def _paper_label(names, point) -> str:
-    values = ", ".join(f"{n} = {v:g}" for n, v in zip(names, point, strict=True))
-    return f"the paper's point ({values})"

@@ -7,6 +7,11 @@ and the sign of each are the paper's parameter of that name in ``config/systems/
 each its ``description`` (:func:`~brachistochrone.core.meanings.description`, whose first
 sentence a rejection quotes) and the bounds of its sign (``positive``: > 0, ``nonnegative``:
 >= 0), so that every reader of the schema sees what it always did.
+
+The names a map's axes and a curve's parameter may take (:func:`parameter_name_nodes`) are
+the parameters of the run's system: :func:`load` allows the paper's, the names of
+``config/systems/paper.yaml`` in its order; a run of a system of the user's checks its
+configuration against :func:`with_parameter_names` of its own.
 """
 
 from __future__ import annotations
@@ -58,4 +63,31 @@ def complete(schema: dict) -> dict:
             )
         node.update(rule.bounds)
         node["description"] = meanings.description(name)
+    for node in parameter_name_nodes(out):
+        if "enum" in node:
+            raise SchemaError(
+                "the schema's maps name their parameters; allowed: a type only (they are the "
+                "parameters of the run's system, config/systems/paper.yaml's for the paper's)"
+            )
+    return with_parameter_names(out, meanings.parameters())
+
+
+def parameter_name_nodes(schema: dict) -> list[dict]:
+    """The schemas of the names of a map's axes and of a curve's parameter, in ``schema``."""
+    maps = schema["properties"]["maps"]["properties"]
+    return [
+        maps["grids"]["additionalProperties"]["properties"]["axes"]["propertyNames"],
+        maps["curves"]["additionalProperties"]["properties"]["parameter"],
+    ]
+
+
+def with_parameter_names(schema: dict, names, system: str | None = None) -> dict:
+    """A copy of ``schema`` whose maps may vary the parameters ``names`` only (in their order);
+    ``system`` names the system they are of in a refusal of an axis's name."""
+    out = copy.deepcopy(schema)
+    for node in parameter_name_nodes(out):
+        node["enum"] = list(names)
+    if system is not None:
+        for node in parameter_name_nodes(out):
+            node["description"] = f"the parameters of system {system}"
     return out

@@ -74,15 +74,38 @@ class RunSystem:
         view.update({key: DEFAULTS[key] for key in ("params", "boundary", "model")})
         return view
 
+    def schema_for(self, schema: dict) -> dict:
+        """The schema a configuration of this run is checked against: ``schema`` itself for
+        the paper's system; for a system of the user's, its maps over its own parameters
+        (:func:`.schema.with_parameter_names`) and of its own variants (its ``models``)."""
+        from .schema import with_parameter_names
+
+        if self.paper:
+            return schema
+        out = with_parameter_names(schema, self.description.parameters, self.name)
+        maps = out["properties"]["maps"]["properties"]
+        for section in ("grids", "curves"):
+            models = maps[section]["additionalProperties"]["properties"]["models"]["items"]
+            models.update(enum=list(self.models), description=f"the variants of system {self.name}")
+        return out
+
     def fill(self, config: dict, given: Mapping) -> tuple:
         """Set, in ``config``, the energies of a system of the user's that the user did not
         set and whose defaults are the paper's disk's: the sweep and the search for the
         critical energy start at the lowest number among ``energies`` (where there is none,
         1 J above the potential energy of the start,
         :attr:`~brachistochrone.core.system.System.initial_potential`), and Figure 6 draws
-        the run's own energies. Returns the keys set (``section.key``)."""
+        the run's own energies. Its maps and curves are only those the user set (``given``):
+        the defaults' are the paper's, over its parameters and its two models
+        (:meth:`no_maps`). Returns the keys set (``section.key``) from the energies."""
         if self.paper:
             return ()
+        own = given.get("maps", {})
+        config["maps"] = {
+            **config["maps"],
+            "grids": dict(own.get("grids", {})),
+            "curves": dict(own.get("curves", {})),
+        }
         numbers = [e for e in config["energies"] if isinstance(e, (int, float))]
         floor = max(self.problem().initial_potential, 0.0) + SWEEP_ABOVE_POTENTIAL
         low = min(numbers) if numbers else floor
@@ -96,6 +119,28 @@ class RunSystem:
                 config[section] = {**config[section], key: value}
                 filled.append(f"{section}.{key}")
         return tuple(filled)
+
+    def no_maps(self) -> str:
+        """Why the target ``maps`` of a system of the user's with no maps configured stops
+        before any job, and how to give one (one line)."""
+        names = ", ".join(self.description.parameters)
+        return (
+            f"target maps: system {self.name} has no maps configured (the default maps are "
+            "the paper's, over its parameters and its models as_printed and consistent); give "
+            "maps.grids or maps.curves over its parameters "
+            f"({names}) and its models ({', '.join(self.models)}) in a config file "
+            "(config/README.md, section maps)"
+        )
+
+    def parameter_values(self) -> dict:
+        """``name -> value`` of every parameter of the run's system at the run's values (the
+        point a map marks; plain data, for Snakemake's ``params``)."""
+        return {name: float(v) for name, v in self.description.values().items()}
+
+    def parameter_units(self) -> dict:
+        """``name -> unit`` of every parameter of the run's system, as its description
+        writes it (the axes of a map; plain data, for Snakemake's ``params``)."""
+        return {name: p.unit for name, p in self.description.parameters.items()}
 
     def points(self) -> list:
         """``[name, xi, eta]`` of each point of the body in its frame [m], at the run's
@@ -225,7 +270,7 @@ def checked_run(config: dict, given: Mapping, schema: dict, home: Path, where) -
     filled = system.fill(config, given)
     view = config if system.paper else system.schema_view(config)
     try:
-        check(view, schema, problem=None if system.paper else system.problem())
+        check(view, system.schema_for(schema), problem=None if system.paper else system.problem())
     except ConfigError as error:
         kept = [p for p in error.problems if not any(p.startswith(f"{k}") for k in filled)]
         raise ConfigError(kept or error.problems) from None

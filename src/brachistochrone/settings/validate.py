@@ -168,7 +168,7 @@ def _explain(error, root: dict) -> list[str]:
         ]
     if "propertyNames" in error.schema_path:  # a name of a mapping of names (maps.grids)
         return [f"{key}: the name {show(error.instance)} is not allowed; allowed: "
-                f"{allowed(sub)}"]  # fmt: skip
+                f"{allowed(sub)}{_in_parentheses(meaning(sub))}"]  # fmt: skip
     described = meaning(_at(root, path))
     return [not_allowed(key, error.instance, allowed(sub), described) + _hint(error.instance)]
 
@@ -295,7 +295,7 @@ def semantic_problems(config: dict, schema: dict | None = None, problem=None) ->
     if q3 == 0:
         rule = RULES["q3_final_over_pi"]
         problems.append(not_allowed(rule.key, q3, "a number other than 0", Q3_NONZERO))
-    problems += map_problems(config.get("maps", {}))
+    problems += map_problems(config.get("maps", {}), problem)
     if not problems:
         problems += physical_problems(config, problem)
     return problems
@@ -305,29 +305,30 @@ def semantic_problems(config: dict, schema: dict | None = None, problem=None) ->
 MAX_MAP_POINTS = 1_000_000
 
 
-def map_problems(maps: dict) -> list[str]:
+def map_problems(maps: dict, problem=None) -> list[str]:
     """What the schema cannot say about the maps: each axis rises from low to high (or is one
     value), within its parameter's range; a map of t_f has energies, one of E0c none; a curve
-    runs between two values of its parameter's range."""
+    runs between two values of its parameter's range. The ranges are the paper's (its
+    parameters' rules), or, with ``problem`` a described system, what its description allows
+    of each value with the others at the run's (:func:`_value_problems`)."""
     problems = []
     for name, spec in maps.get("grids", {}).items():
         key = f"maps.grids.{name}"
         count = 1
         for param, axis in spec.get("axes", {}).items():
-            where, rule = f"{key}.axes.{param}", RULES[param]
+            where = f"{key}.axes.{param}"
             low, high, points = axis["low"], axis["high"], axis["points"]
             count *= points
             for end in ("low", "high"):
-                if not within(axis[end], rule.bounds):
-                    allowed_values = allowed_number(rule.bounds)
-                    problems.append(not_allowed(f"{where}.{end}", axis[end], allowed_values,
-                                                rule.meaning))  # fmt: skip
+                problems += _value_problems(f"{where}.{end}", param, axis[end], problem)
             if points == 1 and high != low:
                 problems.append(not_allowed(f"{where}.high", high, f"{show(low)} (= low, "
                                             "since points = 1)"))  # fmt: skip
             if points > 1 and not high > low:
                 problems.append(not_allowed(f"{where}.high", high, f"a number > low = "
                                             f"{show(low)} (points = {points})"))  # fmt: skip
+        if problem is not None and len(spec.get("axes", {})) == 2 and not problems:
+            problems += _corner_problems(f"{key}.axes", spec["axes"], problem)
         if count > MAX_MAP_POINTS:
             problems.append(not_allowed(f"{key}.axes", spec["axes"], f"at most {MAX_MAP_POINTS}"
                                         f" points in all (these axes give {count})"))  # fmt: skip
@@ -339,15 +340,56 @@ def map_problems(maps: dict) -> list[str]:
             problems.append(not_allowed(f"{key}.energies", energies, "[] for a map of the "
                                         "critical energy (quantity: E0c)"))  # fmt: skip
     for name, spec in maps.get("curves", {}).items():
-        key, rule = f"maps.curves.{name}", RULES[spec["parameter"]]
+        key = f"maps.curves.{name}"
         for end in ("start", "stop"):
-            if not within(spec[end], rule.bounds):
-                problems.append(not_allowed(f"{key}.{end}", spec[end],
-                                            allowed_number(rule.bounds), rule.meaning))  # fmt: skip
+            problems += _value_problems(f"{key}.{end}", spec["parameter"], spec[end], problem)
         if spec["stop"] == spec["start"]:
             problems.append(not_allowed(f"{key}.stop", spec["stop"], "a number other than "
                                         f"start = {show(spec['start'])}"))  # fmt: skip
     return problems
+
+
+def _value_problems(key: str, param: str, value, problem=None) -> list[str]:
+    """``[]`` if ``param`` may take ``value`` in a map or a curve, else its one line: within
+    the paper's rule of ``param``, or (``problem`` a described system) what its description
+    allows with the other parameters at the run's values, in the description's words."""
+    if problem is None:
+        rule = RULES[param]
+        if within(value, rule.bounds):
+            return []
+        return [not_allowed(key, value, allowed_number(rule.bounds), rule.meaning)]
+    from ..core.description import with_values
+    from ..core.expressions import DescriptionError, first_line
+
+    desc = problem.description
+    try:
+        with_values(desc, {param: value})
+    except DescriptionError as exc:
+        why = first_line(exc).removeprefix(f"{desc.name}: ")
+        return [f"{key} = {show(value)} (system {desc.name}): {why}"]
+    return []
+
+
+def _corner_problems(key: str, axes: dict, problem) -> list[str]:
+    """The first corner of a grid over two parameters of a described system that its
+    description refuses (each value may be allowed alone, and two together not: a mass
+    <= 0), as one line; ``[]`` if it allows all four."""
+    from ..core.description import with_values
+    from ..core.expressions import DescriptionError, first_line
+
+    (x, ax), (y, ay) = axes.items()
+    desc = problem.description
+    for vx in (ax["low"], ax["high"]):
+        for vy in (ay["low"], ay["high"]):
+            try:
+                with_values(desc, {x: vx, y: vy})
+            except DescriptionError as exc:
+                why = first_line(exc).removeprefix(f"{desc.name}: ")
+                return [
+                    f"{key} = {show(axes)} (system {desc.name}): at {x} = {show(vx)}, "
+                    f"{y} = {show(vy)}: {why}"
+                ]
+    return []
 
 
 def physical_problems(config: dict, problem=None) -> list[str]:
