@@ -8,16 +8,25 @@ parameters ``theta``) is fitted to them by Gauss-Newton on the weighted residual
 
 .. math:: \rho_i(\theta) = (y_i(\theta) - d_i) / \sigma_i,
 
-over ``theta = (M, m0, k, v_r, R, g, a)`` in relative units (``theta = theta_0 (1 + x)``, so
-that a column of the Jacobian is ``theta_j dy_i/d theta_j / sigma_i``), with the exact
-sensitivities of :mod:`brachistochrone.solving.sensitivity`. The Jacobian ``J`` is decomposed,
+over the parameters ``theta`` of the problem (:func:`fitted_parameters`: those its
+sensitivities are taken with, by their names; the paper's ``(M, m0, k, v_r, R, g, a)``) in
+relative units (``theta = theta_0 (1 + x)``, so that a column of the Jacobian is
+``theta_j dy_i/d theta_j / sigma_i``), with the exact sensitivities of
+:mod:`brachistochrone.solving.sensitivity`. The Jacobian ``J`` is decomposed,
 ``J = U S V^T``: the directions ``v_k`` of ``V`` with a singular value below
 :data:`SEPARABLE` of the largest are combinations of the parameters the table cannot
 separate (their step is zero: the minimum-norm Gauss-Newton step); the others are estimated,
 with the covariance ``V_+ S_+^{-2} V_+^T`` of the linearized least squares. A parameter with a
 component along an inseparable direction has no finite standard error on its own (reported as
 infinite), though the separable combinations it enters have one. M and m0, for instance, enter
-the equations only through the total mass ``M + 2 m0 - 2 k t``.
+the paper's equations only through the total mass ``M + 2 m0 - 2 k t``. The combinations
+estimated besides the parameters are read off the problem's description
+(:mod:`brachistochrone.symbolic.combinations`): its total mass at ``t0`` and its points'
+thrusts, ``M + 2 m0`` and ``k v_r`` for the paper's disk.
+
+The problem is the paper's disk (:class:`~brachistochrone.core.params.Params`), whose fit the
+workflow makes against the printed Table 1, or any described system
+(:class:`~brachistochrone.core.system.System`) against a table of its own.
 
 The row of the critical energy is fitted at its printed energy like the others: its E0 is the
 printed input of the fit, not a parameter.
@@ -34,13 +43,38 @@ import numpy as np
 from ..core.catalog import TABLE1_COLUMNS
 from ..core.params import Params
 from ..core.solver_setting import DEFAULT_SOLVER, SolverSetting
+from ..core.system import (
+    System,
+    paper_description,
+    sensitivity_parameters,
+    with_parameters,
+)
 from ..numeric.compiled import CompiledModel
 from ..solving.continuation import continue_to
 from ..solving.sensitivity import solution_sensitivities
 from ..solving.shooting import ShootingMap
 
-#: The parameters fitted, as the configuration's keys (``E0`` is each row's printed input).
-FITTED = ("M", "m0", "k", "v_r", "R", "g", "a")
+
+def parameter_values(problem: Params | System) -> dict:
+    """``name -> value`` of the parameters of ``problem`` (the fields of Params, or the
+    system's description's)."""
+    if isinstance(problem, Params):
+        return problem.as_dict()
+    return problem.description.values()
+
+
+def fitted_parameters(problem: Params | System) -> tuple:
+    """The parameters fitted, by name: those the sensitivities of ``problem`` are taken with
+    (:func:`~brachistochrone.core.system.sensitivity_parameters`: the paper's M, m0, k, v_r,
+    R, g and a; a system's parameters that its equations or its final position use), but one
+    whose value is 0, whose relative change is not defined (``E0`` is each row's printed
+    input)."""
+    values = parameter_values(problem)
+    return tuple(n for n in sensitivity_parameters(problem) if values[n] != 0)
+
+
+#: The parameters fitted for the paper's disk, as the configuration's keys.
+FITTED = fitted_parameters(Params())
 #: The outputs of a row, the columns of Table 1 after E0.
 OUTPUTS = TABLE1_COLUMNS[1:]
 #: A direction of the parameters whose singular value is below this fraction of the largest
@@ -95,8 +129,8 @@ class Fit:
         Gauss-Newton converged (:data:`STEP_TOL`) within :data:`MAX_STEPS` steps.
     message : str
         What happened.
-    start, estimate : Params
-        The parameters the fit started from (the configuration's) and the fitted ones.
+    start, estimate : Params or System
+        The problem the fit started from (the configuration's) and the fitted one.
     std : dict
         Standard error of each fitted parameter (``inf`` where it enters an inseparable
         combination).
@@ -105,7 +139,7 @@ class Fit:
     singular_values : ndarray
         Of the weighted relative Jacobian, descending.
     directions : ndarray
-        Rows: the right singular vectors (relative changes of :data:`FITTED`), same order.
+        Rows: the right singular vectors (relative changes of ``names``), same order.
     chi2 : float
         Sum of the squared weighted residuals at the estimate.
     residuals : ndarray
@@ -113,13 +147,18 @@ class Fit:
     steps : int
         Gauss-Newton steps taken.
     combined : dict
-        ``(estimate, standard error)`` of each of :data:`COMBINATIONS`.
+        ``(estimate, standard error)`` of each of ``combinations``, by its name.
+    names : tuple
+        The parameters fitted (:func:`fitted_parameters`), the columns of ``directions``.
+    combinations : tuple
+        The :class:`~brachistochrone.symbolic.combinations.Combination` s of the problem's
+        description over ``names`` (its total mass at t0, its thrusts).
     """
 
     success: bool
     message: str
-    start: Params
-    estimate: Params
+    start: Params | System
+    estimate: Params | System
     std: dict
     identifiable: dict
     singular_values: np.ndarray = field(repr=False)
@@ -128,18 +167,19 @@ class Fit:
     residuals: np.ndarray = field(repr=False)
     steps: int
     combined: dict = field(default_factory=dict)
+    names: tuple = FITTED
+    combinations: tuple = ()
 
     def separable(self) -> np.ndarray:
         """Which singular directions the table separates (:data:`SEPARABLE`)."""
         return self.singular_values > SEPARABLE * self.singular_values[0]
 
 
-def _with(params: Params, values: np.ndarray) -> Params:
-    fields = params.as_dict() | dict(zip(FITTED, map(float, values), strict=True))
-    return Params(**fields)
+def _with(params, names: tuple, values: np.ndarray):
+    return with_parameters(params, dict(zip(names, map(float, values), strict=True)))
 
 
-def _model(params: Params, compiled, table: PrintedTable, guesses, solver: SolverSetting):
+def _model(params, names: tuple, compiled, table: PrintedTable, guesses, solver: SolverSetting):
     """The model's cells at ``params`` and their sensitivities, each row solved from its guess
     (the row's solution at the previous parameters)."""
     shooting = ShootingMap.of(params, compiled, solver)
@@ -155,47 +195,48 @@ def _model(params: Params, compiled, table: PrintedTable, guesses, solver: Solve
         if not found.success:
             raise FitError(f"E0 = {E0:g} J: no sensitivities ({found.message})")
         values.append([result.tf, *result.p_final])
-        jacobian.append(found.matrix[:, [found.params.index(p) for p in FITTED]])
+        jacobian.append(found.matrix[:, [found.params.index(p) for p in names]])
         solved.append(result)
     return np.array(values), np.array(jacobian), solved
 
 
-def _svd(table: PrintedTable, jac: np.ndarray, params: Params):
+def _svd(table: PrintedTable, jac: np.ndarray, params, names: tuple):
     """The weighted Jacobian in relative units of ``params`` and its decomposition."""
-    theta = np.array([getattr(params, p) for p in FITTED])
-    J = jac.reshape(-1, len(FITTED)) / table.sigma.reshape(-1, 1) * theta[None, :]
+    values = parameter_values(params)
+    theta = np.array([values[p] for p in names])
+    J = jac.reshape(-1, len(names)) / table.sigma.reshape(-1, 1) * theta[None, :]
     U, s, Vt = np.linalg.svd(J, full_matrices=False)
     return theta, U, s, Vt, s > SEPARABLE * s[0]
 
 
-def _trial(start: Params, theta: np.ndarray) -> Params | None:
+def _trial(start, names: tuple, theta: np.ndarray):
     """``start`` with ``theta``, or ``None`` where a value leaves its allowed range."""
     try:
-        return _with(start, theta)
-    except ValueError:
+        return _with(start, names, theta)
+    except ValueError:  # ParameterError: a value out of its range
         return None
 
 
 def fit(
     table: PrintedTable,
-    start: Params,
+    start: Params | System,
     compiled: CompiledModel,
     guesses,
     solver: SolverSetting = DEFAULT_SOLVER,
 ) -> Fit:
-    """Fit :data:`FITTED` of ``start`` to ``table`` by damped Gauss-Newton (see the module
-    docstring); a step that does not lower the sum of squares, or leaves a parameter's allowed
-    range, is halved (at most :data:`HALVINGS` times).
+    """Fit the parameters of ``start`` (:func:`fitted_parameters`) to ``table`` by damped
+    Gauss-Newton (see the module docstring); a step that does not lower the sum of squares, or
+    leaves a parameter's allowed range, is halved (at most :data:`HALVINGS` times).
 
     ``guesses`` are converged solutions of the table's rows at ``start`` (one per row, in
     order), the starting points of each row's solve; ``solver`` is the setting of every shot.
     """
-    params = start
-    values, jac, guesses = _model(params, compiled, table, guesses, solver)
+    params, names = start, fitted_parameters(start)
+    values, jac, guesses = _model(params, names, compiled, table, guesses, solver)
     rho = ((values - table.values) / table.sigma).ravel()
     success, message, steps = False, f"no convergence in {MAX_STEPS} Gauss-Newton steps", 0
     for steps in range(MAX_STEPS + 1):
-        theta, U, s, Vt, keep = _svd(table, jac, params)
+        theta, U, s, Vt, keep = _svd(table, jac, params, names)
         projected = U[:, keep].T @ rho  # what the full step would move the residuals by
         if np.linalg.norm(projected) <= STEP_TOL:
             success, message = True, f"converged in {steps} Gauss-Newton steps"
@@ -204,10 +245,10 @@ def fit(
             break
         step = -(Vt[keep].T @ (projected / s[keep]))
         for halving in range(HALVINGS + 1):
-            trial = _trial(start, theta * (1 + step / 2**halving))
+            trial = _trial(start, names, theta * (1 + step / 2**halving))
             if trial is None:
                 continue
-            t_values, t_jac, t_guesses = _model(trial, compiled, table, guesses, solver)
+            t_values, t_jac, t_guesses = _model(trial, names, compiled, table, guesses, solver)
             t_rho = ((t_values - table.values) / table.sigma).ravel()
             if t_rho @ t_rho < rho @ rho:
                 params, values, jac, guesses, rho = trial, t_values, t_jac, t_guesses, t_rho
@@ -217,46 +258,39 @@ def fit(
             break
     covariance = (Vt[keep].T / s[keep] ** 2) @ Vt[keep]  # of the relative changes
     flat = Vt[~keep]
-    identifiable = {p: bool(np.all(np.abs(flat[:, j]) < 1e-6)) for j, p in enumerate(FITTED)}
+    identifiable = {p: bool(np.all(np.abs(flat[:, j]) < 1e-6)) for j, p in enumerate(names)}
     std = {
         p: float(theta[j] * math.sqrt(covariance[j, j])) if identifiable[p] else math.inf
-        for j, p in enumerate(FITTED)
+        for j, p in enumerate(names)
     }
     residuals = rho.reshape(table.values.shape)
-    combined = {
-        name: _combined(gradient(params), theta, covariance)
-        for name, gradient in COMBINATIONS.items()
-    }
+    found = combinations_of(start, names)
+    at = parameter_values(params)
+    combined = {c.name: _combined(c, at, names, theta, covariance) for c in found}
     return Fit(
         success, message, start, params, std, identifiable, s, Vt, float(rho @ rho),
-        residuals, steps, combined,
+        residuals, steps, combined, names, found,
     )  # fmt: skip
 
 
-def _combined(gradient, theta, covariance) -> tuple[float, float]:
+def _combined(combo, at: dict, names: tuple, theta, covariance) -> tuple[float, float]:
     """``(value, standard error)`` of a combination of the parameters, from its value and its
-    gradient ``d value / d theta`` at the estimate."""
-    value, grad = gradient
-    g = np.array([grad.get(p, 0.0) for p in FITTED]) * theta  # per relative change
-    return float(value), float(math.sqrt(g @ covariance @ g))
+    gradient ``d value / d theta`` at the estimate ``at``."""
+    grad = combo.gradient(at)
+    g = np.array([grad.get(p, 0.0) for p in names]) * theta  # per relative change
+    return combo.value(at), float(math.sqrt(g @ covariance @ g))
 
 
-def _initial_mass(p: Params) -> tuple[float, dict]:
-    """The total initial mass and its gradient, from the paper's description at ``p``."""
-    from ..core.params import paper_description_at
-    from ..core.system import start_mass_gradient
+def combinations_of(problem: Params | System, names: tuple | None = None) -> tuple:
+    """The combinations of the parameters ``names`` (default: :func:`fitted_parameters`) that
+    a table may pin down better than their parts, read off the problem's description
+    (:func:`brachistochrone.symbolic.combinations.combinations`; the paper's for
+    :class:`Params`): ``M + 2 m0`` (M and m0 enter the paper's equations only through it,
+    and the mass laws) and ``k v_r`` (k alone enters also through the mass rate, weakly)."""
+    from ..symbolic.combinations import combinations
 
-    return p.initial_mass, start_mass_gradient(paper_description_at(p.physical), FITTED)
-
-
-#: Combinations of the parameters that the table pins down better than their parts: the total
-#: initial mass (M and m0 enter only through it, and the mass laws; named as the paper's
-#: description makes it, M + 2 m0) and the thrust k v_r (k alone enters also through the mass
-#: rate, weakly). Each: params -> (value, its gradient).
-COMBINATIONS = {
-    "M + 2 m0": _initial_mass,
-    "k v_r": lambda p: (p.k * p.v_r, {"k": p.v_r, "v_r": p.k}),
-}
+    desc = paper_description() if isinstance(problem, Params) else problem.description
+    return combinations(desc, fitted_parameters(problem) if names is None else names)
 
 
 def combination(direction, names=FITTED, digits: int = 3) -> str:

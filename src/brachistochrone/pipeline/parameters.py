@@ -78,19 +78,19 @@ def parameter_fit(*, code, paper, model, physical, boundary, solver, fit, direct
     found = fitting.fit(table, start, compiled, guesses, setting)
     if not found.success:
         raise RuntimeError(f"parameter fit: {found.message}")
+    configured, estimate = (fitting.parameter_values(p) for p in (start, found.estimate))
     rows = [
-        [p, getattr(start, p), getattr(found.estimate, p), found.std[p], found.identifiable[p]]
-        for p in fitting.FITTED
+        [p, configured[p], estimate[p], found.std[p], found.identifiable[p]] for p in found.names
     ]
-    for name, (value, std) in found.combined.items():
-        paper_value, _ = fitting.COMBINATIONS[name](start)
-        rows.append([name, paper_value, value, std, True])
+    for combo in found.combinations:  # the description's total mass and thrusts
+        value, std = found.combined[combo.name]
+        rows.append([combo.name, combo.value(configured), value, std, True])
     catalog.PARAMETER_FIT.write_rows(fit, rows)
     separable = found.separable()
     catalog.PARAMETER_DIRECTIONS.write_rows(
         directions,
         [
-            [rank, s, bool(ok), fitting.combination(v), *v]
+            [rank, s, bool(ok), fitting.combination(v, found.names), *v]
             for rank, (s, ok, v) in enumerate(
                 zip(found.singular_values, separable, found.directions, strict=True), start=1
             )
