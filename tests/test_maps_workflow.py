@@ -134,3 +134,69 @@ def test_a_damaged_chunk_is_solved_again_alone(maps_run):
     assert proc.returncode == 0, proc.stderr[-3000:]
     assert "changed since it was made" in proc.stdout + proc.stderr
     assert table.read_bytes() == before
+
+
+# -- a system of the user's: its own parameters, its own variant -------------------------------
+
+#: A run of offset-centre (the README's energies) and a map over two of its parameters, one
+#: the paper's disk has not (m_B), with a curve along it.
+SYSTEM_RUN = ["system=config/systems/offset-centre.yaml", "run=offset", "energies=[30,60,critical]"]
+SYSTEM_MAPS = {
+    "chunk_points": 4,
+    "grids": {
+        "mB_k": {
+            "quantity": "E0c",
+            "models": ["derived"],
+            "energies": [],
+            "axes": {
+                "m_B": {"low": 0.0, "high": 10.0, "points": 3},
+                "k": {"low": 0.2, "high": 0.4, "points": 2},
+            },
+        }
+    },
+    "curves": {"along_mB": {"models": ["derived"], "parameter": "m_B", "start": 0.0, "stop": 5.0}},
+}
+
+
+@pytest.fixture(scope="module")
+def system_maps_run(tmp_path_factory):
+    repo = copy_repo(tmp_path_factory.mktemp("system-maps"))
+    (repo / "maps.yaml").write_text(yaml.safe_dump({"maps": SYSTEM_MAPS}, sort_keys=False))
+    targets = ["maps", "results/runs/offset/critical_energy.json"]
+    proc = snakemake(repo, *targets, "--configfile", "maps.yaml", "--config", *SYSTEM_RUN)
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    return repo
+
+
+def test_a_systems_map_is_over_its_own_parameters(system_maps_run):
+    results = system_maps_run / "results" / "runs" / "offset"
+    table = results / "maps" / "mB_k.csv"
+    assert table.read_text().splitlines()[0] == "model,m_B,k,E0c,success,reason,t_star"
+    rows = catalog.MAP_TABLE.read(table)
+    assert [(r["m_B"], r["k"]) for r in rows] == [
+        (m_B, k) for k in (0.2, 0.4) for m_B in (0.0, 5.0, 10.0)
+    ]
+    assert all(r["success"] and r["model"] == "derived" for r in rows)
+    record = catalog.CRITICAL_ENERGY.read(results / "critical_energy.json")
+    (cell,) = [r for r in rows if (r["m_B"], r["k"]) == (5.0, 0.4)]  # the run's point
+    assert abs(cell["E0c"] - record["E0c"]) <= MAP_VS_NEWTON_TOL
+    curve = catalog.MAP_CURVE.read(results / "maps" / "curves" / "along_mB.csv")
+    *points, end = curve
+    assert {r["model"] for r in curve} == {"derived"} and end["detail"] == "reached m_B = 5"
+    (first,) = [r for r in rows if (r["m_B"], r["k"]) == (0.0, 0.4)]
+    assert abs(points[0]["E0c"] - first["E0c"]) <= CURVE_VS_GRID_TOL
+    assert abs(points[-1]["E0c"] - cell["E0c"]) <= CURVE_VS_GRID_TOL
+    figures = system_maps_run / "paper_figures" / "runs" / "offset" / "maps"
+    for name in ("mB_k", "curves/along_mB"):
+        assert (figures / f"{name}.png").stat().st_size > 0
+    assert not (system_maps_run / "results" / "maps").exists()  # the paper's stay untouched
+
+
+def test_a_systems_run_without_maps_says_how_to_give_one(tmp_path):
+    repo = copy_repo(tmp_path)
+    proc = snakemake(repo, "maps", "--config", *SYSTEM_RUN)
+    assert proc.returncode != 0
+    (line,) = [s for s in proc.stderr.splitlines() if s.startswith("target maps:")]
+    assert "system offset-centre has no maps configured" in line
+    assert "Traceback" not in proc.stderr
+    assert not (repo / "results").exists()
