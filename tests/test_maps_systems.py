@@ -214,3 +214,32 @@ def test_a_corner_of_a_grid_the_description_refuses_is_named(tmp_path):
         line.startswith("maps.grids.g.axes = ") and "(system coupled): at M = 12, m0 = 15: " in line
     )
     assert "body.mass" in line, line
+
+
+def test_a_map_table_names_any_parameter_and_no_other_column(tmp_path):
+    from brachistochrone.core import catalog
+    from brachistochrone.core.layouts import ArtifactError
+
+    columns = catalog.MAP_LAYOUT.columns(["m_B", "k"], 0)
+    assert columns == ("model", "m_B", "k", "E0c", "success", "reason", "t_star")
+    path = tmp_path / "map.csv"
+    row = {"model": "derived", "m_B": 5.0, "k": 0.4, "E0c": OFFSET_E0C, "success": True,
+           "reason": "", "t_star": 0.32}  # fmt: skip
+    catalog.MAP_TABLE.layout.write_rows(path, [row], columns)
+    (read,) = catalog.MAP_TABLE.read(path)
+    assert read["m_B"] == 5.0 and read["E0c"] == OFFSET_E0C
+    path.write_text(path.read_text().replace("m_B", "E0", 1))  # a column's name as an axis
+    with pytest.raises(ArtifactError, match="a map varies one or two different parameters"):
+        catalog.MAP_TABLE.read(path)
+
+
+def test_the_schema_names_no_parameter_of_its_own():
+    from brachistochrone.settings import schema as config_schema
+
+    raw = yaml.safe_load((ROOT / config_schema.SCHEMA).read_text())
+    for node in config_schema.parameter_name_nodes(raw):
+        assert "enum" not in node  # the names are the description's, filled in as it is read
+        node["enum"] = ["M"]
+        with pytest.raises(config_schema.SchemaError, match="the schema's maps name"):
+            config_schema.complete(raw)
+        del node["enum"]

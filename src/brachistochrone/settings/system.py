@@ -7,7 +7,9 @@ the models ``as_printed`` (the main tree) and ``consistent``. Any other descript
 system of the user's*: its parameters are the description's values with those the user set
 under ``params`` (by the description's names) in their place, the main tree solves the
 variant the user set as ``model`` (default: the derived equations, ``derived``), and every
-other variant the file declares lives in a tree of its own. Whether a description is the
+other variant the file declares lives in a tree of its own. Its maps and curves are those the
+user configures, over its parameters by name and of its variants (:meth:`RunSystem.schema_for`;
+the default maps are the paper's: :meth:`RunSystem.fill`). Whether a description is the
 paper's is decided by its bytes (the SHA-256 of ``paper.yaml``): a copy is the paper's too.
 
 A description that is not allowed, a parameter it does not have or a value it refuses, and a
