@@ -43,7 +43,10 @@ it), ``Pi(q0) = g sum_l m_l(0) eta_l`` (``y_l = eta_l`` at ``q = 0``), the resid
 the time each point's mass runs out by a scan of its law on :data:`DEPLETION_GRID` followed by
 bisection (where the law turns negative).
 
-The module is ~370 lines: each quantity the solver asks has its two answers, the paper's disk's
+A point of a map or a curve is the problem with some of its parameters set by name
+(:func:`with_parameters`, over :func:`parameter_names`), the same variant.
+
+The module is ~500 lines: each quantity the solver asks has its two answers, the paper's disk's
 and any system's, side by side, so that they cannot drift apart.
 """
 
