@@ -117,6 +117,14 @@ if RUN == "paper" and DEPARTURES:
             "your config file (or --config run=my-study); it then writes under "
             "results/runs/my-study/ and paper_figures/runs/my-study/."
         )
+# The maps of a system of the user's are those it configures (its parameters and models are
+# not the paper's, over which the default maps are): the target maps without one says how.
+if (
+    not SYSTEM.paper
+    and "maps" in sys.argv[1:]
+    and not (config["maps"]["grids"] or config["maps"]["curves"])
+):
+    sys.exit(SYSTEM.no_maps())
 RESULTS = "results" if RUN == "paper" else f"results/runs/{RUN}"
 FIGURES = "paper_figures" if RUN == "paper" else f"paper_figures/runs/{RUN}"
 for folder in (RESULTS, FIGURES):
@@ -184,7 +192,11 @@ PLAN = run_plan.RunPlan(
     maps={
         name: (
             tuple(spec["models"]),
-            chunk_count(map_axes(spec), config["maps"]["chunk_points"]),
+            chunk_count(
+                map_axes(spec),
+                config["maps"]["chunk_points"],
+                tuple(SYSTEM.parameter_units()),
+            ),
         )
         for name, spec in config["maps"]["grids"].items()
     },
