@@ -24,7 +24,7 @@ from common import SNAKEMAKE, clean, copy_repo, measure, repo_env, row
 
 from brachistochrone.core.defaults import DEFAULTS
 from brachistochrone.core.map_grid import linear_axis
-from brachistochrone.core.params import Params
+from brachistochrone.core.params import MODELS, Params
 from brachistochrone.solving.critical.curve import critical_curve
 from brachistochrone.solving.maps import map_points
 from brachistochrone.symbolic.compile import compile_model
@@ -53,7 +53,7 @@ def run(context) -> list[dict]:
 
 def _grids() -> list[dict]:
     rows = []
-    for model in ("as_printed", "consistent"):
+    for model in MODELS:
         compiled = compile_model(model)
         for n in SIZES:
             axes = {"k": linear_axis(*K_RANGE, n), "R": linear_axis(*R_RANGE, n)}

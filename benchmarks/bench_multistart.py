@@ -21,6 +21,7 @@ from common import SNAKEMAKE, clean, copy_repo, measure, repo_env, row
 
 from brachistochrone import Params, solve
 from brachistochrone.core.defaults import DEFAULTS
+from brachistochrone.core.params import MODELS
 
 SECTION = "multistart"
 #: The energy of the per-start rows [J]: a row of Table 1 in the middle of its range.
@@ -92,7 +93,7 @@ def target(context) -> dict:
 
 def run(context) -> list[dict]:
     rows = []
-    for model in ("as_printed", "consistent"):
+    for model in MODELS:
         rows += per_case(model)
     rows.append(target(context))
     return rows

@@ -52,6 +52,7 @@ import numpy as np
 
 from brachistochrone import Params, solve
 from brachistochrone.core.feasibility import fastest_arrival
+from brachistochrone.core.params import MODELS
 from brachistochrone.symbolic.compile import compile_model
 
 #: Section of these rows in results/benchmarks.csv.
@@ -200,7 +201,7 @@ def table(rows: list[dict]) -> str:
 def run(context) -> list[dict]:
     """The section's rows: both models at :data:`ENERGIES`, ``context.direct_runs`` rounds."""
     rows = []
-    for model in ("as_printed", "consistent"):
+    for model in MODELS:
         for E0 in ENERGIES:
             rows += measure(model, E0, context.direct_runs, SHOTS_PER_ROUND, INTERVALS)
     return rows

@@ -79,7 +79,10 @@ def test_version():
         (["solve", "90", "--M", "-1"], "--M = -1.0 [kg] is not allowed; allowed: a number > 0"),
         (["solve", "90", "--k", "nan"], "argument --k: 'nan' is not a finite number"),
         (["solve", "90", "--q3_final_over_pi", "0"], "--q3_final_over_pi = 0.0 [-] is not"),
-        (["solve", "90", "--model", "other"], "argument --model: invalid choice: 'other'"),
+        (
+            ["solve", "90", "--model", "other"],
+            "--model other is not allowed without --system; allowed: one of as_printed, consistent",
+        ),
         (["solve", "90", "--points", "1"], "--points = 1 is not allowed"),
         (["solve", "90", "--mass", "3"], "unrecognized arguments: --mass 3"),
         ([], "the following arguments are required: command"),

@@ -23,7 +23,7 @@ from brachistochrone.core.state import REDUCED
 from brachistochrone.pipeline.derive import derivation_facts
 from brachistochrone.reporting import departures
 from brachistochrone.reporting.rendering import render
-from brachistochrone.symbolic.compile import derived, derived_as
+from brachistochrone.symbolic.compile import derived, derived_system
 
 PAPER = ROOT / "config" / "systems" / "paper.yaml"
 
@@ -115,7 +115,7 @@ def documents(tmp_path_factory):
     folder = tmp_path_factory.mktemp("derivation")
     printed, consistent = folder / "printed.md", folder / "consistent.md"
     printed.write_text(derived("as_printed").document)
-    consistent.write_text(derived_as(load(PAPER), "consistent").document)
+    consistent.write_text(derived_system(load(PAPER), "consistent").document)
     return [str(printed), str(consistent)]
 
 

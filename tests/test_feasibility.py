@@ -11,10 +11,10 @@ import pytest
 
 from brachistochrone import Params, solve
 from brachistochrone.core.feasibility import (
-    INVARIANT_WEIGHT,
     climbing_energy,
     fastest_arrival,
     feasibility_problems,
+    invariant_weight,
     lowest_energy,
 )
 from brachistochrone.core.params import MODELS
@@ -43,7 +43,7 @@ def models():
 @pytest.mark.parametrize("R", [0.05, 0.5, 2.0])
 def test_invariant_weight_is_the_models(model, R):
     params = Params(model=model, R=R)
-    assert INVARIANT_WEIGHT[model](R) == pytest.approx(
+    assert invariant_weight(model, R) == pytest.approx(
         invariant_weight_value(model, params.physical), rel=1e-15
     )
 

@@ -108,13 +108,11 @@ def cells() -> dict[str, str]:
 CACHE_DAMAGES = {"as_printed": "garbage row", "consistent": "truncated"}
 
 
-def workflow_entry(model, cache_entry, system_as_entry, load) -> Path:
+def workflow_entry(model, system_cache_entry, load) -> Path:
     """The cached code the workflow's derive job reads for ``model``: the typed model's entry
-    for as_printed, the entry of the paper's description derived as ``consistent``."""
-    if model == "consistent":
-        paper = load(ROOT / "config" / "systems" / "paper.yaml")
-        return system_as_entry(paper, model).with_suffix(".py")
-    return cache_entry(model).with_suffix(".py")
+    for as_printed, the entry of the paper's description's derived variant (``consistent``)."""
+    paper = load(ROOT / "config" / "systems" / "paper.yaml")
+    return system_cache_entry(paper, model).with_suffix(".py")
 
 
 @pytest.fixture(scope="module")
@@ -122,7 +120,7 @@ def repaired(small_run, tmp_path_factory):
     """A damaged copy of the small run, rerun once with a damaged copy of the derivation cache:
     (repo, process)."""
     from brachistochrone.core.description import load
-    from brachistochrone.symbolic.compile import cache_entry, system_as_entry
+    from brachistochrone.symbolic.compile import system_cache_entry
 
     repo = clone(small_run, tmp_path_factory.mktemp("damaged"))
     for path, how in cells().items():
@@ -132,7 +130,7 @@ def repaired(small_run, tmp_path_factory):
     with pytest.MonkeyPatch.context() as patch:
         patch.setenv("BRACHISTOCHRONE_CACHE", str(cache))
         for model, how in CACHE_DAMAGES.items():
-            damage(workflow_entry(model, cache_entry, system_as_entry, load), how)
+            damage(workflow_entry(model, system_cache_entry, load), how)
     return repo, snakemake(repo, "--configfile", "test.yaml", cache=cache)
 
 

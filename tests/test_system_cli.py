@@ -49,7 +49,7 @@ def test_paper_yaml_solves_as_the_consistent_model(derived, consistent):
     assert set(out) == KEYS | {"params", "system", "backend"}
     desc = load(PAPER)
     assert out["system"] == {"name": "paper", "sha256": desc.sha256, "parameters": desc.values()}
-    assert out["params"]["model"] == "derived"
+    assert out["params"]["model"] == desc.derived == "consistent"
     reference = solve(90.0, Params(model="consistent"), compiled=consistent, n_points=11)
     assert out["success"] is True
     assert abs(out["tf"] - reference.tf) <= DERIVED_AGREEMENT_RTOL * reference.tf
@@ -92,13 +92,13 @@ def test_derive_writes_the_documents_of_every_variant(derived, tmp_path):
     proc = cli("derive", "--system", str(PAPER), "--out", str(tmp_path))
     assert proc.returncode == 0, proc.stderr
     written = json.loads(proc.stdout)["written"]
-    assert set(written) == {"derived", "as_printed"}
+    assert set(written) == {"consistent", "as_printed"}  # paper.yaml's derived: consistent
     assert (
-        (tmp_path / "derived.md")
+        (tmp_path / "consistent.md")
         .read_text()
-        .startswith("# Derived singular-arc TPBVP, model `paper-derived`")
+        .startswith("# Derived singular-arc TPBVP, model `consistent`")
     )
-    assert 'MODEL = "paper-derived"' in (tmp_path / "derived.py").read_text()
+    assert 'MODEL = "consistent"' in (tmp_path / "consistent.py").read_text()
     assert 'MODEL = "as_printed"' in (tmp_path / "as_printed.py").read_text()
 
 
@@ -159,7 +159,7 @@ def test_a_bad_description_is_one_line_and_runs_nothing(tmp_path, old, new, name
             "--set: parameters.M.value: -1.0 is not allowed; allowed: a number > 0",
         ),
         (["--M", "3"], "--M is not allowed with --system; allowed: --set NAME=VALUE"),
-        (["--model", "consistent"], '--model: model = "consistent" is not allowed; allowed:'),
+        (["--model", "derived"], '--model: model = "derived" is not allowed; allowed:'),
     ],
 )
 def test_bad_options_with_a_system_are_one_line(tmp_path, args, message):

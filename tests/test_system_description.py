@@ -105,7 +105,8 @@ def test_the_paper_file_has_the_papers_parameters_and_final_position():
     assert desc.final_parameters() == ("a", "q1_final_over_a", "q2_final", "q3_final_over_pi")
     assert tuple(desc.values()[n] for n in PARAM_NAMES) == paper.physical
     assert desc.final_values() == paper.q_final
-    assert desc.model_variants == ("derived", "as_printed")
+    assert desc.derived == "consistent"  # its key derived names the derived equations
+    assert desc.model_variants == ("as_printed", "consistent")  # in the order of their names
 
 
 def test_only_the_paper_declares_a_second_variant():
@@ -163,7 +164,7 @@ def test_an_unknown_key_names_the_allowed_keys():
     assert "the key 'friction' is not known; allowed keys: name, description, parameters, " in (
         message
     )
-    assert "forces, variants" in message
+    assert "forces, variants, derived" in message
 
 
 def test_an_unknown_key_of_a_point():
@@ -291,6 +292,23 @@ def test_the_variant_as_printed_needs_the_papers_parameters():
     assert "variants: [as_printed] is not allowed for equation parameters (M, m0, tau" in message
     message = refusal(variant(lambda d: d.update(variants=["other"])))
     assert "allowed: a list of as_printed" in message
+
+
+def test_the_key_derived_names_the_derived_equations():
+    """A system's models are its derived equations' name and its declared variants, read from
+    the file in the order of their names; the paper names its derived equations consistent."""
+    desc = loads(variant(lambda d: d.update(derived="smooth")))
+    assert desc.derived == "smooth" and desc.model_variants == ("smooth",)
+    assert desc.is_derived("smooth") and not desc.is_derived("derived")
+    paper = load(SYSTEMS / "paper.yaml")
+    assert (paper.derived, paper.variants) == ("consistent", ("as_printed",))
+
+
+@pytest.mark.parametrize("name", ["as_printed", "two words", "1st", "", 3, None])
+def test_a_derived_name_that_is_not_a_word_or_is_a_variant(name):
+    message = refusal(variant(lambda d: d.update(derived=name)))
+    assert "derived: " in message and "is not allowed; allowed: a word of letters" in message
+    assert "other than as_printed" in message
 
 
 def test_not_yaml():

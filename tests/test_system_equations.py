@@ -102,7 +102,7 @@ def test_the_printed_model_departs_in_the_control_term_of_p3(paper):
 
 def test_the_paper_file_declares_the_printed_variant():
     found = models(load(SYSTEMS / "paper.yaml"))
-    assert list(found) == ["derived", "as_printed"]
+    assert list(found) == ["as_printed", "consistent"]  # its derived equations: consistent
     assert found["as_printed"].f == build("as_printed").f
     assert list(models(load(SYSTEMS / "offset-centre.yaml"))) == ["derived"]
 

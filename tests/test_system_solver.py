@@ -124,7 +124,7 @@ def test_the_guess_takes_the_kinetic_energy_of_the_start():
 
 
 def test_the_guess_of_the_paper_is_todays():
-    for variant, model in (("derived", "consistent"), ("as_printed", "as_printed")):
+    for variant, model in ((None, "consistent"), ("as_printed", "as_printed")):
         s = system(PAPER, {"q2_final": 0.3}, variant)
         assert np.array_equal(
             physical_guess(s, 10.0), physical_guess(Params(model=model, q2_final=0.3), 10.0)

@@ -2,8 +2,9 @@
 # mass is on its rim (I_C = M R^2: a thin ring, as the inertia (M + 2m) R^2 of eq. (4)
 # requires), with two points A and B on the rim at the ends of the diameter C-xi, each
 # losing mass as m = m0 - k t (eq. 1) and expelling particles at v_A^rel = -v_r lambda,
-# v_B^rel = -v_r mu (eq. 2). Its derived equations are the model "consistent" of
-# brachistochrone.symbolic.model; eq. (18) as printed is the variant as_printed.
+# v_B^rel = -v_r mu (eq. 2). Its derived equations are the model "consistent" (key derived:
+# the control moment acts through the inertia (M + 2m) R^2 of eq. 4); eq. (18) as printed is
+# the variant as_printed. These two names are the paper's models wherever they are listed.
 #
 # Why A and B are where they are. They lie on the rim and the axis C-xi through the centre has
 # the direction AB, so they are diametrically opposite, A behind C and B ahead of it along xi
@@ -56,4 +57,5 @@ points:
 gravity: g
 forces: [0, 0, 0]
 final: [q1_final_over_a*a, q2_final, q3_final_over_pi*pi]
+derived: consistent
 variants: [as_printed]

@@ -202,12 +202,12 @@ def add_parameters(command: Parser) -> None:
         )
     command.add_argument(
         "--model",
-        choices=(*MODELS, DERIVED),
         default=None,
-        help="model variant: as_printed is eq. (18) as printed (Table 1's), consistent lets "
-        "the control moment act through (M + 2m) R^2 (default: as_printed); with --system: "
-        "derived (the default: the equations derived from the file) or a variant the file "
-        "declares",
+        help=f"model variant, one of the paper's {', '.join(MODELS)} (config/systems/paper.yaml): "
+        "as_printed is eq. (18) as printed (Table 1's), consistent lets the control moment act "
+        f"through (M + 2m) R^2 (default: {defaults.model}); with --system: one of the file's "
+        "(default: the equations derived from the file, named by its key derived, else "
+        f"{DERIVED}; or a variant the file declares)",
     )
     command.add_argument(
         "--system",
@@ -254,9 +254,11 @@ def check(args, cli: Parser):
         return check_system(args, cli)
     if args.set:
         cli.error("--set is not allowed without --system; allowed: the options --M ... --a")
-    if args.model == DERIVED:
+    if args.model is not None and args.model not in MODELS:
         cli.error(
-            "--model derived is not allowed without --system; allowed: one of " + ", ".join(MODELS)
+            f"--model {args.model} is not allowed without --system; allowed: one of "
+            + ", ".join(MODELS)
+            + " (the paper's models)"
         )
     defaults = Params()
     for name, (unit, _what, allowed) in FIELDS.items():
@@ -284,7 +286,7 @@ def check_system(args, cli: Parser):
         )
     desc = load_system(args.system, cli)
     try:
-        return system(desc, dict(args.set), DERIVED if args.model is None else args.model)
+        return system(desc, dict(args.set), args.model)
     except DescriptionError as exc:
         cli.error(f"--set: {first_line(exc)}")
     except ParameterError as exc:

@@ -17,6 +17,7 @@ from brachistochrone.core import integrity
 from brachistochrone.core import catalog, run_plan
 from brachistochrone.core.cases import CRITICAL, OWN_CRITICAL, case_key, cases
 from brachistochrone.core.defaults import DEFAULTS
+from brachistochrone.core.description import PRINTED
 from brachistochrone.core.map_grid import chunk_count, map_axes
 from brachistochrone.core.solver_setting import SolverSetting
 from brachistochrone.pipeline.deps import package_sources as _closure
@@ -154,21 +155,24 @@ CENTRODE_CASES = [case_key(e) for e in config["figures"]["centrode_energies"]]
 # The results of each model live in a tree of their own: the configured model's in RESULTS,
 # each other one's (solved at the same energies, for the audit) in RESULTS/variants/<model>.
 # Rules that make the same kind of output for either model take the tree as the wildcard
-# {tree} and read the model off it (model_of). The paper's system has two models
-# (as_printed, consistent); a system of the user's has its variants (its derived equations
-# and those its file declares), often one.
+# {tree} and read the model off it (model_of). A system's models are those its description
+# names (its derived equations, key `derived`, and the variants it declares): the paper's
+# as_printed and consistent, a system of the user's often its derived equations alone.
 TREES = {RESULTS: MODEL}
 TREES.update({f"{RESULTS}/variants/{m}": m for m in SYSTEM.models[1:]})
-OTHER_MODEL = SYSTEM.models[1] if len(SYSTEM.models) > 1 else None
-VARIANT = f"{RESULTS}/variants/{OTHER_MODEL}" if OTHER_MODEL else None
+#: The trees of the models other than the configured one (none for a system of one model).
+OTHER_TREES = list(TREES)[1:]
+#: The tree of each model, and that of the system's derived equations (the paper's: the
+#: corrected paper's model, consistent).
+TREE_OF = {m: tree for tree, m in TREES.items()}
+DERIVED_TREE = TREE_OF[SYSTEM.description.derived]
 
 # The direct method's multistart (target direct): its starts, seed, chunk and iteration cap.
 MULTISTART = config["direct"]["multistart"]
 # The printed model's bounded-control solves (target direct): bounds and energies (those among
 # the run's energies, whose Table 1 t_f they are compared with); the model is eq. (18) as
-# printed, in whichever tree it is.
+# printed, in whichever tree it is (core.description.PRINTED).
 BOUNDED = config["direct"]["bounded_control"]
-PRINTED = "as_printed"
 
 # What the run makes (brachistochrone.core.catalog): every path of every rule is an entry of
 # the catalog expanded for this run; the default target and the manifest are the catalog's
@@ -232,9 +236,9 @@ wildcard_constraints:
 
 def system_of(wildcards):
     """The system description a tree's equations are derived from: the run's system for its
-    derived equations (the paper's: the model consistent), none for as_printed (eq. 18 as
-    printed, typed in)."""
-    return [] if TREES[wildcards.tree] == "as_printed" else SYSTEM.file
+    derived equations (the paper's: the model consistent), none for a variant it declares
+    (as_printed: eq. 18 as printed, typed in)."""
+    return SYSTEM.file if SYSTEM.description.is_derived(TREES[wildcards.tree]) else []
 
 
 #: The description of a system of the user's, an input of every job that solves it (its
@@ -361,7 +365,7 @@ def printed_solution(wildcards):
     """The printed model's extremal at the bounded-control job's case: its tree's solution (at
     the printed model's own critical energy for ``critical``, ``own_critical`` in the other
     model's tree)."""
-    tree = next(tree for tree, m in TREES.items() if m == PRINTED)
+    tree = TREE_OF[PRINTED]
     case = wildcards.case
     if case == CRITICAL and tree != RESULTS:
         case = OWN_CRITICAL
@@ -379,8 +383,9 @@ def bounded_inputs(wildcards):
 def extremal_trajectory(wildcards):
     """The indirect extremal of the job's model (``{variant}``) and case: the trajectory in the
     model's tree, solved at the same energy as the direct method's case."""
-    tree = next(tree for tree, m in TREES.items() if m == wildcards.variant)
-    return path(catalog.TRAJECTORY, tree=tree, case=wildcards.case)
+    return path(
+        catalog.TRAJECTORY, tree=TREE_OF[wildcards.variant], case=wildcards.case
+    )
 
 
 def multistart_inputs(wildcards):
@@ -396,9 +401,9 @@ CURVES = config["maps"]["curves"]
 
 
 def code_of(model):
-    """The generated code of ``model``: from its tree (the configured model's or the other's);
+    """The generated code of ``model``: from its tree (the configured model's or another's);
     none where the run has no such model (a system's run has no as_printed)."""
-    tree = next((tree for tree, m in TREES.items() if m == model), None)
+    tree = TREE_OF.get(model)
     return [] if tree is None else path(catalog.DERIVED_CODE, tree=tree)
 
 

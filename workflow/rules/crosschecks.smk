@@ -6,7 +6,7 @@ rule variants:
     input:
         package=package_sources("variants.py"),
         solutions=paths(catalog.SOLUTION, tree=[RESULTS], case=CASES),
-        variant_solutions=paths(catalog.SOLUTION, tree=[VARIANT], case=CASES),
+        variant_solutions=paths(catalog.SOLUTION, tree=OTHER_TREES, case=CASES),
     output:
         variants=report(
             path(catalog.VARIANTS), caption="../report/variants.rst", category="Audit"
@@ -98,7 +98,7 @@ rule printed_vs_corrected:
         png=report(
             path(catalog.PRINTED_VS_CORRECTED, ext="png"),
             caption="../report/printed_vs_corrected.rst",
-            category="The paper corrected (consistent)",
+            category=f"The paper corrected ({SYSTEM.description.derived})",
         ),
     log:
         log("printed_vs_corrected"),

@@ -27,8 +27,8 @@ rule derive:
 
 
 # What the derivation of the paper's disk shows about eqs. (4), (7), (17) and (37), for the
-# erratum: lambda3(t_f) of both models at p(t_f) of the first case of the derived model.
-DERIVED_TREE = next((t for t, m in TREES.items() if m != "as_printed"), RESULTS)
+# erratum: lambda3(t_f) of both models at p(t_f) of the first case of the derived model (its
+# tree DERIVED_TREE, common.smk).
 
 
 rule derivation_facts:

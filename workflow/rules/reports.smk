@@ -12,6 +12,9 @@ REPORT_FIGURES = [
     )
 ]
 REPORT_CAPTIONS = [own(f"workflow/report/{Path(f).stem}.rst") for f in REPORT_FIGURES]
+# The reports are the compared run's (the paper's system, its model as printed): the
+# corrected paper is its derived equations' (DERIVED_TREE, common.smk), drawn in this folder.
+CORRECTED_FIGURES = next(f for f, tree in PLAN.figtrees.items() if tree == DERIVED_TREE)
 
 
 rule replication_report:
@@ -21,7 +24,7 @@ rule replication_report:
         package=package_sources("replication_report.py"),
         table1_vs_paper=path(catalog.TABLE1_VS_PAPER),
         critical=path(catalog.CRITICAL_ENERGY, tree=RESULTS),
-        critical_variant=path(catalog.CRITICAL_ENERGY, tree=VARIANT),
+        critical_variant=path(catalog.CRITICAL_ENERGY, tree=DERIVED_TREE),
         variants=path(catalog.VARIANTS),
         transversality=path(catalog.TRANSVERSALITY),
         claims=path(catalog.CLAIMS),
@@ -58,13 +61,13 @@ rule erratum:
         package=package_sources("erratum.py"),
         table1_vs_paper=path(catalog.TABLE1_VS_PAPER),
         critical=path(catalog.CRITICAL_ENERGY, tree=RESULTS),
-        critical_variant=path(catalog.CRITICAL_ENERGY, tree=VARIANT),
+        critical_variant=path(catalog.CRITICAL_ENERGY, tree=DERIVED_TREE),
         variants=path(catalog.VARIANTS),
         transversality=path(catalog.TRANSVERSALITY),
         claims=path(catalog.CLAIMS),
         sweep=path(catalog.SWEEP, tree=RESULTS),
         realization=path(catalog.REALIZATION),
-        corrected_table1=path(catalog.TABLE1, figtree=f"{FIGURES}/{OTHER_MODEL}"),
+        corrected_table1=path(catalog.TABLE1, figtree=CORRECTED_FIGURES),
         parameter_fit=path(catalog.PARAMETER_FIT),
         parameter_directions=path(catalog.PARAMETER_DIRECTIONS),
         derivation_facts=path(catalog.DERIVATION_FACTS),

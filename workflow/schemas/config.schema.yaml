@@ -35,7 +35,8 @@ properties:
       and the comparison with the printed paper are the paper's only.
   model:
     type: string
-    enum: [as_printed, consistent]
+    # Its allowed names are the models of the run's system description, filled in as the
+    # schema is read (brachistochrone.settings.schema.load); the paper's: as_printed, consistent.
     description: >-
       Model variant of eq. (18). The variant as_printed is eq. (18) exactly as printed (Table 1
       was computed with it); consistent lets the control moment act through the inertia
@@ -231,7 +232,7 @@ properties:
           required: [quantity, models, energies, axes]
           properties:
             quantity: {type: string, enum: [E0c, tf], description: "What the map shows: E0c, the critical energy in J (where min_t F_N reaches 0), or tf, the final time in s at each of energies."}
-            models: {type: array, minItems: 1, uniqueItems: true, items: {type: string, enum: [as_printed, consistent]}, description: "Model variants of eq. (18) mapped, each a row per grid point."}
+            models: {type: array, minItems: 1, uniqueItems: true, items: {type: string}, description: "Model variants of eq. (18) mapped, each a row per grid point."}
             energies: {type: array, uniqueItems: true, maxItems: 100, items: {type: number, exclusiveMinimum: 0, maximum: 1.0e+6}, description: "Initial energies E0 [J], eq. (12), of a map of t_f (empty for a map of E0c)."}
             axes:
               type: object
@@ -256,7 +257,7 @@ properties:
           additionalProperties: false
           required: [models, parameter, start, stop]
           properties:
-            models: {type: array, minItems: 1, uniqueItems: true, items: {type: string, enum: [as_printed, consistent]}, description: "Model variants of eq. (18) whose curves are followed."}
+            models: {type: array, minItems: 1, uniqueItems: true, items: {type: string}, description: "Model variants of eq. (18) whose curves are followed."}
             parameter: {type: string, enum: [M, m0, k, v_r, R, g, a, q1_final_over_a, q2_final, q3_final_over_pi], description: "The parameter along which the curve is followed (a key of params or boundary)."}
             start: {type: number, description: "Where the curve starts (from a cold start), in the parameter's unit."}
             stop: {type: number, description: "Where it ends, above or below start."}

@@ -36,6 +36,7 @@ import math
 import time
 from collections.abc import Callable
 
+# The model solved: eq. (18) as printed, the one without a minimum under unbounded controls.
 from ..core.params import Params
 from .collocation import (
     DirectError,
@@ -74,8 +75,6 @@ BOUNDED_WARM_START = {
     "warm_start_bound_push": 1e-9,
     "warm_start_mult_bound_push": 1e-9,
 }
-#: The model solved: eq. (18) as printed, the one without a minimum under unbounded controls.
-PRINTED = "as_printed"
 #: The statuses of a bounded solve (column ``status`` of ``bounded_control.csv``).
 CONVERGED = "converged"
 MESH_LIMIT = "mesh limit"

@@ -1,7 +1,8 @@
-"""The two model variants side by side: t_f and final velocities per energy case."""
+"""The models side by side: t_f and final velocities per energy case."""
 
 from __future__ import annotations
 
+from ..core.catalog import rel_diff_suffix
 from ..core.params import MODELS
 
 QUANTITIES = ("tf", "p1f", "p2f", "p3f")
@@ -12,25 +13,32 @@ def _values(record: dict) -> dict:
     return {"tf": record["tf"], "p1f": p1, "p2f": p2, "p3f": p3}
 
 
-def compare(pairs) -> list[dict]:
-    """Rows of ``variants.csv`` (:data:`brachistochrone.core.catalog.VARIANTS`) from ``pairs``
-    of solution records, one of each model per case.
+def compare(groups, models=MODELS) -> list[dict]:
+    """Rows of ``variants.csv`` (:data:`brachistochrone.core.catalog.VARIANTS`) from
+    ``groups`` of solution records, one of each of ``models`` (the paper's, in the order of
+    their names) per case.
 
-    Each row holds each quantity under both models and ``(consistent - as_printed) /
-    as_printed``.
+    Each row holds each quantity under each model and, for each model after the first, its
+    relative difference against the first (the paper's: ``(consistent - as_printed) /
+    as_printed``, the columns ``<q>_rel_diff``; ``catalog.rel_diff_suffix``).
     """
+    reference, *others = models
     rows = []
-    for pair in pairs:
-        records = {r["params"]["model"]: r for r in pair}
-        if sorted(records) != sorted(MODELS):
-            raise ValueError(f"variants: {[r['case'] for r in pair]} is not one case of each model")
-        first, second = (records[m] for m in MODELS)
-        if first["case"] != second["case"] or first["E0"] != second["E0"]:
-            raise ValueError(f"variants: cases {first['case']} and {second['case']} differ")
+    for group in groups:
+        records = {r["params"]["model"]: r for r in group}
+        if sorted(records) != sorted(models) or len(group) != len(models):
+            cases = [r["case"] for r in group]
+            raise ValueError(f"variants: {cases} is not one case of each model")
+        first = records[reference]
+        for other in (records[m] for m in others):
+            if first["case"] != other["case"] or first["E0"] != other["E0"]:
+                raise ValueError(f"variants: cases {first['case']} and {other['case']} differ")
         row = {"case": first["case"], "E0": first["E0"]}
-        a, b = _values(first), _values(second)
+        values = {m: _values(records[m]) for m in models}
         for q in QUANTITIES:
-            row[f"{q}_{MODELS[0]}"], row[f"{q}_{MODELS[1]}"] = a[q], b[q]
-            row[f"{q}_rel_diff"] = (b[q] - a[q]) / a[q]
+            row.update({f"{q}_{m}": values[m][q] for m in models})
+            for m in others:
+                a = values[reference][q]
+                row[f"{q}_{rel_diff_suffix(models, m)}"] = (values[m][q] - a) / a
         rows.append(row)
     return rows

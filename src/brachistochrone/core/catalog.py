@@ -260,10 +260,26 @@ CLAIMS = _entry(
     "paper_system", "the paper's textual claims, checked",
 )  # fmt: skip
 _QUANTITIES = ("tf", "p1f", "p2f", "p3f")
+
+
+def rel_diff_suffix(models, model: str) -> str:
+    """The suffix of the columns of ``variants.csv`` that hold the relative difference of
+    ``model`` against the first of ``models``: ``rel_diff`` where there are two models (the
+    paper's), ``rel_diff_<model>`` where there are more."""
+    return "rel_diff" if len(models) == 2 else f"rel_diff_{model}"
+
+
+def variant_columns(models) -> tuple:
+    """The columns of ``variants.csv`` after ``case`` and ``E0``: each quantity under each of
+    ``models`` (in the order of their names), then the relative difference of each model
+    after the first against the first (:func:`rel_diff_suffix`)."""
+    diffs = [rel_diff_suffix(models, m) for m in models[1:]]
+    return tuple(f"{q}_{s}" for q in _QUANTITIES for s in (*models, *diffs))
+
+
 VARIANTS = _entry(
     "variants", "{results}/variants.csv",
-    RowTable(("case", "E0") + tuple(f"{q}_{s}" for q in _QUANTITIES for s in (*MODELS, "rel_diff")),
-             kinds=dict(case=TEXT)),
+    RowTable(("case", "E0") + variant_columns(MODELS), kinds=dict(case=TEXT)),
     "paper_system", "t_f and final velocities of both models per case",
 )  # fmt: skip
 TRANSVERSALITY = _entry(
@@ -541,7 +557,7 @@ _MATCH = {
     "results": r"results(?:/runs/[^/]+)?",
     "figures": r"paper_figures(?:/runs/[^/]+)?",
     "tree": r"results(?:/runs/[^/]+)?(?:/variants/[^/]+)?",
-    "figtree": r"paper_figures(?:/runs/[^/]+)?(?:/(?:as_printed|consistent))?",
+    "figtree": r"paper_figures(?:/runs/[^/]+)?(?:/(?:" + "|".join(map(re.escape, MODELS)) + "))?",
     "case": r"[^/]+",
     "variant": r"[^/]+",
     "k": r"[^/]+",

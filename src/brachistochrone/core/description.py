@@ -32,6 +32,12 @@ they expel particles at the relative velocity ``v_l^rel`` (eq. 2). The coordinat
     further variants of the equations beside the derived one: only ``as_printed`` (eq. 18 as
     the paper prints it, :mod:`brachistochrone.symbolic.model`), for a system whose equation
     parameters are the paper's ``(M, m0, k, v_r, R, g)``.
+``derived`` (optional, default ``derived``)
+    the name of the variant of the equations derived from the file (a word; the paper's
+    ``consistent``), which the run's ``model``, the tree of its results and the tables'
+    columns call it by. A system's models are this name and its ``variants``
+    (:attr:`SystemDescription.model_variants`, in the order of their names), read from the
+    file, never listed in code.
 
 Formulas are checked by :mod:`.expressions` and evaluated only by its small evaluator. A file
 that is not allowed is refused by :func:`load` with one line (:class:`DescriptionError`) that
@@ -52,6 +58,7 @@ from pathlib import Path
 
 import yaml
 
+from . import meanings
 from .expressions import COORDINATES, TIME, DescriptionError, Expression, evaluate, parse
 from .expressions import valid_name as _name_problem
 from .params import PARAM_NAMES
@@ -69,11 +76,13 @@ __all__ = [
     "OPTIONAL",
     "SIGNS",
     "VARIANTS",
+    "PRINTED",
+    "DERIVED",
 ]
 
 #: The keys of a file: every one of REQUIRED must be there, and nothing besides OPTIONAL.
 REQUIRED = ("name", "description", "parameters", "body", "points", "gravity", "final")
-OPTIONAL = ("forces", "variants")
+OPTIONAL = ("forces", "variants", "derived")
 
 #: The keys of a parameter, of the body and of a point.
 PARAMETER_KEYS, PARAMETER_OPTIONAL = ("value", "unit", "description"), ("sign",)
@@ -83,11 +92,18 @@ POINT_KEYS = ("name", "at", "mass", "v_rel")
 #: What a parameter's ``sign`` allows, in words; ``any`` is the default.
 SIGNS = {"positive": "a number > 0", "nonnegative": "a number >= 0", "any": "a finite number"}
 
-#: The variants a file may declare beside the derived equations.
-VARIANTS = ("as_printed",)
+#: The one variant a file may declare beside the derived equations: eq. (18) as the paper
+#: prints it, typed in (:mod:`brachistochrone.symbolic.model`), the paper's departure.
+PRINTED = "as_printed"
+VARIANTS = (PRINTED,)
 
-#: The name of the variant of the equations derived from the description.
-DERIVED = "derived"
+#: The name of the variant of the equations derived from the description where the file
+#: names none (its key ``derived``).
+DERIVED = meanings.DERIVED
+
+#: What the name of the derived variant may be: a word (it names a tree of results and the
+#: columns of tables), not one of the variants a file may declare.
+_VARIANT_NAME = re.compile(r"[A-Za-z][A-Za-z0-9_]*")
 
 #: What a point's name may be: a word (it names the columns ``x_<name>``, ``y_<name>`` of its
 #: path), and none of the names the tables give C, the body's centre, and the centrodes.
@@ -146,6 +162,7 @@ class SystemDescription:
     sha256: str
     source: str
     overrides: dict = field(default_factory=dict)
+    derived: str = DERIVED
 
     def values(self) -> dict:
         """``name -> value`` of every parameter, in declaration order."""
@@ -182,8 +199,14 @@ class SystemDescription:
 
     @property
     def model_variants(self) -> tuple:
-        """The variants of the equations: the derived one, then those the file declares."""
-        return (DERIVED, *self.variants)
+        """The system's models: the variant of its derived equations (:attr:`derived`) and
+        those the file declares, in the order of their names
+        (:func:`~brachistochrone.core.meanings.model_names`); the one list of them."""
+        return meanings.model_names((self.derived, *self.variants))
+
+    def is_derived(self, variant: str) -> bool:
+        """Whether ``variant`` is the one of the equations derived from the file."""
+        return variant == self.derived
 
 
 # -- reading ---------------------------------------------------------------------------------
@@ -440,6 +463,13 @@ def _check(document, sha256: str, source: str) -> SystemDescription:
         raise DescriptionError(
             f"variants: {_show(variants)} names a variant twice; allowed: each once"
         )
+    derived = top.get("derived", DERIVED)
+    if not (isinstance(derived, str) and _VARIANT_NAME.fullmatch(derived)) or derived in VARIANTS:
+        raise DescriptionError(
+            f"derived: {_show(derived)} is not allowed; allowed: a word of letters, digits and _ "
+            "that starts with a letter (the name of the derived equations' variant), other than "
+            + ", ".join(VARIANTS)
+        )
 
     desc = SystemDescription(
         name=name,
@@ -453,11 +483,12 @@ def _check(document, sha256: str, source: str) -> SystemDescription:
         variants=tuple(variants),
         sha256=sha256,
         source=source,
+        derived=derived,
     )
-    if "as_printed" in desc.variants and desc.equation_parameters() != PARAM_NAMES:
+    if PRINTED in desc.variants and desc.equation_parameters() != PARAM_NAMES:
         raise DescriptionError(
             f"variants: {_show(variants)} is not allowed for equation parameters "
-            f"({', '.join(desc.equation_parameters())}); allowed: as_printed only where they "
+            f"({', '.join(desc.equation_parameters())}); allowed: {PRINTED} only where they "
             f"are the paper's ({', '.join(PARAM_NAMES)}), eq. (18)"
         )
     _check_values(desc)

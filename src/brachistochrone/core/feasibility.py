@@ -12,7 +12,7 @@ The speed the controls conserve
 -------------------------------
 The controls do no work on ``K = W w^2 / 2`` with ``w^2 = p1^2 + p2^2 + c p3^2`` (``c = 1``
 for eq. (18) as printed, ``c = R^2`` for the consistent model, where ``K`` is the kinetic
-energy (4); :data:`INVARIANT_WEIGHT`). From eq. (18) with ``m' = -k`` and ``W = M + 2m``,
+energy (4); :func:`invariant_weight`). From eq. (18) with ``m' = -k`` and ``W = M + 2m``,
 
 .. math:: \tfrac12 \tfrac{d}{dt} w^2 = \frac{k v_r}{W}\, b \cdot (p_1, p_2, \sqrt c\, p_3)
           - g\, p_2, \qquad |b|^2 = (\sin q_3 - \cos q_3)^2 + (\sin q_3 + \cos q_3)^2
@@ -67,20 +67,23 @@ from __future__ import annotations
 import math
 from collections.abc import Iterable
 
+from .description import PRINTED
 from .params import Params, not_allowed
 from .system import System
 
-#: Weight ``c`` of ``p3^2`` in the form the controls conserve, per model, as a function of R
-#: (``symbolic.export.invariant_weight``, which numpy-only code cannot call;
-#: ``tests/test_feasibility.py`` checks that they agree).
-INVARIANT_WEIGHT = {"as_printed": lambda R: 1.0, "consistent": lambda R: R**2}
+
+def invariant_weight(model: str, R: float) -> float:
+    """Weight ``c`` of ``p3^2`` in the form the controls conserve: 1 for eq. (18) as printed,
+    ``R^2`` for the paper's derived equations (``symbolic.export.invariant_weight``, which
+    numpy-only code cannot call; ``tests/test_feasibility.py`` checks that they agree)."""
+    return 1.0 if model == PRINTED else R**2
 
 
 def _bounds(params: Params) -> tuple[float, float, float, float]:
     """``(L, A, kappa, thrust)``: the path to cover [m], the bound of dw/dt [m/s^2], the
     factor of ``w0^2 <= kappa 2 E0 / W0``, and the thrust's bound per unit of ``w`` [1/s]
     (see the module docstring)."""
-    c = INVARIANT_WEIGHT[params.model](params.R)
+    c = invariant_weight(params.model, params.R)
     q1, q2, q3 = params.q_final
     thrust = params.k * params.v_r * math.sqrt(2 + c / params.R**2) / params.M
     L = math.sqrt(q1**2 + q2**2 + c * q3**2)

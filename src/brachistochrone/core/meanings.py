@@ -9,6 +9,13 @@ configuration's schema (:func:`brachistochrone.settings.schema.load` adds each k
 description and bounds), ``config/config.yaml`` and ``config/README.md`` generated from it,
 the command line's ``--help`` and the map figures' axis labels.
 
+The paper's models are read here too (:func:`models`): the names of the variants of its
+equations, its derived ones (the key ``derived``, ``consistent``) and those it declares
+(``variants``, ``as_printed``), in the order of their names (:func:`model_names`, the one rule
+of that order, which :class:`~brachistochrone.core.description.SystemDescription` follows for
+every system). No list of the paper's models is written anywhere else: ``Params``' rule of
+``model``, the schema's enums, the tables' columns and the figures' curves read this one.
+
 A description's first clause (up to its first comma) says what the parameter is; the unit
 follows it in the words shown to people (:func:`phrase`): ``disk mass, eq. (40)`` of unit
 ``kg`` reads ``disk mass [kg], eq. (40)``. Its first sentence is the meaning a rejection
@@ -39,9 +46,48 @@ SIGN_BOUNDS = {"positive": {"exclusiveMinimum": 0}, "nonnegative": {"minimum": 0
 #: The unit of a pure number in a description; shown ``-`` in words, nothing in a label.
 DIMENSIONLESS = "1"
 
+#: The name of the variant of a system's derived equations where its file names none (the
+#: key ``derived`` of a description).
+DERIVED = "derived"
+
 
 class MeaningError(RuntimeError):
     """The paper's description is missing, or a parameter of it lacks a unit or words."""
+
+
+@functools.cache
+def _document(path: Path) -> dict:
+    """The YAML document of the description at ``path``, read once per process."""
+    import yaml
+
+    if not path.is_file():
+        raise MeaningError(
+            f"{path} is missing: the meanings of the paper's parameters are read from it "
+            "(install the package editable from its repository: pip install -e .)"
+        )
+    return yaml.safe_load(path.read_text()) or {}
+
+
+def model_names(names) -> tuple:
+    """Model names in the one order of models: that of their names, each once (so that no
+    order of them is written anywhere: a system's models, the tables' columns, the figures'
+    curves and the messages follow it)."""
+    return tuple(sorted(set(names)))
+
+
+@functools.cache
+def models(path: Path | None = None) -> tuple:
+    """The paper's models, ``("as_printed", "consistent")`` (:func:`model_names` of the keys
+    ``derived`` and ``variants`` of ``paper.yaml``, or of the description at ``path``)."""
+    top = _document(Path(path) if path is not None else PAPER_FILE)
+    return model_names((derived(path), *(top.get("variants") or ())))
+
+
+def derived(path: Path | None = None) -> str:
+    """The name of the paper's derived equations, ``consistent`` (the key ``derived`` of
+    ``paper.yaml``, or of the description at ``path``): the corrected paper's model."""
+    top = _document(Path(path) if path is not None else PAPER_FILE)
+    return top.get("derived", DERIVED)
 
 
 @functools.cache
@@ -54,16 +100,9 @@ def parameters(path: Path | None = None) -> dict:
     MeaningError
         If the file is missing or a parameter has no unit or no description (one line).
     """
-    import yaml
-
     path = Path(path) if path is not None else PAPER_FILE
-    if not path.is_file():
-        raise MeaningError(
-            f"{path} is missing: the meanings of the paper's parameters are read from it "
-            "(install the package editable from its repository: pip install -e .)"
-        )
     found = {}
-    for name, entry in (yaml.safe_load(path.read_text()) or {}).get("parameters", {}).items():
+    for name, entry in _document(path).get("parameters", {}).items():
         if not (isinstance(entry, dict) and entry.get("unit") and entry.get("description")):
             raise MeaningError(f"{path.name}: parameters.{name} has no unit or no description")
         words = " ".join(str(entry["description"]).split())

@@ -23,8 +23,10 @@ from typing import NamedTuple
 from . import meanings
 from .defaults import DEFAULTS
 
-#: Model variants (see :mod:`brachistochrone.symbolic.model`).
-MODELS = ("as_printed", "consistent")
+#: The paper's models, read from ``config/systems/paper.yaml`` (:func:`.meanings.models`: its
+#: derived equations' name and its declared variants, in the order of their names); eq. (18)
+#: as printed is typed in (:mod:`brachistochrone.symbolic.model`).
+MODELS = meanings.models()
 
 #: Physical parameters, in the order the generated code receives them (eq. 40).
 PARAM_NAMES = ("M", "m0", "k", "v_r", "R", "g")
@@ -250,7 +252,7 @@ def allowed_number(bounds: dict, integer: bool = False) -> str:
 
 
 def one_of(values) -> str:
-    """``one of "as_printed", "consistent"``."""
+    """``one of "a", "b"``: each value as the YAML file writes it."""
     return "one of " + ", ".join(show(v) for v in values)
 
 

@@ -1,7 +1,8 @@
 r"""A described system as the solver asks it: one variant of its equations at given values.
 
 :class:`System` pairs a checked description (:mod:`.description`) with a variant of its
-equations (``derived``, eqs. 3-17, or one the file declares, ``as_printed``) and answers what
+equations (the derived one, eqs. 3-17, named by the file's key ``derived``, default
+``derived``; or one the file declares, ``as_printed``) and answers what
 the solving layer needs, without sympy and without the equations themselves:
 
 ``physical``
@@ -27,8 +28,8 @@ A description whose equations are those of the paper's disk, formula for formula
 ``(-v_r, 0)``, ``(0, -v_r)``, gravity ``g``, no forces: ``config/systems/paper.yaml``), or
 any description solved with the variant ``as_printed`` (which *is* eq. 18 of that disk), is
 the problem of :class:`~.params.Params`; :attr:`System.paper` is that ``Params`` (model
-``consistent`` for the derived variant, whose equations are the consistent model's, and
-``as_printed``), and every quantity above is read from it. So the paper's system keeps every
+the paper's derived variant, named in ``paper.yaml`` (``consistent``), for the derived variant,
+and ``as_printed``), and every quantity above is read from it. So the paper's system keeps every
 number of today's paths: the necessary conditions of :mod:`.feasibility` (proved for that
 disk), ``m0/k``, the metric ``W diag(1, 1, R^2)``, the scale ``a``.
 
@@ -56,7 +57,7 @@ from functools import cached_property
 
 import numpy as np
 
-from .description import DERIVED, SystemDescription, load, with_values
+from .description import DERIVED, PRINTED, SystemDescription, load, with_values
 from .expressions import TIME, evaluate, gradient
 from .params import PARAM_NAMES, ParameterError, Params, from_sections, not_allowed, one_of
 
@@ -160,13 +161,14 @@ def start_metric(desc: SystemDescription) -> tuple:
 
 
 def model_name(desc: SystemDescription, variant: str) -> str:
-    """The name of the generated code of ``variant`` of ``desc`` (its ``MODEL``): the
-    system's name (letters, digits and ``_.+-`` kept, others ``_``) and ``-derived`` for the
-    derived equations; ``as_printed`` for eq. (18) as printed (the paper's model, whatever
-    the file)."""
-    if variant != DERIVED:
+    """The name of the generated code of ``variant`` of ``desc`` (its ``MODEL``): for the
+    derived equations the name the file gives them (key ``derived``; the paper's
+    ``consistent``), or where it gives none the system's name (letters, digits and ``_.+-``
+    kept, others ``_``) and ``-derived``; ``as_printed`` for eq. (18) as printed (the paper's
+    model, whatever the file)."""
+    if not desc.is_derived(variant):
         return variant
-    return f"{safe_name(desc)}-{DERIVED}"
+    return desc.derived if desc.derived != DERIVED else f"{safe_name(desc)}-{DERIVED}"
 
 
 def safe_name(desc: SystemDescription) -> str:
@@ -182,9 +184,11 @@ class System:
     the module docstring). Make one with :func:`system`."""
 
     description: SystemDescription
-    variant: str = DERIVED
+    variant: str | None = None  # the derived equations' (the file's key derived)
 
     def __post_init__(self):
+        if self.variant is None:
+            object.__setattr__(self, "variant", self.description.derived)
         if self.variant not in self.description.model_variants:
             raise ParameterError(
                 [
@@ -218,10 +222,10 @@ class System:
     def paper(self) -> Params | None:
         """The :class:`Params` of the same problem where the system is the paper's disk (or
         solved as eq. 18 as printed), else ``None`` (module docstring)."""
-        if self.variant == "as_printed":
-            return paper_params(self.description, "as_printed")
+        if self.variant == PRINTED:
+            return paper_params(self.description, PRINTED)
         if is_paper_disk(self.description):
-            return paper_params(self.description, "consistent")
+            return paper_params(self.description, paper_description().derived)
         return None
 
     # -- the boundary conditions (12)-(13) ----------------------------------------------
@@ -444,9 +448,10 @@ def depletion_time(tree: tuple, values: dict) -> float:
     return math.inf
 
 
-def system(path_or_desc, values: dict | None = None, variant: str = DERIVED) -> System:
+def system(path_or_desc, values: dict | None = None, variant: str | None = None) -> System:
     """The :class:`System` of a description file (or a loaded description), with the
-    parameters ``values`` (name -> number) set and checked again, solved as ``variant``.
+    parameters ``values`` (name -> number) set and checked again, solved as ``variant``
+    (default: its derived equations).
 
     Raises
     ------

@@ -9,18 +9,30 @@ from ..core import catalog
 
 
 def variants(*, solutions, variant_solutions, variants) -> None:
-    """t_f and final velocities of both model variants per case (both lists in config order)."""
+    """t_f and final velocities of every model per case: ``solutions`` of the configured
+    model's tree and ``variant_solutions`` of each other tree in turn, each in config order."""
     from ..audit.variants import compare
+    from ..core.params import MODELS
 
     read = catalog.SOLUTION.read
-    pairs = [(read(a), read(b)) for a, b in zip(solutions, variant_solutions, strict=True)]
-    rows = compare(pairs)
+    n = len(solutions)
+    if n == 0 or len(variant_solutions) % n:
+        raise ValueError(
+            f"variants: {len(variant_solutions)} solutions of the other models for {n} cases; "
+            "allowed: the same cases in each model's tree"
+        )
+    others = [variant_solutions[i : i + n] for i in range(0, len(variant_solutions), n)]
+    trees = [solutions, *others]
+    groups = [[read(tree[i]) for tree in trees] for i in range(n)]
+    rows = compare(groups)
     catalog.VARIANTS.write_rows(variants, rows)
-    rel = [row["tf_rel_diff"] for row in rows]
-    print(
-        f"{len(rows)} cases under both models: t_f consistent vs as printed changes by "
-        f"{min(rel):+.2%} to {max(rel):+.2%}"
-    )
+    reference, *others = MODELS
+    for other in others:
+        rel = [row[f"tf_{catalog.rel_diff_suffix(MODELS, other)}"] for row in rows]
+        print(
+            f"{len(rows)} cases under {len(MODELS)} models: t_f {other} vs {reference} changes "
+            f"by {min(rel):+.2%} to {max(rel):+.2%}"
+        )
 
 
 def transversality(*, codes, solutions, trajectories, transversality, system=None) -> None:

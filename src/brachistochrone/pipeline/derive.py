@@ -10,27 +10,25 @@ from pathlib import Path
 def derive(*, model: str, code, doc, system=None) -> None:
     """Derive the reduced TPBVP of ``model``; write its generated code and its document.
 
-    With ``system`` (a description, ``config/systems/paper.yaml`` for the model
-    ``consistent``), the state equations are derived from the description by eqs. (3)-(17)
-    and named ``model`` (a system's variant ``derived``: named as its ``System`` solves it);
-    without it, they are the typed-in ones of ``symbolic.model`` (``as_printed``: eq. 18 as
-    printed, the one set of equations not derived).
+    With ``system`` (a description: ``config/systems/paper.yaml`` for its derived variant
+    ``consistent``), the state equations of its variant ``model`` are derived from the
+    description by eqs. (3)-(17), named as its ``System`` solves them; without it, they are
+    the typed-in ones of ``symbolic.model`` (``as_printed``: eq. 18 as printed, the one set of
+    equations not derived).
 
     Where a C compiler works, also build the compiled integrator of the shooting around the
     generated model into the cache of the jobs (see :mod:`.jobs`), so that the jobs that shoot
     load it even where no compiler is (the nodes of a cluster).
     """
-    from ..symbolic.compile import derived, derived_as, derived_system
+    from ..symbolic.compile import derived, derived_system
 
     start = time.perf_counter()
     if system:
-        from ..core.description import DERIVED, load
+        from ..core.description import load
 
-        desc = load(system)
-        # A system's derived equations are named as its System solves them (its name and
-        # -derived); the paper's are the model consistent of the default run.
-        found = derived_system(desc) if model == DERIVED else derived_as(desc, model)
-        source, document, cached, discarded = found
+        # The derived equations are named as the file names them (key derived; the paper's
+        # are the model consistent of the default run), or by the system's name and -derived.
+        source, document, cached, discarded = derived_system(load(system), model)
     else:
         source, document, cached, discarded = derived(model)
     if discarded:
@@ -73,8 +71,7 @@ def derivation_facts(*, system, documents, solution, trajectory, facts) -> None:
     import math
 
     from ..core import catalog
-    from ..core.description import load
-    from ..core.params import MODELS
+    from ..core.description import PRINTED, load
     from ..symbolic import facts as f
     from ..symbolic.derivation import derive
     from ..symbolic.system import mechanics, state_equations
@@ -82,12 +79,14 @@ def derivation_facts(*, system, documents, solution, trajectory, facts) -> None:
     record = catalog.SOLUTION.read(solution)
     values = {k: v for k, v in record["params"].items() if k != "model"}
     model = record["params"]["model"]
-    if model == "as_printed" or model not in MODELS:
-        raise ValueError(f"{solution}: params.model = {model!r}; allowed: the derived model")
     desc = load(system)
+    if not desc.is_derived(model):
+        raise ValueError(
+            f"{solution}: params.model = {model!r}; allowed: {desc.derived!r}, the derived model"
+        )
     mech = mechanics(desc)
     derived = derive(dataclasses.replace(state_equations(desc, mech), name=model))
-    by_model = {"as_printed": derive("as_printed"), model: derived}
+    by_model = {PRINTED: derive(PRINTED), model: derived}
     shown = {}
     for path in documents:
         text = catalog.DERIVATION.read(path)
@@ -111,7 +110,7 @@ def derivation_facts(*, system, documents, solution, trajectory, facts) -> None:
         "p_final": record["p_final"],
         "R": values[f.RADIUS],
         "lambda3_solution": float(lam["lambda3"][-1]),
-        "reduces_at_unit_R": f.reduces_at_unit_radius(derived, by_model["as_printed"]),
+        "reduces_at_unit_R": f.reduces_at_unit_radius(derived, by_model[PRINTED]),
         **f.metric_facts(desc, mech),
     }
     for name, d in by_model.items():
@@ -120,9 +119,9 @@ def derivation_facts(*, system, documents, solution, trajectory, facts) -> None:
     catalog.DERIVATION_FACTS.write(facts, found)
     print(
         f"lambda3(t_f), eq. (37): derived {found[f'lambda3_final_{model}']}, printed "
-        f"{found['lambda3_final_as_printed']}; at p(t_f) of case {record['case']}: "
+        f"{found[f'lambda3_final_{PRINTED}']}; at p(t_f) of case {record['case']}: "
         f"{found[f'lambda3_at_case_{model}']:.6g} (the extremal ends at "
-        f"{found['lambda3_solution']:.6g}) against {found['lambda3_at_case_as_printed']:.6g}; "
+        f"{found['lambda3_solution']:.6g}) against {found[f'lambda3_at_case_{PRINTED}']:.6g}; "
         f"I_C / (M R^2) = {found['inertia_ratio']:g}; {found['metric_dq_nonzero']} of 27 "
         "d a_ij / d q^k are not zero"
     )

@@ -26,6 +26,7 @@ import time
 import traceback
 from pathlib import Path
 
+from ..core.defaults import DEFAULTS
 from ..core.integrity import record_job
 
 #: Inputs that are not passed to the task: the package sources a rule tracks (see .deps).
@@ -114,12 +115,12 @@ def arguments(snakemake) -> dict:
 
 
 def label(snakemake) -> str:
-    """How the job is named on the terminal: its rule, wildcards and model, e.g.
-    ``solve E0=90 consistent``."""
+    """How the job is named on the terminal: its rule, wildcards and model where it is not the
+    default (``as_printed``), e.g. ``solve E0=90 consistent``."""
     parts = [snakemake.rule]
     parts += [f"{k}={v}" for k, v in snakemake.wildcards.items() if k not in ROUTING_WILDCARDS]
     model = dict(snakemake.params.items()).get("model")
-    if model is not None and model != "as_printed":
+    if model is not None and model != DEFAULTS["model"]:
         parts.append(str(model))
     return " ".join(parts)
 

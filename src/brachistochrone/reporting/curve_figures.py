@@ -16,7 +16,7 @@ from matplotlib.lines import Line2D
 
 from . import plotting
 from .map_figures import param_label
-from .plotting import DASHED, DOTTED, KEY_GREY, MODEL_ORDER, MODEL_TITLES, SOLID, style_key
+from .plotting import DASHED, DOTTED, KEY_GREY, MODEL_TITLES, SOLID, model_order, style_key
 
 #: The marker of each event of a curve, and its words in the legend.
 EVENTS = {
@@ -42,8 +42,7 @@ def critical_curve_figure(rows, name: str, value: float, pdf, png) -> None:
     """
     if any(name not in r for r in rows):
         raise ValueError(f"curve rows: the column {name!r} is missing")
-    models = [m for m in MODEL_ORDER if any(r["model"] == m for r in rows)]
-    models += sorted({r["model"] for r in rows} - set(models))
+    models = model_order(r["model"] for r in rows)
     lines = {m: (SOLID, DASHED, DOTTED)[i % 3] for i, m in enumerate(models)}
     points = {m: [r for r in rows if r["model"] == m and r["event"] not in ENDINGS] for m in models}
     if not any(points.values()):

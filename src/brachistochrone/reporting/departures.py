@@ -23,6 +23,7 @@ import math
 
 from ..core import catalog
 from ..core.cases import OWN_CRITICAL
+from ..core.description import PRINTED
 from . import numbers as report
 
 #: The template of the erratum, in the templates folder of :mod:`.rendering` (a source of the
@@ -122,16 +123,16 @@ def derivation(facts: dict, source: str) -> dict:
     ``facts`` (``derivation_facts.json``) at ``source``: the formulas as the erratum writes
     them, the numbers as recorded."""
     models = [k.removeprefix("lambda3_final_") for k in facts if k.startswith("lambda3_final_")]
-    derived = [m for m in models if m != "as_printed"]
-    if len(derived) != 1 or "as_printed" not in models or set(facts["documents"]) != set(models):
+    derived = [m for m in models if m != PRINTED]
+    if len(derived) != 1 or PRINTED not in models or set(facts["documents"]) != set(models):
         raise report.MissingNumber(source, f"lambda3_final of the models {models}")
     (model,) = derived
-    at = {m: facts[f"lambda3_at_case_{m}"] for m in ("as_printed", model)}
+    at = {m: facts[f"lambda3_at_case_{m}"] for m in (PRINTED, model)}
     return {
         "source": source,
         "solution": facts["solution"],
         "trajectory": facts["trajectory"],
-        "documents": [facts["documents"][m] for m in ("as_printed", model)],
+        "documents": [facts["documents"][m] for m in (PRINTED, model)],
         "document": facts["documents"][model],
         "model": model,
         "case": facts["case"],
@@ -139,12 +140,12 @@ def derivation(facts: dict, source: str) -> dict:
         "p_final": facts["p_final"],
         "R": facts["R"],
         "reduces_at_unit_R": facts["reduces_at_unit_R"],
-        "lambda3_printed": _plain(facts["lambda3_final_as_printed"]),
+        "lambda3_printed": _plain(facts[f"lambda3_final_{PRINTED}"]),
         "lambda3_derived": _plain(facts[f"lambda3_final_{model}"]),
-        "lambda3_at_printed": at["as_printed"],
+        "lambda3_at_printed": at[PRINTED],
         "lambda3_at_derived": at[model],
         "lambda3_solution": facts["lambda3_solution"],
-        "lambda3_ratio": at["as_printed"] / at[model],
+        "lambda3_ratio": at[PRINTED] / at[model],
         "inertia": _plain(facts["inertia"]),
         "body_mass": _plain(facts["body_mass"]),
         "inertia_ratio": facts["inertia_ratio"],

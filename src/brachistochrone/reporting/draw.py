@@ -392,9 +392,7 @@ CRITICAL_LINE = {"color": "0.55", "linewidth": 0.6, "zorder": ZERO_Z}
 def _checked_comparison(sweeps: dict, criticals: dict, cases: dict) -> list:
     """The models of :func:`printed_vs_corrected` in figure order, once their data are checked;
     a ``ValueError`` names the model, the key and what is wrong."""
-    models = [m for m in plotting.MODEL_ORDER if m in sweeps] + sorted(
-        m for m in sweeps if m not in plotting.MODEL_ORDER
-    )
+    models = plotting.model_order(sweeps)
     if not models:
         raise ValueError("printed_vs_corrected: no model in sweeps")
     for name, given in (("criticals", criticals), ("cases", cases)):

@@ -28,7 +28,7 @@ from matplotlib.ticker import MaxNLocator
 
 from ..core import meanings
 from . import plotting
-from .plotting import DASHED, DOTTED, KEY_GREY, MODEL_ORDER, MODEL_TITLES, SOLID, style_key
+from .plotting import DASHED, DOTTED, KEY_GREY, MODEL_TITLES, SOLID, model_order, style_key
 
 #: The quantities a map can show: the key of the row, its axis label.
 QUANTITIES = {"E0c": "critical energy $E_{0c}$ [J]", "tf": "$t_f$ [s]"}
@@ -314,8 +314,7 @@ def parameter_map(rows, x: str, y, paper_point: dict, pdf, png, quantity: str = 
         k = varied[0] if varied else 0
         names = (names[k],)
         checked = [(m, (c[k],), *rest) for m, c, *rest in checked]
-    models = [m for m in MODEL_ORDER if any(r[0] == m for r in checked)]
-    models += sorted({r[0] for r in checked} - set(models))
+    models = model_order(r[0] for r in checked)
     energies = sorted({r[2] for r in checked}) if quantity == "tf" else [math.nan]
     point = tuple(float(paper_point[n]) for n in names)
     with plotting.style():

@@ -20,7 +20,7 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
-from ..core import catalog, verdicts
+from ..core import catalog, meanings, verdicts
 from ..core import tolerances as tol
 from ..core.cases import CRITICAL
 from ..core.layouts import ArtifactError
@@ -146,22 +146,24 @@ def _caption(path) -> str:
 
 
 def variants(rows, critical: dict, critical_variant: dict, sources: dict) -> dict:
-    """Both models side by side, and both critical energies."""
+    """The paper's models side by side (:data:`~brachistochrone.core.params.MODELS`, read from
+    ``paper.yaml``), and the critical energies of the configured model (``critical``) and of
+    the derived one (``critical_variant``), each keyed by the model its record names."""
+    derived = meanings.derived()
+    diff = f"tf_{catalog.rel_diff_suffix(MODELS, derived)}"
     cases = [
-        {k: r[k] for k in ("case", "E0", "tf_as_printed", "tf_consistent", "tf_rel_diff")}
+        {**{k: r[k] for k in ("case", "E0", *(f"tf_{m}" for m in MODELS))}, "tf_rel_diff": r[diff]}
         for r in rows
     ]
+    records = {"critical": critical, "critical_variant": critical_variant}
     return {
         "source": rows.path,
         "R": critical["params"]["R"],
         "rows": cases,
         # the consistent model's t_f is shorter by this fraction of the printed one's
         "tf_shorter": span([-r["tf_rel_diff"] for r in cases]),
-        "E0c": {"as_printed": critical["E0c"], "consistent": critical_variant["E0c"]},
-        "E0c_source": {
-            "as_printed": str(sources["critical"]),
-            "consistent": str(sources["critical_variant"]),
-        },
+        "E0c": {r["params"]["model"]: r["E0c"] for r in records.values()},
+        "E0c_source": {r["params"]["model"]: str(sources[k]) for k, r in records.items()},
     }
 
 

@@ -34,6 +34,7 @@ from matplotlib.text import Text
 from PIL import Image
 
 from ..core.cases import COMPUTED
+from ..core.meanings import model_names
 
 #: Width of one column of a two-column paper [in].
 COLUMN_WIDTH = 3.4
@@ -102,11 +103,18 @@ ZERO_Z = 1.6
 #: Size of the dots and crosses that mark points of a curve [pt].
 MARK = 2.5
 
-#: Short names of the two models in the legend, and the titles of their panels.
+#: Short names of the paper's models in the legend, and the titles of their panels: the
+#: figures' words (and mathtext) for them, by name; any other model is shown by its name
+#: (``MODEL_TITLES.get(m, m)``). Which models a run has is its system's, never these keys.
 MODEL_NAMES = {"as_printed": "printed", "consistent": "consistent"}
 MODEL_TITLES = {"as_printed": "printed eq. (18)", "consistent": "consistent (inertia $W R^2$)"}
-#: The order of the models in every figure: the paper's first.
-MODEL_ORDER = ("as_printed", "consistent")
+
+
+def model_order(models) -> list:
+    """``models`` in the order of every figure: that of their names, each once
+    (:func:`~brachistochrone.core.meanings.model_names`, a system's models' order; the
+    paper's as_printed first)."""
+    return list(model_names(models))
 
 
 @contextlib.contextmanager

@@ -26,8 +26,11 @@ import math
 import sys
 from pathlib import Path
 
-from ..core import catalog, run_plan
+from ..core import catalog, meanings, run_plan
+from ..core.defaults import DEFAULTS
+from ..core.description import PRINTED
 from ..core.layouts import ArtifactError
+from ..core.params import MODELS
 from . import numbers as report
 from .rendering import environment, unwrap
 
@@ -77,7 +80,10 @@ def numbers(results) -> dict:
     plan = run_plan.RunPlan(
         results=str(results),
         figures="",
-        trees={str(results): "as_printed", f"{results}/variants/consistent": "consistent"},
+        trees={
+            str(results): DEFAULTS["model"],
+            **{f"{results}/variants/{m}": m for m in MODELS if m != DEFAULTS["model"]},
+        },
         cases=(),
     )
     critical = {tree: catalog.CRITICAL_ENERGY.read(plan.path(catalog.CRITICAL_ENERGY, tree=tree))
@@ -109,8 +115,8 @@ def _optimum_margin(found: dict) -> dict:
     """How much later than the consistent model's optimum the disk rolled on the printed
     centrodes arrives, per case (the rolled motion is admissible for the real disk, so it
     must never arrive earlier): the span over the cases, in seconds."""
-    optimum = {r["case"]: r["tf_consistent"] for r in found["variants"]["rows"]}
-    printed = next(m for m in found["realization"]["models"] if m["model"] == "as_printed")
+    optimum = {r["case"]: r[f"tf_{meanings.derived()}"] for r in found["variants"]["rows"]}
+    printed = next(m for m in found["realization"]["models"] if m["model"] == PRINTED)
     if None in (r["t_rolled"] for r in printed["rows"]):
         raise report.MissingNumber("realization.csv", "the printed model's disk does not arrive")
     return report.span(r["t_rolled"] - optimum[r["case"]] for r in printed["rows"])

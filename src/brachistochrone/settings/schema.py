@@ -7,6 +7,12 @@ and the sign of each are the paper's parameter of that name in ``config/systems/
 each its ``description`` (:func:`~brachistochrone.core.meanings.description`, whose first
 sentence a rejection quotes) and the bounds of its sign (``positive``: > 0, ``nonnegative``:
 >= 0), so that every reader of the schema sees what it always did.
+
+The keys that name a model (``model``, the ``models`` of each map and curve) state no list of
+them either: :func:`load` fills their ``enum`` with the models of the run's system, its
+description's derived equations and declared variants
+(:attr:`~brachistochrone.core.description.SystemDescription.model_variants`), by default the
+paper's (:func:`~brachistochrone.core.meanings.models`: ``as_printed``, ``consistent``).
 """
 
 from __future__ import annotations
@@ -26,24 +32,51 @@ class SchemaError(ValueError):
     misses one of its keys."""
 
 
-def load(path: Path = SCHEMA) -> dict:
-    """The schema in the file ``path``, the paper's parameters filled in (:func:`complete`)."""
+#: Where the schema names a model: the key ``model`` and the items of the ``models`` of each
+#: map and curve (paths of keys from the schema's root).
+MODEL_KEYS = (
+    ("properties", "model"),
+    ("properties", "maps", "properties", "grids", "additionalProperties", "properties", "models",
+     "items"),
+    ("properties", "maps", "properties", "curves", "additionalProperties", "properties",
+     "models", "items"),
+)  # fmt: skip
+
+
+def load(path: Path = SCHEMA, models=None) -> dict:
+    """The schema in the file ``path``, the paper's parameters and the models filled in
+    (:func:`complete`; ``models``: the run's system's, default the paper's)."""
     import yaml
 
-    return complete(yaml.safe_load(Path(path).read_text()))
+    return complete(yaml.safe_load(Path(path).read_text()), models)
 
 
-def complete(schema: dict) -> dict:
+def complete(schema: dict, models=None) -> dict:
     """A copy of ``schema`` whose ``params`` and ``boundary`` keys carry the description and
-    bounds of the paper's parameter of their name.
+    bounds of the paper's parameter of their name, and whose keys of a model
+    (:data:`MODEL_KEYS`) allow ``models`` (default the paper's, read from ``paper.yaml``).
 
     Raises
     ------
     SchemaError
-        If such a key already has a description or a bound (it would be a second copy of the
-        paper's words), or the schema lacks one of the paper's keys.
+        If such a key already has a description, a bound or an enum (it would be a second
+        copy of what a description states), or the schema lacks one of them.
     """
     out = copy.deepcopy(schema)
+    names = list(meanings.models() if models is None else meanings.model_names(models))
+    for keys in MODEL_KEYS:
+        node = out
+        for key in keys:
+            node = node.get(key) if isinstance(node, dict) else None
+        shown = ".".join(k for k in keys if k not in ("properties", "additionalProperties"))
+        if node is None:
+            raise SchemaError(f"the schema has no key {shown}; allowed: every key of a model")
+        if "enum" in node:
+            raise SchemaError(
+                f"the schema's {shown} states an enum; allowed: its type only (the models are "
+                "those of the run's system description)"
+            )
+        node["enum"] = list(names)
     for name, rule in RULES.items():
         section, key = rule.key.split(".")
         node = out["properties"][section]["properties"].get(key)

@@ -2,13 +2,15 @@
 parameter values the user set, and the variants of its equations that the run solves.
 
 The paper's run is the system ``config/systems/paper.yaml`` (the default): its parameters are
-the configuration's ``params`` and ``boundary`` as they always were, and its two variants are
-the models ``as_printed`` (the main tree) and ``consistent``. Any other description is *a
+the configuration's ``params`` and ``boundary`` as they always were, and its models are those
+its file names (its derived equations ``consistent`` and its variant ``as_printed``), the
+configured ``model`` (default ``as_printed``) in the main tree. Any other description is *a
 system of the user's*: its parameters are the description's values with those the user set
 under ``params`` (by the description's names) in their place, the main tree solves the
-variant the user set as ``model`` (default: the derived equations, ``derived``), and every
-other variant the file declares lives in a tree of its own. Whether a description is the
-paper's is decided by its bytes (the SHA-256 of ``paper.yaml``): a copy is the paper's too.
+variant the user set as ``model`` (default: the derived equations, named by the file's key
+``derived``), and every other variant the file declares lives in a tree of its own. Whether a
+description is the paper's is decided by its bytes (the SHA-256 of ``paper.yaml``): a copy is
+the paper's too.
 
 A description that is not allowed, a parameter it does not have or a value it refuses, and a
 ``model`` that is not one of its variants are refused here, with the CLI's one-line messages
@@ -23,7 +25,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from ..core.defaults import DEFAULTS
-from ..core.description import DERIVED, DescriptionError, SystemDescription, load, with_values
+from ..core.description import DescriptionError, SystemDescription, load, with_values
 from ..core.expressions import first_line
 from ..core.params import MODELS
 from ..core.system import paper_description
@@ -162,7 +164,8 @@ def run_system(config: dict, given: Mapping, home: Path, where) -> RunSystem:
     except DescriptionError as exc:
         raise ConfigError([f"system = {named!r}: {first_line(exc)}"]) from None
     if desc.sha256 == paper_description().sha256:
-        models = (config["model"], *(m for m in MODELS if m != config["model"]))
+        variants = desc.model_variants
+        models = (config["model"], *(m for m in variants if m != config["model"]))
         sections = {**config.get("params", {}), **config.get("boundary", {})}
         values = {name: sections[name] for name in desc.parameters if name in sections}
         try:  # the paper's values are the configuration's params and boundary, by name
@@ -193,7 +196,7 @@ def run_system(config: dict, given: Mapping, home: Path, where) -> RunSystem:
     except DescriptionError as exc:
         raise ConfigError([f"params = {values!r}: {first_line(exc)}"]) from None
     variants = desc.model_variants
-    main = given.get("model", DERIVED)
+    main = given.get("model", desc.derived)
     if main not in variants:
         raise ConfigError(
             [

@@ -37,7 +37,7 @@ import tempfile
 from pathlib import Path
 from typing import NamedTuple
 
-from ..core.description import DERIVED, SystemDescription
+from ..core.description import PRINTED, SystemDescription
 from ..core.system import System, model_name
 from ..numeric.compiled import CompiledModel, from_source
 from ..numeric.native import cache_dir
@@ -155,43 +155,35 @@ def _derived(base: Path, model, steps=None) -> Derived:
     return Derived(source, document, cached=False, discarded=cached)
 
 
-def system_cache_entry(desc: SystemDescription, variant: str = DERIVED) -> Path:
-    """Where the cache entry of ``variant`` of the system ``desc`` lives (as
-    :func:`cache_entry`; ``as_printed`` is the model ``as_printed``'s entry)."""
-    if variant != DERIVED:
+def system_cache_entry(desc: SystemDescription, variant: str | None = None) -> Path:
+    """Where the cache entry of ``variant`` of the system ``desc`` (default: its derived
+    equations) lives (as :func:`cache_entry`; ``as_printed`` is the model ``as_printed``'s
+    entry)."""
+    variant = desc.derived if variant is None else variant
+    if not desc.is_derived(variant):
         return cache_entry(variant)
     return (
         cache_dir() / "models" / f"system-{model_name(desc, variant)}-{_system_key(desc, variant)}"
     )
 
 
-def system_cached(desc: SystemDescription, variant: str = DERIVED) -> bool:
+def system_cached(desc: SystemDescription, variant: str | None = None) -> bool:
     """Whether the derivation of ``variant`` of ``desc`` is in the cache (a whole entry)."""
     return isinstance(_cached(system_cache_entry(desc, variant)), tuple)
 
 
-def derived_system(desc: SystemDescription, variant: str = DERIVED) -> Derived:
-    """The generated source and document of ``variant`` of the system ``desc``: from the
-    cache, or derived (eqs. 3-17, then 20-39) and cached; the document shows the steps of
-    eqs. (3)-(17) (:func:`.document.system_steps`)."""
-    if variant != DERIVED:
+def derived_system(desc: SystemDescription, variant: str | None = None) -> Derived:
+    """The generated source and document of ``variant`` of the system ``desc`` (default: its
+    derived equations): from the cache, or derived (eqs. 3-17, then 20-39) and cached; the
+    document shows the steps of eqs. (3)-(17) (:func:`.document.system_steps`). The derived
+    equations are named as the file names them (:func:`~brachistochrone.core.system.model_name`:
+    ``paper.yaml``'s are the model ``consistent`` of the default run, whose tree the
+    workflow's ``derive`` job makes this way)."""
+    variant = desc.derived if variant is None else variant
+    if not desc.is_derived(variant):
         return derived(variant)
     name = model_name(desc, variant)
     return _derived_from(desc, name, system_cache_entry(desc, variant))
-
-
-def derived_as(desc: SystemDescription, name: str) -> Derived:
-    """The derived equations of ``desc`` under the model name ``name``: the paper's system
-    (``config/systems/paper.yaml``) derived from eqs. (3)-(17) is the model ``consistent`` of
-    the default run, whose tree the workflow's ``derive`` job makes this way. Cached as
-    :func:`derived_system` (the key adds ``name``)."""
-    return _derived_from(desc, name, system_as_entry(desc, name))
-
-
-def system_as_entry(desc: SystemDescription, name: str) -> Path:
-    """Where the cache entry of :func:`derived_as` lives (as :func:`cache_entry`)."""
-    key = _key(name, (DERIVED, desc.sha256, name, *_system_sources()))
-    return cache_dir() / "models" / f"system-as-{name}-{key}"
 
 
 def _derived_from(desc: SystemDescription, name: str, base: Path) -> Derived:
@@ -228,7 +220,7 @@ def generated_source(name: str) -> str:
 
 
 @functools.cache
-def compile_model(name: str = "as_printed") -> CompiledModel:
+def compile_model(name: str = PRINTED) -> CompiledModel:
     """The generated code of model ``name``, loaded (cached per process and on disk)."""
     return from_source(generated_source(name))
 
@@ -239,13 +231,13 @@ _systems: dict = {}
 
 def compile_system(system: System | SystemDescription, variant: str | None = None) -> CompiledModel:
     """The generated code of a described system (a :class:`~brachistochrone.core.system.System`,
-    or a description and ``variant``, default ``derived``), loaded (cached per process and on
-    disk; the parameter values are not part of it)."""
+    or a description and ``variant``, default its derived equations), loaded (cached per
+    process and on disk; the parameter values are not part of it)."""
     if isinstance(system, System):
         desc, variant = system.description, system.variant if variant is None else variant
     else:
-        desc, variant = system, DERIVED if variant is None else variant
-    if variant != DERIVED:
+        desc, variant = system, system.derived if variant is None else variant
+    if not desc.is_derived(variant):
         return compile_model(variant)
     key = (desc.sha256, variant)
     if key not in _systems:

@@ -6,7 +6,10 @@ masses decrease as ``m(t) = m0 - k t`` (eq. 1) and which expel particles with re
 ``x = (q1, q2, q3, q4, p1, p2, p3)`` and the state equations are affine in the two controls
 ``u = (u1, u2)``: ``x' = f0(x) + g1(x) u1 + g2(x) u2``.
 
-Two variants are provided, both derived by the same machinery (:mod:`.derivation`):
+Two variants are provided, both derived by the same machinery (:mod:`.derivation`); their
+names are the paper's models of ``config/systems/paper.yaml``
+(:data:`~brachistochrone.core.params.MODELS`: its derived equations ``consistent`` and its
+declared variant ``as_printed``):
 
 ``as_printed``
     Eq. (18) exactly as the paper prints it. Its control term in ``p3'`` is
@@ -27,6 +30,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
+from ..core.description import PRINTED
 from ..core.params import MODELS, PARAM_NAMES
 
 
@@ -73,7 +77,7 @@ def symbols():
     return x, costate, u, par
 
 
-def build(name: str = "as_printed") -> SymbolicModel:
+def build(name: str = PRINTED) -> SymbolicModel:
     """Build the symbolic model of variant ``name`` (see the module docstring)."""
     if name not in MODELS:
         raise ValueError(f"model: {name!r} is not one of {', '.join(MODELS)}")
@@ -85,7 +89,7 @@ def build(name: str = "as_printed") -> SymbolicModel:
     mdot = -k
     W = M + 2 * m  # total mass, eq. (4)
     control_moment = -(u1 * p1 + u2 * p2) / p3  # u3 of eq. (15)
-    if name == "as_printed":
+    if name == PRINTED:
         p3dot = (-mdot * v_r / R + control_moment) / W  # eq. (18) as printed
     else:
         p3dot = (-mdot * v_r * R + control_moment) / (W * R**2)

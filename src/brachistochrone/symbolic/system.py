@@ -391,9 +391,11 @@ def state_equations(desc: SystemDescription, mech: Mechanics | None = None) -> S
 
 
 def models(desc: SystemDescription) -> dict:
-    """``variant -> SymbolicModel`` of every variant of ``desc``: ``derived``, then those the
-    file declares (``as_printed``: eq. (18) as printed, :func:`.model.build`)."""
-    found = {"derived": state_equations(desc)}
-    for name in desc.variants:
-        found[name] = build(name)
-    return found
+    """``variant -> SymbolicModel`` of every model of ``desc``, in the order of
+    :attr:`~brachistochrone.core.description.SystemDescription.model_variants`: the derived
+    equations under the name the file gives them (key ``derived``), and those the file
+    declares (``as_printed``: eq. (18) as printed, :func:`.model.build`)."""
+    return {
+        name: state_equations(desc) if desc.is_derived(name) else build(name)
+        for name in desc.model_variants
+    }
