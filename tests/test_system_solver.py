@@ -192,9 +192,11 @@ def test_a_paper_yaml_solution_meets_its_boundary_conditions_with_the_other_back
 
 
 def test_a_systems_name_is_safe_in_generated_code_and_paths():
-    desc = described(PAPER.read_text().replace("name: paper", 'name: ../a "b"'))
+    text = PAPER.read_text().replace("name: paper", 'name: ../a "b"')
+    desc = described(text.replace("derived: consistent\n", ""))  # its derived ones unnamed
     assert safe_name(desc) == "_._a__b_" and model_name(desc, "derived") == "_._a__b_-derived"
     assert model_name(desc, "as_printed") == "as_printed"
+    assert model_name(described(text), "consistent") == "consistent"  # as the file names them
 
 
 def test_sensitivities_of_paper_yaml_are_the_consistent_models():

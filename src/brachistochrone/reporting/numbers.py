@@ -23,6 +23,7 @@ from pathlib import Path
 from ..core import catalog, meanings, verdicts
 from ..core import tolerances as tol
 from ..core.cases import CRITICAL
+from ..core.defaults import DEFAULTS
 from ..core.layouts import ArtifactError
 from ..core.params import MODELS
 from ..core.trends import TRENDS, monotone_ranges
@@ -147,23 +148,27 @@ def _caption(path) -> str:
 
 def variants(rows, critical: dict, critical_variant: dict, sources: dict) -> dict:
     """The paper's models side by side (:data:`~brachistochrone.core.params.MODELS`, read from
-    ``paper.yaml``), and the critical energies of the configured model (``critical``) and of
-    the derived one (``critical_variant``), each keyed by the model its record names."""
+    ``paper.yaml``), and the critical energies of the compared run's model (``critical``: the
+    default, as printed) and of the paper's derived equations (``critical_variant``:
+    consistent), keyed by their names."""
     derived = meanings.derived()
     diff = f"tf_{catalog.rel_diff_suffix(MODELS, derived)}"
     cases = [
         {**{k: r[k] for k in ("case", "E0", *(f"tf_{m}" for m in MODELS))}, "tf_rel_diff": r[diff]}
         for r in rows
     ]
-    records = {"critical": critical, "critical_variant": critical_variant}
+    records = {
+        "critical": (DEFAULTS["model"], critical),
+        "critical_variant": (derived, critical_variant),
+    }
     return {
         "source": rows.path,
         "R": critical["params"]["R"],
         "rows": cases,
         # the consistent model's t_f is shorter by this fraction of the printed one's
         "tf_shorter": span([-r["tf_rel_diff"] for r in cases]),
-        "E0c": {r["params"]["model"]: r["E0c"] for r in records.values()},
-        "E0c_source": {r["params"]["model"]: str(sources[k]) for k, r in records.items()},
+        "E0c": {m: r["E0c"] for m, r in records.values()},
+        "E0c_source": {m: str(sources[k]) for k, (m, _r) in records.items()},
     }
 
 
