@@ -15,6 +15,12 @@ the artifacts embed them: an int where a float was would change their bytes.
 
 from __future__ import annotations
 
+from .meanings import models as _paper_models
+
+#: The paper's models (config/systems/paper.yaml's derived equations and declared variant),
+#: the maps' and curves' of both; the curves of the printed model name it alone.
+_MODELS = _paper_models()
+
 DEFAULTS = {
     # The paper's configuration is the run "paper" (results/, paper_figures/).
     "run": "paper",
@@ -89,7 +95,7 @@ DEFAULTS = {
         "grids": {
             "critical_energy": {
                 "quantity": "E0c",
-                "models": ["as_printed", "consistent"],
+                "models": list(_MODELS),
                 "energies": [],
                 "axes": {
                     "k": {"low": 0.0, "high": 1.0, "points": 21},  # [kg/s], step 0.05
@@ -101,13 +107,13 @@ DEFAULTS = {
         # model's curve turns at R ~ 0.155 m), and two curves with events of the printed model.
         "curves": {
             "critical_energy_k": {
-                "models": ["as_printed", "consistent"],
+                "models": list(_MODELS),
                 "parameter": "k",
                 "start": 0.0,
                 "stop": 1.0,
             },
             "critical_energy_R": {
-                "models": ["as_printed", "consistent"],
+                "models": list(_MODELS),
                 "parameter": "R",
                 "start": 1.1,
                 "stop": 0.1,

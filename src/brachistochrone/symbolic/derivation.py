@@ -54,6 +54,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
+from ..core.description import PRINTED
 from .differentiation import Differentiator
 from .model import SymbolicModel, build
 
@@ -201,7 +202,7 @@ def _first_order_singular(Ha, x, psi, diff=None) -> sp.Expr:
     return sp.Integer(0)
 
 
-def derive(name: str | SymbolicModel = "as_printed") -> Derivation:
+def derive(name: str | SymbolicModel = PRINTED) -> Derivation:
     """Derive the reduced singular-arc TPBVP of model variant ``name`` (or of the
     :class:`~.model.SymbolicModel` given instead of a name).
 
