@@ -327,7 +327,7 @@ def test_a_damaged_derivation_cache_is_repaired_by_a_plain_rerun(small_run, repa
     repo, proc = repaired
     assert proc.returncode == 0, (proc.stdout + proc.stderr)[-3000:]
     for model in CACHE_DAMAGES:
-        entry = "system-as-consistent-" if model == "consistent" else f"{model}-"
+        entry = "system-consistent-" if model == "consistent" else f"{model}-"
         assert f"model {model}: cached derivation {entry}" in proc.stdout + proc.stderr
     assert "discarded, derived anew" in (repo / "results" / "logs" / "derive.log").read_text()
     clean = (small_run / "results" / "MANIFEST.sha256").read_bytes()
