@@ -115,11 +115,11 @@ def _table1(results: Path) -> list[str]:
 
 
 #: What a run without the direct method lacks, and how to get it (casadi stays an extra: it
-#: adds half the replicate venv's size and the target takes ~4.5 min, six times a run).
+#: adds half the replicate venv's size and the target takes ~7 min, ten times a run).
 WITHOUT_DIRECT = (
     "not in this run: the direct method's findings (ERRATUM entry 4, direct against indirect "
     "t_f; the multistart verdicts of REPLICATION.md) need its target: make direct (installs "
-    "casadi, then about 5 min on 2 cores)"
+    "casadi, then about 7 min on 2 cores)"
 )
 
 

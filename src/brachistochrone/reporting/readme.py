@@ -72,6 +72,7 @@ TABLES = {
     "figures": ("figure rule", "plain"),
     "realization": ("realization, per case", "plain"),
     "maps": ("maps and curves (value: points per CPU-second)", "plain"),
+    "multistart": ("multistart of the direct method (issue 27)", "plain"),
 }
 
 
