@@ -66,7 +66,14 @@ from pathlib import Path
 import numpy as np
 
 from brachistochrone.core.description import load
-from brachistochrone.realization.rolling import Branch, CurvePair, _cross, _dot, pose
+from brachistochrone.realization.rolling import (
+    Branch,
+    CurvePair,
+    _cross,
+    _dot,
+    contact_state,
+    pose,
+)
 
 #: The description of the paper's system.
 PAPER_SYSTEM = Path(__file__).resolve().parents[1] / "config" / "systems" / "paper.yaml"
@@ -147,26 +154,23 @@ def motion_at(t, sigma, u, jet, branch: Branch, body: Body) -> dict:
     a_C = tuple(omega_dot * Jd[i] - omega**2 * d[i] - omega * sigma_dot * Jb1[i] for i in (0, 1))
     Rx, Ry = W * a_C[0] - Fx, W * a_C[1] - Fy  # reaction of the track
     moment_residual = W * rho2 * omega_dot - Tm + _cross(d, (Rx, Ry))
-    speed_b = np.sqrt(_dot(b1, b1))
     power_thrust = v_C[0] * Tx + v_C[1] * Ty + omega * Tm
     energy_rate = power_thrust + body.mass_rate * (u**2 / 2 + body.g * C[1])
-    return {
-        "C": C,
-        "phi": phi,
-        "dphi": dphi,
-        "sigma_dot": sigma_dot,
-        "u_dot": u_dot,
-        "omega": omega,
-        "v_C": v_C,
-        "reaction": (Rx, Ry),
-        "F_T": (Rx * b1[0] + Ry * b1[1]) / speed_b,
-        "F_N": (Rx * b1[1] - Ry * b1[0]) / speed_b,
-        "base_speed": speed_b,
-        "moment_residual": moment_residual,
-        "energy": W * (u**2 / 2 + body.g * C[1]),
-        "energy_rate": energy_rate,
-        "mass": W,
-    }
+    return contact_state(
+        (Rx, Ry),
+        b1,
+        C=C,
+        phi=phi,
+        dphi=dphi,
+        sigma_dot=sigma_dot,
+        u_dot=u_dot,
+        omega=omega,
+        v_C=v_C,
+        moment_residual=moment_residual,
+        energy=W * (u**2 / 2 + body.g * C[1]),
+        energy_rate=energy_rate,
+        mass=W,
+    )
 
 
 def kinetic_speed(jet, sigma, branch: Branch, body: Body, sigma_dot: float) -> float:

@@ -49,7 +49,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..numeric.rolling_body import CompiledBody
-from .rolling import Branch, _cross, _dot, pose
+from .rolling import Branch, _cross, contact_state, pose
 
 
 def _form(B: dict, m: str, v, w):
@@ -124,22 +124,18 @@ class DescribedBody:
             a[i][0] * acc[0] + a[i][1] * acc[1] + a[i][2] * acc[2] - B[f"c{i + 1}"]
             for i in range(3)
         )
-        Rx, Ry = R[0], R[1]
-        speed_b = np.sqrt(_dot(b1, b1))
         power = p[0] * B["N1"] + p[1] * B["N2"] + p[2] * B["N3"]
-        return {
-            "C": C,
-            "phi": phi,
-            "dphi": dphi,
-            "sigma_dot": sigma_dot,
-            "u_dot": u_dot,
-            "omega": omega,
-            "v_C": v_C,
-            "reaction": (Rx, Ry),
-            "F_T": (Rx * b1[0] + Ry * b1[1]) / speed_b,
-            "F_N": (Rx * b1[1] - Ry * b1[0]) / speed_b,
-            "base_speed": speed_b,
-            "moment_residual": R[2] + _cross(d, (Rx, Ry)),
-            "energy": u**2 / 2 + B["Pi"],
-            "energy_rate": power - 0.5 * omega**2 * Vat + B["Pi_t"],
-        }
+        return contact_state(
+            (R[0], R[1]),
+            b1,
+            C=C,
+            phi=phi,
+            dphi=dphi,
+            sigma_dot=sigma_dot,
+            u_dot=u_dot,
+            omega=omega,
+            v_C=v_C,
+            moment_residual=R[2] + _cross(d, (R[0], R[1])),
+            energy=u**2 / 2 + B["Pi"],
+            energy_rate=power - 0.5 * omega**2 * Vat + B["Pi_t"],
+        )

@@ -120,6 +120,22 @@ class Branch:
         return raw + 2 * np.pi * np.round((ref - raw) / (2 * np.pi))
 
 
+def contact_state(reaction, b1, **state) -> dict:
+    """What a body rolling on the fixed centrode reports at one instant: ``state`` (its pose,
+    speeds, residuals and energy) with the track's ``reaction`` and its parts along the
+    tangent ``b1`` of the fixed centrode, ``F_T``, and along its normal, ``F_N``, and the base
+    point's speed ``|b1|``."""
+    Rx, Ry = reaction
+    speed_b = np.sqrt(_dot(b1, b1))
+    return {
+        **state,
+        "reaction": (Rx, Ry),
+        "F_T": (Rx * b1[0] + Ry * b1[1]) / speed_b,
+        "F_N": (Rx * b1[1] - Ry * b1[0]) / speed_b,
+        "base_speed": speed_b,
+    }
+
+
 def pose(jet, sigma, branch: Branch):
     """Pose ``(C, phi)``, ``d = C - b`` and ``phi'`` from the curves' jets at ``sigma``
     (floats or arrays; see the module docstring)."""
