@@ -12,6 +12,7 @@ import time
 
 from ..core import catalog
 from ..core.cases import CRITICAL
+from ..core.description import PRINTED
 from ..core.params import from_sections
 from ..core.system import job_problem, problem_of
 
@@ -202,7 +203,7 @@ def direct_bounded(*, case, physical, boundary, solution, code, bounded, solver,
     from ..core.solver_setting import SolverSetting
     from ..numeric.compiled import load_model
 
-    model = bc.PRINTED
+    model = PRINTED
     params = from_sections(model, physical, boundary)
     extremal = catalog.SOLUTION.read(solution)
     E0, tf_table1 = float(extremal["E0"]), float(extremal["tf"])
