@@ -111,9 +111,9 @@ sweep:
   points: 100           # Grid points, both ends included [-]
 
 # The independent direct method (workflow/rules/direct.smk, target `direct`; not part of rule all):
-# each case of both models by Radau collocation + IPOPT with mesh refinement, and its multistart,
-# which solves each case again from random smooth paths on the refined mesh and on it bisected, and
-# says whether any start finds a t_f below the extremal's.
+# each case of every model of the run's system by Radau collocation + IPOPT with mesh refinement,
+# and its multistart, which solves each case again from random smooth paths on the refined mesh and
+# on it bisected, and says whether any start finds a t_f below the extremal's.
 direct:
   # The multistart: starts per model and case, drawn from one seed, solved chunk starts per job
   multistart: {seed: 27, starts: 12, chunk: 4, max_iter: 500}

@@ -181,9 +181,10 @@ properties:
     type: object
     description: >-
       The independent direct method (workflow/rules/direct.smk, target `direct`; not part of
-      rule all): each case of both models by Radau collocation + IPOPT with mesh refinement, and
-      its multistart, which solves each case again from random smooth paths on the refined mesh
-      and on it bisected, and says whether any start finds a t_f below the extremal's.
+      rule all): each case of every model of the run's system by Radau collocation + IPOPT with
+      mesh refinement, and its multistart, which solves each case again from random smooth paths
+      on the refined mesh and on it bisected, and says whether any start finds a t_f below the
+      extremal's.
     additionalProperties: false
     required: [multistart, bounded_control]
     properties:
