@@ -46,6 +46,7 @@ from ..core.solver_setting import DEFAULT_SOLVER, SolverSetting
 from ..core.system import (
     System,
     paper_description,
+    parameter_values,
     sensitivity_parameters,
     with_parameters,
 )
@@ -53,14 +54,6 @@ from ..numeric.compiled import CompiledModel
 from ..solving.continuation import continue_to
 from ..solving.sensitivity import solution_sensitivities
 from ..solving.shooting import ShootingMap
-
-
-def parameter_values(problem: Params | System) -> dict:
-    """``name -> value`` of the parameters of ``problem`` (the fields of Params, or the
-    system's description's)."""
-    if isinstance(problem, Params):
-        return problem.as_dict()
-    return problem.description.values()
 
 
 def fitted_parameters(problem: Params | System) -> tuple:

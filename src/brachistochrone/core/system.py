@@ -396,6 +396,12 @@ def parameter_names(problem: System | Params) -> tuple:
     return tuple(problem.description.parameters)
 
 
+def parameter_values(problem: System | Params) -> dict:
+    """``name -> value`` of the :func:`parameter_names` of ``problem``, in their order."""
+    values = problem.as_dict()
+    return {name: values[name] for name in parameter_names(problem)}
+
+
 def with_parameters(problem: System | Params, values: dict) -> System | Params:
     """``problem`` with the parameters ``values`` (name -> number) set, the same variant: a
     point of a map or a curve. :class:`Params` replaced field by field; a system's

@@ -130,7 +130,7 @@ class RunSystem:
         names = ", ".join(self.description.parameters)
         return (
             f"target maps: system {self.name} has no maps configured (the default maps are "
-            "the paper's, over its parameters and its models as_printed and consistent); give "
+            f"the paper's, over its parameters and its models {' and '.join(MODELS)}); give "
             "maps.grids or maps.curves over its parameters "
             f"({names}) and its models ({', '.join(self.models)}) in a config file "
             "(config/README.md, section maps)"
